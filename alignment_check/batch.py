@@ -1,0 +1,135 @@
+"""Many files through the one pipeline: folders, manifests, parallel processes, stable order."""
+
+from __future__ import annotations
+
+import csv
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, replace
+
+from .errors import UsageError
+from .pipeline import Options, check_file
+from .report import FileReport, Report
+from .ruleset import Ruleset
+from . import ruleset as ruleset_mod
+
+
+@dataclass(frozen=True)
+class ManifestRow:
+    path: str
+    design_speed_kmh: float | None
+    ruleset: str | None
+    alignment: str | None
+
+
+_MANIFEST_COLUMNS = {"path": "path", "file": "path", "文件": "path", "路径": "path",
+                     "design speed": "speed", "design_speed": "speed", "speed": "speed", "design_speed_kmh": "speed",
+                     "设计速度": "speed", "ruleset": "ruleset", "规则集": "ruleset",
+                     "alignment": "alignment", "路线": "alignment"}
+
+
+def read_manifest(path: str) -> list[ManifestRow]:
+    """A CSV (or XLSX) manifest: path, design speed, ruleset, alignment; paths relative to it."""
+    base = os.path.dirname(os.path.abspath(path))
+    if path.lower().endswith(".xlsx"):
+        from openpyxl import load_workbook
+        try:
+            ws = load_workbook(path, read_only=True, data_only=True).active
+            rows = [["" if c is None else str(c) for c in r] for r in ws.iter_rows(values_only=True)]
+        except Exception as exc:
+            raise UsageError(f"--manifest {path}: cannot read the workbook ({type(exc).__name__})") from None
+    else:
+        try:
+            with open(path, newline="", encoding="utf-8-sig") as fh:
+                rows = list(csv.reader(fh))
+        except (OSError, UnicodeDecodeError) as exc:
+            raise UsageError(f"--manifest {path}: cannot read ({exc})") from None
+    if not rows:
+        raise UsageError(f"--manifest {path}: empty")
+    cols = {}
+    for i, h in enumerate(rows[0]):
+        key = _MANIFEST_COLUMNS.get(h.strip().lower())
+        if key:
+            cols[key] = i
+    if "path" not in cols:
+        raise UsageError(f"--manifest {path}: no 'path' column in the header {rows[0]}")
+    out = []
+    for n, r in enumerate(rows[1:], start=2):
+        def cell(k):
+            i = cols.get(k)
+            return r[i].strip() if i is not None and i < len(r) else ""
+        p = cell("path")
+        if not p:
+            continue
+        if os.path.isabs(p) or os.path.normpath(p).startswith(".."):
+            # Manifest entries must stay inside the manifest's folder (no path tricks).
+            resolved = os.path.abspath(os.path.join(base, p))
+            if not resolved.startswith(base + os.sep):
+                raise UsageError(f"--manifest {path}: line {n}: path {p!r} leaves the manifest's folder")
+        speed = cell("speed")
+        try:
+            speed_v = float(speed) if speed else None
+        except ValueError:
+            raise UsageError(f"--manifest {path}: line {n}: design speed {speed!r} is not a number") from None
+        out.append(ManifestRow(os.path.join(base, p), speed_v, cell("ruleset") or None, cell("alignment") or None))
+    return out
+
+
+def _one(path: str, ruleset: Ruleset, options: Options) -> FileReport:
+    return check_file(path, ruleset, options)
+
+
+def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
+              manifest: list[ManifestRow] | None = None, progress=None) -> Report:
+    per_file: list[tuple[str, Ruleset, Options]] = []
+    by_path = {m.path: m for m in (manifest or [])}
+    cache: dict[str, Ruleset] = {}
+    for f in files:
+        m = by_path.get(f)
+        rs, opts = ruleset, options
+        if m is not None:
+            if m.ruleset:
+                rs = cache.get(m.ruleset) or ruleset_mod.load(m.ruleset)
+                cache[m.ruleset] = rs
+            if m.design_speed_kmh is not None:
+                if not rs.has_speed(m.design_speed_kmh):
+                    raise UsageError(f"manifest: {f}: design speed {m.design_speed_kmh:g} km/h is not in ruleset "
+                                     f"{rs.name!r} ({', '.join(map(str, rs.speeds_kmh))} km/h)")
+                opts = replace(opts, design_speed_kmh=m.design_speed_kmh)
+            if m.alignment:
+                opts = replace(opts, alignment=m.alignment)
+        per_file.append((f, rs, opts))
+    jobs = jobs or os.cpu_count() or 1
+    results: list[FileReport | None] = [None] * len(per_file)
+    started = time.monotonic()
+    failed = 0
+    last = 0.0
+    if jobs <= 1 or len(per_file) <= 1:
+        for i, (f, rs, opts) in enumerate(per_file):
+            results[i] = _one(f, rs, opts)
+            failed += results[i].status == "failed"
+            if progress and len(per_file) > 1 and (time.monotonic() - last > 2 or i == len(per_file) - 1):
+                progress(i + 1, len(per_file), failed, started)
+                last = time.monotonic()
+    else:
+        with ProcessPoolExecutor(max_workers=min(jobs, len(per_file))) as pool:
+            futures = {pool.submit(_one, f, rs, opts): i for i, (f, rs, opts) in enumerate(per_file)}
+            try:
+                for done, fut in enumerate(as_completed(futures), start=1):
+                    i = futures[fut]
+                    try:
+                        results[i] = fut.result()
+                    except Exception as exc:  # a crashed worker: the batch goes on
+                        results[i] = FileReport(per_file[i][0], "failed", f"{per_file[i][0]}: internal error "
+                                                f"({type(exc).__name__}: {exc})")
+                    failed += results[i].status == "failed"
+                    if progress and (time.monotonic() - last > 2 or done == len(per_file)):
+                        progress(done, len(per_file), failed, started)
+                        last = time.monotonic()
+            except KeyboardInterrupt:
+                for fut in futures:
+                    fut.cancel()
+                pool.shutdown(wait=False, cancel_futures=True)
+                raise
+    return Report(ruleset, tuple(results), skipped)

@@ -1,0 +1,257 @@
+"""The paper's constant-power climb model, eqs. (1)-(7), and the integrator along a profile.
+
+Pure functions, one per equation; speeds V in km/h, forces in N, masses in kg, power in kW,
+grades as fractions. The integrator is separate from the equations.
+
+Departures from the paper, and why:
+
+* Eq. (5): the paper prints a = C_d·C_h·A/(77400·η) and b = C_r·c2·M/(367308·η), which do not
+  follow from its own force equations (1)-(4): those give 21.15·3600 = 76140 and
+  3.6e6/9.8066 ≈ 367099. The force equations are followed here (and eq. 5 is solved from them).
+* Eq. (3) prints 9.8006 where eqs. (1) and (4) print 9.8066: 9.8066 (standard gravity) is used
+  throughout; the vehicle file states it.
+* Eq. (7) is explicit Euler in time; here the motion is integrated in distance with an
+  embedded Dormand-Prince 5(4) scheme whose error is controlled (``rtol``), so a grade change or
+  a vertical curve is met exactly where it is. Convergence is tested.
+* A rotating-mass factor δ multiplies M in eq. (6); δ = 1 reproduces the paper.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .model import Piece, SpeedTrace
+from .vehicles import Vehicle
+
+_KMH = 3.6  # km/h per m/s (unit conversion, not a model parameter)
+
+
+# --- eqs. (1)-(6) -------------------------------------------------------------------------
+
+def tractive_force_n(speed_kmh: float, power_kw: float, eta: float) -> float:
+    """Driving force at constant power [N]: F_t = 3600·P_e·η_T / V. P_e [kW], V [km/h]."""
+    return 3600.0 * power_kw * eta / speed_kmh  # Eq. (1)
+
+
+def max_traction_n(drive_axle_mass_kg: float, mu: float, gravity_m_s2: float) -> float:
+    """Adhesion limit of the driven axle [N]: F_max = g·M_ta·μ. M_ta [kg]."""
+    return gravity_m_s2 * drive_axle_mass_kg * mu  # Eq. (1)
+
+
+def driving_force_n(speed_kmh: float, v: Vehicle, power_kw: float | None = None) -> float:
+    """Force at the wheels [N]: the smaller of eq. (1)'s power and adhesion limits."""
+    p = v.power_kw if power_kw is None else power_kw
+    return min(tractive_force_n(speed_kmh, p, v.eta), max_traction_n(v.drive_axle_mass_kg, v.mu, v.gravity_m_s2))
+
+
+def altitude_factor(elevation_m: float, xi: float) -> float:
+    """Air-density factor [-]: C_h = 1 − ξ·H. H [m], ξ [1/m]."""
+    return 1.0 - xi * elevation_m  # Eq. (2)
+
+
+def air_resistance_n(speed_kmh: float, cd: float, frontal_area_m2: float, ch: float, air_divisor: float) -> float:
+    """Air resistance [N]: R_a = C_d·C_h·A·V² / 21.15. V [km/h], A [m²]."""
+    return cd * ch * frontal_area_m2 * speed_kmh * speed_kmh / air_divisor  # Eq. (2)
+
+
+def rolling_resistance_n(speed_kmh: float, mass_kg: float, cr: float, c1: float, c2: float,
+                         gravity_m_s2: float) -> float:
+    """Rolling resistance [N]: R_r = g·C_r·(c1 + c2·V)·M/1000. V [km/h], M [kg]."""
+    return gravity_m_s2 * cr * (c1 + c2 * speed_kmh) * mass_kg / 1000.0  # Eq. (3)
+
+
+def grade_resistance_n(mass_kg: float, grade: float, gravity_m_s2: float) -> float:
+    """Grade resistance [N]: R_g = g·M·i (the paper's small-angle sin α ≈ i). i [fraction]."""
+    return gravity_m_s2 * mass_kg * grade  # Eq. (4)
+
+
+def resistance_n(speed_kmh: float, grade: float, elevation_m: float, v: Vehicle) -> float:
+    """R = R_a + R_r + R_g [N] for a vehicle at V [km/h] on grade i at elevation H [m]."""
+    ch = altitude_factor(elevation_m, v.xi)
+    return (air_resistance_n(speed_kmh, v.cd, v.frontal_area_m2, ch, v.air_divisor)
+            + rolling_resistance_n(speed_kmh, v.mass_kg, v.cr, v.c1, v.c2, v.gravity_m_s2)
+            + grade_resistance_n(v.mass_kg, grade, v.gravity_m_s2))
+
+
+def equilibrium_speed_kmh(grade: float, v: Vehicle, elevation_m: float = 0.0, power_kw: float | None = None,
+                          upper_kmh: float = 400.0) -> float:
+    """Steady speed on a long grade at full power [km/h]: F(V) = R_a + R_r + R_g.
+
+    Eq. (5) written as forces (see the module note on its constants). F − R decreases with V,
+    so the root is unique; 0.0 when even the adhesion limit cannot overcome the grade.
+    """
+    def f(speed):
+        return driving_force_n(speed, v, power_kw) - resistance_n(speed, grade, elevation_m, v)  # Eq. (5)
+
+    lo, hi = 1e-9, upper_kmh
+    if f(lo) <= 0:
+        return 0.0
+    if f(hi) > 0:
+        return hi
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if f(mid) > 0:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo < 1e-12:
+            break
+    return 0.5 * (lo + hi)
+
+
+def grade_for_equilibrium(speed_kmh: float, v: Vehicle, elevation_m: float = 0.0) -> float:
+    """The grade [fraction] whose equilibrium speed is V: eq. (5) solved for i (MLS method)."""
+    ch = altitude_factor(elevation_m, v.xi)
+    rest = (air_resistance_n(speed_kmh, v.cd, v.frontal_area_m2, ch, v.air_divisor)
+            + rolling_resistance_n(speed_kmh, v.mass_kg, v.cr, v.c1, v.c2, v.gravity_m_s2))
+    return (driving_force_n(speed_kmh, v) - rest) / (v.gravity_m_s2 * v.mass_kg)  # Eq. (5)
+
+
+def acceleration_m_s2(force_n: float, resistance: float, mass_kg: float, mass_factor: float = 1.0) -> float:
+    """a = (F − R) / (δ·M) [m/s²]."""
+    return (force_n - resistance) / (mass_factor * mass_kg)  # Eq. (6)
+
+
+# --- the driver and the integrator --------------------------------------------------------
+
+def speed_slope(speed_kmh: float, grade: float, elevation_m: float, v: Vehicle, target_kmh: float) -> float:
+    """dV/ds [km/h per m] for the driver of the climb model.
+
+    Holds the target speed wherever full power could exceed it (less power, or brakes
+    downhill); below it, or where it cannot be held, full power P_e (eqs. 1, 6, 7 with
+    dV/ds = (dV/dt)/(ds/dt)).
+    """
+    a = acceleration_m_s2(driving_force_n(speed_kmh, v), resistance_n(speed_kmh, grade, elevation_m, v),
+                          v.mass_kg, v.mass_factor)
+    if a >= 0.0 and speed_kmh >= target_kmh - 1e-9:
+        return 0.0
+    return _KMH * _KMH * a / speed_kmh  # Eq. (7) in distance: dV/ds = 3.6² a / V
+
+
+# Dormand-Prince 5(4) coefficients (Dormand & Prince 1980).
+_C = (0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0)
+_A = ((), (1 / 5,), (3 / 40, 9 / 40), (44 / 45, -56 / 15, 32 / 9),
+      (19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729),
+      (9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656),
+      (35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84))
+_B5 = (35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0.0)
+_B4 = (5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40)
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Integrator settings: absolute speed tolerance per step [km/h], largest step [m]."""
+
+    atol_kmh: float = 1e-6
+    max_step_m: float = 20.0
+    stall_kmh: float = 1.0
+
+
+def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction: str = "forward",
+             settings: Settings = Settings()) -> SpeedTrace:
+    """Speed along the profile in one direction, entering at the operating speed.
+
+    ``pieces`` is the grade line (``segments.build``); reverse travel runs from the last
+    station to the first, where every grade changes sign. Integrated piece by piece so that
+    no step straddles a change of grade or curvature.
+    """
+    if direction not in ("forward", "reverse"):
+        raise ValueError(direction)
+    sign = 1.0 if direction == "forward" else -1.0
+    order = pieces if direction == "forward" else tuple(reversed(pieces))
+    stations = [order[0].start_m if sign > 0 else order[0].end_m]
+    speeds = [float(speed_kmh)]
+    V = float(speed_kmh)
+    h = 1.0
+    for pc in order:
+        x0, x1 = (pc.start_m, pc.end_m) if sign > 0 else (pc.end_m, pc.start_m)
+        length = abs(x1 - x0)
+
+        def rhs(s, V, pc=pc, x0=x0):
+            x = x0 + sign * s
+            return speed_slope(max(V, 1e-6), sign * pc.grade_at(x), pc.elevation_at(x), v, speed_kmh)
+
+        s = 0.0
+        k1 = rhs(0.0, V)
+        while s < length - 1e-9:
+            h = min(h, settings.max_step_m, length - s)
+            ks = [k1]
+            for i in range(1, 7):
+                ks.append(rhs(s + _C[i] * h, V + h * sum(a * k for a, k in zip(_A[i], ks))))
+            V5 = V + h * sum(b * k for b, k in zip(_B5, ks))
+            V4 = V + h * sum(b * k for b, k in zip(_B4, ks))
+            err = abs(V5 - V4)
+            if err <= settings.atol_kmh or h < 1e-6:
+                s += h
+                V = min(V5, speed_kmh)
+                k1 = ks[6] if V5 <= speed_kmh else rhs(s, V)
+                stations.append(x0 + sign * s)
+                speeds.append(V)
+                if V < settings.stall_kmh:
+                    return SpeedTrace(v.name, direction, float(speed_kmh), tuple(stations), tuple(speeds),
+                                      stalled_at_m=stations[-1])
+            fac = 0.9 * (settings.atol_kmh / err) ** 0.2 if err > 0 else 5.0
+            h *= min(5.0, max(0.2, fac))
+    return SpeedTrace(v.name, direction, float(speed_kmh), tuple(stations), tuple(speeds))
+
+
+# --- derive: the paper's Table 3 method ----------------------------------------------------
+
+def mls_grade(speed_kmh: float, v: Vehicle, mvl_fraction: float, elevation_m: float = 0.0) -> float:
+    """Maximum longitudinal slope [fraction]: the grade whose equilibrium speed is V·(1 − MVL)."""
+    return grade_for_equilibrium(speed_kmh * (1.0 - mvl_fraction), v, elevation_m)
+
+
+def distance_to_lose_m(speed_kmh: float, loss_kmh: float, grade: float, v: Vehicle,
+                       elevation_m: float = 0.0, rtol: float = 1e-10) -> float | None:
+    """Distance [m] at which a vehicle entering a constant grade at V has lost ``loss_kmh``.
+
+    ``None`` when it never does (it holds V, or its equilibrium speed stays above V − loss).
+    On a constant grade ds = δ·M·u·du / (F − R) with u in m/s (eqs. 6-7), integrated here by
+    adaptive Simpson quadrature between V − loss and V.
+    """
+    target = speed_kmh - loss_kmh
+    if target <= 0:
+        return None
+
+    def excess(V):
+        return driving_force_n(V, v) - resistance_n(V, grade, elevation_m, v)
+
+    if excess(speed_kmh) >= 0 or excess(target) >= 0:
+        return None
+
+    def integrand(V):  # ds/dV [m per km/h]
+        u = V / _KMH
+        return v.mass_factor * v.mass_kg * u / (-excess(V)) / _KMH
+
+    return _simpson(integrand, target, speed_kmh, rtol)
+
+
+def _simpson(f, a, b, rtol):
+    fa, fm, fb = f(a), f(0.5 * (a + b)), f(b)
+    whole = (b - a) * (fa + 4 * fm + fb) / 6
+    return _simpson_rec(f, a, b, fa, fm, fb, whole, rtol * abs(whole), 50)
+
+
+def _simpson_rec(f, a, b, fa, fm, fb, whole, tol, depth):
+    m = 0.5 * (a + b)
+    lm, rm = 0.5 * (a + m), 0.5 * (m + b)
+    flm, frm = f(lm), f(rm)
+    left = (m - a) * (fa + 4 * flm + fm) / 6
+    right = (b - m) * (fm + 4 * frm + fb) / 6
+    if depth <= 0 or abs(left + right - whole) <= 15 * tol:
+        return left + right + (left + right - whole) / 15
+    return (_simpson_rec(f, a, m, fa, flm, fm, left, tol / 2, depth - 1)
+            + _simpson_rec(f, m, b, fm, frm, fb, right, tol / 2, depth - 1))
+
+
+def derive_row(speed_kmh: float, v: Vehicle, ivl_kmh: float, mvl_fraction: float,
+               elevation_m: float = 0.0, first_grade_percent: int = 3) -> dict:
+    """One Table-3 row: MLS [%] and, per whole-percent grade from 3 % to the MLS, the LSL [m]."""
+    mls = 100.0 * mls_grade(speed_kmh, v, mvl_fraction, elevation_m)
+    lsl: dict[str, float | None] = {}
+    for g in range(first_grade_percent, int(math.floor(mls + 1e-9)) + 1):
+        d = distance_to_lose_m(speed_kmh, ivl_kmh, g / 100.0, v, elevation_m)
+        lsl[str(g)] = d
+    return {"speed_kmh": speed_kmh, "mls_percent": mls, "lsl_m": lsl}

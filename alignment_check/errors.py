@@ -1,0 +1,30 @@
+"""One exception family for everything a user can get wrong.
+
+Input errors (a file that cannot be read), ruleset/vehicle errors and usage errors all derive
+from :class:`AlignCheckError`; the CLI prints their message, never a traceback.
+"""
+
+from __future__ import annotations
+
+
+class AlignCheckError(Exception):
+    """Base of every error caused by input, configuration or usage (not a bug)."""
+
+
+class InputError(AlignCheckError):
+    """An input file cannot be read. The message names the file and the place."""
+
+    def __init__(self, path: str, message: str, location: str | None = None):
+        self.path = str(path)
+        self.location = location
+        self.reason = message
+        where = f"{self.path}: {location}: " if location else f"{self.path}: "
+        super().__init__(where + message)
+
+
+class ConfigError(AlignCheckError):
+    """A ruleset or vehicle file is invalid: names the file, the rule and the key."""
+
+
+class UsageError(AlignCheckError):
+    """A command-line option is wrong or inconsistent."""

@@ -1,0 +1,194 @@
+"""Frozen values passed between the pipeline stages.
+
+Every length and station is in metres, every grade a fraction (0.05 = 5 %), speeds km/h.
+Readers produce :class:`Profile` values inside a :class:`ReadResult`; nothing downstream
+changes them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Issue:
+    """Something a stage repaired, assumed or could not use.
+
+    ``severity`` is ``info`` (a note), ``warning`` (repaired or assumed) or ``error`` (a
+    profile or part of the file could not be used).
+    """
+
+    code: str
+    message: str
+    location: str = ""
+    severity: str = "warning"
+
+
+@dataclass(frozen=True)
+class PVI:
+    """A point of vertical intersection with its vertical curve, if any.
+
+    ``length_in_m``/``length_out_m`` are the horizontal lengths of the curve before and after
+    the PVI (equal for a symmetric parabola or a circular curve). When a file gives only the
+    radius (``radius_m`` with zero lengths), the geometry stage derives L = R·|Δg|.
+    ``curve_type`` is ``None``, ``"parabolic"``, ``"unsymmetric"`` or ``"circular"``.
+    """
+
+    station_m: float
+    elevation_m: float
+    length_in_m: float = 0.0
+    length_out_m: float = 0.0
+    radius_m: float | None = None
+    curve_type: str | None = None
+    location: str = ""
+
+    @property
+    def curve_length_m(self) -> float:
+        return self.length_in_m + self.length_out_m
+
+
+@dataclass(frozen=True)
+class StationEquation:
+    """A station equation: from ``internal_m`` on, displayed stations read ``ahead_m`` + (s − internal)."""
+
+    internal_m: float
+    back_m: float
+    ahead_m: float
+
+
+@dataclass(frozen=True)
+class Profile:
+    """One design vertical profile (a LandXML ProfAlign, a CSV table, a drawn grade line).
+
+    ``kind`` is ``"pvi"`` (PVIs with curves) or ``"points"`` (dense sampled points with no
+    curve information, fitted into tangents and curves by ``segments.fit_points``).
+    """
+
+    source: str
+    alignment: str
+    name: str
+    pvis: tuple[PVI, ...]
+    kind: str = "pvi"
+    design_speed_kmh: float | None = None
+    alignment_start_m: float | None = None
+    alignment_end_m: float | None = None
+    station_equations: tuple[StationEquation, ...] = ()
+    issues: tuple[Issue, ...] = ()
+
+
+@dataclass(frozen=True)
+class ReadResult:
+    """What a reader returns: the profiles it found and what it repaired or assumed."""
+
+    profiles: tuple[Profile, ...]
+    issues: tuple[Issue, ...] = field(default_factory=tuple)
+
+
+@dataclass(frozen=True)
+class GradeSegment:
+    """A straight grade between two adjacent PVIs (JTG slope length is their horizontal distance)."""
+
+    start_m: float
+    end_m: float
+    start_elevation_m: float
+    end_elevation_m: float
+
+    @property
+    def length_m(self) -> float:
+        return self.end_m - self.start_m
+
+    @property
+    def grade(self) -> float:
+        return (self.end_elevation_m - self.start_elevation_m) / self.length_m
+
+
+@dataclass(frozen=True)
+class VerticalCurve:
+    """A vertical curve at a PVI. ``kind`` is ``crest`` or ``sag`` (from the adjacent grades)."""
+
+    pvi_m: float
+    pvi_elevation_m: float
+    start_m: float
+    end_m: float
+    grade_in: float
+    grade_out: float
+    radius_m: float
+    curve_type: str
+    kind: str
+
+    @property
+    def length_m(self) -> float:
+        return self.end_m - self.start_m
+
+
+@dataclass(frozen=True)
+class Piece:
+    """A stretch of the finished grade line with z(x) = z0 + g0·d + k·d²/2, d = x − start_m."""
+
+    start_m: float
+    end_m: float
+    z0_m: float
+    g0: float
+    k_per_m: float
+
+    def grade_at(self, x_m: float) -> float:
+        return self.g0 + self.k_per_m * (x_m - self.start_m)
+
+    def elevation_at(self, x_m: float) -> float:
+        d = x_m - self.start_m
+        return self.z0_m + self.g0 * d + 0.5 * self.k_per_m * d * d
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """The vertical geometry of one profile: PVI-to-PVI segments, curves and the grade line."""
+
+    pvis: tuple[PVI, ...]
+    segments: tuple[GradeSegment, ...]
+    curves: tuple[VerticalCurve, ...]
+    pieces: tuple[Piece, ...]
+    issues: tuple[Issue, ...] = ()
+
+    @property
+    def start_m(self) -> float:
+        return self.pvis[0].station_m
+
+    @property
+    def end_m(self) -> float:
+        return self.pvis[-1].station_m
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One rule violation. ``value``/``limit`` carry the unit the rule names in ``unit``."""
+
+    code: str
+    severity: str
+    start_m: float
+    end_m: float
+    value: float
+    limit: float
+    unit: str
+    clause: str
+    message: str
+    direction: str | None = None
+
+
+@dataclass(frozen=True)
+class SpeedTrace:
+    """A simulated run in one direction. Stations ascending for forward, descending for reverse."""
+
+    vehicle: str
+    direction: str
+    entry_speed_kmh: float
+    station_m: tuple[float, ...]
+    speed_kmh: tuple[float, ...]
+    stalled_at_m: float | None = None
+
+    @property
+    def min_speed_kmh(self) -> float:
+        return min(self.speed_kmh)
+
+    @property
+    def max_drop_kmh(self) -> float:
+        return self.entry_speed_kmh - self.min_speed_kmh

@@ -1,0 +1,117 @@
+"""One file through the pipeline: read → geometry → simulation → rules → report records.
+
+This is the only code path, used for one file and for batches alike. Input errors become a
+failed :class:`FileReport`; nothing here prints or exits.
+"""
+
+from __future__ import annotations
+
+import traceback
+from dataclasses import dataclass, field
+
+from . import climb, readers, segments
+from .errors import AlignCheckError, InputError
+from .model import Issue, Profile
+from .report import FileReport, ProfileReport
+from .rules import RULES, Context, load_all
+from .ruleset import Ruleset
+
+
+@dataclass(frozen=True)
+class Options:
+    design_speed_kmh: float | None = None
+    alignment: str | None = None
+    vehicle: object = None               # vehicles.Vehicle or None
+    simulate: bool = True
+    directions: tuple[str, ...] = ("forward", "reverse")
+    reconstruction: bool = False
+    reader_options: dict = field(default_factory=dict)
+    verbose: bool = False
+
+
+def check_file(path: str, ruleset: Ruleset, options: Options) -> FileReport:
+    try:
+        result = readers.read(path, **options.reader_options)
+    except AlignCheckError as exc:
+        return FileReport(str(path), "failed", str(exc))
+    except Exception as exc:  # a reader bug must not stop a batch
+        detail = traceback.format_exc() if options.verbose else f"{type(exc).__name__}: {exc}"
+        return FileReport(str(path), "failed", f"{path}: internal error while reading ({detail})")
+    profiles = list(result.profiles)
+    issues = list(result.issues)
+    if options.alignment is not None:
+        chosen = [p for p in profiles if p.alignment == options.alignment or
+                  f"{p.alignment}/{p.name}" == options.alignment]
+        if not chosen:
+            names = sorted({p.alignment for p in profiles})
+            return FileReport(str(path), "failed", f"{path}: no alignment named {options.alignment!r} "
+                              f"(the file has: {', '.join(names)})", tuple(issues))
+        profiles = chosen
+    reports = []
+    for prof in profiles:
+        try:
+            reports.append(check_profile(prof, ruleset, options))
+        except AlignCheckError as exc:
+            reports.append(ProfileReport(prof.alignment, prof.name, None, "", prof.issues, None, (),
+                                         error=str(exc)))
+        except Exception as exc:
+            detail = traceback.format_exc() if options.verbose else f"{type(exc).__name__}: {exc}"
+            reports.append(ProfileReport(prof.alignment, prof.name, None, "", prof.issues, None, (),
+                                         error=f"internal error ({detail})"))
+    return FileReport(str(path), "ok", None, tuple(issues), tuple(reports))
+
+
+def resolve_speed(prof: Profile, ruleset: Ruleset, options: Options) -> tuple[float, str, list[Issue]]:
+    speeds = ", ".join(str(s) for s in ruleset.speeds_kmh)
+    if options.design_speed_kmh is not None:
+        return float(options.design_speed_kmh), "option", []
+    if prof.design_speed_kmh is not None:
+        if ruleset.has_speed(prof.design_speed_kmh):
+            return float(round(prof.design_speed_kmh)), "file", []
+        raise InputError(prof.source, f"design speed {prof.design_speed_kmh:g} km/h from the file is not in "
+                         f"ruleset {ruleset.name!r} (it has {speeds} km/h): give --design-speed",
+                         f"alignment {prof.alignment!r}")
+    return float(ruleset.default_speed_kmh), "default", [Issue(
+        "SPEED-DEFAULT", f"no design speed given or found: the ruleset default {ruleset.default_speed_kmh} km/h "
+        f"is used ({ruleset.default_speed_reason})", "", "info")]
+
+
+def run_rules(ctx: Context, ruleset: Ruleset, codes: tuple[str, ...] | None = None):
+    load_all()
+    findings = []
+    for code, rc in ruleset.rules.items():
+        if codes is not None and code not in codes:
+            continue
+        if not rc.params.get("enabled", True):
+            continue
+        spec = RULES[code]
+        if spec.needs_simulation and not ctx.traces:
+            continue
+        findings.extend(spec.func(ctx, rc.params))
+    return sorted(findings, key=lambda f: (f.start_m, f.end_m, f.code))
+
+
+def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileReport:
+    speed, source, speed_issues = resolve_speed(prof, ruleset, options)
+    geometry = segments.build(prof)
+    issues = tuple(prof.issues) + tuple(speed_issues) + tuple(geometry.issues)
+    traces = ()
+    vehicle = options.vehicle
+    wants_sim = any(RULES[c].needs_simulation and rc.params.get("enabled", True)
+                    for c, rc in ruleset.rules.items())
+    if vehicle is not None and options.simulate and (wants_sim or options.vehicle is not None):
+        traces = tuple(climb.simulate(geometry.pieces, vehicle, speed, d) for d in options.directions)
+    ctx = Context(geometry, speed, ruleset.between_rows, ruleset.grade_resolution, traces,
+                  {"reconstruction": options.reconstruction})
+    findings = run_rules(ctx, ruleset)
+    # The highest tabulated speed at which the profile has no MLS/LSL error.
+    passing = None
+    for s in sorted(ruleset.speeds_kmh, reverse=True):
+        c = Context(geometry, float(s), ruleset.between_rows, ruleset.grade_resolution, (),
+                    {"reconstruction": options.reconstruction})
+        if not any(f.severity == "error" for f in run_rules(c, ruleset, ("MLS", "LSL"))):
+            passing = float(s)
+            break
+    return ProfileReport(prof.alignment, prof.name, speed, source, issues, geometry, tuple(findings), traces,
+                         vehicle.params() if vehicle is not None and traces else None, passing,
+                         prof.station_equations)

@@ -1,0 +1,239 @@
+"""LandXML 1.0/1.1/1.2/2.0 and Inframodel vertical profiles (``ProfAlign``), streamed.
+
+The file is parsed with defusedxml (no DTD, no entities, no network) as a stream: every
+element outside an ``<Alignment>`` is dropped as soon as it ends, and inside an alignment the
+bulky parts (ground lines, plan geometry, cross sections) are dropped too, so a file whose bulk
+is TIN surfaces or CgPoints is never held whole. Namespaces are matched by local name because
+exporters use landxml.org 1.x/2.0 and the Finnish Inframodel namespace alike.
+"""
+
+from __future__ import annotations
+
+from xml.etree.ElementTree import Element, ParseError
+
+from defusedxml import DefusedXmlException
+from defusedxml.ElementTree import iterparse
+
+from ..errors import InputError
+from ..model import PVI, Issue, Profile, ReadResult, StationEquation
+from ._common import clean_pvis, parse_number, unit_factor
+
+# Inside an Alignment these are never needed for the vertical check and can be huge.
+_DROP_IN_ALIGNMENT = {"CoordGeom", "CrossSects", "Superelevation", "PlanFeatures", "Cant"}
+_KMH_PER_MPH = 1.609344  # exact: 1 mile = 1609.344 m
+
+
+def _local(tag: str) -> str:
+    return tag.rsplit("}", 1)[-1]
+
+
+def _children(elem: Element, name: str) -> list[Element]:
+    return [c for c in elem if _local(c.tag) == name]
+
+
+def _drop(parent: Element | None, elem: Element) -> None:
+    """Remove a finished element from its parent.
+
+    The parser runs ahead of the events (it feeds in chunks), so later siblings may already
+    be attached: search from the end, where the element almost always is, by identity.
+    """
+    if parent is None:
+        return
+    for k in range(len(parent) - 1, -1, -1):
+        if parent[k] is elem:
+            del parent[k]
+            return
+
+
+def read(path: str, **options) -> ReadResult:
+    """Read every design profile (``ProfAlign``) of every alignment in a LandXML file."""
+    path = str(path)
+    units: dict[str, str] = {}
+    raw_alignments: list[Element] = []
+    stack: list[Element] = []
+    in_alignment = 0
+    try:
+        with open(path, "rb") as fh:
+            for event, elem in iterparse(fh, events=("start", "end"), forbid_dtd=True,
+                                         forbid_entities=True, forbid_external=True):
+                name = _local(elem.tag)
+                if event == "start":
+                    if not stack and name != "LandXML":
+                        raise InputError(path, f"root element is <{name}>, not <LandXML>")
+                    stack.append(elem)
+                    if name == "Alignment":
+                        in_alignment += 1
+                    continue
+                stack.pop()
+                parent = stack[-1] if stack else None
+                if name == "Alignment":
+                    in_alignment -= 1
+                    raw_alignments.append(elem)
+                    _drop(parent, elem)
+                elif in_alignment:
+                    if name == "ProfSurf":
+                        # Keep only the fact that a ground line was there, not its points.
+                        ground = elem.get("name", "ground")
+                        elem.clear()
+                        elem.set("name", ground)
+                    elif name in _DROP_IN_ALIGNMENT:
+                        _drop(parent, elem)
+                else:
+                    if name in ("Metric", "Imperial") and parent is not None and _local(parent.tag) == "Units":
+                        units = {"system": name, **elem.attrib}
+                    _drop(parent, elem)
+    except InputError:
+        raise
+    except DefusedXmlException as exc:
+        raise InputError(path, f"refused: the file declares a DTD or entities ({type(exc).__name__}); "
+                         "aligncheck never expands entities or fetches external resources") from None
+    except ParseError as exc:
+        line, col = getattr(exc, "position", (0, 0))
+        raise InputError(path, f"not well-formed XML ({str(exc).split(':')[0]})", f"line {line}, column {col}") from None
+    except OSError as exc:
+        raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    if not stack and not raw_alignments and not units:
+        pass  # an empty LandXML document is reported below as having no alignment
+
+    issues: list[Issue] = []
+    if units:
+        lin = units.get("linearUnit") or ("meter" if units["system"] == "Metric" else "foot")
+        factor = unit_factor(lin, path, f"Units/{units['system']}@linearUnit")
+        elev_name = units.get("elevationUnit")
+        z_factor = unit_factor(elev_name, path, f"Units/{units['system']}@elevationUnit") if elev_name else factor
+        imperial = units["system"] == "Imperial"
+    else:
+        factor = z_factor = 1.0
+        imperial = False
+        issues.append(Issue("UNITS-ASSUMED", "no <Units> element: lengths read as metres", "LandXML/Units"))
+
+    profiles: list[Profile] = []
+    for index, al in enumerate(raw_alignments, start=1):
+        profiles.extend(_alignment(al, index, path, factor, z_factor, imperial, issues))
+    if not raw_alignments:
+        raise InputError(path, "no <Alignment> in the file")
+    if not profiles:
+        if any(i.code == "PROFILE-ERROR" for i in issues):
+            raise InputError(path, "; ".join(i.message for i in issues if i.code == "PROFILE-ERROR"))
+        raise InputError(path, "no design profile (<ProfAlign>) in any alignment")
+    return ReadResult(tuple(profiles), tuple(issues))
+
+
+def _alignment(al: Element, index: int, path: str, f: float, fz: float, imperial: bool,
+               issues: list[Issue]) -> list[Profile]:
+    al_name = al.get("name") or f"Alignment {index}"
+    where = f"Alignment[{al_name}]"
+    sta_start = al.get("staStart")
+    start_m = parse_number(sta_start, path, where + "@staStart") * f if sta_start else None
+    length = al.get("length")
+    end_m = start_m + parse_number(length, path, where + "@length") * f if (length and start_m is not None) else None
+
+    equations = []
+    for k, eq in enumerate(_children(al, "StaEquation"), start=1):
+        loc = f"{where}/StaEquation[{k}]"
+        internal = eq.get("staInternal") or eq.get("staBack")
+        ahead = eq.get("staAhead")
+        if internal is None or ahead is None:
+            issues.append(Issue("STAEQ-IGNORED", "station equation without staInternal/staAhead ignored", loc))
+            continue
+        back = eq.get("staBack") or internal
+        equations.append(StationEquation(parse_number(internal, path, loc) * f,
+                                         parse_number(back, path, loc) * f,
+                                         parse_number(ahead, path, loc) * f))
+
+    speed = _speed(al, path, where, imperial, issues)
+
+    out: list[Profile] = []
+    grounds: list[str] = []
+    for p_index, prof in enumerate(_children(al, "Profile"), start=1):
+        prof_where = f"{where}/Profile[{prof.get('name') or p_index}]"
+        grounds += [g.get("name", "ground") for g in _children(prof, "ProfSurf")]
+        for a_index, pa in enumerate(_children(prof, "ProfAlign"), start=1):
+            pa_name = pa.get("name") or f"ProfAlign {a_index}"
+            pa_where = f"{prof_where}/ProfAlign[{pa_name}]"
+            try:
+                pvis, pvi_issues = _prof_align(pa, path, pa_where, f, fz)
+            except InputError as exc:
+                issues.append(Issue("PROFILE-ERROR", str(exc), pa_where, "error"))
+                continue
+            prof_issues = list(pvi_issues)
+            if start_m is not None and pvis[0].station_m < start_m - 1e-3:
+                prof_issues.append(Issue("PROFILE-BEFORE-START", f"profile starts at {pvis[0].station_m:.3f} m, "
+                                         f"before the alignment start {start_m:.3f} m", pa_where, "info"))
+            if end_m is not None and pvis[-1].station_m > end_m + 1e-3:
+                prof_issues.append(Issue("PROFILE-AFTER-END", f"profile ends at {pvis[-1].station_m:.3f} m, "
+                                         f"after the alignment end {end_m:.3f} m", pa_where, "info"))
+            out.append(Profile(source=path, alignment=al_name, name=pa_name, pvis=tuple(pvis),
+                               design_speed_kmh=speed, alignment_start_m=start_m, alignment_end_m=end_m,
+                               station_equations=tuple(equations), issues=tuple(prof_issues)))
+    if not out:
+        if grounds:
+            issues.append(Issue("GROUND-ONLY", f"alignment {al_name!r} has only a ground line "
+                                f"({', '.join(grounds)}); ground lines are not checked", where, "info"))
+        elif not any(i.location.startswith(where) and i.code == "PROFILE-ERROR" for i in issues):
+            issues.append(Issue("NO-PROFILE", f"alignment {al_name!r} has no vertical profile", where, "info"))
+    return out
+
+
+def _speed(al: Element, path: str, where: str, imperial: bool, issues: list[Issue]) -> float | None:
+    """Civil 3D's ``Feature name="SpeedStation"``: the design speed at the first station."""
+    for feat in _children(al, "Feature"):
+        if feat.get("name") != "SpeedStation":
+            continue
+        props = {p.get("label"): p.get("value") for p in _children(feat, "Property")}
+        if props.get("speed") is None:
+            continue
+        speed = parse_number(props["speed"], path, where + "/Feature[SpeedStation]")
+        if imperial:
+            kmh = speed * _KMH_PER_MPH
+            issues.append(Issue("SPEED-MPH", f"SpeedStation speed {speed:g} read as mph (Imperial file) = "
+                                f"{kmh:.1f} km/h", where + "/Feature[SpeedStation]", "info"))
+            return round(kmh, 3)
+        return speed
+    return None
+
+
+def _prof_align(pa: Element, path: str, where: str, f: float, fz: float) -> tuple[list[PVI], list[Issue]]:
+    pvis: list[PVI] = []
+    counts: dict[str, int] = {}
+    for child in pa:
+        name = _local(child.tag)
+        if name not in ("PVI", "ParaCurve", "UnsymParaCurve", "CircCurve"):
+            continue
+        counts[name] = counts.get(name, 0) + 1
+        loc = f"{where}/{name}[{counts[name]}]"
+        parts = (child.text or "").split()
+        if len(parts) < 2:
+            raise InputError(path, f"expected 'station elevation', got {(child.text or '').strip()[:40]!r}", loc)
+        sta = parse_number(parts[0], path, loc) * f
+        z = parse_number(parts[1], path, loc) * fz
+        if name == "PVI":
+            pvis.append(PVI(sta, z, location=loc))
+        elif name == "ParaCurve":
+            length = _length(child, "length", path, loc) * f
+            pvis.append(PVI(sta, z, length / 2, length / 2, None, "parabolic" if length else None, loc))
+        elif name == "UnsymParaCurve":
+            lin = _length(child, "lengthIn", path, loc) * f
+            lout = _length(child, "lengthOut", path, loc) * f
+            pvis.append(PVI(sta, z, lin, lout, None, "unsymmetric" if lin + lout else None, loc))
+        else:
+            length = _length(child, "length", path, loc, required=False) * f
+            r_text = child.get("radius")
+            radius = abs(parse_number(r_text, path, loc + "@radius")) * f if r_text else None
+            # Radius sign conventions differ between exporters: crest/sag comes from the grades.
+            pvis.append(PVI(sta, z, length / 2, length / 2, radius, "circular", loc))
+    if not pvis:
+        raise InputError(path, "ProfAlign has no PVI or curve", where)
+    return clean_pvis(pvis, path, where)
+
+
+def _length(elem: Element, attr: str, path: str, loc: str, required: bool = True) -> float:
+    text = elem.get(attr)
+    if text is None:
+        if required:
+            raise InputError(path, f"missing attribute {attr!r}", loc)
+        return 0.0
+    value = parse_number(text, path, f"{loc}@{attr}")
+    if value < 0:
+        raise InputError(path, f"negative {attr} {value:g}", loc)
+    return value

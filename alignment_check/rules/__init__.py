@@ -1,0 +1,67 @@
+"""Rules: pure functions with a small declaration; limits and severity come from the ruleset.
+
+A rule module registers its rules with :func:`rule`. Each declaration names the rule's code,
+its parameters and their types; ``ruleset.py`` validates every ruleset against these
+declarations, so a rule never sees a missing or mistyped value.
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+from typing import Callable
+
+from ..model import Finding, Geometry, SpeedTrace
+
+# Parameter types a rule may declare.
+FLOAT, INT, BOOL, STR = "float", "int", "bool", "str"
+SPEED_TABLE = "speed_table"              # {"60" = 7.8, ...}
+SPEED_GRADE_TABLE = "speed_grade_table"  # {"60" = {"5" = 955, ...}, ...}
+
+#: Keys every rule table has. ``enabled`` is optional (default true).
+COMMON_PARAMS = {"severity": STR, "clause": STR, "source": STR}
+OPTIONAL_COMMON = {"enabled": BOOL, "note": STR}
+SEVERITIES = ("error", "warning", "info")
+
+
+@dataclass(frozen=True)
+class Context:
+    """What a rule sees of one profile."""
+
+    geometry: Geometry
+    speed_kmh: float
+    between_rows: str
+    grade_resolution: float
+    traces: tuple[SpeedTrace, ...] = ()
+    options: dict = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class RuleSpec:
+    code: str
+    family: str
+    params: dict[str, str]
+    func: Callable[[Context, dict], list[Finding]]
+    summary: str
+    optional: dict[str, str] = field(default_factory=dict)
+    needs_simulation: bool = False
+
+
+RULES: dict[str, RuleSpec] = {}
+_FAMILIES = ("grade", "speed", "curves")
+
+
+def rule(code: str, params: dict[str, str], optional: dict[str, str] | None = None,
+         needs_simulation: bool = False):
+    def register(func):
+        doc = (func.__doc__ or "").strip().splitlines()
+        RULES[code] = RuleSpec(code, func.__module__.rsplit(".", 1)[-1], params, func,
+                               doc[0] if doc else code, optional or {}, needs_simulation)
+        return func
+    return register
+
+
+def load_all() -> dict[str, RuleSpec]:
+    for fam in _FAMILIES:
+        importlib.import_module(f"{__name__}.{fam}")
+    return RULES

@@ -1,0 +1,36 @@
+"""Table look-ups shared by the rules: speed columns and grade rows with the between-rows policy."""
+
+from __future__ import annotations
+
+
+def speed_value(table: dict, speed_kmh: float):
+    return table[str(int(round(speed_kmh)))]
+
+
+def grade_limit(rows: dict, grade_percent: float, policy: str, resolution_percent: float):
+    """The slope-length limit [m] for a grade magnitude [%] in one speed's rows.
+
+    Returns ``(limit_m, row_text)`` or ``(None, reason)`` when the grade has no limit.
+    Below the first row there is no limit (JTG's "–" above a column; the paper: those grades
+    never cost the IVL). Between rows: ``next-steeper`` takes the steeper row (conservative);
+    ``linear`` interpolates between the two rows. Steeper than the last row (possible where
+    the maximum grade lies beyond the table, e.g. scenic 60 km/h: rows to 7 %, MLS 7.8 %): the
+    last row applies and the message says so.
+    """
+    grid = sorted((float(g), float(v)) for g, v in rows.items())
+    g = abs(grade_percent)
+    if g < grid[0][0] - resolution_percent:
+        return None, f"below the first tabulated grade {grid[0][0]:g} %"
+    for gr, v in grid:
+        if abs(g - gr) <= resolution_percent:
+            return v, f"{gr:g} % row"
+    if g > grid[-1][0]:
+        gr, v = grid[-1]
+        return v, f"steeper than the last tabulated row; the {gr:g} % row applies"
+    for (g0, v0), (g1, v1) in zip(grid, grid[1:]):
+        if g0 < g < g1:
+            if policy == "linear":
+                lim = v0 + (v1 - v0) * (g - g0) / (g1 - g0)
+                return lim, f"linear between the {g0:g} % and {g1:g} % rows"
+            return v1, f"next-steeper row {g1:g} %"
+    raise AssertionError("unreachable")  # pragma: no cover

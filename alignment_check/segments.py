@@ -1,0 +1,338 @@
+"""PVIs → grade segments and vertical curves; dense points → tangents joined by curves.
+
+JTG D20-2017 measures a slope length horizontally between adjacent PVIs (变坡点), so a segment
+runs PVI to PVI. PVIs whose grades in and out differ by less than ``merge_tolerance`` are
+merged (reported), so a PVI string exported point by point still yields real slope lengths.
+
+The finished grade line is also given as :class:`Piece` values (tangents and parabolic arcs)
+for the simulator: a circular curve is replaced by the parabola of the same length, which at
+road grades differs from the arc by far less than a millimetre.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .model import PVI, Geometry, GradeSegment, Issue, Piece, Profile, VerticalCurve
+from .stations import format_k
+
+#: Default grade tolerance [fraction] for merging PVIs and for the dense-point fit (0.05 %).
+MERGE_TOLERANCE = 0.0005
+#: Shortest stretch [m] the dense-point fit accepts as a tangent.
+MIN_TANGENT_M = 10.0
+
+
+def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometry:
+    """The geometry of a profile: merge near-collinear PVIs, derive curves, build the grade line."""
+    issues: list[Issue] = []
+    pvis = list(profile.pvis)
+    if profile.kind == "points":
+        pvis, fit_issues = fit_points(np.array([p.station_m for p in pvis]),
+                                      np.array([p.elevation_m for p in pvis]), merge_tolerance)
+        issues += fit_issues
+    pvis = _merge(pvis, merge_tolerance, issues)
+    segments = tuple(GradeSegment(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
+                     for a, b in zip(pvis, pvis[1:]))
+    sides = _curve_sides(pvis, segments, issues)
+    curves = _curves(pvis, segments, sides)
+    _check_overlaps(pvis, sides, issues)
+    pieces = _pieces(pvis, segments, sides)
+    return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues))
+
+
+def _merge(pvis: list[PVI], tol: float, issues: list[Issue]) -> list[PVI]:
+    kept = [pvis[0]]
+    for i in range(1, len(pvis) - 1):
+        a, p, b = kept[-1], pvis[i], pvis[i + 1]
+        g_in = (p.elevation_m - a.elevation_m) / (p.station_m - a.station_m)
+        g_out = (b.elevation_m - p.elevation_m) / (b.station_m - p.station_m)
+        if abs(g_out - g_in) < tol:
+            issues.append(Issue("PVI-MERGED", f"PVI at {format_k(p.station_m)} merged: grades "
+                                f"{100 * g_in:.3f} % and {100 * g_out:.3f} % differ by less than "
+                                f"{100 * tol:.3f} %", p.location or format_k(p.station_m), "info"))
+            continue
+        kept.append(p)
+    kept.append(pvis[-1])
+    return kept
+
+
+def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[Issue]) -> list[tuple[float, float]]:
+    """Curve lengths before/after each PVI [m]; a radius alone gives L = R·|Δg|."""
+    sides = []
+    for i, p in enumerate(pvis):
+        lin, lout = p.length_in_m, p.length_out_m
+        if i == 0 or i == len(pvis) - 1:
+            if lin + lout > 0 or p.radius_m:
+                issues.append(Issue("CURVE-AT-END", f"vertical curve at the profile end {format_k(p.station_m)} "
+                                    "ignored (no grade on its other side)", p.location, "info"))
+            sides.append((0.0, 0.0))
+            continue
+        dg = segs[i].grade - segs[i - 1].grade
+        if lin + lout == 0 and p.radius_m:
+            half = p.radius_m * abs(dg) / 2
+            lin = lout = half
+        sides.append((lin, lout))
+    return sides
+
+
+def _curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:
+    out = []
+    for i in range(1, len(pvis) - 1):
+        lin, lout = sides[i]
+        if lin + lout <= 0:
+            continue
+        p = pvis[i]
+        g1, g2 = segs[i - 1].grade, segs[i].grade
+        dg = g2 - g1
+        if dg == 0:
+            continue
+        if p.curve_type == "circular" and p.radius_m:
+            radius = p.radius_m
+        elif p.curve_type == "unsymmetric" and lin != lout and lin > 0 and lout > 0:
+            k1 = abs(dg) * lout / (lin * (lin + lout))
+            k2 = abs(dg) * lin / (lout * (lin + lout))
+            radius = 1.0 / max(k1, k2)
+        else:
+            radius = (lin + lout) / abs(dg)
+        out.append(VerticalCurve(p.station_m, p.elevation_m, p.station_m - lin, p.station_m + lout,
+                                 g1, g2, radius, p.curve_type or "parabolic", "crest" if dg < 0 else "sag"))
+    return tuple(out)
+
+
+def _check_overlaps(pvis, sides, issues) -> None:
+    for i in range(len(pvis) - 1):
+        a, b = pvis[i], pvis[i + 1]
+        tangent = b.station_m - a.station_m
+        need = sides[i][1] + sides[i + 1][0]
+        if need > tangent + 1e-6:
+            if sides[i][1] > 0 and sides[i + 1][0] > 0:
+                what = (f"vertical curves at {format_k(a.station_m)} and {format_k(b.station_m)} overlap "
+                        f"by {need - tangent:.3f} m")
+            else:
+                what = (f"vertical curve at {format_k((a if sides[i][1] else b).station_m)} is longer than its "
+                        f"tangent {format_k(a.station_m)}–{format_k(b.station_m)} ({need:.3f} m > {tangent:.3f} m)")
+            issues.append(Issue("CURVE-OVERLAP", what + "; the grade line shortens them to meet for the "
+                                "simulation", b.location or format_k(b.station_m), "warning"))
+
+
+def _pieces(pvis, segs, sides) -> tuple[Piece, ...]:
+    # Resolve overlaps: each tangent gives its curves at most its own length, in proportion.
+    lin = [s[0] for s in sides]
+    lout = [s[1] for s in sides]
+    for i in range(len(pvis) - 1):
+        t = pvis[i + 1].station_m - pvis[i].station_m
+        need = lout[i] + lin[i + 1]
+        if need > t:
+            lout[i] *= t / need
+            lin[i + 1] *= t / need
+    pieces: list[Piece] = []
+    x = pvis[0].station_m
+    z = pvis[0].elevation_m
+    for i in range(len(pvis)):
+        p = pvis[i]
+        if i > 0:
+            g1 = segs[i - 1].grade
+            bvc = p.station_m - lin[i]
+            if bvc > x:
+                pieces.append(Piece(x, bvc, z, g1, 0.0))
+                z = p.elevation_m - g1 * lin[i]
+                x = bvc
+        if 0 < i < len(pvis) - 1 and lin[i] + lout[i] > 0:
+            g1, g2 = segs[i - 1].grade, segs[i].grade
+            dg = g2 - g1
+            l1, l2 = lin[i], lout[i]
+            if l1 > 0 and l2 > 0:
+                k1 = dg * l2 / (l1 * (l1 + l2))
+                k2 = dg * l1 / (l2 * (l1 + l2))
+            else:  # a one-sided curve (only after clipping): one arc taking the whole change
+                k1 = dg / l1 if l1 > 0 else 0.0
+                k2 = dg / l2 if l2 > 0 else 0.0
+            if l1 > 0:
+                pieces.append(Piece(x, p.station_m, p.elevation_m - g1 * l1, g1, k1))
+            gm = g1 + k1 * l1
+            if l2 > 0:
+                pieces.append(Piece(p.station_m, p.station_m + l2, p.elevation_m + 0.5 * k1 * l1 * l1, gm, k2))
+            x = p.station_m + l2
+            z = p.elevation_m + g2 * l2
+    if pvis[-1].station_m > x:
+        g = segs[-1].grade
+        pieces.append(Piece(x, pvis[-1].station_m, z, g, 0.0))
+    return tuple(pieces)
+
+
+# --- dense points -------------------------------------------------------------------------
+
+def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
+               min_tangent_m: float = MIN_TANGENT_M) -> tuple[list[PVI], list[Issue]]:
+    """Fit dense (sampled or surveyed) points as tangents joined by symmetric parabolic curves.
+
+    1. The elevation noise is estimated from second differences (robust: median absolute
+       deviation), and a line tolerance ``eps`` set at four times it (at least 2 mm).
+    2. Greedy maximal runs of points that a least-squares line fits within ``eps``.
+    3. A run is a tangent if it is at least ``min_tangent_m`` long and a parabola fitted to it
+       bows less than ``0.75·eps`` (a run inside a curve bows about 1.5·eps by construction).
+    4. Adjacent tangents whose grades differ by less than ``tol`` are one tangent.
+    5. Each PVI is the intersection of adjacent tangent lines; the curve length is the
+       least-squares fit of a symmetric parabola to the points between them.
+    """
+    n = len(x)
+    issues: list[Issue] = []
+    if n < 3:
+        return [PVI(float(a), float(b)) for a, b in zip(x, z)], issues
+    d2 = z[2:] - 2 * z[1:-1] + z[:-2]
+    sigma = 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0)
+    eps = max(4.0 * sigma, 0.002)
+    runs = _runs(x, z, eps)
+    tangents = []
+    for i0, i1 in runs:
+        xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
+        if xs[-1] - xs[0] < min_tangent_m:
+            continue
+        if len(xs) >= 4:
+            c = np.polyfit(xs - xs.mean(), zs, 2)
+            bow = abs(c[0]) * ((xs[-1] - xs[0]) / 2) ** 2
+            if bow > 0.75 * eps:
+                continue
+        tangents.append([i0, i1])
+    if not tangents:
+        issues.append(Issue("FIT-NO-TANGENT", "no straight stretch found in the points: kept as a polyline",
+                            "", "warning"))
+        return [PVI(float(x[i]), float(z[i])) for i in [r[0] for r in runs] + [n - 1]], issues
+    lines = [_line(x, z, a, b) for a, b in tangents]
+    merged = [tangents[0]]
+    merged_lines = [lines[0]]
+    for t, ln in zip(tangents[1:], lines[1:]):
+        if abs(ln[0] - merged_lines[-1][0]) < tol:
+            merged[-1] = [merged[-1][0], t[1]]
+            merged_lines[-1] = _line(x, z, merged[-1][0], merged[-1][1])
+        else:
+            merged.append(t)
+            merged_lines.append(ln)
+    pvis = [PVI(float(x[0]), _at(merged_lines[0], x[0]))]
+    for k in range(len(merged) - 1):
+        (ga, za, xa), (gb, zb, xb) = merged_lines[k], merged_lines[k + 1]
+        # intersection: za + ga (s - xa) = zb + gb (s - xb)
+        s = (zb - za + ga * xa - gb * xb) / (ga - gb)
+        lo, hi = x[merged[k][0]], x[merged[k + 1][1]]
+        if not (lo < s < hi):
+            s = 0.5 * (x[merged[k][1]] + x[merged[k + 1][0]])
+        zp = za + ga * (s - xa)
+        left = x[(merged[k][0] + merged[k][1]) // 2]
+        right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
+        length = _fit_length(x, z, s, zp, ga, gb, left, right)
+        pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
+                        f"fitted PVI {k + 1}"))
+    pvis.append(PVI(float(x[-1]), _at(merged_lines[-1], x[-1])))
+    # Keep the PVIs strictly increasing even when two fitted PVIs land close together.
+    clean = [pvis[0]]
+    for p in pvis[1:]:
+        if p.station_m > clean[-1].station_m + 1e-3:
+            clean.append(p)
+    issues.append(Issue("FITTED", f"{n} points fitted as {len(merged)} tangents and {len(clean) - 2} vertical "
+                        f"curves (line tolerance {1000 * eps:.1f} mm)", "", "info"))
+    return clean, issues
+
+
+def _line(x, z, i0, i1):
+    xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
+    xm = float(xs.mean())
+    g, c = np.polyfit(xs - xm, zs, 1)
+    return float(g), float(c), xm
+
+
+def _at(line, s) -> float:
+    g, c, xm = line
+    return float(c + g * (s - xm))
+
+
+def _max_residual(x, z, i0, i1) -> float:
+    xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
+    xm = xs.mean()
+    dx = xs - xm
+    den = float(dx @ dx)
+    if den == 0:
+        return 0.0
+    g = float(dx @ (zs - zs.mean())) / den
+    res = zs - zs.mean() - g * dx
+    return float(np.abs(res).max())
+
+
+def _runs(x, z, eps) -> list[tuple[int, int]]:
+    """Greedy maximal runs fitting a line within eps: galloping then bisection, O(n log n)."""
+    n = len(x)
+    runs = []
+    i = 0
+    while i < n - 1:
+        lo = min(i + 2, n - 1)  # three points always form a run candidate
+        if _max_residual(x, z, i, lo) > eps:
+            runs.append((i, i + 1))
+            i += 1
+            continue
+        step = 2
+        hi = lo
+        while True:
+            cand = min(i + step, n - 1)
+            if _max_residual(x, z, i, cand) <= eps:
+                hi = cand
+                if cand == n - 1:
+                    break
+                step *= 2
+            else:
+                break
+        bad = min(i + step, n - 1)
+        if hi < n - 1 and bad > hi:
+            a, b = hi, bad  # hi fits, bad does not
+            while b - a > 1:
+                m = (a + b) // 2
+                if _max_residual(x, z, i, m) <= eps:
+                    a = m
+                else:
+                    b = m
+            hi = a
+        runs.append((i, hi))
+        i = hi
+    return runs
+
+
+def _fit_length(x, z, s, zp, ga, gb, left, right) -> float:
+    """Least-squares length of the symmetric parabola joining two tangents at PVI (s, zp)."""
+    mask = (x >= left) & (x <= right)
+    xs, zs = x[mask], z[mask]
+    if len(xs) < 3:
+        return 0.0
+    dg = gb - ga
+    lmax = 2 * min(s - left, right - s)
+    if lmax <= 0:
+        return 0.0
+    tangent = np.where(xs < s, zp + ga * (xs - s), zp + gb * (xs - s))
+
+    def sse(length: float) -> float:
+        if length <= 0:
+            return float(((zs - tangent) ** 2).sum())
+        b = s - length / 2
+        d = np.clip(xs - b, 0.0, length)
+        inside = (xs > b) & (xs < s + length / 2)
+        curve = zp + ga * (xs - s) + dg * d * d / (2 * length)
+        model = np.where(inside, curve, tangent)
+        return float(((zs - model) ** 2).sum())
+
+    # Golden-section search on [0, lmax]; sse is unimodal in L for a single curve.
+    a, b = 0.0, lmax
+    phi = (math.sqrt(5) - 1) / 2
+    c, d = b - phi * (b - a), a + phi * (b - a)
+    fc, fd = sse(c), sse(d)
+    for _ in range(60):
+        if fc < fd:
+            b, d, fd = d, c, fc
+            c = b - phi * (b - a)
+            fc = sse(c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + phi * (b - a)
+            fd = sse(d)
+        if b - a < 0.01:
+            break
+    best = (a + b) / 2
+    return best if sse(best) < sse(0.0) else 0.0

@@ -1,0 +1,51 @@
+"""Station notation: parse ``K12+345.678`` / ``12+345.678`` / plain numbers, format K notation."""
+
+from __future__ import annotations
+
+import math
+import re
+
+from .model import StationEquation
+
+_PLUS = re.compile(r"^\s*([A-Za-z]{0,3})\s*(-?\d+)\s*\+\s*(\d+(?:\.\d*)?)\s*$")
+
+
+def parse_station(text: str, plus_unit: float = 1000.0) -> float:
+    """Parse a station string into a number in the file's length unit.
+
+    ``K12+345.678`` and ``12+345.678`` are kilometre notation (12 345.678); a plain number is
+    returned as it is. ``plus_unit`` is what the part before ``+`` counts (1000 for K notation,
+    100 for US ``1131+00``). Raises ``ValueError`` for anything else.
+    """
+    s = text.strip().replace("\u3000", "").replace("＋", "+")
+    m = _PLUS.match(s)
+    if m:
+        prefix, major, minor = m.groups()
+        unit = 1000.0 if prefix.upper().startswith("K") else plus_unit
+        if float(minor) >= unit:
+            raise ValueError(f"station {text!r}: the part after '+' must be below {unit:g}")
+        sign = -1.0 if major.startswith("-") else 1.0
+        return sign * (abs(int(major)) * unit + float(minor))
+    value = float(s)
+    if not math.isfinite(value):
+        raise ValueError(f"station {text!r} is not a finite number")
+    return value
+
+
+def display_station_m(station_m: float, equations: tuple[StationEquation, ...] = ()) -> float:
+    """The station a drawing shows for an internal station, applying station equations."""
+    shown = station_m
+    for eq in sorted(equations, key=lambda e: e.internal_m):
+        if station_m >= eq.internal_m:
+            shown = eq.ahead_m + (station_m - eq.internal_m)
+    return shown
+
+
+def format_k(station_m: float, decimals: int = 3) -> str:
+    """``K0+600.000`` for 600 m; negative stations as ``-K0+001.545``."""
+    sign = "-" if station_m < 0 else ""
+    value = round(abs(station_m), decimals)
+    km = int(value // 1000)
+    rest = value - km * 1000
+    width = 4 + decimals if decimals else 3
+    return f"{sign}K{km}+{rest:0{width}.{decimals}f}"

@@ -1,0 +1,1 @@
+"""Writers: text, JSON and Excel render the same report records (``report.py``)."""

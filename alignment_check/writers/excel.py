@@ -1,0 +1,276 @@
+"""Excel workbook (openpyxl, imported only here): Summary, Findings, Grades, Issues, Failed,
+Ruleset and one speed sheet per simulated profile with a native line chart.
+
+Text that comes from an input file (names, messages) is always written as a string cell,
+never as a formula, whatever character it starts with.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+
+from ..report import Report
+from ..stations import format_k
+
+HEAD = {
+    "file": ("文件", "File"), "alignment": ("路线", "Alignment"), "profile": ("纵断面", "Profile"),
+    "speed": ("设计速度 km/h", "Speed km/h"), "speed_source": ("速度来源", "Speed source"),
+    "ruleset": ("规则集", "Ruleset"), "segments": ("坡段数", "Segments"),
+    "steepest": ("最大纵坡 %", "Steepest grade %"), "longest": ("最长陡坡 m", "Longest steep slope m"),
+    "errors": ("错误", "Errors"), "warnings": ("警告", "Warnings"), "min_speed": ("模拟最低速度 km/h", "Min simulated speed km/h"),
+    "passing": ("通过的最高速度 km/h", "Highest passing speed km/h"), "status": ("状态", "Status"),
+    "detail": ("明细", "Detail"), "start_k": ("起点桩号", "Start station"), "end_k": ("终点桩号", "End station"),
+    "start_m": ("起点 m", "Start m"), "end_m": ("终点 m", "End m"), "code": ("代码", "Code"),
+    "severity": ("级别", "Severity"), "direction": ("行驶方向", "Direction"), "value": ("实际值", "Value"),
+    "limit": ("限值", "Limit"), "unit": ("单位", "Unit"), "clause": ("条款", "Clause"), "message": ("说明", "Message"),
+    "pvi_no": ("变坡点号", "PVI no."), "pvi_k": ("变坡点桩号", "PVI station"), "pvi_m": ("桩号 m", "Station m"),
+    "elevation": ("设计高程 m", "Elevation m"), "grade": ("坡度 %", "Grade %"), "slope_len": ("坡长 m", "Slope length m"),
+    "radius": ("竖曲线半径 m", "Curve radius m"), "curve_len": ("竖曲线长度 m", "Curve length m"),
+    "kind": ("凸/凹", "Crest/sag"), "location": ("位置", "Location"), "reason": ("原因", "Reason"),
+    "rule": ("规则", "Rule"), "parameter": ("参数", "Parameter"), "source": ("来源", "Source"),
+    "station": ("桩号 m", "Station m"), "fwd": ("正向速度 km/h", "Forward speed km/h"),
+    "rev": ("反向速度 km/h", "Reverse speed km/h"), "rev_station": ("反向桩号 m", "Reverse station m"),
+}
+SHEETS = {"summary": ("汇总", "Summary"), "findings": ("问题清单", "Findings"), "grades": ("纵坡竖曲线表", "Grades"),
+          "issues": ("读入说明", "Issues"), "failed": ("失败文件", "Failed files"), "ruleset": ("规则集", "Ruleset")}
+RED, AMBER, GREEN, GREY = "FFC7CE", "FFEB9C", "C6EFCE", "D9D9D9"
+
+
+def _t(key: str, lang: str, table=HEAD) -> str:
+    zh, en = table[key]
+    return zh if lang == "zh" else en
+
+
+def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) -> None:
+    """Write the workbook atomically: a temporary file beside the target, then a rename."""
+    from openpyxl import Workbook
+    from openpyxl.chart import Reference, ScatterChart, Series
+    from openpyxl.styles import Alignment, Font, PatternFill
+    from openpyxl.utils import get_column_letter
+
+    wb = Workbook()
+    bold = Font(bold=True)
+    fills = {k: PatternFill("solid", fgColor=c) for k, c in
+             {"error": RED, "failed": RED, "warning": AMBER, "pass": GREEN, "head": GREY}.items()}
+
+    def put(ws, row, col, value, fmt=None):
+        cell = ws.cell(row=row, column=col)
+        if isinstance(value, str):
+            cell.value = value
+            cell.data_type = "s"  # never a formula, whatever the text starts with
+        else:
+            cell.value = value
+        if fmt:
+            cell.number_format = fmt
+        return cell
+
+    def sheet(ws, keys, rows, formats=None, widths=None, status_col=None):
+        formats = formats or {}
+        for c, k in enumerate(keys, start=1):
+            cell = put(ws, 1, c, _t(k, lang))
+            cell.font = bold
+            cell.fill = fills["head"]
+            cell.alignment = Alignment(wrap_text=True, vertical="top")
+        for r, row in enumerate(rows, start=2):
+            for c, (k, v) in enumerate(zip(keys, row), start=1):
+                put(ws, r, c, v, formats.get(k))
+            if status_col is not None:
+                st = row[status_col]
+                if st in fills:
+                    for c in range(1, len(keys) + 1):
+                        ws.cell(row=r, column=c).fill = fills[st]
+        ws.freeze_panes = "A2"
+        if rows:
+            ws.auto_filter.ref = f"A1:{get_column_letter(len(keys))}{len(rows) + 1}"
+        for c, k in enumerate(keys, start=1):
+            width = (widths or {}).get(k)
+            if width is None:
+                longest = max([len(str(_t(k, lang)))] + [len(str(r[c - 1])) for r in rows[:500] if r[c - 1] is not None])
+                width = min(60, max(8, longest + 2))
+            ws.column_dimensions[get_column_letter(c)].width = width
+        ws.page_setup.orientation = "landscape"
+        ws.page_setup.fitToWidth = 1
+        ws.page_setup.fitToHeight = 0
+        ws.sheet_properties.pageSetUpPr.fitToPage = True
+        ws.print_title_rows = "1:1"
+
+    rs = report.ruleset
+    profs = report.profiles
+    # Detail (speed) sheets first, so the Summary can link to them.
+    detail_names: dict[int, str] = {}
+    simulated = [(i, fr, pr) for i, (fr, pr) in enumerate(profs) if pr.traces]
+    for n, (i, fr, pr) in enumerate(simulated[:detail_sheets], start=1):
+        detail_names[i] = f"Speed {n}"
+
+    summary = wb.active
+    summary.title = _t("summary", lang, SHEETS)
+    s_keys = ["file", "alignment", "profile", "speed", "speed_source", "ruleset", "segments", "steepest", "longest",
+              "errors", "warnings", "min_speed", "passing", "status", "detail"]
+    s_rows = []
+    for i, (fr, pr) in enumerate(profs):
+        longest = None
+        if pr.geometry:
+            steep = [s.length_m for s in pr.geometry.segments if abs(s.grade) >= 0.03]
+            longest = round(max(steep), 1) if steep else None
+        detail = detail_names.get(i, "" if not pr.traces else f"not written (limit {detail_sheets})")
+        s_rows.append([fr.path, pr.alignment, pr.profile, pr.design_speed_kmh, pr.speed_source, rs.name,
+                       len(pr.geometry.segments) if pr.geometry else None,
+                       round(pr.steepest_percent, 3) if pr.steepest_percent is not None else None, longest,
+                       pr.errors, pr.warnings, round(pr.min_speed_kmh, 2) if pr.min_speed_kmh is not None else None,
+                       pr.max_passing_speed_kmh, pr.status, detail])
+    for fr in report.files:
+        if fr.status == "failed":
+            s_rows.append([fr.path, "", "", None, "", rs.name, None, None, None, None, None, None, None, "failed",
+                           (fr.error or "")[:200]])
+    sheet(summary, s_keys, s_rows, {"steepest": "0.000", "min_speed": "0.0"}, {"file": 40, "detail": 16},
+          status_col=s_keys.index("status"))
+    for r, (i, _) in enumerate(enumerate(profs), start=2):
+        if i in detail_names:
+            cell = summary.cell(row=r, column=len(s_keys))
+            cell.hyperlink = f"#'{detail_names[i]}'!A1"
+            cell.font = Font(color="0563C1", underline="single")
+
+    ws = wb.create_sheet(_t("findings", lang, SHEETS))
+    f_keys = ["file", "alignment", "profile", "start_k", "end_k", "start_m", "end_m", "code", "severity",
+              "direction", "value", "limit", "unit", "clause", "message"]
+    f_rows = [[fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), round(f.start_m, 3),
+               round(f.end_m, 3), f.code, f.severity, f.direction or "", round(f.value, 3), round(f.limit, 3), f.unit,
+               f.clause, f.message] for fr, pr in profs for f in pr.findings]
+    sheet(ws, f_keys, f_rows, {"start_m": "0.000", "end_m": "0.000", "value": "0.00", "limit": "0.00"},
+          {"message": 80, "file": 30}, status_col=f_keys.index("severity"))
+
+    ws = wb.create_sheet(_t("grades", lang, SHEETS))
+    g_keys = ["file", "alignment", "profile", "pvi_no", "pvi_k", "pvi_m", "elevation", "grade", "slope_len",
+              "radius", "curve_len", "kind"]
+    g_rows = []
+    for fr, pr in profs:
+        g = pr.geometry
+        if not g:
+            continue
+        curves = {round(c.pvi_m, 6): c for c in g.curves}
+        for k, p in enumerate(g.pvis):
+            seg = g.segments[k] if k < len(g.segments) else None
+            c = curves.get(round(p.station_m, 6))
+            g_rows.append([fr.path, pr.alignment, pr.profile, k + 1, pr.display(p.station_m), round(p.station_m, 3),
+                           round(p.elevation_m, 3), round(100 * seg.grade, 3) if seg else None,
+                           round(seg.length_m, 3) if seg else None, round(c.radius_m, 1) if c else None,
+                           round(c.length_m, 3) if c else None,
+                           ("凸" if c.kind == "crest" else "凹") if (c and lang == "zh") else (c.kind if c else "")])
+    sheet(ws, g_keys, g_rows, {"pvi_m": "0.000", "elevation": "0.000", "grade": "0.000", "slope_len": "0.000",
+                               "radius": "0.0", "curve_len": "0.000"}, {"file": 30})
+
+    ws = wb.create_sheet(_t("issues", lang, SHEETS))
+    i_keys = ["file", "alignment", "code", "severity", "location", "message"]
+    i_rows = [[fr.path, "", i.code, i.severity, i.location, i.message] for fr in report.files for i in fr.issues]
+    i_rows += [[fr.path, pr.alignment, i.code, i.severity, i.location, i.message] for fr, pr in profs for i in pr.issues]
+    i_rows += [[fr.path, pr.alignment, "PROFILE-FAILED", "error", "", pr.error] for fr, pr in profs if pr.error]
+    sheet(ws, i_keys, i_rows, widths={"message": 90, "file": 30}, status_col=i_keys.index("severity"))
+
+    ws = wb.create_sheet(_t("failed", lang, SHEETS))
+    sheet(ws, ["file", "reason"], [[fr.path, fr.error] for fr in report.files if fr.status == "failed"],
+          widths={"file": 40, "reason": 100})
+
+    ws = wb.create_sheet(_t("ruleset", lang, SHEETS))
+    r_keys = ["rule", "parameter", "speed", "value", "clause", "source"]
+    r_rows = [["ruleset", "name", None, rs.name, rs.title, rs.source],
+              ["ruleset", "between_rows", None, rs.between_rows, "", rs.between_rows_reason]]
+    r_rows += [["ruleset", "note", None, n, "", ""] for n in rs.notes]
+    for code, rc in rs.rules.items():
+        for key, val in rc.params.items():
+            if key in ("clause", "source", "severity"):
+                continue
+            if isinstance(val, dict):
+                for sp, v in val.items():
+                    text = ", ".join(f"{g} %: {x:g} m" for g, x in v.items()) if isinstance(v, dict) else v
+                    r_rows.append([code, key, int(sp), text, rc.params["clause"], rc.params["source"]])
+            else:
+                r_rows.append([code, key, None, str(val), rc.params["clause"], rc.params["source"]])
+        r_rows.append([code, "severity", None, rc.params["severity"], rc.params["clause"], rc.params["source"]])
+    sheet(ws, r_keys, r_rows, widths={"source": 80, "value": 40, "clause": 30})
+
+    for i, name in detail_names.items():
+        fr, pr = profs[i]
+        ws = wb.create_sheet(name)
+        put(ws, 1, 1, f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h").font = bold
+        keys = ["station", "fwd", "rev_station", "rev", "station", "elevation"]
+        for c, k in enumerate(keys, start=1):
+            put(ws, 2, c, _t(k, lang)).font = bold
+        fwd = next((t for t in pr.traces if t.direction == "forward"), None)
+        rev = next((t for t in pr.traces if t.direction == "reverse"), None)
+        for col, t in ((1, fwd), (3, rev)):
+            if t is None:
+                continue
+            for r, (x, v) in enumerate(zip(t.station_m, t.speed_kmh), start=3):
+                put(ws, r, col, round(x, 2))
+                put(ws, r, col + 1, round(v, 3))
+        g = pr.geometry
+        elev = [(pc.start_m, pc.elevation_at(pc.start_m)) for pc in g.pieces] + \
+               [(g.pieces[-1].end_m, g.pieces[-1].elevation_at(g.pieces[-1].end_m))]
+        for r, (x, z) in enumerate(elev, start=3):
+            put(ws, r, 5, round(x, 2))
+            put(ws, r, 6, round(z, 3))
+        # Threshold lines: two points each, in columns H-K.
+        p_ivl = rs.rules.get("IVL")
+        p_mvl = rs.rules.get("MVL")
+        lines = []
+        if p_ivl:
+            lines.append(("IVL", pr.design_speed_kmh - p_ivl.params["ivl_kmh"]))
+        if p_mvl:
+            lines.append(("MVL", pr.design_speed_kmh * (1 - p_mvl.params["mvl_fraction"])))
+        for n, (label, val) in enumerate(lines):
+            col = 8 + 2 * n
+            put(ws, 2, col, f"{label} station m").font = bold
+            put(ws, 2, col + 1, f"{label} km/h").font = bold
+            for r, x in enumerate((g.start_m, g.end_m), start=3):
+                put(ws, r, col, round(x, 2))
+                put(ws, r, col + 1, round(val, 3))
+        chart = ScatterChart()
+        chart.title = f"{pr.alignment}: {'速度与高程' if lang == 'zh' else 'speed and elevation'}"
+        chart.x_axis.title = _t("station", lang)
+        chart.y_axis.title = "km/h"
+        chart.style = 13
+        chart.height, chart.width = 12, 26
+        for col, t, label in ((1, fwd, _t("fwd", lang)), (3, rev, _t("rev", lang))):
+            if t is None:
+                continue
+            xs = Reference(ws, min_col=col, min_row=3, max_row=2 + len(t.station_m))
+            ys = Reference(ws, min_col=col + 1, min_row=3, max_row=2 + len(t.station_m))
+            s = Series(ys, xs, title=label)
+            s.marker.symbol = "none"
+            chart.series.append(s)
+        for n, (label, _) in enumerate(lines):
+            col = 8 + 2 * n
+            s = Series(Reference(ws, min_col=col + 1, min_row=3, max_row=4),
+                       Reference(ws, min_col=col, min_row=3, max_row=4), title=label)
+            s.marker.symbol = "none"
+            s.graphicalProperties.line.dashStyle = "dash"
+            chart.series.append(s)
+        elev_chart = ScatterChart()
+        xs = Reference(ws, min_col=5, min_row=3, max_row=2 + len(elev))
+        ys = Reference(ws, min_col=6, min_row=3, max_row=2 + len(elev))
+        s = Series(ys, xs, title=_t("elevation", lang))
+        s.marker.symbol = "none"
+        elev_chart.series.append(s)
+        elev_chart.y_axis.axId = 200
+        elev_chart.y_axis.title = "m"
+        elev_chart.y_axis.crosses = "max"
+        chart.x_axis.scaling.min = float(g.start_m)
+        chart.x_axis.scaling.max = float(g.end_m)
+        chart += elev_chart
+        ws.add_chart(chart, "M3")
+        ws.freeze_panes = "A3"
+
+    directory = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".aligncheck-", suffix=".xlsx", dir=directory)
+    os.close(fd)
+    try:
+        wb.save(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+__all__ = ["write", "format_k"]

@@ -1,0 +1,50 @@
+"""Text output: one parsable line per finding, failed files, and one summary line."""
+
+from __future__ import annotations
+
+from ..report import Report
+
+
+def _where(fr, pr, multi: bool) -> str:
+    return f"{fr.path}:{pr.alignment}/{pr.profile}" if multi else f"{fr.path}:{pr.alignment}"
+
+
+def render(report: Report, verbose: bool = False) -> list[str]:
+    lines: list[str] = []
+    for fr in report.files:
+        if fr.status == "failed":
+            lines.append(f"{fr.path}: failed: {fr.error}")
+            continue
+        counts: dict[str, int] = {}
+        for pr in fr.profiles:
+            counts[pr.alignment] = counts.get(pr.alignment, 0) + 1
+        if verbose:
+            for i in fr.issues:
+                lines.append(f"{fr.path}: {i.severity}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else ""))
+        for pr in fr.profiles:
+            where = _where(fr, pr, counts[pr.alignment] > 1)
+            if pr.error:
+                lines.append(f"{where}: failed: {pr.error}")
+                continue
+            if verbose:
+                lines.append(f"{where}: checked at {pr.design_speed_kmh:g} km/h ({pr.speed_source}), "
+                             f"{len(pr.geometry.segments)} segments, steepest {pr.steepest_percent:.2f} %, "
+                             f"MLS/LSL pass at up to "
+                             f"{'%g km/h' % pr.max_passing_speed_kmh if pr.max_passing_speed_kmh else "none of the tabulated speeds"}")
+                for i in pr.issues:
+                    lines.append(f"{where}: {i.severity}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else ""))
+            for f in pr.findings:
+                unit = " %" if f.unit == "%" else f" {f.unit}"
+                op = ">" if f.code not in ("MIN-LEN", "VC-R", "VC-L") else "<"
+                lines.append(f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {f.severity} "
+                             f"{f.value:.2f}{unit} {op} {f.limit:.2f}{unit} ({f.clause}): {f.message}")
+    lines.append(summary_line(report))
+    return lines
+
+
+def summary_line(report: Report) -> str:
+    s = report.summary()
+    return (f"aligncheck: {s['files']} file(s), {s['profiles']} profile(s), {s['failed']} failed, "
+            f"{s['errors']} error(s), {s['warnings']} warning(s)"
+            + (f", {report.skipped} skipped" if report.skipped else "")
+            + f" [ruleset {report.ruleset.name}, {report.ruleset.between_rows}]")
