@@ -46,7 +46,17 @@ def _split_rows(text: str, path: str) -> tuple[list[list[str]], str]:
         if counts and min(counts[-min(len(counts), 5):]) >= 1:
             rows = list(csv.reader(io.StringIO(text), delimiter=delim))
             return [[c.strip() for c in r] for r in rows], name
-    return [ln.split() for ln in lines], "whitespace"
+    rows = []
+    for ln in lines:
+        cells: list[str] = []
+        for tok in ln.split():
+            # "Chainage (m)" split on whitespace: a unit in brackets belongs to the name before it.
+            if cells and tok[:1] in "([（" and not _is_number(cells[-1]):
+                cells[-1] += " " + tok
+            else:
+                cells.append(tok)
+        rows.append(cells)
+    return rows, "whitespace"
 
 
 def _is_number(cell: str) -> bool:

@@ -1,0 +1,47 @@
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+from alignment_check.cli import main
+
+DATA = Path(__file__).parent / "data"
+CORPUS = DATA / "corpus"
+SAMPLES = Path(__file__).parent.parent / "samples"
+
+
+def landxml(pvis: str, units: str = '<Units><Metric linearUnit="meter"/></Units>', extra: str = "",
+            ns: str = "http://www.landxml.org/schema/LandXML-1.2", name: str = "A") -> str:
+    return (f'<?xml version="1.0"?>\n<LandXML xmlns="{ns}" version="1.2">{units}<Alignments>'
+            f'<Alignment name="{name}" staStart="0" length="10000">{extra}<Profile><ProfAlign name="FG">'
+            f"{pvis}</ProfAlign></Profile></Alignment></Alignments></LandXML>")
+
+
+@pytest.fixture
+def write(tmp_path):
+    def _write(name: str, content, encoding="utf-8"):
+        p = tmp_path / name
+        if isinstance(content, bytes):
+            p.write_bytes(content)
+        else:
+            p.write_bytes(content.encode(encoding))
+        return str(p)
+    return _write
+
+
+@pytest.fixture
+def run(capsys):
+    def _run(*args):
+        code = main([str(a) for a in args])
+        out, err = capsys.readouterr()
+        return code, out, err
+    return _run
+
+
+@pytest.fixture
+def run_json(run):
+    def _run(*args):
+        code, out, err = run(*args, "--format", "json")
+        return code, json.loads(out), err
+    return _run

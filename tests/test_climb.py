@@ -1,0 +1,183 @@
+"""The climb model: golden values by hand, an independent high-precision reference (scipy,
+time domain, SI units), and properties (limits, monotonicity, convergence)."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+from alignment_check import climb, segments, vehicles
+from alignment_check.model import PVI, Profile
+
+BUS = vehicles.load("jinlong-xmq6801g")
+WULING = vehicles.load("wuling-wlq2110")
+
+
+# --- golden values, by hand -----------------------------------------------------------------
+
+def test_eq1_tractive_force():
+    assert climb.tractive_force_n(40, 132, 0.9) == pytest.approx(3600 * 132 * 0.9 / 40)  # 10 692 N
+    assert climb.max_traction_n(7500, 0.6, 9.8066) == pytest.approx(44129.7)
+
+
+def test_eq2_air_with_altitude():
+    assert climb.altitude_factor(2000, 8.5e-5) == pytest.approx(0.83)
+    assert climb.air_resistance_n(40, 0.6, 7.0, 1.0, 21.15) == pytest.approx(0.6 * 7 * 1600 / 21.15)  # 317.7 N
+
+
+def test_eq3_eq4():
+    assert climb.rolling_resistance_n(40, 11484, 1.25, 4.575, 0.0328, 9.8066) == pytest.approx(
+        9.8066 * 1.25 * (4.575 + 0.0328 * 40) * 11.484)
+    assert climb.grade_resistance_n(11484, 0.08, 9.8066) == pytest.approx(9.8066 * 11484 * 0.08)  # 9009.6 N
+
+
+def test_eq5_equilibrium_balances_forces():
+    for g in (0.04, 0.08, 0.12):
+        v = climb.equilibrium_speed_kmh(g, BUS)
+        assert climb.driving_force_n(v, BUS) == pytest.approx(climb.resistance_n(v, g, 0.0, BUS), rel=1e-9)
+
+
+def test_eq5_paper_form_with_consistent_constants():
+    # P = aV³ + bV² + cV with a = Cd·Ch·A/(21.15·3600·η), b = g·Cr·c2·M/(3.6e6·η),
+    # c = g·Cr·c1·M/(3.6e6·η) + g·M·i/(3600·η): the paper's form, its constants derived.
+    g = 0.07
+    v = climb.equilibrium_speed_kmh(g, BUS)
+    a = BUS.cd * BUS.frontal_area_m2 / (21.15 * 3600 * BUS.eta)
+    b = 9.8066 * BUS.cr * BUS.c2 * BUS.mass_kg / (3.6e6 * BUS.eta)
+    c = 9.8066 * BUS.cr * BUS.c1 * BUS.mass_kg / (3.6e6 * BUS.eta) + 9.8066 * BUS.mass_kg * g / (3600 * BUS.eta)
+    assert a * v ** 3 + b * v ** 2 + c * v == pytest.approx(BUS.power_kw, rel=1e-9)
+
+
+def test_adhesion_limit_stalls():
+    assert climb.equilibrium_speed_kmh(0.5, BUS) == 0.0
+
+
+# --- independent reference ------------------------------------------------------------------
+
+def _ref_accel(v_ms, grade, h_m, veh):
+    vk = 3.6 * v_ms
+    f = min(veh.power_kw * 1000 * veh.eta / v_ms, 9.8066 * veh.drive_axle_mass_kg * veh.mu)
+    r = (veh.cd * (1 - veh.xi * h_m) * veh.frontal_area_m2 * vk ** 2 / 21.15
+         + 9.8066 * veh.cr * (veh.c1 + veh.c2 * vk) * veh.mass_kg / 1000 + 9.8066 * veh.mass_kg * grade)
+    return (f - r) / (veh.mass_factor * veh.mass_kg)
+
+
+def _reference_run(stations, elevations, v0_kmh, veh, n=40000):
+    """Flat-climb-flat driven as the issue says: hold, full power on the climb, recover, hold."""
+    xs = np.array(stations, float)
+    zs = np.array(elevations, float)
+    grades = np.diff(zs) / np.diff(xs)
+
+    def geom(x):
+        k = min(max(np.searchsorted(xs, x, side="right") - 1, 0), len(grades) - 1)
+        return grades[k], zs[k] + grades[k] * (x - xs[k])
+
+    def full(t, y):
+        g, h = geom(y[0])
+        return [y[1], _ref_accel(y[1], g, h, veh)]
+
+    out_x, out_v = [xs[0], xs[1]], [v0_kmh, v0_kmh]   # first tangent is flat: held
+    hit_end = lambda t, y: y[0] - xs[-1]
+    hit_end.terminal = True
+    back = lambda t, y: y[1] - v0_kmh / 3.6 if y[0] > xs[2] else -1.0
+    back.terminal = True
+    sol = solve_ivp(full, (0, 3600), [xs[1], v0_kmh / 3.6], method="DOP853", rtol=1e-11, atol=1e-11,
+                    events=[hit_end, back], dense_output=True, max_step=0.5)
+    t = np.linspace(0, sol.t[-1], n)
+    y = sol.sol(t)
+    out_x += list(y[0])
+    out_v += list(3.6 * y[1])
+    if sol.status == 1 and sol.t_events[1].size:
+        out_x.append(xs[-1])
+        out_v.append(v0_kmh)
+    return np.array(out_x), np.array(out_v)
+
+
+def _profile(stations, elevations):
+    return Profile("t", "A", "FG", tuple(PVI(float(s), float(z)) for s, z in zip(stations, elevations)))
+
+
+@pytest.mark.parametrize("veh,speed,grade", [(BUS, 40, 0.10), (BUS, 60, 0.07), (WULING, 30, 0.24)])
+def test_simulate_matches_reference(veh, speed, grade):
+    stations = [0, 200, 800, 2500]
+    elevations = [1000, 1000, 1000 + 600 * grade, 1000 + 600 * grade]
+    geo = segments.build(_profile(stations, elevations))
+    tr = climb.simulate(geo.pieces, veh, speed, "forward")
+    rx, rv = _reference_run(stations, elevations, speed, veh)
+    ref = np.interp(tr.station_m, rx, rv)
+    err = np.max(np.abs(np.array(tr.speed_kmh) - ref))
+    assert err < 0.05, err
+    assert tr.min_speed_kmh < speed - 5  # the climb really costs speed
+    assert tr.speed_kmh[-1] == pytest.approx(speed, abs=1e-6)  # recovered and held
+
+
+def test_reverse_is_a_descent_that_holds_speed():
+    geo = segments.build(_profile([0, 200, 800, 1200], [0, 0, 60, 60]))
+    rev = climb.simulate(geo.pieces, BUS, 40, "reverse")
+    assert rev.station_m[0] == 1200 and rev.station_m[-1] == pytest.approx(0)
+    assert max(rev.speed_kmh) == pytest.approx(40) and min(rev.speed_kmh) == pytest.approx(40)
+
+
+def test_long_grade_tends_to_equilibrium():
+    geo = segments.build(_profile([0, 8000], [0, 640]))
+    tr = climb.simulate(geo.pieces, BUS, 60, "forward")
+    # elevation changes the air term a little: compare with the equilibrium at the end's height
+    assert tr.speed_kmh[-1] == pytest.approx(climb.equilibrium_speed_kmh(0.08, BUS, 640), abs=0.05)
+
+
+def test_steeper_is_slower():
+    ends = []
+    for g in (0.06, 0.07, 0.08, 0.09, 0.10):
+        geo = segments.build(_profile([0, 100, 600], [0, 0, 500 * g]))
+        ends.append(climb.simulate(geo.pieces, BUS, 50, "forward").speed_kmh[-1])
+    assert all(a > b for a, b in zip(ends, ends[1:]))
+    eq = [climb.equilibrium_speed_kmh(g / 100, BUS) for g in range(3, 15)]
+    assert all(a > b for a, b in zip(eq, eq[1:]))
+
+
+def test_convergence_halving_tolerance():
+    geo = segments.build(Profile("t", "A", "FG", (PVI(0, 0), PVI(300, 0, 40, 40), PVI(900, 60, 60, 60), PVI(1500, 48))))
+    a = climb.simulate(geo.pieces, BUS, 40, "forward", climb.Settings(atol_kmh=1e-5, max_step_m=20))
+    b = climb.simulate(geo.pieces, BUS, 40, "forward", climb.Settings(atol_kmh=5e-6, max_step_m=10))
+    # Compare where both traces have a sample: every piece boundary is one.
+    for pc in geo.pieces:
+        va = a.speed_kmh[a.station_m.index(pc.end_m)]
+        vb = b.speed_kmh[b.station_m.index(pc.end_m)]
+        assert va == pytest.approx(vb, abs=1e-3)
+    assert a.min_speed_kmh == pytest.approx(b.min_speed_kmh, abs=1e-3)
+    assert a.min_speed_kmh < 36  # the 10 % grade is felt
+
+
+# --- derive against the reference ---------------------------------------------------------
+
+def _ref_eq_speed(grade, veh):
+    if _ref_accel(1e-3, grade, 0.0, veh) <= 0:
+        return 0.0
+    return 3.6 * brentq(lambda v: _ref_accel(v, grade, 0.0, veh), 1e-3, 100.0, xtol=1e-14)
+
+
+def _ref_lsl(speed, loss, grade, veh):
+    ev = lambda t, y: y[1] - (speed - loss) / 3.6
+    ev.terminal = True
+    sol = solve_ivp(lambda t, y: [y[1], _ref_accel(y[1], grade, 0.0, veh)], (0, 7200), [0, speed / 3.6],
+                    method="DOP853", rtol=1e-12, atol=1e-12, events=ev)
+    return sol.y_events[0][0][0] if sol.t_events[0].size else None
+
+
+@pytest.mark.parametrize("veh", [BUS, WULING])
+@pytest.mark.parametrize("speed", [60, 50, 40, 30])
+def test_derive_matches_reference(veh, speed):
+    row = climb.derive_row(speed, veh, 10, 0.5)
+    ref_mls = brentq(lambda g: _ref_eq_speed(g, veh) - speed * 0.5, 0.0, 0.6, xtol=1e-12)
+    assert row["mls_percent"] == pytest.approx(100 * ref_mls, abs=0.05)
+    checked = 0
+    for g, d in row["lsl_m"].items():
+        ref = _ref_lsl(speed, 10, int(g) / 100, veh)
+        if ref is None:
+            assert d is None
+        else:
+            assert d == pytest.approx(ref, rel=0.01)
+            checked += 1
+    assert checked >= 2

@@ -1,0 +1,144 @@
+"""LandXML reader: the real corpus files, and tiny inline files for each quirk."""
+
+import pytest
+
+from alignment_check.errors import InputError
+from alignment_check.readers import landxml, read
+from alignment_check import segments
+
+from conftest import CORPUS, landxml as lx
+
+FT = 0.3048
+USFT = 1200 / 3937
+
+
+def test_civil3d_feet_trailing_dots_and_speed():
+    r = read(CORPUS / "landxml_road_sample.xml")
+    (p,) = r.profiles
+    assert (p.alignment, p.name) == ("Main Road", "Main Road Layout")
+    assert len(p.pvis) == 7
+    assert p.pvis[0].station_m == 0.0
+    assert p.pvis[1].station_m == pytest.approx(458.2832708594 * FT)
+    assert p.pvis[1].elevation_m == pytest.approx(347.203698864483 * FT)
+    assert p.pvis[1].curve_length_m == pytest.approx(150 * FT)
+    # SpeedStation 60 in an Imperial file is mph.
+    assert p.design_speed_kmh == pytest.approx(60 * 1.609344, abs=1e-3)
+    assert any(i.code == "SPEED-MPH" for i in r.issues)
+
+
+def test_openroads_us_survey_feet_bom_offset_start():
+    (p,) = read(CORPUS / "PR_Twin_Branch_section_alignment.xml").profiles
+    assert p.pvis[0].station_m == pytest.approx(2103.7224673486326 * USFT)
+    assert p.alignment_start_m == pytest.approx(2103.7205600000002 * USFT)
+    assert [round(x.curve_length_m / USFT, 2) for x in p.pvis[1:5]] == [346.28, 500.0, 400.0, 15.0]
+    assert any(i.code == "PROFILE-AFTER-END" for i in p.issues)
+
+
+def test_inframodel_namespace_circcurves_positive_radii():
+    (p,) = read(CORPUS / "TOI-M14334-0000A.XML").profiles
+    assert len(p.pvis) == 8
+    assert p.pvis[0].station_m == pytest.approx(135.557)
+    g = segments.build(p)
+    # Two plain PVIs at the same elevation: a level 11.5 m segment, kept.
+    assert g.segments[3].grade == 0.0
+    kinds = [c.kind for c in g.curves]
+    # Radii are all positive in the file; crest/sag must come from the grades.
+    assert kinds == ["crest", "crest", "crest", "sag"]
+    assert [c.radius_m for c in g.curves] == [1300, 1300, 5000, 1300]
+
+
+def test_negative_first_station():
+    (p,) = read(CORPUS / "TOI-Y3-0000A.XML").profiles
+    assert p.pvis[0].station_m == pytest.approx(-1.544812)
+    assert any(i.code == "PROFILE-BEFORE-START" for i in p.issues)
+    g = segments.build(p)
+    assert g.curves[0].kind == "sag"
+
+
+def test_aplitop_grads_metric():
+    (p,) = read(CORPUS / "UT-Alignment-Aplitop-1.xml").profiles
+    g = segments.build(p)
+    # (372 - 365.8) / 79 and (350.7 - 346) / 40.067, by hand
+    assert 100 * g.segments[0].grade == pytest.approx(6.2 / 79 * 100)
+    assert 100 * g.segments[2].grade == pytest.approx(4.7 / 40.067 * 100)
+
+
+def test_subdivision_six_alignments_and_overlaps():
+    r = read(CORPUS / "subdivision.xml")
+    assert [p.alignment for p in r.profiles] == ["1stave", "2ndave", "3rdave", "4thave", "loop", "mainst"]
+    loop = next(p for p in r.profiles if p.alignment == "loop")
+    g = segments.build(loop)
+    overlaps = [i for i in g.issues if i.code == "CURVE-OVERLAP"]
+    assert len(overlaps) == 2
+    # 478.59 ft (L=150) against 645.42 ft (L=200): 175 − 166.83 = 8.17 ft
+    assert "overlap by 2.489 m" in overlaps[0].message
+
+
+def test_units_millimetre_kilometre_and_missing(write):
+    mm = write("mm.xml", lx("<PVI>0 100000</PVI><PVI>100000 105000</PVI>", '<Units><Metric linearUnit="millimeter"/></Units>'))
+    (p,) = read(mm).profiles
+    assert p.pvis[1].station_m == pytest.approx(100.0) and p.pvis[1].elevation_m == pytest.approx(105.0)
+    km = write("km.xml", lx("<PVI>0 1</PVI><PVI>1 1.05</PVI>", '<Units><Metric linearUnit="kilometer"/></Units>'))
+    assert read(km).profiles[0].pvis[1].station_m == pytest.approx(1000.0)
+    none = write("none.xml", lx("<PVI>0 1</PVI><PVI>100 2</PVI>", ""))
+    r = read(none)
+    assert r.profiles[0].pvis[1].station_m == 100.0
+    assert any(i.code == "UNITS-ASSUMED" for i in r.issues)
+
+
+def test_landxml_2_namespace_unsym_and_ground_only(write):
+    body = ('<PVI>0 100</PVI><UnsymParaCurve lengthIn="40" lengthOut="60">300 112</UnsymParaCurve><PVI>600 100</PVI>')
+    xml = lx(body, ns="http://www.landxml.org/schema/LandXML-2.0").replace(
+        "</Alignments>", '<Alignment name="G"><Profile><ProfSurf name="eg"><PntList2D>0 1 5 2</PntList2D>'
+        "</ProfSurf></Profile></Alignment></Alignments>")
+    r = read(write("v2.xml", xml))
+    (p,) = r.profiles
+    assert (p.pvis[1].length_in_m, p.pvis[1].length_out_m) == (40.0, 60.0)
+    assert any(i.code == "GROUND-ONLY" and "'G'" in i.message for i in r.issues)
+
+
+def test_quirks_newline_text_duplicate_pvi_latin1(write):
+    body = "<PVI>\n  0. 100.</PVI><PVI>100 102</PVI><PVI>100 102</PVI><PVI>200 101</PVI>"
+    path = write("q.xml", lx(body).replace('<?xml version="1.0"?>', '<?xml version="1.0" encoding="ISO-8859-1"?>')
+                 .replace('name="A"', 'name="Tie\xe4"'), encoding="latin-1")
+    r = read(path)
+    (p,) = r.profiles
+    assert p.alignment == "Tie\xe4"
+    assert [x.station_m for x in p.pvis] == [0.0, 100.0, 200.0]
+    assert any(i.code == "PVI-DUPLICATE" for i in p.issues)
+
+
+def test_duplicate_station_different_elevation_is_error(write):
+    r_path = write("d.xml", lx("<PVI>0 100</PVI><PVI>100 102</PVI><PVI>100 103</PVI><PVI>200 101</PVI>"))
+    with pytest.raises(InputError, match="two PVIs at station 100.000"):
+        read(r_path)
+
+
+@pytest.mark.parametrize("content,match", [
+    ('<?xml version="1.0"?><!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;">]>'
+     '<LandXML><Alignments/></LandXML>', "DTD or entities"),
+    ('<?xml version="1.0"?><!DOCTYPE x SYSTEM "http://example.invalid/x.dtd"><LandXML/>', "DTD or entities"),
+    ("<LandXML><Alignments><Alignment", "not well-formed"),
+    ("<Other/>", "root element is <Other>"),
+    ("", "not well-formed"),
+])
+def test_hostile_xml_refused(write, content, match):
+    with pytest.raises(InputError, match=match):
+        landxml.read(write("h.xml", content))
+
+
+def test_bulk_outside_alignments_is_not_kept(write):
+    # 100 000 TIN faces before the alignment: held whole, ElementTree would need tens of MB;
+    # streamed, each face is dropped as it ends.
+    import tracemalloc
+
+    faces = "".join(f"<F>{i} {i + 1} {i + 2}</F>" for i in range(100000))
+    xml = lx("<PVI>0 100</PVI><PVI>100 101</PVI>").replace(
+        "<Alignments>", f"<Surfaces><Surface><Definition><Faces>{faces}</Faces></Definition></Surface></Surfaces><Alignments>")
+    path = write("big.xml", xml)
+    tracemalloc.start()
+    r = landxml.read(path)
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    assert len(r.profiles) == 1
+    assert peak < 5_000_000, peak

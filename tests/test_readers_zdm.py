@@ -1,0 +1,26 @@
+import pytest
+
+from alignment_check.errors import InputError
+from alignment_check.readers import read
+from alignment_check import segments
+
+
+def test_zdm_rows_and_radius(write):
+    text = "HINTCAD6.00_ZDM_SHUJU\n3\n0.000 100.000 0 0\n300.000 112.000 2000 0 0\n700.000 104.000 0\n"
+    r = read(write("a.zdm", text))
+    (p,) = r.profiles
+    g = segments.build(p)
+    assert [s.length_m for s in g.segments] == [300.0, 400.0]
+    assert g.curves[0].radius_m == 2000.0
+    assert g.curves[0].length_m == pytest.approx(120.0)  # 2000 × 6 %
+
+
+def test_zdm_count_mismatch_reported(write):
+    r = read(write("a.zdm", "HINTCAD5.83_ZDM_SHUJU\n5\n0 100 0\n100 101 0\n"))
+    assert any(i.code == "ZDM-COUNT" for i in r.issues)
+
+
+@pytest.mark.parametrize("text,match", [("hello\n", "HINTCAD"), ("HINTCAD5_ZDM_SHUJU\n2\n0 x 0\n1 2 0\n", "line 3")])
+def test_zdm_bad(write, text, match):
+    with pytest.raises(InputError, match=match):
+        read(write("b.zdm", text))
