@@ -68,7 +68,7 @@ def resolve_speed(prof: Profile, ruleset: Ruleset, options: Options) -> tuple[fl
     if prof.design_speed_kmh is not None:
         if ruleset.has_speed(prof.design_speed_kmh):
             return float(round(prof.design_speed_kmh)), "file", []
-        raise InputError(prof.source, f"design speed {prof.design_speed_kmh:g} km/h from the file is not in "
+        raise InputError(prof.source, f"design speed {prof.design_speed_kmh:.1f} km/h from the file is not in "
                          f"ruleset {ruleset.name!r} (it has {speeds} km/h): give --design-speed",
                          f"alignment {prof.alignment!r}")
     return float(ruleset.default_speed_kmh), "default", [Issue(

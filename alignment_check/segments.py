@@ -171,8 +171,10 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
     1. The elevation noise is estimated from second differences (robust: median absolute
        deviation), and a line tolerance ``eps`` set at four times it (at least 2 mm).
     2. Greedy maximal runs of points that a least-squares line fits within ``eps``.
-    3. A run is a tangent if it is at least ``min_tangent_m`` long and a parabola fitted to it
-       bows less than ``0.75·eps`` (a run inside a curve bows about 1.5·eps by construction).
+    3. A run may be a tangent if it has five points, is at least ``min_tangent_m`` long and a
+       parabola fitted to it bows less than ``0.75·eps`` (a run inside a curve bows about
+       1.5·eps by construction). The long ones are taken first; a shorter one is added only
+       where the tangents-and-curve model of a gap misses its points by more than 2·eps.
     4. Adjacent tangents whose grades differ by less than ``tol`` are one tangent.
     5. Each PVI is the intersection of adjacent tangent lines; the curve length is the
        least-squares fit of a symmetric parabola to the points between them.
@@ -185,43 +187,45 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
     sigma = 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0)
     eps = max(4.0 * sigma, 0.002)
     runs = _runs(x, z, eps)
-    tangents = []
+    candidates = []
     for i0, i1 in runs:
         xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
-        if xs[-1] - xs[0] < min_tangent_m:
+        if len(xs) < 5 or xs[-1] - xs[0] < min_tangent_m:
             continue
-        if len(xs) >= 4:
-            c = np.polyfit(xs - xs.mean(), zs, 2)
-            bow = abs(c[0]) * ((xs[-1] - xs[0]) / 2) ** 2
-            if bow > 0.75 * eps:
-                continue
-        tangents.append([i0, i1])
-    if not tangents:
+        c = np.polyfit(xs - xs.mean(), zs, 2)
+        bow = abs(c[0]) * ((xs[-1] - xs[0]) / 2) ** 2
+        if bow > 0.75 * eps:
+            continue
+        candidates.append((i0, i1))
+    if not candidates:
         issues.append(Issue("FIT-NO-TANGENT", "no straight stretch found in the points: kept as a polyline",
                             "", "warning"))
         return [PVI(float(x[i]), float(z[i])) for i in [r[0] for r in runs] + [n - 1]], issues
-    lines = [_line(x, z, a, b) for a, b in tangents]
-    merged = [tangents[0]]
-    merged_lines = [lines[0]]
-    for t, ln in zip(tangents[1:], lines[1:]):
-        if abs(ln[0] - merged_lines[-1][0]) < tol:
-            merged[-1] = [merged[-1][0], t[1]]
-            merged_lines[-1] = _line(x, z, merged[-1][0], merged[-1][1])
-        else:
-            merged.append(t)
-            merged_lines.append(ln)
+    # Coarse to fine: start from the long tangents; where the tangents-and-curve model of a gap
+    # misses its points by more than 2·eps, a tangent is missing there: add the longest
+    # candidate inside the gap and look again.
+    long_m = max(4 * min_tangent_m, 40.0)
+    chosen = [c for c in candidates if x[c[1]] - x[c[0]] >= long_m] or [max(candidates, key=lambda c: x[c[1]] - x[c[0]])]
+    while True:
+        chosen.sort()
+        merged, merged_lines = _merge_tangents(x, z, chosen, tol)
+        added = False
+        for k in range(len(merged) - 1):
+            a, b = merged[k], merged[k + 1]
+            inside = [c for c in candidates if c[0] >= a[1] and c[1] <= b[0] and c not in chosen]
+            if not inside:
+                continue
+            if _gap_residual(x, z, merged_lines[k], merged_lines[k + 1], a, b, tol) > 2 * eps:
+                chosen.append(max(inside, key=lambda c: x[c[1]] - x[c[0]]))
+                added = True
+        if not added:
+            break
     pvis = [PVI(float(x[0]), _at(merged_lines[0], x[0]))]
     for k in range(len(merged) - 1):
-        (ga, za, xa), (gb, zb, xb) = merged_lines[k], merged_lines[k + 1]
-        # intersection: za + ga (s - xa) = zb + gb (s - xb)
-        s = (zb - za + ga * xa - gb * xb) / (ga - gb)
-        lo, hi = x[merged[k][0]], x[merged[k + 1][1]]
-        if not (lo < s < hi):
-            s = 0.5 * (x[merged[k][1]] + x[merged[k + 1][0]])
-        zp = za + ga * (s - xa)
+        s, zp = _pvi_between(x, merged_lines[k], merged_lines[k + 1], merged[k], merged[k + 1])
         left = x[(merged[k][0] + merged[k][1]) // 2]
         right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
-        length = _fit_length(x, z, s, zp, ga, gb, left, right)
+        length = _fit_length(x, z, s, zp, merged_lines[k][0], merged_lines[k + 1][0], left, right)
         pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
                         f"fitted PVI {k + 1}"))
     pvis.append(PVI(float(x[-1]), _at(merged_lines[-1], x[-1])))
@@ -233,6 +237,54 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
     issues.append(Issue("FITTED", f"{n} points fitted as {len(merged)} tangents and {len(clean) - 2} vertical "
                         f"curves (line tolerance {1000 * eps:.1f} mm)", "", "info"))
     return clean, issues
+
+
+def _merge_tangents(x, z, chosen, tol):
+    merged = [list(chosen[0])]
+    lines = [_line(x, z, *chosen[0])]
+    for t in chosen[1:]:
+        ln = _line(x, z, *t)
+        if abs(ln[0] - lines[-1][0]) < tol:
+            merged[-1] = [merged[-1][0], t[1]]
+            lines[-1] = _line(x, z, merged[-1][0], merged[-1][1])
+        else:
+            merged.append(list(t))
+            lines.append(ln)
+    return merged, lines
+
+
+def _pvi_between(x, la, lb, a, b):
+    (ga, za, xa), (gb, zb, xb) = la, lb
+    if ga == gb:
+        s = 0.5 * (x[a[1]] + x[b[0]])
+    else:
+        # intersection: za + ga (s - xa) = zb + gb (s - xb)
+        s = (zb - za + ga * xa - gb * xb) / (ga - gb)
+        if not (x[a[0]] < s < x[b[1]]):
+            s = 0.5 * (x[a[1]] + x[b[0]])
+    return s, za + ga * (s - xa)
+
+
+def _gap_residual(x, z, la, lb, a, b, tol) -> float:
+    s, zp = _pvi_between(x, la, lb, a, b)
+    left, right = x[(a[0] + a[1]) // 2], x[(b[0] + b[1]) // 2]
+    length = _fit_length(x, z, s, zp, la[0], lb[0], left, right)
+    mask = (x >= x[a[1]]) & (x <= x[b[0]])
+    xs, zs = x[mask], z[mask]
+    if len(xs) == 0:
+        return 0.0
+    model = _parabola_model(xs, s, zp, la[0], lb[0], length)
+    return float(np.abs(zs - model).max())
+
+
+def _parabola_model(xs, s, zp, ga, gb, length):
+    tangent = np.where(xs < s, zp + ga * (xs - s), zp + gb * (xs - s))
+    if length <= 0:
+        return tangent
+    b = s - length / 2
+    d = np.clip(xs - b, 0.0, length)
+    inside = (xs > b) & (xs < s + length / 2)
+    return np.where(inside, zp + ga * (xs - s) + (gb - ga) * d * d / (2 * length), tangent)
 
 
 def _line(x, z, i0, i1):
@@ -302,21 +354,11 @@ def _fit_length(x, z, s, zp, ga, gb, left, right) -> float:
     xs, zs = x[mask], z[mask]
     if len(xs) < 3:
         return 0.0
-    dg = gb - ga
     lmax = 2 * min(s - left, right - s)
     if lmax <= 0:
         return 0.0
-    tangent = np.where(xs < s, zp + ga * (xs - s), zp + gb * (xs - s))
-
     def sse(length: float) -> float:
-        if length <= 0:
-            return float(((zs - tangent) ** 2).sum())
-        b = s - length / 2
-        d = np.clip(xs - b, 0.0, length)
-        inside = (xs > b) & (xs < s + length / 2)
-        curve = zp + ga * (xs - s) + dg * d * d / (2 * length)
-        model = np.where(inside, curve, tangent)
-        return float(((zs - model) ** 2).sum())
+        return float(((zs - _parabola_model(xs, s, zp, ga, gb, length)) ** 2).sum())
 
     # Golden-section search on [0, lmax]; sse is unimodal in L for a single curve.
     a, b = 0.0, lmax

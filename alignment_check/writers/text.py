@@ -29,8 +29,8 @@ def render(report: Report, verbose: bool = False) -> list[str]:
             if verbose:
                 lines.append(f"{where}: checked at {pr.design_speed_kmh:g} km/h ({pr.speed_source}), "
                              f"{len(pr.geometry.segments)} segments, steepest {pr.steepest_percent:.2f} %, "
-                             f"MLS/LSL pass at up to "
-                             f"{'%g km/h' % pr.max_passing_speed_kmh if pr.max_passing_speed_kmh else "none of the tabulated speeds"}")
+                             "MLS/LSL pass at up to "
+                             + (f"{pr.max_passing_speed_kmh:g} km/h" if pr.max_passing_speed_kmh else "none of the tabulated speeds"))
                 for i in pr.issues:
                     lines.append(f"{where}: {i.severity}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else ""))
             for f in pr.findings:

@@ -1,0 +1,92 @@
+"""Rulesets: the bundled values against the paper and the standard, and strict validation."""
+
+import pytest
+
+from alignment_check import ruleset
+from alignment_check.errors import ConfigError
+
+
+def test_scenic_is_table_3():
+    rs = ruleset.load("scenic")
+    assert rs.speeds_kmh == (60, 50, 40, 30)
+    assert rs.rules["MLS"].params["max_grade_percent"] == {"60": 7.8, "50": 8.4, "40": 9.7, "30": 10.2}
+    assert rs.rules["LSL"].params["max_length_m"] == {
+        "60": {"5": 955, "6": 720, "7": 512}, "50": {"6": 843, "7": 639, "8": 433},
+        "40": {"7": 825, "8": 573, "9": 427}, "30": {"7": 960, "8": 730, "9": 505, "10": 296}}
+    assert rs.rules["IVL"].params["ivl_kmh"] == 10
+    assert rs.rules["MVL"].params["mvl_fraction"] == 0.5
+    assert rs.vehicle == "jinlong-xmq6801g"
+
+
+def test_scenic_takes_min_len_from_jtg_with_60_for_50():
+    rs = ruleset.load("scenic")
+    assert rs.rules["MIN-LEN"].params["min_length_m"]["50"] == 150  # JTG's 60 km/h column
+    assert rs.rules["MIN-LEN"].params["min_length_m"]["40"] == 120
+    assert any("50 km/h uses the 60 km/h column" in n for n in rs.notes)
+
+
+def test_jtg_tables():
+    rs = ruleset.load("jtg")
+    assert rs.rules["MLS"].params["max_grade_percent"] == {"120": 3, "100": 4, "80": 5, "60": 6, "40": 7, "30": 8, "20": 9}
+    lsl = rs.rules["LSL"].params["max_length_m"]
+    assert lsl["100"]["3"] == 1000  # the paper's Table 1 misprints 100
+    assert lsl["30"] == {"4": 1100, "5": 900, "6": 700, "7": 500, "8": 300, "9": 200}
+    assert rs.rules["MIN-LEN"].params["min_length_m"] == {"120": 300, "100": 250, "80": 200, "60": 150, "40": 120, "30": 100, "20": 60}
+    assert rs.between_rows == "next-steeper"
+
+
+BASE = '''[ruleset]
+name = "t"
+title = "t"
+source = "t"
+speeds_kmh = [40]
+default_speed_kmh = 40
+default_speed_reason = "t"
+between_rows = "next-steeper"
+between_rows_reason = "t"
+grade_resolution_percent = 0.001
+
+[rules.MLS]
+severity = "error"
+clause = "c"
+source = "s"
+max_grade_percent = { "40" = 7 }
+'''
+
+
+@pytest.mark.parametrize("edit,match", [
+    (lambda t: t.replace('clause = "c"\n', ""), r"\[rules.MLS\]: missing key 'clause'"),
+    (lambda t: t + "colour = 1\n", r"\[rules.MLS\]: unknown key 'colour'"),
+    (lambda t: t.replace('{ "40" = 7 }', '{ "40" = "seven" }'), r"max_grade_percent.*must be"),
+    (lambda t: t.replace('{ "40" = 7 }', '{ "60" = 7 }'), r"no entry for 40 km/h"),
+    (lambda t: t.replace('severity = "error"', 'severity = "fatal"'), r"severity must be one of"),
+    (lambda t: t.replace("[rules.MLS]", "[rules.NOPE]"), r"\[rules.NOPE\]: unknown rule"),
+    (lambda t: t.replace('between_rows = "next-steeper"', 'between_rows = "nearest"'), "between_rows must be"),
+    (lambda t: t.replace("default_speed_kmh = 40", "default_speed_kmh = 50"), "not one of speeds_kmh"),
+    (lambda t: t.replace('name = "t"\n', ""), r"\[ruleset\]: missing key 'name'"),
+    (lambda t: t.replace("speeds_kmh = [40]", 'speeds_kmh = "40"'), "speeds_kmh"),
+    (lambda t: t + "\n[extra]\n", "unknown top-level"),
+    (lambda t: t.replace("= 0.001", "= 0.001\nwhatever = 1"), r"\[ruleset\]: unknown key 'whatever'"),
+    (lambda t: t.replace("[ruleset]", "[ruleset"), "not valid TOML"),
+])
+def test_strict_validation_names_file_rule_key(tmp_path, edit, match):
+    p = tmp_path / "bad.toml"
+    p.write_text(edit(BASE))
+    with pytest.raises(ConfigError, match=match) as exc:
+        ruleset.load(str(p))
+    assert str(p) in str(exc.value) or "not found" in str(exc.value)
+
+
+def test_valid_custom_ruleset_and_unknown_name(tmp_path):
+    p = tmp_path / "ok.toml"
+    p.write_text(BASE)
+    assert ruleset.load(str(p)).rules["MLS"].params["max_grade_percent"] == {"40": 7}
+    with pytest.raises(ConfigError, match="bundled: jtg, scenic"):
+        ruleset.load("nonesuch")
+
+
+def test_extends_loop(tmp_path):
+    a = tmp_path / "a.toml"
+    a.write_text(BASE.replace('[ruleset]\n', f'[ruleset]\nextends = "{tmp_path / "a.toml"}"\n'))
+    with pytest.raises(ConfigError, match="loops"):
+        ruleset.load(str(a))

@@ -1,0 +1,49 @@
+"""Every file in samples/ is an end-to-end test, with findings worked out by hand.
+
+The sample road (all three formats): grades 6.0 % ×400, 8.5 % ×550, −2.0 % ×300, 10.5 % ×350,
+3.0 % ×400, −7.5 % ×300, −4.0 % ×500 m.
+scenic, 40 km/h (MLS 9.7 %; LSL 7 % 825, 8 % 573, 9 % 427 m): 8.5 % × 550 m takes the 9 % row
+(next-steeper) → LSL; 10.5 % → MLS; 10.5 % × 350 m ≤ 427 m (last row); 7.5 % × 300 ≤ 573.
+jtg, 40 km/h (max 7 %; LSL 8 % row 300 m): MLS on 8.5, 10.5 and 7.5 %; LSL on 550 m and 350 m.
+"""
+
+import pytest
+
+from conftest import SAMPLES
+
+SCENIC = [("LSL", 400.0, 950.0), ("MLS", 1250.0, 1600.0)]
+JTG = [("LSL", 400.0, 950.0), ("MLS", 400.0, 950.0), ("LSL", 1250.0, 1600.0), ("MLS", 1250.0, 1600.0),
+       ("MLS", 2000.0, 2300.0)]
+FILES = ["huashan-scenic.xml", "scenic-pvi-gbk.csv", "scenic.zdm"]
+
+
+def test_every_sample_is_tested():
+    assert sorted(p.name for p in SAMPLES.iterdir() if p.suffix in (".xml", ".csv", ".zdm", ".dxf")) == sorted(FILES + DXF)
+
+
+DXF = []
+
+
+@pytest.mark.parametrize("name", FILES)
+@pytest.mark.parametrize("rs,expected", [("scenic", SCENIC), ("jtg", JTG)])
+def test_sample_findings(run_json, name, rs, expected):
+    code, rep, _ = run_json(SAMPLES / name, "--ruleset", rs)
+    assert code == 1
+    (f,) = rep["files"]
+    assert f["status"] == "ok"
+    (p,) = f["profiles"]
+    assert p["design_speed_kmh"] == 40
+    assert p["speed_source"] == ("file" if name.endswith(".xml") else "default")
+    got = sorted((x["code"], x["start_m"], x["end_m"]) for x in p["findings"] if x["code"] in ("MLS", "LSL"))
+    assert got == sorted(expected)
+    assert [s["grade_percent"] for s in p["segments"]] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0]
+    assert p["max_passing_speed_kmh"] is None
+
+
+def test_sample_curves_from_radii_and_lengths(run_json):
+    _, xml, _ = run_json(SAMPLES / "huashan-scenic.xml")
+    _, csv, _ = run_json(SAMPLES / "scenic-pvi-gbk.csv")
+    assert [c["length_m"] for c in xml["files"][0]["profiles"][0]["curves"]] == [80, 100, 120, 120, 100, 80]
+    # L = R·|Δg|: 4000 × 2.5 %, 1500 × 10.5 %, 1000 × 12.5 %, 1500 × 7.5 %, 1000 × 10.5 %, 2000 × 3.5 %
+    assert [c["length_m"] for c in csv["files"][0]["profiles"][0]["curves"]] == [100, 157.5, 125, 112.5, 105, 70]
+    assert [c["kind"] for c in csv["files"][0]["profiles"][0]["curves"]] == ["sag", "crest", "sag", "crest", "crest", "sag"]

@@ -1,0 +1,88 @@
+import numpy as np
+import pytest
+
+from alignment_check import segments
+from alignment_check.model import PVI, Profile
+
+
+def prof(*pvis, kind="pvi"):
+    return Profile("t", "A", "FG", tuple(pvis), kind=kind)
+
+
+def test_segments_run_pvi_to_pvi():
+    g = segments.build(prof(PVI(0, 100), PVI(600, 124, 45, 45), PVI(950, 110)))
+    assert [(s.start_m, s.end_m) for s in g.segments] == [(0, 600), (600, 950)]
+    assert g.segments[0].grade == pytest.approx(0.04)
+    assert g.segments[1].grade == pytest.approx(-0.04)
+    (c,) = g.curves
+    assert (c.start_m, c.end_m, c.kind) == (555, 645, "crest")
+    assert c.radius_m == pytest.approx(90 / 0.08)  # R = L / |Δg|
+
+
+def test_near_collinear_pvis_merge_and_are_reported():
+    g = segments.build(prof(PVI(0, 0), PVI(100, 5.0), PVI(200, 10.0004), PVI(300, 15.0), PVI(400, 10)))
+    assert [(s.start_m, s.end_m) for s in g.segments] == [(0, 300), (300, 400)]
+    assert sum(i.code == "PVI-MERGED" for i in g.issues) == 2
+
+
+def test_radius_only_gives_length():
+    g = segments.build(prof(PVI(0, 0), PVI(300, 12, radius_m=2000, curve_type="circular"), PVI(700, 4)))
+    assert g.curves[0].length_m == pytest.approx(2000 * 0.06)
+    assert g.curves[0].radius_m == 2000
+
+
+def _z(pieces, x):
+    for p in pieces:
+        if p.start_m - 1e-9 <= x <= p.end_m + 1e-9:
+            return p.elevation_at(x), p.grade_at(x)
+    raise AssertionError(x)
+
+
+@pytest.mark.parametrize("lin,lout", [(50, 50), (40, 80), (90, 20)])
+def test_grade_line_is_continuous_and_meets_tangents(lin, lout):
+    g = segments.build(prof(PVI(0, 0), PVI(400, 20, lin, lout, curve_type="unsymmetric"), PVI(900, 0)))
+    pcs = g.pieces
+    for a, b in zip(pcs, pcs[1:]):
+        assert a.end_m == pytest.approx(b.start_m)
+        assert a.elevation_at(a.end_m) == pytest.approx(b.elevation_at(b.start_m), abs=1e-9)
+        assert a.grade_at(a.end_m) == pytest.approx(b.grade_at(b.start_m), abs=1e-12)
+    assert _z(pcs, 400 - lin) == pytest.approx((20 - 0.05 * lin, 0.05))
+    assert _z(pcs, 400 + lout) == pytest.approx((20 - 0.04 * lout, -0.04))
+    # The unsymmetric curve's offset at the PVI: e = l1·l2·Δg / (2(l1 + l2)), by hand.
+    e = lin * lout * 0.09 / (2 * (lin + lout))
+    assert _z(pcs, 400)[0] == pytest.approx(20 - e)
+
+
+def test_overlapping_curves_reported_with_station_and_clipped():
+    g = segments.build(prof(PVI(0, 0), PVI(100, 5, 60, 60), PVI(180, 1, 50, 50), PVI(400, 10)))
+    (issue,) = [i for i in g.issues if i.code == "CURVE-OVERLAP"]
+    assert "K0+100.000" in issue.message and "K0+180.000" in issue.message and "30.000 m" in issue.message
+    assert all(p.end_m > p.start_m for p in g.pieces)
+
+
+def _sample(pvis, step, noise, seed=1):
+    g = segments.build(prof(*pvis))
+    x = np.arange(pvis[0].station_m, pvis[-1].station_m + 1e-9, step)
+    z = np.array([_z(g.pieces, xi)[0] for xi in x])
+    rng = np.random.default_rng(seed)
+    return x, z + rng.normal(0, noise, len(x)) if noise else z
+
+
+DESIGN = [PVI(0, 1200), PVI(400, 1224, 40, 40), PVI(950, 1270.75, 50, 50), PVI(1250, 1264.75, 60, 60),
+          PVI(1600, 1301.5, 60, 60), PVI(2000, 1313.5, 50, 50), PVI(2300, 1291, 40, 40), PVI(2800, 1271)]
+
+
+@pytest.mark.parametrize("step,noise", [(5.0, 0.0), (2.0, 0.0), (5.0, 0.01), (10.0, 0.005)])
+def test_dense_points_recover_tangents_and_curves(step, noise):
+    x, z = _sample(DESIGN, step, noise)
+    pts = tuple(PVI(float(a), float(b)) for a, b in zip(x, z))
+    g = segments.build(prof(*pts, kind="points"))
+    assert len(g.pvis) == len(DESIGN)
+    for got, want in zip(g.pvis[1:-1], DESIGN[1:-1]):
+        assert got.station_m == pytest.approx(want.station_m, abs=2.0)
+    truth = segments.build(prof(*DESIGN))
+    for got, want in zip(g.segments, truth.segments):
+        assert 100 * got.grade == pytest.approx(100 * want.grade, abs=0.05)
+    for got, want in zip(g.curves, truth.curves):
+        assert got.length_m == pytest.approx(want.length_m, abs=max(10.0, 0.25 * want.length_m))
+        assert got.kind == want.kind
