@@ -183,6 +183,18 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
     issues: list[Issue] = []
     if n < 3:
         return [PVI(float(a), float(b)) for a, b in zip(x, z)], issues
+    spacing = np.diff(x)
+    median = float(np.median(spacing))
+    if spacing.max() > 3 * median:
+        # Drawn lines mix long straight spans (two vertices) with finely sampled arcs: resample
+        # uniformly, so that tangents carry points the line fit can count.
+        step = min(max(median, 0.5), 5.0)
+        xr = np.arange(x[0], x[-1], step)
+        xr = np.append(xr, x[-1]) if x[-1] - xr[-1] > 1e-9 else xr
+        z = np.interp(xr, x, z)
+        x = xr
+        n = len(x)
+        issues.append(Issue("RESAMPLED", f"unevenly spaced points resampled every {step:.2f} m before fitting", "", "info"))
     d2 = z[2:] - 2 * z[1:-1] + z[:-2]
     sigma = 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0)
     eps = max(4.0 * sigma, 0.002)

@@ -21,7 +21,24 @@ def test_every_sample_is_tested():
     assert sorted(p.name for p in SAMPLES.iterdir() if p.suffix in (".xml", ".csv", ".zdm", ".dxf")) == sorted(FILES + DXF)
 
 
-DXF = []
+DXF = ["huashan-profile.dxf"]
+DXF_OPTIONS = ["--dxf-origin", "100,50", "--dxf-station0", "0", "--dxf-datum", "1180", "--dxf-hscale", "0.0005",
+               "--dxf-vscale", "0.005", "--design-speed", "40"]
+
+
+@pytest.mark.parametrize("rs,expected", [("scenic", SCENIC), ("jtg", JTG)])
+def test_dxf_sample_gives_the_landxml_findings(run_json, rs, expected):
+    """The same road drawn at 1:2000 / 1:200 in mm (scripts/make_dxf_sample.py), among a grid,
+    labels and a ground line: the fitted PVIs are within 2 m, the grades within 0.05 %."""
+    code, rep, _ = run_json(SAMPLES / "huashan-profile.dxf", "--ruleset", rs, *DXF_OPTIONS)
+    assert code == 1
+    (p,) = rep["files"][0]["profiles"]
+    grades = [s["grade_percent"] for s in p["segments"]]
+    assert grades == pytest.approx([6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0], abs=0.05)
+    got = sorted((x["code"], x["start_m"], x["end_m"]) for x in p["findings"] if x["code"] in ("MLS", "LSL"))
+    assert len(got) == len(expected)
+    for (c1, a1, b1), (c2, a2, b2) in zip(got, sorted(expected)):
+        assert c1 == c2 and a1 == pytest.approx(a2, abs=2.0) and b1 == pytest.approx(b2, abs=2.0)
 
 
 @pytest.mark.parametrize("name", FILES)
