@@ -33,6 +33,8 @@ def _check_parser() -> argparse.ArgumentParser:
     p.add_argument("--lang", choices=("zh", "en"), default="en", help="workbook headers (default en)")
     p.add_argument("--units", choices=("m", "ft", "usft"), help="length unit of CSV tables (they cannot say)")
     p.add_argument("--reconstruction", action="store_true", help="apply the +1 %% reconstruction allowance (JTG)")
+    p.add_argument("--road-class", type=int, choices=(1, 2, 3, 4), help="JTG road class (class-4 altitude "
+                   "limit; the average-grade rule applies to classes 2-4)")
     p.add_argument("--detail-sheets", type=int, default=50, metavar="N", help="speed sheets at most (default 50)")
     p.add_argument("--jobs", type=int, default=0, metavar="N", help="parallel processes (default: CPU count)")
     p.add_argument("--manifest", metavar="FILE", help="CSV with path, design speed, ruleset, alignment columns")
@@ -155,7 +157,7 @@ def cmd_check(argv: list[str]) -> int:
         name = args.vehicle or rs.vehicle
         vehicle = vehicles.load(name) if name else None
     opts = Options(design_speed_kmh=args.design_speed, alignment=args.alignment, vehicle=vehicle,
-                   simulate=not args.no_simulation, reconstruction=args.reconstruction,
+                   simulate=not args.no_simulation, reconstruction=args.reconstruction, road_class=args.road_class,
                    reader_options=_reader_options(args), verbose=args.verbose)
     files, skipped = collect(args.paths)
     manifest_rows = None

@@ -25,6 +25,7 @@ class Options:
     simulate: bool = True
     directions: tuple[str, ...] = ("forward", "reverse")
     reconstruction: bool = False
+    road_class: int | None = None
     reader_options: dict = field(default_factory=dict)
     verbose: bool = False
 
@@ -102,13 +103,13 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     if vehicle is not None and options.simulate and (wants_sim or options.vehicle is not None):
         traces = tuple(climb.simulate(geometry.pieces, vehicle, speed, d) for d in options.directions)
     ctx = Context(geometry, speed, ruleset.between_rows, ruleset.grade_resolution, traces,
-                  {"reconstruction": options.reconstruction})
+                  {"reconstruction": options.reconstruction, "road_class": options.road_class})
     findings = run_rules(ctx, ruleset)
     # The highest tabulated speed at which the profile has no MLS/LSL error.
     passing = None
     for s in sorted(ruleset.speeds_kmh, reverse=True):
         c = Context(geometry, float(s), ruleset.between_rows, ruleset.grade_resolution, (),
-                    {"reconstruction": options.reconstruction})
+                    {"reconstruction": options.reconstruction, "road_class": options.road_class})
         if not any(f.severity == "error" for f in run_rules(c, ruleset, ("MLS", "LSL"))):
             passing = float(s)
             break

@@ -72,6 +72,7 @@ class RuleConfig:
     code: str
     params: dict
     origin: str  # the file the rule's values came from (child or parent)
+    shared_keys: frozenset = frozenset()  # filled from another rule (refilled by a child ruleset)
 
 
 @dataclass(frozen=True)
@@ -146,7 +147,7 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
     rules: dict[str, RuleConfig] = {}
     if parent is not None:
         for code, rc in parent.rules.items():
-            rules[code] = RuleConfig(code, dict(rc.params), rc.origin)
+            rules[code] = RuleConfig(code, {k: v for k, v in rc.params.items() if k not in rc.shared_keys}, rc.origin)
     for code, table in rules_data.items():
         if code not in specs:
             raise ConfigError(f"{where}: [rules.{code}]: unknown rule (known: {', '.join(sorted(specs))})")
@@ -155,6 +156,11 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
         base = dict(rules[code].params) if code in rules else {}
         base.update(table)
         rules[code] = RuleConfig(code, base, where)
+    for code, rc in rules.items():
+        for key, source_rule in specs[code].shared.items():
+            if key not in rc.params and source_rule in rules and key in rules[source_rule].params:
+                rc.params[key] = rules[source_rule].params[key]
+                rules[code] = RuleConfig(code, rc.params, rc.origin, rc.shared_keys | {key})
     notes = []
     column_map = {int(k): int(v) for k, v in merged_head.get("inherited_speed_column", {}).items()}
     for code, rc in rules.items():
@@ -180,7 +186,7 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
                 if str(s) in table:
                     continue
                 src = column_map.get(s)
-                if src is not None and str(src) in table and rc.origin != where:
+                if src is not None and str(src) in table and key not in rules_data.get(code, {}):
                     table[str(s)] = table[str(src)]
                     notes.append(f"{code}.{key}: {s} km/h uses the {src} km/h column of {Path(rc.origin).stem}")
                     continue

@@ -45,6 +45,8 @@ class RuleSpec:
     summary: str
     optional: dict[str, str] = field(default_factory=dict)
     needs_simulation: bool = False
+    #: parameters taken from another rule of the same ruleset when the rule's table lacks them
+    shared: dict[str, str] = field(default_factory=dict)
 
 
 RULES: dict[str, RuleSpec] = {}
@@ -52,11 +54,11 @@ _FAMILIES = ("grade", "speed", "curves")
 
 
 def rule(code: str, params: dict[str, str], optional: dict[str, str] | None = None,
-         needs_simulation: bool = False):
+         needs_simulation: bool = False, shared: dict[str, str] | None = None):
     def register(func):
         doc = (func.__doc__ or "").strip().splitlines()
         RULES[code] = RuleSpec(code, func.__module__.rsplit(".", 1)[-1], params, func,
-                               doc[0] if doc else code, optional or {}, needs_simulation)
+                               doc[0] if doc else code, optional or {}, needs_simulation, shared or {})
         return func
     return register
 
