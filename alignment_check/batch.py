@@ -5,7 +5,6 @@ from __future__ import annotations
 import csv
 import os
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, replace
 
 from .errors import UsageError
@@ -113,6 +112,8 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
                 progress(i + 1, len(per_file), failed, started)
                 last = time.monotonic()
     else:
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
         with ProcessPoolExecutor(max_workers=min(jobs, len(per_file))) as pool:
             futures = {pool.submit(_one, f, rs, opts): i for i, (f, rs, opts) in enumerate(per_file)}
             try:

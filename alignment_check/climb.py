@@ -129,6 +129,56 @@ def speed_slope(speed_kmh: float, grade: float, elevation_m: float, v: Vehicle, 
     return _KMH * _KMH * a / speed_kmh  # Eq. (7) in distance: dV/ds = 3.6² a / V
 
 
+@dataclass(frozen=True)
+class Coefficients:
+    """The vehicle's force terms as coefficients, read off the equation functions above.
+
+    Each term is linear in its variable (R_r in V, R_a in C_h·V², R_g in i, F_t in 1/V), so
+    evaluating each equation once at 1 (and 0) gives them exactly; the integrator then needs no
+    function calls per step. ``slope`` is :func:`speed_slope` in this form (tested equal).
+    """
+
+    power_term: float      # F_t·V [N·km/h]        eq. (1)
+    traction_max_n: float  # F_max [N]             eq. (1)
+    air_term: float        # R_a / (C_h·V²)        eq. (2)
+    xi: float              # ξ [1/m]               eq. (2)
+    roll0_n: float         # R_r at V = 0 [N]      eq. (3)
+    roll1: float           # dR_r/dV [N per km/h]  eq. (3)
+    grade_term_n: float    # R_g / i [N]           eq. (4)
+    inv_mass: float        # 3.6²/(δ·M)            eqs. (6), (7)
+
+
+def coefficients(v: Vehicle) -> Coefficients:
+    r0 = rolling_resistance_n(0.0, v.mass_kg, v.cr, v.c1, v.c2, v.gravity_m_s2)
+    return Coefficients(
+        power_term=tractive_force_n(1.0, v.power_kw, v.eta),
+        traction_max_n=max_traction_n(v.drive_axle_mass_kg, v.mu, v.gravity_m_s2),
+        air_term=air_resistance_n(1.0, v.cd, v.frontal_area_m2, 1.0, v.air_divisor),
+        xi=v.xi,
+        roll0_n=r0,
+        roll1=rolling_resistance_n(1.0, v.mass_kg, v.cr, v.c1, v.c2, v.gravity_m_s2) - r0,
+        grade_term_n=grade_resistance_n(v.mass_kg, 1.0, v.gravity_m_s2),
+        inv_mass=_KMH * _KMH / (v.mass_factor * v.mass_kg),
+    )
+
+
+def _slope_fn(c: Coefficients, target_kmh: float):
+    pt, fmax, air, xi, r0, r1, gt, inv = (c.power_term, c.traction_max_n, c.air_term, c.xi, c.roll0_n, c.roll1,
+                                          c.grade_term_n, c.inv_mass)
+    hold = target_kmh - 1e-9
+
+    def slope(V: float, grade: float, elevation_m: float) -> float:
+        f = pt / V
+        if f > fmax:
+            f = fmax
+        a = f - (air * (1.0 - xi * elevation_m) * V * V + r0 + r1 * V + gt * grade)
+        if a >= 0.0 and V >= hold:
+            return 0.0
+        return inv * a / V
+
+    return slope
+
+
 # Dormand-Prince 5(4) coefficients (Dormand & Prince 1980).
 _C = (0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0)
 _A = ((), (1 / 5,), (3 / 40, 9 / 40), (44 / 45, -56 / 15, 32 / 9),
@@ -137,14 +187,15 @@ _A = ((), (1 / 5,), (3 / 40, 9 / 40), (44 / 45, -56 / 15, 32 / 9),
       (35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84))
 _B5 = (35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0.0)
 _B4 = (5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40)
+_E = tuple(b5 - b4 for b5, b4 in zip(_B5, _B4))  # error estimate weights
 
 
 @dataclass(frozen=True)
 class Settings:
     """Integrator settings: absolute speed tolerance per step [km/h], largest step [m]."""
 
-    atol_kmh: float = 1e-6
-    max_step_m: float = 20.0
+    atol_kmh: float = 1e-5
+    max_step_m: float = 50.0
     stall_kmh: float = 1.0
 
 
@@ -164,24 +215,35 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
     speeds = [float(speed_kmh)]
     V = float(speed_kmh)
     h = 1.0
+    slope = _slope_fn(coefficients(v), float(speed_kmh))
     for pc in order:
         x0, x1 = (pc.start_m, pc.end_m) if sign > 0 else (pc.end_m, pc.start_m)
         length = abs(x1 - x0)
 
-        def rhs(s, V, pc=pc, x0=x0):
-            x = x0 + sign * s
-            return speed_slope(max(V, 1e-6), sign * pc.grade_at(x), pc.elevation_at(x), v, speed_kmh)
+        g0, k, z0, d0 = pc.g0, pc.k_per_m, pc.z0_m, x0 - pc.start_m
 
+        def rhs(s, V, g0=g0, k=k, z0=z0, d0=d0):
+            d = d0 + sign * s  # distance from the piece's start, in stations
+            return slope(V if V > 1e-6 else 1e-6, sign * (g0 + k * d), z0 + g0 * d + 0.5 * k * d * d)
+
+        if V >= speed_kmh - 1e-9 and all(rhs(f * length, speed_kmh) == 0.0 for f in (0.0, 0.5, 1.0)):
+            # Held at the operating speed over the whole piece (the grade is linear along it,
+            # so holding at both ends and the middle holds throughout): nothing to integrate.
+            stations.append(x1)
+            speeds.append(V)
+            continue
         s = 0.0
         k1 = rhs(0.0, V)
         while s < length - 1e-9:
             h = min(h, settings.max_step_m, length - s)
             ks = [k1]
             for i in range(1, 7):
-                ks.append(rhs(s + _C[i] * h, V + h * sum(a * k for a, k in zip(_A[i], ks))))
-            V5 = V + h * sum(b * k for b, k in zip(_B5, ks))
-            V4 = V + h * sum(b * k for b, k in zip(_B4, ks))
-            err = abs(V5 - V4)
+                acc = 0.0
+                for a, kk in zip(_A[i], ks):
+                    acc += a * kk
+                ks.append(rhs(s + _C[i] * h, V + h * acc))
+            V5 = V + h * (_B5[0] * ks[0] + _B5[2] * ks[2] + _B5[3] * ks[3] + _B5[4] * ks[4] + _B5[5] * ks[5])
+            err = abs(h * sum(e * kk for e, kk in zip(_E, ks)))
             if err <= settings.atol_kmh or h < 1e-6:
                 s += h
                 V = min(V5, speed_kmh)

@@ -13,8 +13,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from .model import PVI, Geometry, GradeSegment, Issue, Piece, Profile, VerticalCurve
 from .stations import format_k
 
@@ -29,6 +27,8 @@ def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometr
     issues: list[Issue] = []
     pvis = list(profile.pvis)
     if profile.kind == "points":
+        import numpy as np
+
         pvis, fit_issues = fit_points(np.array([p.station_m for p in pvis]),
                                       np.array([p.elevation_m for p in pvis]), merge_tolerance)
         issues += fit_issues
@@ -179,6 +179,8 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
     5. Each PVI is the intersection of adjacent tangent lines; the curve length is the
        least-squares fit of a symmetric parabola to the points between them.
     """
+    import numpy as np  # only the dense-point fit needs numpy (start-up time)
+
     n = len(x)
     issues: list[Issue] = []
     if n < 3:
@@ -201,14 +203,9 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
     runs = _runs(x, z, eps)
     candidates = []
     for i0, i1 in runs:
-        xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
-        if len(xs) < 5 or xs[-1] - xs[0] < min_tangent_m:
-            continue
-        c = np.polyfit(xs - xs.mean(), zs, 2)
-        bow = abs(c[0]) * ((xs[-1] - xs[0]) / 2) ** 2
-        if bow > 0.75 * eps:
-            continue
-        candidates.append((i0, i1))
+        run = _straight(x, z, i0, i1, eps, min_tangent_m)
+        if run is not None:
+            candidates.append(run)
     if not candidates:
         issues.append(Issue("FIT-NO-TANGENT", "no straight stretch found in the points: kept as a polyline",
                             "", "warning"))
@@ -216,7 +213,7 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
     # Coarse to fine: start from the long tangents; where the tangents-and-curve model of a gap
     # misses its points by more than 2·eps, a tangent is missing there: add the longest
     # candidate inside the gap and look again.
-    long_m = max(4 * min_tangent_m, 40.0)
+    long_m = max(6 * min_tangent_m, 60.0)
     chosen = [c for c in candidates if x[c[1]] - x[c[0]] >= long_m] or [max(candidates, key=lambda c: x[c[1]] - x[c[0]])]
     while True:
         chosen.sort()
@@ -227,17 +224,38 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
             inside = [c for c in candidates if c[0] >= a[1] and c[1] <= b[0] and c not in chosen]
             if not inside:
                 continue
-            if _gap_residual(x, z, merged_lines[k], merged_lines[k + 1], a, b, tol) > 2 * eps:
-                chosen.append(max(inside, key=lambda c: x[c[1]] - x[c[0]]))
+            if _gap_residual(x, z, merged_lines[k], merged_lines[k + 1], a, b) > 2 * eps:
+                # the candidate that best explains the gap: the smaller worst residual either side
+                def worst(c):
+                    lc = _line(x, z, *c)
+                    return max(_gap_residual(x, z, merged_lines[k], lc, a, c), _gap_residual(x, z, lc, merged_lines[k + 1], c, b))
+                chosen.append(tuple(min(inside, key=worst)))
                 added = True
         if not added:
             break
+    def solve(lines):
+        out = []
+        for k in range(len(merged) - 1):
+            s, zp = _pvi_between(x, lines[k], lines[k + 1], merged[k], merged[k + 1])
+            left = x[(merged[k][0] + merged[k][1]) // 2]
+            right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
+            out.append((s, zp, _fit_length(x, z, s, zp, lines[k][0], lines[k + 1][0], left, right)))
+        return out
+
+    joints = solve(merged_lines)
+    # Refine twice: refit each tangent on the points between the curves found either side of
+    # it (a run reaches a little way into a curve and tilts the line), then solve again.
+    for _ in range(2):
+        lines = []
+        for k, (i0, i1) in enumerate(merged):
+            lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
+            hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
+            idx = np.nonzero((x >= lo) & (x <= hi))[0]
+            lines.append(_line(x, z, int(idx[0]), int(idx[-1])) if len(idx) >= 5 else merged_lines[k])
+        merged_lines = lines
+        joints = solve(merged_lines)
     pvis = [PVI(float(x[0]), _at(merged_lines[0], x[0]))]
-    for k in range(len(merged) - 1):
-        s, zp = _pvi_between(x, merged_lines[k], merged_lines[k + 1], merged[k], merged[k + 1])
-        left = x[(merged[k][0] + merged[k][1]) // 2]
-        right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
-        length = _fit_length(x, z, s, zp, merged_lines[k][0], merged_lines[k + 1][0], left, right)
+    for k, (s, zp, length) in enumerate(joints):
         pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
                         f"fitted PVI {k + 1}"))
     pvis.append(PVI(float(x[-1]), _at(merged_lines[-1], x[-1])))
@@ -249,6 +267,23 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
     issues.append(Issue("FITTED", f"{n} points fitted as {len(merged)} tangents and {len(clean) - 2} vertical "
                         f"curves (line tolerance {1000 * eps:.1f} mm)", "", "info"))
     return clean, issues
+
+
+def _straight(x, z, i0, i1, eps, min_tangent_m):
+    """The run (or the run less a quarter at one or both ends) if it is straight: at least five
+    points, ``min_tangent_m`` long, and a fitted parabola bowing less than 0.75·eps. A long
+    tangent often ends a little way into a gentle curve; trimming keeps it."""
+    import numpy as np
+
+    n = i1 - i0
+    for a, b in ((i0, i1), (i0 + n // 4, i1), (i0, i1 - n // 4), (i0 + n // 4, i1 - n // 4)):
+        xs, zs = x[a:b + 1], z[a:b + 1]
+        if len(xs) < 5 or xs[-1] - xs[0] < min_tangent_m:
+            continue
+        c = np.polyfit(xs - xs.mean(), zs, 2)
+        if abs(c[0]) * ((xs[-1] - xs[0]) / 2) ** 2 <= 0.75 * eps:
+            return (a, b)
+    return None
 
 
 def _merge_tangents(x, z, chosen, tol):
@@ -277,7 +312,9 @@ def _pvi_between(x, la, lb, a, b):
     return s, za + ga * (s - xa)
 
 
-def _gap_residual(x, z, la, lb, a, b, tol) -> float:
+def _gap_residual(x, z, la, lb, a, b) -> float:
+    import numpy as np
+
     s, zp = _pvi_between(x, la, lb, a, b)
     left, right = x[(a[0] + a[1]) // 2], x[(b[0] + b[1]) // 2]
     length = _fit_length(x, z, s, zp, la[0], lb[0], left, right)
@@ -290,6 +327,8 @@ def _gap_residual(x, z, la, lb, a, b, tol) -> float:
 
 
 def _parabola_model(xs, s, zp, ga, gb, length):
+    import numpy as np
+
     tangent = np.where(xs < s, zp + ga * (xs - s), zp + gb * (xs - s))
     if length <= 0:
         return tangent
@@ -300,6 +339,8 @@ def _parabola_model(xs, s, zp, ga, gb, length):
 
 
 def _line(x, z, i0, i1):
+    import numpy as np
+
     xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
     xm = float(xs.mean())
     g, c = np.polyfit(xs - xm, zs, 1)
@@ -312,6 +353,8 @@ def _at(line, s) -> float:
 
 
 def _max_residual(x, z, i0, i1) -> float:
+    import numpy as np
+
     xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
     xm = xs.mean()
     dx = xs - xm
@@ -361,6 +404,8 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
 
 
 def _fit_length(x, z, s, zp, ga, gb, left, right) -> float:
+    import numpy as np
+
     """Least-squares length of the symmetric parabola joining two tangents at PVI (s, zp)."""
     mask = (x >= left) & (x <= right)
     xs, zs = x[mask], z[mask]

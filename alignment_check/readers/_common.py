@@ -113,3 +113,16 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
                                 f"{b.station_m:.3f} m is steeper than 100 %: check units and columns",
                                 b.location, "warning"))
     return out, issues
+
+
+#: A table or drawn line whose points are closer than this (median) and carry no curves is a
+#: dense sampling of the grade line, not a list of PVIs.
+DENSE_SPACING_M = 25.0
+
+
+def looks_dense(pvis) -> bool:
+    """True for sampled points (fitted into tangents and curves), False for a PVI list."""
+    if len(pvis) <= 3 or any(p.curve_length_m or p.radius_m for p in pvis):
+        return False
+    spans = sorted(b.station_m - a.station_m for a, b in zip(pvis, pvis[1:]))
+    return spans[len(spans) // 2] < DENSE_SPACING_M

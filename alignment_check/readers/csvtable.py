@@ -18,7 +18,7 @@ import re
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation
 from ..stations import parse_station
-from ._common import UNIT_TO_M, clean_pvis, decode_text
+from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense
 
 ALIASES = {
     "station": ["station", "chainage", "sta", "pvi station", "pvi_station", "stationing", "kp",
@@ -163,7 +163,11 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
     pvis, more = clean_pvis(pvis, path, "table")
     issues.extend(more)
     alignment = name or os.path.splitext(os.path.basename(path))[0]
-    return ReadResult((Profile(source=path, alignment=alignment, name="design", pvis=tuple(pvis),
+    kind = "points" if looks_dense(pvis) else "pvi"
+    if kind == "points":
+        issues.append(Issue("DENSE-POINTS", f"{len(pvis)} closely spaced points with no curves: read as a sampled "
+                            "grade line and fitted into tangents and vertical curves", "", "info"))
+    return ReadResult((Profile(source=path, alignment=alignment, name="design", pvis=tuple(pvis), kind=kind,
                                station_equations=tuple(equations)),), tuple(issues))
 
 

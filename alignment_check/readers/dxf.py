@@ -25,6 +25,7 @@ import re
 
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult
+from ._common import looks_dense
 
 # $INSUNITS codes to metres (DXF reference, HEADER section).
 INSUNITS_M = {1: 0.0254, 2: 0.3048, 3: 1609.344, 4: 0.001, 5: 0.01, 6: 1.0, 7: 1000.0, 8: 2.54e-8, 9: 2.54e-5,
@@ -216,11 +217,9 @@ def _as_profile(path, layer, name, pts, issues) -> Profile:
     pts = [p for i, p in enumerate(pts) if i == 0 or p[0] > pts[i - 1][0] + 1e-6]
     if len(pts) < 2:
         raise InputError(path, f"the line on layer {layer!r} has fewer than two distinct stations", f"layer {layer}")
-    spans = sorted(b[0] - a[0] for a, b in zip(pts, pts[1:]))
-    dense = len(pts) > 3 and spans[len(spans) // 2] < 25.0
     pvis = tuple(PVI(float(s), float(z), location=f"layer {layer}, vertex {i + 1}") for i, (s, z) in enumerate(pts))
     return Profile(source=path, alignment=layer if name == "design" else f"{layer} {name}", name=name, pvis=pvis,
-                   kind="points" if dense else "pvi")
+                   kind="points" if looks_dense(pvis) else "pvi")
 
 
 def _centrelines(path, layer, pieces, station0, issues) -> list[Profile]:

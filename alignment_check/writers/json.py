@@ -8,4 +8,4 @@ from ..report import Report, to_dict
 
 
 def render(report: Report) -> str:
-    return json.dumps(to_dict(report), ensure_ascii=False, indent=1)
+    return json.dumps(to_dict(report), ensure_ascii=False)
