@@ -11,6 +11,7 @@ road grades differs from the arc by far less than a millimetre.
 
 from __future__ import annotations
 
+import bisect
 import math
 
 from .model import PVI, Geometry, GradeSegment, Issue, Piece, Profile, VerticalCurve
@@ -215,21 +216,31 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
     # candidate inside the gap and look again.
     long_m = max(6 * min_tangent_m, 60.0)
     chosen = [c for c in candidates if x[c[1]] - x[c[0]] >= long_m] or [max(candidates, key=lambda c: x[c[1]] - x[c[0]])]
+    memo: dict = {}
+    candidates.sort()
+    starts = [c[0] for c in candidates]
+
+    def gap(a, b):
+        """Worst miss [m] of the tangents-and-curve model between tangent runs a and b (cached)."""
+        key = (a[0], a[1], b[0], b[1])
+        if key not in memo:
+            memo[key] = _gap_residual(x, z, _line(x, z, *a), _line(x, z, *b), a, b)
+        return memo[key]
+
     while True:
         chosen.sort()
+        chosen_set = set(chosen)
         merged, merged_lines = _merge_tangents(x, z, chosen, tol)
         added = False
         for k in range(len(merged) - 1):
             a, b = merged[k], merged[k + 1]
-            inside = [c for c in candidates if c[0] >= a[1] and c[1] <= b[0] and c not in chosen]
+            lo_k = bisect.bisect_left(starts, a[1])
+            inside = [c for c in candidates[lo_k:bisect.bisect_right(starts, b[0])] if c[1] <= b[0] and c not in chosen_set]
             if not inside:
                 continue
-            if _gap_residual(x, z, merged_lines[k], merged_lines[k + 1], a, b) > 2 * eps:
+            if gap(a, b) > 2 * eps:
                 # the candidate that best explains the gap: the smaller worst residual either side
-                def worst(c):
-                    lc = _line(x, z, *c)
-                    return max(_gap_residual(x, z, merged_lines[k], lc, a, c), _gap_residual(x, z, lc, merged_lines[k + 1], c, b))
-                chosen.append(tuple(min(inside, key=worst)))
+                chosen.append(tuple(min(inside, key=lambda c: max(gap(a, c), gap(c, b)))))
                 added = True
         if not added:
             break
@@ -280,8 +291,7 @@ def _straight(x, z, i0, i1, eps, min_tangent_m):
         xs, zs = x[a:b + 1], z[a:b + 1]
         if len(xs) < 5 or xs[-1] - xs[0] < min_tangent_m:
             continue
-        c = np.polyfit(xs - xs.mean(), zs, 2)
-        if abs(c[0]) * ((xs[-1] - xs[0]) / 2) ** 2 <= 0.75 * eps:
+        if abs(_quadratic_coefficient(xs, zs)) * ((xs[-1] - xs[0]) / 2) ** 2 <= 0.75 * eps:
             return (a, b)
     return None
 
@@ -338,13 +348,30 @@ def _parabola_model(xs, s, zp, ga, gb, length):
     return np.where(inside, zp + ga * (xs - s) + (gb - ga) * d * d / (2 * length), tangent)
 
 
-def _line(x, z, i0, i1):
+def _quadratic_coefficient(xs, zs) -> float:
+    """c2 of the least-squares parabola z = c0 + c1·u + c2·u², u = x − mean(x) (normal equations)."""
     import numpy as np
 
+    u = xs - xs.mean()
+    u2 = u * u
+    n, s2, s3, s4 = len(u), u2.sum(), (u2 * u).sum(), (u2 * u2).sum()
+    t0, t1, t2 = zs.sum(), (u * zs).sum(), (u2 * zs).sum()
+    m = np.array([[n, 0.0, s2], [0.0, s2, s3], [s2, s3, s4]])
+    try:
+        return float(np.linalg.solve(m, np.array([t0, t1, t2]))[2])
+    except np.linalg.LinAlgError:
+        return 0.0
+
+
+def _line(x, z, i0, i1):
+    """Least-squares line of points i0..i1: (grade, elevation at the mean station, mean station)."""
     xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
     xm = float(xs.mean())
-    g, c = np.polyfit(xs - xm, zs, 1)
-    return float(g), float(c), xm
+    u = xs - xm
+    den = float(u @ u)
+    zm = float(zs.mean())
+    g = float(u @ (zs - zm)) / den if den > 0 else 0.0
+    return g, zm, xm
 
 
 def _at(line, s) -> float:
@@ -353,17 +380,9 @@ def _at(line, s) -> float:
 
 
 def _max_residual(x, z, i0, i1) -> float:
-    import numpy as np
-
-    xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
-    xm = xs.mean()
-    dx = xs - xm
-    den = float(dx @ dx)
-    if den == 0:
-        return 0.0
-    g = float(dx @ (zs - zs.mean())) / den
-    res = zs - zs.mean() - g * dx
-    return float(np.abs(res).max())
+    g, zm, xm = _line(x, z, i0, i1)
+    res = z[i0:i1 + 1] - zm - g * (x[i0:i1 + 1] - xm)
+    return float(abs(res).max())
 
 
 def _runs(x, z, eps) -> list[tuple[int, int]]:
@@ -404,9 +423,9 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
 
 
 def _fit_length(x, z, s, zp, ga, gb, left, right) -> float:
+    """Least-squares length of the symmetric parabola joining two tangents at PVI (s, zp)."""
     import numpy as np
 
-    """Least-squares length of the symmetric parabola joining two tangents at PVI (s, zp)."""
     mask = (x >= left) & (x <= right)
     xs, zs = x[mask], z[mask]
     if len(xs) < 3:
@@ -414,24 +433,23 @@ def _fit_length(x, z, s, zp, ga, gb, left, right) -> float:
     lmax = 2 * min(s - left, right - s)
     if lmax <= 0:
         return 0.0
-    def sse(length: float) -> float:
-        return float(((zs - _parabola_model(xs, s, zp, ga, gb, length)) ** 2).sum())
+    dz = zs - np.where(xs < s, zp + ga * (xs - s), zp + gb * (xs - s))  # misses of the bare tangents
+    u = np.abs(xs - s)
+    dg = gb - ga
 
-    # Golden-section search on [0, lmax]; sse is unimodal in L for a single curve.
-    a, b = 0.0, lmax
-    phi = (math.sqrt(5) - 1) / 2
-    c, d = b - phi * (b - a), a + phi * (b - a)
-    fc, fd = sse(c), sse(d)
-    for _ in range(60):
-        if fc < fd:
-            b, d, fd = d, c, fc
-            c = b - phi * (b - a)
-            fc = sse(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + phi * (b - a)
-            fd = sse(d)
-        if b - a < 0.01:
-            break
-    best = (a + b) / 2
-    return best if sse(best) < sse(0.0) else 0.0
+    def sse(lengths):
+        """Sum of squared misses for each candidate length (one array operation for all)."""
+        half = lengths[:, None] / 2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            off = np.where(u[None, :] < half, dg * (half - u[None, :]) ** 2 / (2 * lengths[:, None]), 0.0)
+        return ((dz[None, :] - off) ** 2).sum(axis=1)
+
+    # Grid search, then a finer grid around the best: two array evaluations, about 0.1 m.
+    grid = np.linspace(0.0, lmax, 65)
+    grid[0] = 1e-9
+    k = int(np.argmin(sse(grid)))
+    fine = np.linspace(grid[max(k - 1, 0)], grid[min(k + 1, 64)], 65)
+    f = sse(fine)
+    j = int(np.argmin(f))
+    best = float(fine[j])
+    return best if f[j] < sse(np.array([1e-9]))[0] and best > 1e-6 else 0.0

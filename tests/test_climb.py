@@ -181,3 +181,12 @@ def test_derive_matches_reference(veh, speed):
             assert d == pytest.approx(ref, rel=0.01)
             checked += 1
     assert checked >= 2
+
+
+@pytest.mark.parametrize("veh", [BUS, WULING])
+def test_coefficient_form_equals_the_equations(veh):
+    slope = climb._slope_fn(climb.coefficients(veh), 40.0)
+    for V in (5.0, 20.0, 39.0, 40.0, 55.0):
+        for g in (-0.08, 0.0, 0.05, 0.12, 0.3):
+            for h in (0.0, 1500.0, 4000.0):
+                assert slope(V, g, h) == pytest.approx(climb.speed_slope(V, g, h, veh, 40.0), rel=1e-12, abs=1e-15)

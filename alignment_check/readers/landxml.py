@@ -32,17 +32,23 @@ def _children(elem: Element, name: str) -> list[Element]:
 
 
 def _drop(parent: Element | None, elem: Element) -> None:
-    """Remove a finished element from its parent.
+    """Remove one finished element from its parent (inside an alignment: few children)."""
+    if parent is not None:
+        try:
+            parent.remove(elem)
+        except ValueError:
+            pass
 
-    The parser runs ahead of the events (it feeds in chunks), so later siblings may already
-    be attached: search from the end, where the element almost always is, by identity.
+
+def _drop_all(parent: Element | None) -> None:
+    """Unlink every child of an element outside the alignments.
+
+    The parser runs ahead of the events, so later siblings may already be attached; unlinking
+    them is safe: the tree builder keeps the elements it is still filling, and every element
+    we use reaches us through its own end event. This keeps memory flat at O(1) per element.
     """
-    if parent is None:
-        return
-    for k in range(len(parent) - 1, -1, -1):
-        if parent[k] is elem:
-            del parent[k]
-            return
+    if parent is not None:
+        del parent[:]
 
 
 def read(path: str, **options) -> ReadResult:
@@ -54,9 +60,13 @@ def read(path: str, **options) -> ReadResult:
     in_alignment = 0
     try:
         with open(path, "rb") as fh:
+            names: dict[str, str] = {}  # tag -> local name (tags repeat: compute each once)
             for event, elem in iterparse(fh, events=("start", "end"), forbid_dtd=True,
                                          forbid_entities=True, forbid_external=True):
-                name = _local(elem.tag)
+                tag = elem.tag
+                name = names.get(tag)
+                if name is None:
+                    name = names[tag] = _local(tag)
                 if event == "start":
                     if not stack and name != "LandXML":
                         raise InputError(path, f"root element is <{name}>, not <LandXML>")
@@ -65,22 +75,27 @@ def read(path: str, **options) -> ReadResult:
                         in_alignment += 1
                     continue
                 stack.pop()
+                if not in_alignment:
+                    # Outside the alignments nothing is kept but the units; unlink in batches
+                    # (see _drop_all), so a TIN of millions of faces never accumulates.
+                    if stack:
+                        parent = stack[-1]
+                        if name in ("Metric", "Imperial") and _local(parent.tag) == "Units":
+                            units = {"system": name, **elem.attrib}
+                        if len(parent) > 32 or name in ("Metric", "Imperial"):
+                            _drop_all(parent)
+                    continue
                 parent = stack[-1] if stack else None
                 if name == "Alignment":
                     in_alignment -= 1
                     raw_alignments.append(elem)
-                    _drop(parent, elem)
-                elif in_alignment:
-                    if name == "ProfSurf":
-                        # Keep only the fact that a ground line was there, not its points.
-                        ground = elem.get("name", "ground")
-                        elem.clear()
-                        elem.set("name", ground)
-                    elif name in _DROP_IN_ALIGNMENT:
-                        _drop(parent, elem)
-                else:
-                    if name in ("Metric", "Imperial") and parent is not None and _local(parent.tag) == "Units":
-                        units = {"system": name, **elem.attrib}
+                    _drop_all(parent)
+                elif name == "ProfSurf":
+                    # Keep only the fact that a ground line was there, not its points.
+                    ground = elem.get("name", "ground")
+                    elem.clear()
+                    elem.set("name", ground)
+                elif name in _DROP_IN_ALIGNMENT:
                     _drop(parent, elem)
     except InputError:
         raise
