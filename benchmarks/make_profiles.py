@@ -61,7 +61,7 @@ def points_csv(pvis, step=5.0, noise=0.01, seed=3) -> str:
 
 
 def tin(mb: float) -> str:
-    n = int(mb * 1e6 / 60)
+    n = int(mb * 1e6 / 35)  # about 35 bytes per point-and-face pair
     pts = "".join(f'<P id="{i}">{i % 1000 * 1.5:.3f} {i // 1000 * 1.5:.3f} {800 + i % 37 * 0.1:.3f}</P>\n' for i in range(n // 2))
     faces = "".join(f"<F>{i} {i + 1} {i + 1000}</F>\n" for i in range(n // 2))
     return f'<Surfaces><Surface name="EG"><Definition surfType="TIN"><Pnts>{pts}</Pnts><Faces>{faces}</Faces></Definition></Surface></Surfaces>'
