@@ -157,7 +157,7 @@ def cmd_check(argv: list[str]) -> int:
         name = args.vehicle or rs.vehicle
         vehicle = vehicles.load(name) if name else None
     opts = Options(design_speed_kmh=args.design_speed, alignment=args.alignment, vehicle=vehicle,
-                   simulate=not args.no_simulation, reconstruction=args.reconstruction, road_class=args.road_class,
+                   vehicle_requested=bool(args.vehicle), simulate=not args.no_simulation, reconstruction=args.reconstruction, road_class=args.road_class,
                    reader_options=_reader_options(args), verbose=args.verbose)
     files, skipped = collect(args.paths)
     manifest_rows = None
@@ -235,6 +235,7 @@ def cmd_simulate(argv: list[str]) -> int:
     dirs = ("forward", "reverse") if args.direction == "both" else (args.direction,)
     # The speed need not be tabulated for a simulation: the rules run only if it is.
     opts = Options(design_speed_kmh=args.speed, alignment=args.alignment, vehicle=vehicle, directions=dirs,
+                   vehicle_requested=True,
                    reader_options=_reader_options(args), verbose=args.verbose)
     _check_out(args.out, [args.path])
     report = run_batch([args.path], rs, opts, jobs=1, progress=None)

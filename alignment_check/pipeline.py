@@ -22,6 +22,7 @@ class Options:
     design_speed_kmh: float | None = None
     alignment: str | None = None
     vehicle: object = None               # vehicles.Vehicle or None
+    vehicle_requested: bool = False      # --vehicle given: run the speed rules even where disabled
     simulate: bool = True
     directions: tuple[str, ...] = ("forward", "reverse")
     reconstruction: bool = False
@@ -77,15 +78,16 @@ def resolve_speed(prof: Profile, ruleset: Ruleset, options: Options) -> tuple[fl
         f"is used ({ruleset.default_speed_reason})", "", "info")]
 
 
-def run_rules(ctx: Context, ruleset: Ruleset, codes: tuple[str, ...] | None = None):
+def run_rules(ctx: Context, ruleset: Ruleset, codes: tuple[str, ...] | None = None, speed_rules: bool = False):
+    """Every enabled rule; ``speed_rules`` also runs disabled simulation rules (``--vehicle``)."""
     load_all()
     findings = []
     for code, rc in ruleset.rules.items():
         if codes is not None and code not in codes:
             continue
-        if not rc.params.get("enabled", True):
-            continue
         spec = RULES[code]
+        if not rc.params.get("enabled", True) and not (speed_rules and spec.needs_simulation):
+            continue
         if spec.needs_simulation and not ctx.traces:
             continue
         findings.extend(spec.func(ctx, rc.params))
@@ -98,13 +100,17 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     issues = tuple(prof.issues) + tuple(speed_issues) + tuple(geometry.issues)
     traces = ()
     vehicle = options.vehicle
-    wants_sim = any(RULES[c].needs_simulation and rc.params.get("enabled", True)
-                    for c, rc in ruleset.rules.items())
-    if vehicle is not None and options.simulate and (wants_sim or options.vehicle is not None):
+    if vehicle is not None and options.simulate:
         traces = tuple(climb.simulate(geometry.pieces, vehicle, speed, d) for d in options.directions)
     ctx = Context(geometry, speed, ruleset.between_rows, ruleset.grade_resolution, traces,
                   {"reconstruction": options.reconstruction, "road_class": options.road_class})
-    findings = run_rules(ctx, ruleset)
+    codes = None
+    if not ruleset.has_speed(speed):
+        # Only `simulate` lets an untabulated speed through: the table rules cannot apply.
+        codes = tuple(c for c, spec in RULES.items() if spec.needs_simulation)
+        issues += (Issue("SPEED-NOT-TABULATED", f"{speed:g} km/h is not in ruleset {ruleset.name!r}: only the "
+                         "simulation rules (IVL, MVL) are applied", "", "info"),)
+    findings = run_rules(ctx, ruleset, codes, speed_rules=options.vehicle_requested)
     # The highest tabulated speed at which the profile has no MLS/LSL error.
     passing = None
     for s in sorted(ruleset.speeds_kmh, reverse=True):

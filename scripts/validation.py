@@ -87,8 +87,7 @@ def main(out=ROOT / "docs" / "validation.md"):
               "", f"That is {100 * (d / 365 - 1):+.0f} % against the chart's 365 m. AASHTO's curves come from a "
               "truck-performance model with its own rolling and air terms, read here off a printed chart; the",
               "truck's drag, frontal area and driveline efficiency are assumptions (see the vehicle file), and",
-              "a difference of this size is within what those assumptions move (a C_d·A 20 % higher alone",
-              "shortens the distance noticeably). The comparison shows the model has the right scale for a",
+              "a difference of this size is within what those assumptions can move. The comparison shows the model has the right scale for a",
               "heavy truck, not that its parameters are calibrated.", ""]
     out.write_text("\n".join(lines))
     print(f"wrote {out}")

@@ -170,3 +170,18 @@ def test_derive_json_and_ruleset_roundtrip(run, run_json, tmp_path):
     code, rep2, _ = run_json(SAMPLES / "scenic.zdm", "--ruleset", out, "--design-speed", "50")
     assert code in (0, 1)
     assert rep2["ruleset"]["name"] == "derived-jinlong-xmq6801g"
+
+
+def test_simulate_at_an_untabulated_speed_and_jtg_with_vehicle(run_json):
+    code, rep, _ = run_json("simulate", SAMPLES / "huashan-scenic.xml", "--vehicle", "wuling-wlq2110", "--speed", "45")
+    assert code == 0
+    p = rep["files"][0]["profiles"][0]
+    assert p["error"] is None and any(i["code"] == "SPEED-NOT-TABULATED" for i in p["issues"])
+    assert all(f["code"] in ("IVL", "MVL") for f in p["findings"])
+    # JTG names no vehicle: no simulation unless --vehicle, which also turns the speed rules on.
+    _, rep, _ = run_json(SAMPLES / "huashan-scenic.xml", "--ruleset", "jtg")
+    assert rep["files"][0]["profiles"][0]["simulations"] == []
+    _, rep, _ = run_json(SAMPLES / "huashan-scenic.xml", "--ruleset", "jtg", "--vehicle", "design-truck-120")
+    p = rep["files"][0]["profiles"][0]
+    assert {s["direction"] for s in p["simulations"]} == {"forward", "reverse"}
+    assert any(f["code"] in ("IVL", "MVL") for f in p["findings"])  # a heavy truck on 10.5 % loses speed
