@@ -34,11 +34,13 @@ class Options:
 def check_file(path: str, ruleset: Ruleset, options: Options) -> FileReport:
     try:
         result = readers.read(path, **options.reader_options)
+    except InputError as exc:
+        return FileReport(str(path), "failed", f"{exc.location}: {exc.reason}" if exc.location else exc.reason)
     except AlignCheckError as exc:
         return FileReport(str(path), "failed", str(exc))
     except Exception as exc:  # a reader bug must not stop a batch
         detail = traceback.format_exc() if options.verbose else f"{type(exc).__name__}: {exc}"
-        return FileReport(str(path), "failed", f"{path}: internal error while reading ({detail})")
+        return FileReport(str(path), "failed", f"internal error while reading ({detail})")
     profiles = list(result.profiles)
     issues = list(result.issues)
     if options.alignment is not None:
@@ -46,13 +48,16 @@ def check_file(path: str, ruleset: Ruleset, options: Options) -> FileReport:
                   f"{p.alignment}/{p.name}" == options.alignment]
         if not chosen:
             names = sorted({p.alignment for p in profiles})
-            return FileReport(str(path), "failed", f"{path}: no alignment named {options.alignment!r} "
+            return FileReport(str(path), "failed", f"no alignment named {options.alignment!r} "
                               f"(the file has: {', '.join(names)})", tuple(issues))
         profiles = chosen
     reports = []
     for prof in profiles:
         try:
             reports.append(check_profile(prof, ruleset, options))
+        except InputError as exc:
+            reports.append(ProfileReport(prof.alignment, prof.name, None, "", prof.issues, None, (),
+                                         error=exc.reason))
         except AlignCheckError as exc:
             reports.append(ProfileReport(prof.alignment, prof.name, None, "", prof.issues, None, (),
                                          error=str(exc)))

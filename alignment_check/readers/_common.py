@@ -35,6 +35,9 @@ UNIT_TO_M = {
 # Beyond these an elevation is not on this planet's roads (Dead Sea shore to above Everest);
 # flagged, not refused: datum-shifted drawings exist.
 ELEVATION_RANGE_M = (-500.0, 9000.0)
+# No road profile is longer than this; beyond it the units or the columns are wrong (and a
+# simulation over it would never end).
+MAX_PROFILE_LENGTH_M = 2_000_000.0
 
 
 def unit_factor(name: str, path: str, location: str) -> float:
@@ -64,6 +67,11 @@ def decode_text(data: bytes, path: str) -> tuple[str, list[Issue]]:
         data = data[3:]
     if b"\x00" in data[:4096]:
         raise InputError(path, "binary data (NUL bytes): not a text table")
+    head = data[:200].lstrip().lower()
+    if head.startswith(b"<?xml") or head.startswith(b"<landxml"):
+        raise InputError(path, "this is XML (LandXML?), not a text table: give it the .xml suffix")
+    if head.startswith(b"0\r\nsection") or head.startswith(b"0\nsection"):
+        raise InputError(path, "this is a DXF drawing, not a text table: give it the .dxf suffix")
     try:
         return data.decode("utf-8"), issues
     except UnicodeDecodeError:
@@ -106,6 +114,9 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
         out.append(p)
     if len(out) < 2:
         raise InputError(path, f"{len(out)} distinct point(s): a profile needs at least two", where)
+    if abs(out[0].station_m) > MAX_PROFILE_LENGTH_M or out[-1].station_m - out[0].station_m > MAX_PROFILE_LENGTH_M:
+        raise InputError(path, f"stations {out[0].station_m:.6g} to {out[-1].station_m:.6g} m: longer than any road "
+                         f"({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the units and columns", where)
     for a, b in zip(out, out[1:]):
         g = (b.elevation_m - a.elevation_m) / (b.station_m - a.station_m)
         if abs(g) > 1.0:

@@ -37,14 +37,18 @@ def _norm(h: str) -> str:
 
 
 def _split_rows(text: str, path: str) -> tuple[list[list[str]], str]:
-    lines = [ln for ln in text.splitlines()]
+    text = text.replace("\r\n", "\n").replace("\r", "\n")
+    lines = text.split("\n")
     sample = "\n".join(ln for ln in lines[:50] if ln.strip())
     if not sample:
         raise InputError(path, "empty table")
     for delim, name in ((",", "comma"), (";", "semicolon"), ("\t", "tab")):
         counts = [ln.count(delim) for ln in sample.splitlines()]
         if counts and min(counts[-min(len(counts), 5):]) >= 1:
-            rows = list(csv.reader(io.StringIO(text), delimiter=delim))
+            try:
+                rows = list(csv.reader(io.StringIO(text), delimiter=delim))
+            except csv.Error as exc:
+                raise InputError(path, f"not a readable {name}-separated table ({exc})") from None
             return [[c.strip() for c in r] for r in rows], name
     rows = []
     for ln in lines:

@@ -68,7 +68,8 @@ def read(path: str, dxf_mode: str = "auto", dxf_layer: str | None = None, dxf_or
         if e.dxftype() in _CURVES:
             by_layer.setdefault(e.dxf.layer, []).append(e)
     if not by_layer:
-        raise InputError(path, "no LINE, ARC, LWPOLYLINE or POLYLINE entity in model space")
+        raise InputError(path, "no LINE, ARC, LWPOLYLINE or POLYLINE entity in model space"
+                         + ("; the file ends without the EOF marker: truncated?" if not _has_eof(path) else ""))
     layer = _choose_layer(path, by_layer, dxf_layer)
     entities = by_layer[layer]
     pieces = [_points(e, unit) for e in entities]
@@ -92,6 +93,16 @@ def read(path: str, dxf_mode: str = "auto", dxf_layer: str | None = None, dxf_or
     else:
         raise InputError(path, f"dxf mode must be auto, profile or 3d, not {mode!r}")
     return ReadResult(tuple(profiles), tuple(issues))
+
+
+def _has_eof(path: str) -> bool:
+    try:
+        with open(path, "rb") as fh:
+            fh.seek(0, 2)
+            fh.seek(max(0, fh.tell() - 64))
+            return b"EOF" in fh.read()
+    except OSError:
+        return False
 
 
 def _where(entry) -> str:

@@ -107,6 +107,8 @@ def read(path: str, **options) -> ReadResult:
         raise InputError(path, f"not well-formed XML ({str(exc).split(':')[0]})", f"line {line}, column {col}") from None
     except OSError as exc:
         raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    except (LookupError, ValueError) as exc:  # expat: an unknown or unsupported declared encoding
+        raise InputError(path, f"cannot decode the XML ({str(exc)[:80]})") from None
     if not stack and not raw_alignments and not units:
         pass  # an empty LandXML document is reported below as having no alignment
 
@@ -129,7 +131,7 @@ def read(path: str, **options) -> ReadResult:
         raise InputError(path, "no <Alignment> in the file")
     if not profiles:
         if any(i.code == "PROFILE-ERROR" for i in issues):
-            raise InputError(path, "; ".join(i.message for i in issues if i.code == "PROFILE-ERROR"))
+            raise InputError(path, "; ".join(f"{i.location}: {i.message}" for i in issues if i.code == "PROFILE-ERROR"))
         raise InputError(path, "no design profile (<ProfAlign>) in any alignment")
     return ReadResult(tuple(profiles), tuple(issues))
 
@@ -169,7 +171,7 @@ def _alignment(al: Element, index: int, path: str, f: float, fz: float, imperial
             try:
                 pvis, pvi_issues = _prof_align(pa, path, pa_where, f, fz)
             except InputError as exc:
-                issues.append(Issue("PROFILE-ERROR", str(exc), pa_where, "error"))
+                issues.append(Issue("PROFILE-ERROR", exc.reason, exc.location or pa_where, "error"))
                 continue
             prof_issues = list(pvi_issues)
             if start_m is not None and pvis[0].station_m < start_m - 1e-3:

@@ -18,8 +18,8 @@ def render(report: Report, verbose: bool = False) -> list[str]:
         counts: dict[str, int] = {}
         for pr in fr.profiles:
             counts[pr.alignment] = counts.get(pr.alignment, 0) + 1
-        if verbose:
-            for i in fr.issues:
+        for i in fr.issues:
+            if verbose or i.severity != "info":
                 lines.append(f"{fr.path}: {i.severity}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else ""))
         for pr in fr.profiles:
             where = _where(fr, pr, counts[pr.alignment] > 1)
@@ -31,7 +31,8 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                              f"{len(pr.geometry.segments)} segments, steepest {pr.steepest_percent:.2f} %, "
                              "MLS/LSL pass at up to "
                              + (f"{pr.max_passing_speed_kmh:g} km/h" if pr.max_passing_speed_kmh else "none of the tabulated speeds"))
-                for i in pr.issues:
+            for i in pr.issues:
+                if verbose or i.severity != "info":
                     lines.append(f"{where}: {i.severity}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else ""))
             for f in pr.findings:
                 unit = " %" if f.unit == "%" else f" {f.unit}"

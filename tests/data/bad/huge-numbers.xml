@@ -1,0 +1,2 @@
+<?xml version="1.0"?>
+<LandXML xmlns="http://www.landxml.org/schema/LandXML-1.2" version="1.2"><Units><Metric linearUnit="meter"/></Units><Alignments><Alignment name="A" staStart="0" length="1000"><Profile><ProfAlign name="FG"><PVI>0 100</PVI><PVI>1e300 101</PVI></ProfAlign></Profile></Alignment></Alignments></LandXML>
