@@ -22,7 +22,7 @@ def _check_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="aligncheck", description="Check the vertical alignment of road designs "
                                 "(LandXML, CSV, DXF, .zdm) against JTG D20-2017 or the scenic-road ruleset. "
                                 "Other commands: aligncheck simulate|derive|rulesets|vehicles|rules --help")
-    p.add_argument("paths", nargs="+", metavar="PATH", help="files or folders (walked for .xml .csv .dxf .zdm)")
+    p.add_argument("paths", nargs="*", metavar="PATH", help="files or folders (walked for .xml .csv .dxf .zdm)")
     p.add_argument("--ruleset", default="scenic", help="scenic, jtg or a ruleset .toml file (default scenic)")
     p.add_argument("--design-speed", type=float, metavar="KMH", help="design (JTG) or operating (scenic) speed")
     p.add_argument("--vehicle", metavar="NAME|FILE", help="vehicle to simulate (default: the ruleset's, if any)")
@@ -159,6 +159,8 @@ def cmd_check(argv: list[str]) -> int:
     opts = Options(design_speed_kmh=args.design_speed, alignment=args.alignment, vehicle=vehicle,
                    vehicle_requested=bool(args.vehicle), simulate=not args.no_simulation, reconstruction=args.reconstruction, road_class=args.road_class,
                    reader_options=_reader_options(args), verbose=args.verbose)
+    if not args.paths and not args.manifest:
+        raise UsageError("give at least one PATH or --manifest FILE (aligncheck --help)")
     files, skipped = collect(args.paths)
     manifest_rows = None
     if args.manifest:

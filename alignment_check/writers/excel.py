@@ -37,6 +37,19 @@ SHEETS = {"summary": ("汇总", "Summary"), "findings": ("问题清单", "Findin
 RED, AMBER, GREEN, GREY = "FFC7CE", "FFEB9C", "C6EFCE", "D9D9D9"
 
 
+#: Samples per direction on a speed sheet: enough for a chart; the JSON keeps every sample.
+CHART_POINTS = 400
+
+
+def _decimate(xs, vs, n):
+    """At most about ``n`` samples, always keeping the first, the last and the slowest."""
+    if len(xs) <= n:
+        return list(zip(xs, vs))
+    step = len(xs) / n
+    keep = {int(k * step) for k in range(n)} | {0, len(xs) - 1, vs.index(min(vs))}
+    return [(xs[i], vs[i]) for i in sorted(keep)]
+
+
 def _t(key: str, lang: str, table=HEAD) -> str:
     zh, en = table[key]
     return zh if lang == "zh" else en
@@ -46,6 +59,7 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     """Write the workbook atomically: a temporary file beside the target, then a rename."""
     from openpyxl import Workbook
     from openpyxl.chart import Reference, ScatterChart, Series
+    from openpyxl.formatting.rule import FormulaRule
     from openpyxl.styles import Alignment, Font, PatternFill
     from openpyxl.utils import get_column_letter
 
@@ -72,14 +86,26 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
             cell.font = bold
             cell.fill = fills["head"]
             cell.alignment = Alignment(wrap_text=True, vertical="top")
+        texts_like_formulas = []
         for r, row in enumerate(rows, start=2):
-            for c, (k, v) in enumerate(zip(keys, row), start=1):
-                put(ws, r, c, v, formats.get(k))
-            if status_col is not None:
-                st = row[status_col]
-                if st in fills:
-                    for c in range(1, len(keys) + 1):
-                        ws.cell(row=r, column=c).fill = fills[st]
+            ws.append(row)
+            for c, v in enumerate(row, start=1):
+                if isinstance(v, str) and v.startswith("="):
+                    texts_like_formulas.append((r, c))
+        # ws.append parses a string starting with "=" as a formula: make each such cell text.
+        for r, c in texts_like_formulas:
+            ws.cell(row=r, column=c).data_type = "s"
+        for c, k in enumerate(keys, start=1):
+            fmt = formats.get(k)
+            if fmt and rows:
+                for (cell,) in ws.iter_rows(min_row=2, min_col=c, max_col=c):
+                    cell.number_format = fmt
+        if status_col is not None and rows:
+            # Conditional fills on the whole row, keyed on the status/severity column.
+            col = get_column_letter(status_col + 1)
+            span = f"A2:{get_column_letter(len(keys))}{len(rows) + 1}"
+            for value, key in (("error", "error"), ("failed", "failed"), ("warning", "warning"), ("pass", "pass")):
+                ws.conditional_formatting.add(span, FormulaRule(formula=[f'${col}2="{value}"'], fill=fills[key]))
         ws.freeze_panes = "A2"
         if rows:
             ws.auto_filter.ref = f"A1:{get_column_letter(len(keys))}{len(rows) + 1}"
@@ -198,10 +224,13 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
             put(ws, 2, c, _t(k, lang)).font = bold
         fwd = next((t for t in pr.traces if t.direction == "forward"), None)
         rev = next((t for t in pr.traces if t.direction == "reverse"), None)
+        series_len = {}
         for col, t in ((1, fwd), (3, rev)):
             if t is None:
                 continue
-            for r, (x, v) in enumerate(zip(t.station_m, t.speed_kmh), start=3):
+            pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS)
+            series_len[col] = len(pts)
+            for r, (x, v) in enumerate(pts, start=3):
                 put(ws, r, col, round(x, 2))
                 put(ws, r, col + 1, round(v, 3))
         g = pr.geometry
@@ -234,8 +263,8 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         for col, t, label in ((1, fwd, _t("fwd", lang)), (3, rev, _t("rev", lang))):
             if t is None:
                 continue
-            xs = Reference(ws, min_col=col, min_row=3, max_row=2 + len(t.station_m))
-            ys = Reference(ws, min_col=col + 1, min_row=3, max_row=2 + len(t.station_m))
+            xs = Reference(ws, min_col=col, min_row=3, max_row=2 + series_len[col])
+            ys = Reference(ws, min_col=col + 1, min_row=3, max_row=2 + series_len[col])
             s = Series(ys, xs, title=label)
             s.marker.symbol = "none"
             chart.series.append(s)

@@ -1,0 +1,68 @@
+"""Batches: nested folders, manifests, parallel runs in a stable order, one workbook."""
+
+import shutil
+
+import pytest
+
+from conftest import CORPUS, SAMPLES
+
+
+@pytest.fixture
+def submissions(tmp_path):
+    root = tmp_path / "subs"
+    (root / "institute-a" / "road1").mkdir(parents=True)
+    (root / "institute-b").mkdir()
+    shutil.copy(SAMPLES / "huashan-scenic.xml", root / "institute-a" / "road1" / "a.xml")
+    shutil.copy(SAMPLES / "scenic-pvi-gbk.csv", root / "institute-a" / "b.csv")
+    shutil.copy(SAMPLES / "scenic.zdm", root / "institute-b" / "c.ZDM")
+    (root / "institute-b" / "broken.xml").write_text("<LandXML><Alignments>")
+    (root / "institute-b" / "readme.txt").write_text("cover letter")
+    return root
+
+
+def test_folder_batch_parallel_stable_order(run_json, submissions):
+    code1, rep1, err = run_json(submissions, "--jobs", "2")
+    code2, rep2, _ = run_json(submissions, "--jobs", "1")
+    assert code1 == code2 == 2
+    assert [f["path"] for f in rep1["files"]] == [f["path"] for f in rep2["files"]]
+    assert [f["path"].rsplit("/", 1)[-1] for f in rep1["files"]] == ["b.csv", "a.xml", "broken.xml", "c.ZDM"]
+    assert rep1["summary"] == rep2["summary"]
+    assert rep1["summary"]["skipped"] == 1 and rep1["summary"]["failed"] == 1 and rep1["summary"]["profiles"] == 3
+    assert "aligncheck: 4 file(s), 3 profile(s), 1 failed" in err
+
+
+def test_manifest_speeds_rulesets_alignments(run_json, submissions):
+    m = submissions / "manifest.csv"
+    m.write_text("path,design speed,ruleset,alignment\n"
+                 "institute-a/road1/a.xml,30,scenic,Scenic-A\n"
+                 "institute-a/b.csv,40,jtg,\n"
+                 "institute-b/c.ZDM,,,\n")
+    code, rep, _ = run_json("--manifest", m)
+    files = rep["files"]
+    assert [f["profiles"][0]["design_speed_kmh"] for f in files] == [30, 40, 40]
+    # jtg for b.csv: MLS at 7 %, so three MLS findings; scenic at 30 km/h for a.xml: MLS 10.2 % → one
+    assert sum(x["code"] == "MLS" for x in files[1]["profiles"][0]["findings"]) == 3
+    assert sum(x["code"] == "MLS" for x in files[0]["profiles"][0]["findings"]) == 1
+
+
+def test_manifest_path_escape_refused(run, submissions):
+    m = submissions / "manifest.csv"
+    m.write_text("path\n../../etc/passwd\n")
+    code, _, err = run("--manifest", m)
+    assert code == 2 and "leaves the manifest's folder" in err
+
+
+def test_batch_workbook_links_and_detail_limit(run, submissions, tmp_path):
+    from openpyxl import load_workbook
+
+    out = tmp_path / "review.xlsx"
+    run(submissions, "--out", out, "--detail-sheets", "1")
+    wb = load_workbook(out)
+    s = wb["Summary"]
+    details = [s.cell(row=r, column=15).value for r in range(2, s.max_row + 1)]
+    assert details[:3] == ["Speed 1", "not written (limit 1)", "not written (limit 1)"]
+    assert s.cell(row=2, column=15).hyperlink.location == "'Speed 1'!A1" or "Speed 1" in s.cell(row=2, column=15).hyperlink.target
+    assert [ws for ws in wb.sheetnames if ws.startswith("Speed")] == ["Speed 1"]
+    failed = wb["Failed files"]
+    assert failed["A2"].value.endswith("broken.xml") and "not well-formed" in failed["B2"].value
+    assert s.page_setup.orientation == "landscape" and s.print_title_rows == "$1:$1"
