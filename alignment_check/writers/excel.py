@@ -282,13 +282,21 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         s.marker.symbol = "none"
         elev_chart.series.append(s)
         elev_chart.y_axis.axId = 200
-        elev_chart.y_axis.title = "m"
+        elev_chart.y_axis.title = _t("elevation", lang)
         elev_chart.y_axis.crosses = "max"
+        elev_chart.x_axis.delete = True  # shares the speed chart's station axis
         chart.x_axis.scaling.min = float(g.start_m)
         chart.x_axis.scaling.max = float(g.end_m)
         chart += elev_chart
+        for col in range(1, 12):
+            ws.column_dimensions[get_column_letter(col)].width = 13
         ws.add_chart(chart, "M3")
         ws.freeze_panes = "A3"
+        ws.page_setup.orientation = "landscape"
+        ws.page_setup.fitToWidth = 1
+        ws.page_setup.fitToHeight = 0
+        ws.sheet_properties.pageSetUpPr.fitToPage = True
+        ws.print_title_rows = "2:2"
 
     directory = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=".aligncheck-", suffix=".xlsx", dir=directory)
