@@ -144,3 +144,27 @@ def test_damaged_dxf_never_crashes(tmp_path):
     junk.write_bytes(b"\x00\x01garbage" * 100)
     with pytest.raises(InputError):
         readers.read(junk)
+
+
+def test_railway_like_centreline_gentle_grades_large_curves(tmp_path):
+    """A railway-like 3D centreline: ±1.2 % grades, R = 15 000 m curves, a vertex every 20 m,
+    curving in plan, in a block and in two pieces that meet."""
+    from alignment_check.model import PVI
+
+    from dxfdraw import centreline_points
+
+    design = [PVI(0, 50), PVI(900, 60.8, 165, 165), PVI(2000, 47.6, 180, 180), PVI(2800, 52.4)]
+    pts = centreline_points(20.0, design)
+    doc = ezdxf.new()
+    blk = doc.blocks.new("RAIL")
+    blk.add_polyline3d(pts[:70], dxfattribs={"layer": "轨道中心线"})
+    blk.add_polyline3d(pts[69:], dxfattribs={"layer": "轨道中心线"})
+    doc.modelspace().add_blockref("RAIL", (5000.0, 0.0, 0.0))
+    path = tmp_path / "rail.dxf"
+    doc.saveas(path)
+    (p,) = readers.read(path).profiles
+    g = segments.build(p)
+    truth = geometry(design)
+    assert [round(100 * s.grade, 2) for s in g.segments] == pytest.approx([100 * s.grade for s in truth.segments], abs=0.05)
+    for got, want in zip(g.pvis[1:-1], truth.pvis[1:-1]):
+        assert got.station_m == pytest.approx(want.station_m, abs=2.0)

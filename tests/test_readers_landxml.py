@@ -142,3 +142,21 @@ def test_bulk_outside_alignments_is_not_kept(write):
     tracemalloc.stop()
     assert len(r.profiles) == 1
     assert peak < 5_000_000, peak
+
+
+def test_us_survey_feet_with_ground_decoy_findings(run_json, write):
+    """A profile in US survey feet whose metric values are round: grades 4 %, 8.5 % × 500 m,
+    −3 %; the ground line (ProfSurf) climbs at 20 % and must not be checked."""
+    k = 3937 / 1200  # feet per metre
+    design = [(0, 100), (600, 124), (1100, 166.5), (1500, 154.5)]
+    pvis = "".join(f"<PVI>{s * k!r} {z * k!r}</PVI>" for s, z in design)
+    ground = f'<ProfSurf name="EG"><PntList2D>0 {100 * k} {500 * k} {200 * k} {1500 * k} {300 * k}</PntList2D></ProfSurf>'
+    xml = lx(pvis, '<Units><Imperial linearUnit="USSurveyFoot"/></Units>').replace("<Profile>", "<Profile>" + ground)
+    path = write("usft.xml", xml)
+    (p,) = read(path).profiles
+    assert [round(x.station_m, 6) for x in p.pvis] == [0, 600, 1100, 1500]
+    for rs, expected in (("scenic", [("LSL", 600, 1100)]), ("jtg", [("LSL", 600, 1100), ("MLS", 600, 1100)])):
+        code, rep, _ = run_json(path, "--ruleset", rs, "--design-speed", "40")
+        got = sorted((f["code"], round(f["start_m"]), round(f["end_m"])) for f in rep["files"][0]["profiles"][0]["findings"]
+                     if f["code"] in ("MLS", "LSL"))
+        assert got == sorted(expected), rs

@@ -224,13 +224,13 @@ def _profile_drawing(path, layer, pieces, unit, origin, station0, datum, hscale,
     return _as_profile(path, layer, "design", [(s, z) for s, z in pts], issues)
 
 
-def _as_profile(path, layer, name, pts, issues) -> Profile:
+def _as_profile(path, layer, name, pts, issues, sampled: bool = False) -> Profile:
     pts = [p for i, p in enumerate(pts) if i == 0 or p[0] > pts[i - 1][0] + 1e-6]
     if len(pts) < 2:
         raise InputError(path, f"the line on layer {layer!r} has fewer than two distinct stations", f"layer {layer}")
     pvis = tuple(PVI(float(s), float(z), location=f"layer {layer}, vertex {i + 1}") for i, (s, z) in enumerate(pts))
     return Profile(source=path, alignment=layer if name == "design" else f"{layer} {name}", name=name, pvis=pvis,
-                   kind="points" if looks_dense(pvis) else "pvi")
+                   kind="points" if (sampled and len(pvis) > 3) or looks_dense(pvis) else "pvi")
 
 
 def _centrelines(path, layer, pieces, station0, issues) -> list[Profile]:
@@ -270,5 +270,7 @@ def _centrelines(path, layer, pieces, station0, issues) -> list[Profile]:
         for a, b in zip(c, c[1:]):
             s += math.hypot(b[0] - a[0], b[1] - a[1])
             pts.append((s, b[2]))
-        out.append(_as_profile(path, layer, "centreline" if len(chains) == 1 else f"piece {k}", pts, issues))
+        # A centreline's vertices sample the road (plan curves too), never its PVIs: always fitted.
+        out.append(_as_profile(path, layer, "centreline" if len(chains) == 1 else f"piece {k}", pts, issues,
+                               sampled=True))
     return out
