@@ -194,7 +194,7 @@ _E = tuple(b5 - b4 for b5, b4 in zip(_B5, _B4))  # error estimate weights
 class Settings:
     """Integrator settings: absolute speed tolerance per step [km/h], largest step [m]."""
 
-    atol_kmh: float = 1e-5
+    atol_kmh: float = 1e-4
     max_step_m: float = 50.0
     stall_kmh: float = 1.0
 
