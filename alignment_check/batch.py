@@ -75,8 +75,20 @@ def read_manifest(path: str) -> list[ManifestRow]:
     return out
 
 
-def _one(path: str, ruleset: Ruleset, options: Options) -> FileReport:
-    return check_file(path, ruleset, options)
+_CONFIGS: dict = {}  # in a worker: configuration key -> (ruleset, options), sent once
+
+
+def _init_worker(configs: dict) -> None:
+    _CONFIGS.update(configs)
+
+
+def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport]]:
+    """Check a chunk of files in a worker; each file's config is looked up, not re-sent."""
+    out = []
+    for i, path, key in chunk:
+        rs, opts = _CONFIGS[key]
+        out.append((i, check_file(path, rs, opts)))
+    return out
 
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
@@ -106,7 +118,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     last = 0.0
     if jobs <= 1 or len(per_file) <= 1:
         for i, (f, rs, opts) in enumerate(per_file):
-            results[i] = _one(f, rs, opts)
+            results[i] = check_file(f, rs, opts)
             failed += results[i].status == "failed"
             if progress and len(per_file) > 1 and (time.monotonic() - last > 2 or i == len(per_file) - 1):
                 progress(i + 1, len(per_file), failed, started)
@@ -114,17 +126,33 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     else:
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
-        with ProcessPoolExecutor(max_workers=min(jobs, len(per_file))) as pool:
-            futures = {pool.submit(_one, f, rs, opts): i for i, (f, rs, opts) in enumerate(per_file)}
+        # The rulesets and options go to each worker once; tasks carry a key. Files go in
+        # chunks: one inter-process round trip per chunk, not per file.
+        keys: dict[int, int] = {}
+        configs: dict[int, tuple] = {}
+        tasks = []
+        for i, (f, rs, opts) in enumerate(per_file):
+            k = keys.setdefault(id(rs) * 31 + id(opts), len(keys))
+            configs[k] = (rs, opts)
+            tasks.append((i, f, k))
+        workers = min(jobs, len(per_file))
+        size = max(1, min(16, len(tasks) // (workers * 4)))
+        chunks = [tasks[k:k + size] for k in range(0, len(tasks), size)]
+        done = 0
+        with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(configs,)) as pool:
+            futures = {pool.submit(_run_chunk, c): c for c in chunks}
             try:
-                for done, fut in enumerate(as_completed(futures), start=1):
-                    i = futures[fut]
+                for fut in as_completed(futures):
+                    chunk = futures[fut]
                     try:
-                        results[i] = fut.result()
-                    except Exception as exc:  # a crashed worker: the batch goes on
-                        results[i] = FileReport(per_file[i][0], "failed", f"{per_file[i][0]}: internal error "
-                                                f"({type(exc).__name__}: {exc})")
-                    failed += results[i].status == "failed"
+                        pairs = fut.result()
+                    except Exception as exc:  # a crashed worker: its files fail, the batch goes on
+                        pairs = [(i, FileReport(f, "failed", f"internal error ({type(exc).__name__}: {exc})"))
+                                 for i, f, _ in chunk]
+                    for i, fr in pairs:
+                        results[i] = fr
+                        failed += fr.status == "failed"
+                    done += len(chunk)
                     if progress and (time.monotonic() - last > 2 or done == len(per_file)):
                         progress(done, len(per_file), failed, started)
                         last = time.monotonic()
