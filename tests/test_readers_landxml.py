@@ -160,3 +160,16 @@ def test_us_survey_feet_with_ground_decoy_findings(run_json, write):
         got = sorted((f["code"], round(f["start_m"]), round(f["end_m"])) for f in rep["files"][0]["profiles"][0]["findings"]
                      if f["code"] in ("MLS", "LSL"))
         assert got == sorted(expected), rs
+
+
+def test_station_equation_is_for_display_only(run_json, run, write):
+    eq = '<StaEquation staInternal="1000" staBack="1000" staAhead="5000"/>'
+    path = write("eq.xml", lx("<PVI>0 100</PVI><PVI>1000 110</PVI><PVI>1400 142</PVI>", extra=eq))
+    (p,) = read(path).profiles
+    assert p.station_equations[0].ahead_m == 5000
+    code, rep, _ = run_json(path, "--ruleset", "jtg", "--design-speed", "40")
+    seg = rep["files"][0]["profiles"][0]["segments"][1]
+    assert (seg["start_m"], seg["end_m"], seg["length_m"]) == (1000.0, 1400.0, 400.0)  # lengths from internal stations
+    assert (seg["start_display"], seg["end_display"]) == ("K5+000.000", "K5+400.000")
+    code, out, _ = run(path, "--ruleset", "jtg", "--design-speed", "40")
+    assert ":K5+000.000–K5+400.000: MLS error 8.00 %" in out

@@ -38,7 +38,7 @@ RED, AMBER, GREEN, GREY = "FFC7CE", "FFEB9C", "C6EFCE", "D9D9D9"
 
 
 #: Samples per direction on a speed sheet: enough for a chart; the JSON keeps every sample.
-CHART_POINTS = 400
+CHART_POINTS = 200
 
 
 def _decimate(xs, vs, n):
@@ -163,16 +163,18 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     f_rows = [[fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), round(f.start_m, 3),
                round(f.end_m, 3), f.code, f.severity, f.direction or "", round(f.value, 3), round(f.limit, 3), f.unit,
                f.clause, f.message] for fr, pr in profs for f in pr.findings]
-    sheet(ws, f_keys, f_rows, {"start_m": "0.000", "end_m": "0.000", "value": "0.00", "limit": "0.00"},
-          {"message": 80, "file": 30}, status_col=f_keys.index("severity"))
+    # No per-cell number formats here (values are rounded already): a batch has thousands of rows.
+    sheet(ws, f_keys, f_rows, None, {"message": 80, "file": 30}, status_col=f_keys.index("severity"))
 
     ws = wb.create_sheet(_t("grades", lang, SHEETS))
     g_keys = ["file", "alignment", "profile", "pvi_no", "pvi_k", "pvi_m", "elevation", "grade", "slope_len",
               "radius", "curve_len", "kind"]
     g_rows = []
-    for fr, pr in profs:
+    # The 纵坡竖曲线表 of the first ``detail_sheets`` profiles (the same limit as the speed
+    # sheets: a batch of hundreds would otherwise write tens of thousands of rows nobody pages).
+    for n, (fr, pr) in enumerate(profs):
         g = pr.geometry
-        if not g:
+        if not g or n >= detail_sheets:
             continue
         curves = {round(c.pvi_m, 6): c for c in g.curves}
         for k, p in enumerate(g.pvis):
