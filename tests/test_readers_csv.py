@@ -76,3 +76,10 @@ def test_duplicate_station_same_elevation_merged(write):
 def test_binary_junk(write):
     with pytest.raises(InputError):
         read(write("junk.csv", bytes(range(256)) * 4))
+
+
+def test_headers_by_substring_ground_column_ignored(write):
+    text = "序号\t变坡点里程桩号\t地面高程\t设计高程(m)\t竖曲线半径R\n1\tK0+000\t98.1\t100.0\t0\n2\tK0+300\t115.2\t112.0\t2000\n3\tK0+700\t101.0\t104.0\t0\n"
+    (p,) = read(write("t.txt", text, encoding="gbk")).profiles
+    assert [x.elevation_m for x in p.pvis] == [100.0, 112.0, 104.0]
+    assert p.pvis[1].radius_m == 2000

@@ -168,3 +168,15 @@ def test_railway_like_centreline_gentle_grades_large_curves(tmp_path):
     assert [round(100 * s.grade, 2) for s in g.segments] == pytest.approx([100 * s.grade for s in truth.segments], abs=0.05)
     for got, want in zip(g.pvis[1:-1], truth.pvis[1:-1]):
         assert got.station_m == pytest.approx(want.station_m, abs=2.0)
+
+
+def test_layer_left_after_setting_aside_ground_grid_and_frame(tmp_path):
+    doc = ezdxf.new()
+    msp = doc.modelspace()
+    _decoys(msp)
+    msp.add_lwpolyline([(0, 0), (1, 1), (0, 1)], dxfattribs={"layer": "FRAME"})
+    msp.add_lwpolyline([(0, 100), (300, 112), (700, 104)], dxfattribs={"layer": "ROAD-A"})
+    path = tmp_path / "l.dxf"
+    doc.saveas(path)
+    (p,) = readers.read(path).profiles
+    assert p.alignment == "ROAD-A" and [x.elevation_m for x in p.pvis] == [100, 112, 104]

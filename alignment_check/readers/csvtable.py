@@ -185,6 +185,13 @@ def _num(text: str, path: str, line: int, col: int | None, what: str) -> float:
     return value
 
 
+# Words that mark a column as something else (ground, grade, remarks), never a design value.
+_OTHER = ("地面", "原地", "ground", "existing", "坡度", "grade", "备注", "remark", "坡长")
+# Substrings that identify a column when no alias matches exactly (e.g. "竖曲线半径R").
+_CONTAINS = {"station": ("桩号", "里程", "station", "chainage"), "elevation": ("设计高程", "高程", "elev"),
+             "length": ("曲线长", "curve length"), "radius": ("半径", "radius")}
+
+
 def _find_header(numbered: list[tuple[int, list[str]]]) -> tuple[int, dict[str, int] | None]:
     for n, r in numbered[:10]:
         cols: dict[str, int] = {}
@@ -193,6 +200,15 @@ def _find_header(numbered: list[tuple[int, list[str]]]) -> tuple[int, dict[str, 
             for field, names in ALIASES.items():
                 if key in names and field not in cols:
                     cols[field] = i
+        for field, parts in _CONTAINS.items():
+            if field in cols:
+                continue
+            for part in parts:
+                hit = [i for i, h in enumerate(r) if i not in cols.values() and part in _norm(h)
+                       and not any(o in _norm(h) for o in _OTHER)]
+                if hit:
+                    cols[field] = hit[0]
+                    break
         if "station" in cols and "elevation" in cols:
             return n, cols
     return 0, None

@@ -31,8 +31,10 @@ from ._common import looks_dense
 INSUNITS_M = {1: 0.0254, 2: 0.3048, 3: 1609.344, 4: 0.001, 5: 0.01, 6: 1.0, 7: 1000.0, 8: 2.54e-8, 9: 2.54e-5,
               10: 0.9144, 14: 0.1, 21: 1200.0 / 3937.0}
 _CURVES = ("LINE", "ARC", "LWPOLYLINE", "POLYLINE")
-_DESIGN = re.compile(r"(^|[^a-z])(fg|pgl|design|profile|grade|prof)([^a-z]|$)|设计|纵断|纵坡|拉坡", re.IGNORECASE)
-_NOT_DESIGN = re.compile(r"ground|(^|[^a-z])eg([^a-z]|$)|grid|text|dim|地面|网格|标注|文字|原地", re.IGNORECASE)
+_DESIGN = re.compile(r"(^|[^a-z])(fg|pgl|design|profile|prof|grade|vertical|centerline|centreline|cl|alignment|"
+                     r"align)([^a-z]|$)|设计|纵断|纵坡|拉坡|中线|中心线", re.IGNORECASE)
+_NOT_DESIGN = re.compile(r"ground|(^|[^a-z])(eg|og|exist\w*|terrain|survey)([^a-z]|$)|grid|text|dim|axis|frame|border|"
+                         r"title|label|anno|defpoints|地面|网格|标注|文字|原地|图框|坐标|表格", re.IGNORECASE)
 #: Gaps and overlaps between pieces closed silently below this and with an issue up to JOIN_M.
 EXACT_M = 1e-6
 JOIN_M = 0.5
@@ -139,6 +141,10 @@ def _choose_layer(path: str, by_layer: dict, wanted: str | None) -> str:
     marked = [n for n in by_layer if _DESIGN.search(n) and not _NOT_DESIGN.search(n)]
     if len(marked) == 1:
         return marked[0]
+    # Otherwise the one layer left once grids, ground lines, frames and annotation are set aside.
+    rest = [n for n in by_layer if not _NOT_DESIGN.search(n)]
+    if len(rest) == 1 and not marked:
+        return rest[0]
     raise InputError(path, f"several layers could hold the design line: {_listing(by_layer)}; "
                      "choose one with --dxf-layer")
 
