@@ -135,7 +135,7 @@ class Coefficients:
 
     Each term is linear in its variable (R_r in V, R_a in C_h·V², R_g in i, F_t in 1/V), so
     evaluating each equation once at 1 (and 0) gives them exactly; the integrator then needs no
-    function calls per step. ``slope`` is :func:`speed_slope` in this form (tested equal).
+    function calls per step. :func:`_piece_rhs` is :func:`speed_slope` in this form (tested equal).
     """
 
     power_term: float      # F_t·V [N·km/h]        eq. (1)
@@ -162,21 +162,27 @@ def coefficients(v: Vehicle) -> Coefficients:
     )
 
 
-def _slope_fn(c: Coefficients, target_kmh: float):
+def _piece_rhs(c: Coefficients, target_kmh: float, g0: float, k: float, z0: float, d0: float, sign: float):
+    """``slope`` along one piece as a function of (distance travelled s [m], V [km/h]): the
+    grade and elevation of the piece folded in, so each Runge-Kutta stage is one call."""
     pt, fmax, air, xi, r0, r1, gt, inv = (c.power_term, c.traction_max_n, c.air_term, c.xi, c.roll0_n, c.roll1,
                                           c.grade_term_n, c.inv_mass)
     hold = target_kmh - 1e-9
+    half_k = 0.5 * k
 
-    def slope(V: float, grade: float, elevation_m: float) -> float:
+    def rhs(s: float, V: float) -> float:
+        if V < 1e-6:
+            V = 1e-6
+        d = d0 + sign * s  # distance from the piece's start, in stations
         f = pt / V
         if f > fmax:
             f = fmax
-        a = f - (air * (1.0 - xi * elevation_m) * V * V + r0 + r1 * V + gt * grade)
+        a = f - (air * (1.0 - xi * (z0 + g0 * d + half_k * d * d)) * V * V + r0 + r1 * V + gt * sign * (g0 + k * d))
         if a >= 0.0 and V >= hold:
             return 0.0
         return inv * a / V
 
-    return slope
+    return rhs
 
 
 # Dormand-Prince 5(4) coefficients (Dormand & Prince 1980).
@@ -188,6 +194,9 @@ _A = ((), (1 / 5,), (3 / 40, 9 / 40), (44 / 45, -56 / 15, 32 / 9),
 _B5 = (35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0.0)
 _B4 = (5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40)
 _E = tuple(b5 - b4 for b5, b4 in zip(_B5, _B4))  # error estimate weights
+(a21,), (a31, a32), (a41, a42, a43), (a51, a52, a53, a54), (a61, a62, a63, a64, a65) = _A[1:6]
+b1, _, b3, b4, b5, b6, _ = _B5
+e1, _, e3, e4, e5, e6, e7 = _E
 
 
 @dataclass(frozen=True)
@@ -215,16 +224,12 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
     speeds = [float(speed_kmh)]
     V = float(speed_kmh)
     h = 1.0
-    slope = _slope_fn(coefficients(v), float(speed_kmh))
+    coeffs = coefficients(v)
     for pc in order:
         x0, x1 = (pc.start_m, pc.end_m) if sign > 0 else (pc.end_m, pc.start_m)
         length = abs(x1 - x0)
 
-        g0, k, z0, d0 = pc.g0, pc.k_per_m, pc.z0_m, x0 - pc.start_m
-
-        def rhs(s, V, g0=g0, k=k, z0=z0, d0=d0):
-            d = d0 + sign * s  # distance from the piece's start, in stations
-            return slope(V if V > 1e-6 else 1e-6, sign * (g0 + k * d), z0 + g0 * d + 0.5 * k * d * d)
+        rhs = _piece_rhs(coeffs, float(speed_kmh), pc.g0, pc.k_per_m, pc.z0_m, x0 - pc.start_m, sign)
 
         if V >= speed_kmh - 1e-9 and all(rhs(f * length, speed_kmh) == 0.0 for f in (0.0, 0.5, 1.0)):
             # Held at the operating speed over the whole piece (the grade is linear along it,
@@ -234,27 +239,29 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
             continue
         s = 0.0
         k1 = rhs(0.0, V)
+        atol, hmax = settings.atol_kmh, settings.max_step_m
         while s < length - 1e-9:
-            h = min(h, settings.max_step_m, length - s)
-            ks = [k1]
-            for i in range(1, 7):
-                acc = 0.0
-                for a, kk in zip(_A[i], ks):
-                    acc += a * kk
-                ks.append(rhs(s + _C[i] * h, V + h * acc))
-            V5 = V + h * (_B5[0] * ks[0] + _B5[2] * ks[2] + _B5[3] * ks[3] + _B5[4] * ks[4] + _B5[5] * ks[5])
-            err = abs(h * sum(e * kk for e, kk in zip(_E, ks)))
-            if err <= settings.atol_kmh or h < 1e-6:
+            h = min(h, hmax, length - s)
+            # One Dormand-Prince 5(4) step, stages written out (the hot loop of a batch).
+            k2 = rhs(s + _C[1] * h, V + h * (a21 * k1))
+            k3 = rhs(s + _C[2] * h, V + h * (a31 * k1 + a32 * k2))
+            k4 = rhs(s + _C[3] * h, V + h * (a41 * k1 + a42 * k2 + a43 * k3))
+            k5 = rhs(s + _C[4] * h, V + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4))
+            k6 = rhs(s + h, V + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5))
+            V5 = V + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6)
+            k7 = rhs(s + h, V5)
+            err = abs(h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7))
+            if err <= atol or h < 1e-6:
                 s += h
-                V = min(V5, speed_kmh)
-                k1 = ks[6] if V5 <= speed_kmh else rhs(s, V)
+                V = V5 if V5 < speed_kmh else speed_kmh
+                k1 = k7 if V5 <= speed_kmh else rhs(s, V)
                 stations.append(x0 + sign * s)
                 speeds.append(V)
                 if V < settings.stall_kmh:
                     return SpeedTrace(v.name, direction, float(speed_kmh), tuple(stations), tuple(speeds),
                                       stalled_at_m=stations[-1])
-            fac = 0.9 * (settings.atol_kmh / err) ** 0.2 if err > 0 else 5.0
-            h *= min(5.0, max(0.2, fac))
+            fac = 0.9 * (atol / err) ** 0.2 if err > 0 else 5.0
+            h *= 5.0 if fac > 5.0 else (0.2 if fac < 0.2 else fac)
     return SpeedTrace(v.name, direction, float(speed_kmh), tuple(stations), tuple(speeds))
 
 

@@ -185,8 +185,21 @@ def test_derive_matches_reference(veh, speed):
 
 @pytest.mark.parametrize("veh", [BUS, WULING])
 def test_coefficient_form_equals_the_equations(veh):
-    slope = climb._slope_fn(climb.coefficients(veh), 40.0)
     for V in (5.0, 20.0, 39.0, 40.0, 55.0):
         for g in (-0.08, 0.0, 0.05, 0.12, 0.3):
             for h in (0.0, 1500.0, 4000.0):
-                assert slope(V, g, h) == pytest.approx(climb.speed_slope(V, g, h, veh, 40.0), rel=1e-12, abs=1e-15)
+                slope = climb._piece_rhs(climb.coefficients(veh), 40.0, g, 0.0, h, 0.0, 1.0)
+                assert slope(0.0, V) == pytest.approx(climb.speed_slope(V, g, h, veh, 40.0), rel=1e-12, abs=1e-15)
+
+
+def test_piece_form_equals_the_equations():
+    from alignment_check.model import Piece
+
+    pc = Piece(100.0, 300.0, 1200.0, 0.04, 0.0002)
+    for sign, x0 in ((1.0, 100.0), (-1.0, 300.0)):
+        rhs = climb._piece_rhs(climb.coefficients(BUS), 40.0, pc.g0, pc.k_per_m, pc.z0_m, x0 - pc.start_m, sign)
+        for s in (0.0, 50.0, 200.0):
+            x = x0 + sign * s
+            for V in (20.0, 39.0, 40.0):
+                want = climb.speed_slope(V, sign * pc.grade_at(x), pc.elevation_at(x), BUS, 40.0)
+                assert rhs(s, V) == pytest.approx(want, rel=1e-12, abs=1e-15)
