@@ -8,6 +8,7 @@ changes them.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 
 @dataclass(frozen=True)
@@ -24,9 +25,11 @@ class Issue:
     severity: str = "warning"
 
 
-@dataclass(frozen=True)
-class PVI:
+class PVI(NamedTuple):
     """A point of vertical intersection with its vertical curve, if any.
+
+    A named tuple, not a dataclass: a dense survey has tens of thousands of points, and a
+    tuple is built ten times faster while being just as immutable.
 
     ``length_in_m``/``length_out_m`` are the horizontal lengths of the curve before and after
     the PVI (equal for a symmetric parabola or a circular curve). When a file gives only the

@@ -244,19 +244,20 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
                 added = True
         if not added:
             break
-    def solve(lines):
+    def solve(lines, before=None):
         out = []
         for k in range(len(merged) - 1):
             s, zp = _pvi_between(x, lines[k], lines[k + 1], merged[k], merged[k + 1])
             left = x[(merged[k][0] + merged[k][1]) // 2]
             right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
-            out.append((s, zp, _fit_length(x, z, s, zp, lines[k][0], lines[k + 1][0], left, right)))
+            out.append((s, zp, _fit_length(x, z, s, zp, lines[k][0], lines[k + 1][0], left, right,
+                                           before[k][2] if before else None)))
         return out
 
     joints = solve(merged_lines)
-    # Refine twice: refit each tangent on the points between the curves found either side of
+    # Refine once: refit each tangent on the points between the curves found either side of
     # it (a run reaches a little way into a curve and tilts the line), then solve again.
-    for _ in range(2):
+    for _ in range(1):
         lines = []
         for k, (i0, i1) in enumerate(merged):
             lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
@@ -264,7 +265,7 @@ def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
             idx = np.nonzero((x >= lo) & (x <= hi))[0]
             lines.append(_line(x, z, int(idx[0]), int(idx[-1])) if len(idx) >= 5 else merged_lines[k])
         merged_lines = lines
-        joints = solve(merged_lines)
+        joints = solve(merged_lines, joints)
     pvis = [PVI(float(x[0]), _at(merged_lines[0], x[0]))]
     for k, (s, zp, length) in enumerate(joints):
         pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
@@ -379,20 +380,36 @@ def _at(line, s) -> float:
     return float(c + g * (s - xm))
 
 
-def _max_residual(x, z, i0, i1) -> float:
-    g, zm, xm = _line(x, z, i0, i1)
-    res = z[i0:i1 + 1] - zm - g * (x[i0:i1 + 1] - xm)
-    return float(abs(res).max())
-
-
 def _runs(x, z, eps) -> list[tuple[int, int]]:
-    """Greedy maximal runs fitting a line within eps: galloping then bisection, O(n log n)."""
+    """Greedy maximal runs fitting a line within eps: galloping then bisection, O(n log n).
+
+    The least-squares line of any run comes from running sums (stations taken from the first
+    point, so the sums stay small), leaving one array pass per test for the largest miss.
+    """
+    import numpy as np
+
     n = len(x)
+    u = x - x[0]
+    cu = np.concatenate(([0.0], np.cumsum(u)))
+    cz = np.concatenate(([0.0], np.cumsum(z)))
+    cuu = np.concatenate(([0.0], np.cumsum(u * u)))
+    cuz = np.concatenate(([0.0], np.cumsum(u * z)))
+
+    def miss(i0, i1) -> float:
+        m = i1 - i0 + 1
+        su, sz = cu[i1 + 1] - cu[i0], cz[i1 + 1] - cz[i0]
+        um, zm = su / m, sz / m
+        suu = cuu[i1 + 1] - cuu[i0] - su * um
+        if suu <= 0:
+            return 0.0
+        g = (cuz[i1 + 1] - cuz[i0] - su * zm) / suu
+        return float(np.abs(z[i0:i1 + 1] - zm - g * (u[i0:i1 + 1] - um)).max())
+
     runs = []
     i = 0
     while i < n - 1:
         lo = min(i + 2, n - 1)  # three points always form a run candidate
-        if _max_residual(x, z, i, lo) > eps:
+        if miss(i, lo) > eps:
             runs.append((i, i + 1))
             i += 1
             continue
@@ -400,7 +417,7 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
         hi = lo
         while True:
             cand = min(i + step, n - 1)
-            if _max_residual(x, z, i, cand) <= eps:
+            if miss(i, cand) <= eps:
                 hi = cand
                 if cand == n - 1:
                     break
@@ -412,7 +429,7 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
             a, b = hi, bad  # hi fits, bad does not
             while b - a > 1:
                 m = (a + b) // 2
-                if _max_residual(x, z, i, m) <= eps:
+                if miss(i, m) <= eps:
                     a = m
                 else:
                     b = m
@@ -422,7 +439,7 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
     return runs
 
 
-def _fit_length(x, z, s, zp, ga, gb, left, right) -> float:
+def _fit_length(x, z, s, zp, ga, gb, left, right, around: float | None = None) -> float:
     """Least-squares length of the symmetric parabola joining two tangents at PVI (s, zp)."""
     import numpy as np
 
@@ -445,10 +462,14 @@ def _fit_length(x, z, s, zp, ga, gb, left, right) -> float:
         return ((dz[None, :] - off) ** 2).sum(axis=1)
 
     # Grid search, then a finer grid around the best: two array evaluations, about 0.1 m.
-    grid = np.linspace(0.0, lmax, 65)
-    grid[0] = 1e-9
-    k = int(np.argmin(sse(grid)))
-    fine = np.linspace(grid[max(k - 1, 0)], grid[min(k + 1, 64)], 65)
+    # A refinement (``around``: the length found before) needs only the finer grid.
+    if around is not None and 0 < around < lmax:
+        fine = np.linspace(max(1e-9, 0.7 * around - 2.0), min(lmax, 1.3 * around + 2.0), 65)
+    else:
+        grid = np.linspace(0.0, lmax, 65)
+        grid[0] = 1e-9
+        k = int(np.argmin(sse(grid)))
+        fine = np.linspace(grid[max(k - 1, 0)], grid[min(k + 1, 64)], 65)
     f = sse(fine)
     j = int(np.argmin(f))
     best = float(fine[j])

@@ -124,21 +124,23 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
         issues.append(Issue("NO-HEADER", f"no header row: columns read as {layout}", "", "info"))
 
     pvis_raw: list[tuple[float, float, float, float | None, int]] = []
+    i_sta, i_z = cols["station"], cols["elevation"]
+    i_len, i_rad = cols.get("length"), cols.get("radius")
     for n, r in data_rows:
-        def cell(key: str) -> str:
-            idx = cols.get(key)
-            return r[idx] if idx is not None and idx < len(r) else ""
-
-        sta_text, z_text = cell("station"), cell("elevation")
+        width = len(r)
+        sta_text = r[i_sta] if i_sta < width else ""
+        z_text = r[i_z] if i_z < width else ""
         if not sta_text and not z_text and not any(r):
             continue
         try:
             sta = parse_station(sta_text)
         except ValueError:
-            raise InputError(path, f"station {sta_text[:30]!r} is not a station", f"line {n}, column {cols['station'] + 1}") from None
-        z = _num(z_text, path, n, cols["elevation"], "elevation")
-        length = _num(cell("length"), path, n, cols.get("length"), "curve length") if cell("length") else 0.0
-        radius = _num(cell("radius"), path, n, cols.get("radius"), "radius") if cell("radius") else None
+            raise InputError(path, f"station {sta_text[:30]!r} is not a station", f"line {n}, column {i_sta + 1}") from None
+        z = _num(z_text, path, n, i_z, "elevation")
+        len_text = r[i_len] if i_len is not None and i_len < width else ""
+        rad_text = r[i_rad] if i_rad is not None and i_rad < width else ""
+        length = _num(len_text, path, n, i_len, "curve length") if len_text else 0.0
+        radius = _num(rad_text, path, n, i_rad, "radius") if rad_text else None
         if length < 0:
             raise InputError(path, f"negative curve length {length:g}", f"line {n}")
         pvis_raw.append((sta, z, length, abs(radius) if radius else None, n))
@@ -177,6 +179,10 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
 
 def _num(text: str, path: str, line: int, col: int | None, what: str) -> float:
     try:
+        return _finite(float(text))
+    except (ValueError, OverflowError):
+        pass
+    try:
         value = float(text)
     except ValueError:
         raise InputError(path, f"{what} {text[:30]!r} is not a number", f"line {line}, column {(col or 0) + 1}") from None
@@ -190,6 +196,12 @@ _OTHER = ("地面", "原地", "ground", "existing", "坡度", "grade", "备注",
 # Substrings that identify a column when no alias matches exactly (e.g. "竖曲线半径R").
 _CONTAINS = {"station": ("桩号", "里程", "station", "chainage"), "elevation": ("设计高程", "高程", "elev"),
              "length": ("曲线长", "curve length"), "radius": ("半径", "radius")}
+
+
+def _finite(value: float) -> float:
+    if value - value != 0.0:  # nan or inf
+        raise OverflowError
+    return value
 
 
 def _find_header(numbered: list[tuple[int, list[str]]]) -> tuple[int, dict[str, int] | None]:
