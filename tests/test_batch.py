@@ -66,3 +66,27 @@ def test_batch_workbook_links_and_detail_limit(run, submissions, tmp_path):
     failed = wb["Failed files"]
     assert failed["A2"].value.endswith("broken.xml") and "not well-formed" in failed["B2"].value
     assert s.page_setup.orientation == "landscape" and s.print_title_rows == "$1:$1"
+
+
+def test_xlsx_manifest(run_json, submissions):
+    from openpyxl import Workbook
+
+    wb = Workbook()
+    ws = wb.active
+    ws.append(["path", "design speed", "ruleset", "alignment"])
+    ws.append(["institute-b/c.ZDM", 60, "jtg", None])
+    wb.save(submissions / "m.xlsx")
+    code, rep, _ = run_json("--manifest", submissions / "m.xlsx")
+    (f,) = rep["files"]
+    assert f["profiles"][0]["design_speed_kmh"] == 60 and rep["ruleset"]["name"] == "scenic"
+    # jtg 60 km/h, max 6 %: 8.5, 10.5 and 7.5 % fail; 6.0 % is exactly the limit and passes
+    assert sum(x["code"] == "MLS" for x in f["profiles"][0]["findings"]) == 3
+
+
+def test_ground_only_file_says_so(run_json, write):
+    from conftest import landxml
+
+    xml = landxml("<PVI>0 1</PVI>").replace('<ProfAlign name="FG"><PVI>0 1</PVI></ProfAlign>',
+                                             '<ProfSurf name="EG"><PntList2D>0 1 10 2</PntList2D></ProfSurf>')
+    code, rep, _ = run_json(write("g.xml", xml))
+    assert code == 2 and "only a ground line" in rep["files"][0]["error"]

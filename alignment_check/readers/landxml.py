@@ -132,6 +132,9 @@ def read(path: str, **options) -> ReadResult:
     if not profiles:
         if any(i.code == "PROFILE-ERROR" for i in issues):
             raise InputError(path, "; ".join(f"{i.location}: {i.message}" for i in issues if i.code == "PROFILE-ERROR"))
+        grounds = [i.message for i in issues if i.code == "GROUND-ONLY"]
+        if grounds:
+            raise InputError(path, "no design profile to check: " + "; ".join(grounds))
         raise InputError(path, "no design profile (<ProfAlign>) in any alignment")
     return ReadResult(tuple(profiles), tuple(issues))
 
