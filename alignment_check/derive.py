@@ -66,7 +66,7 @@ def write_ruleset(table: dict, vehicle_ref: str, path: str) -> None:
         *[f"#   {k} = {val}" for k, val in v.items()],
         "", "[ruleset]", f'name = "derived-{v["name"]}"', 'extends = "jtg"',
         f'title = "Derived MLS/LSL for {v["name"]} + JTG D20-2017 for the rest"',
-        f'source = "aligncheck derive, the scenic-road paper\'s Table 3 method (eqs. 1-7) with the vehicle above"',
+        'source = "aligncheck derive, the scenic-road paper\'s Table 3 method (eqs. 1-7) with the vehicle above"',
         f"speeds_kmh = [{', '.join(map(str, speeds))}]",
         f"default_speed_kmh = {speeds[len(speeds) // 2]}",
         'default_speed_reason = "the middle of the derived speeds"',

@@ -165,7 +165,7 @@ def _pieces(pvis, segs, sides) -> tuple[Piece, ...]:
 
 # --- dense points -------------------------------------------------------------------------
 
-def fit_points(x: np.ndarray, z: np.ndarray, tol: float = MERGE_TOLERANCE,
+def fit_points(x, z, tol: float = MERGE_TOLERANCE,
                min_tangent_m: float = MIN_TANGENT_M) -> tuple[list[PVI], list[Issue]]:
     """Fit dense (sampled or surveyed) points as tangents joined by symmetric parabolic curves.
 
@@ -285,8 +285,6 @@ def _straight(x, z, i0, i1, eps, min_tangent_m):
     """The run (or the run less a quarter at one or both ends) if it is straight: at least five
     points, ``min_tangent_m`` long, and a fitted parabola bowing less than 0.75·eps. A long
     tangent often ends a little way into a gentle curve; trimming keeps it."""
-    import numpy as np
-
     n = i1 - i0
     for a, b in ((i0, i1), (i0 + n // 4, i1), (i0, i1 - n // 4), (i0 + n // 4, i1 - n // 4)):
         xs, zs = x[a:b + 1], z[a:b + 1]

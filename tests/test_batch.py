@@ -4,7 +4,7 @@ import shutil
 
 import pytest
 
-from conftest import CORPUS, SAMPLES
+from conftest import SAMPLES
 
 
 @pytest.fixture

@@ -1,9 +1,5 @@
 """The command-line and JSON contract (shared/spec/interface.md), the workbook, exit codes."""
 
-import json
-
-import pytest
-
 from conftest import CORPUS, SAMPLES, landxml
 
 

@@ -1,7 +1,6 @@
 """The climb model: golden values by hand, an independent high-precision reference (scipy,
 time domain, SI units), and properties (limits, monotonicity, convergence)."""
 
-import math
 
 import numpy as np
 import pytest

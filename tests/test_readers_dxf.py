@@ -1,6 +1,5 @@
 """DXF reader: drawings built with ezdxf from a known design; findings as for the LandXML sample."""
 
-import math
 
 import ezdxf
 import pytest
@@ -8,7 +7,7 @@ import pytest
 from alignment_check import readers, segments
 from alignment_check.errors import InputError
 
-from dxfdraw import DESIGN, centreline_points, draw_profile, geometry
+from dxfdraw import centreline_points, draw_profile, geometry
 
 TRUTH = geometry()
 
