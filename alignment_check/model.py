@@ -8,6 +8,7 @@ changes them.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import NamedTuple
 
 
@@ -96,11 +97,13 @@ class GradeSegment:
     start_elevation_m: float
     end_elevation_m: float
 
-    @property
+    # cached: the rules read them many times per segment (it writes the instance __dict__
+    # directly, which a frozen dataclass allows)
+    @cached_property
     def length_m(self) -> float:
         return self.end_m - self.start_m
 
-    @property
+    @cached_property
     def grade(self) -> float:
         return (self.end_elevation_m - self.start_elevation_m) / self.length_m
 

@@ -7,7 +7,12 @@ def speed_value(table: dict, speed_kmh: float):
     return table[str(int(round(speed_kmh)))]
 
 
-def grade_limit(rows: dict, grade_percent: float, policy: str, resolution_percent: float):
+def grid(rows: dict) -> tuple[tuple[float, float], ...]:
+    """A speed's rows as sorted (grade [%], limit [m]) pairs (sort once per rule run, not per segment)."""
+    return tuple(sorted((float(g), float(v)) for g, v in rows.items()))
+
+
+def grade_limit(rows, grade_percent: float, policy: str, resolution_percent: float):
     """The slope-length limit [m] for a grade magnitude [%] in one speed's rows.
 
     Returns ``(limit_m, row_text)`` or ``(None, reason)`` when the grade has no limit.
@@ -17,17 +22,17 @@ def grade_limit(rows: dict, grade_percent: float, policy: str, resolution_percen
     the maximum grade lies beyond the table, e.g. scenic 60 km/h: rows to 7 %, MLS 7.8 %): the
     last row applies and the message says so.
     """
-    grid = sorted((float(g), float(v)) for g, v in rows.items())
+    grid_ = grid(rows) if isinstance(rows, dict) else rows
     g = abs(grade_percent)
-    if g < grid[0][0] - resolution_percent:
-        return None, f"below the first tabulated grade {grid[0][0]:g} %"
-    for gr, v in grid:
+    if g < grid_[0][0] - resolution_percent:
+        return None, f"below the first tabulated grade {grid_[0][0]:g} %"
+    for gr, v in grid_:
         if abs(g - gr) <= resolution_percent:
             return v, f"{gr:g} % row"
-    if g > grid[-1][0]:
-        gr, v = grid[-1]
+    if g > grid_[-1][0]:
+        gr, v = grid_[-1]
         return v, f"steeper than the last tabulated row; the {gr:g} % row applies"
-    for (g0, v0), (g1, v1) in zip(grid, grid[1:]):
+    for (g0, v0), (g1, v1) in zip(grid_, grid_[1:]):
         if g0 < g < g1:
             if policy == "linear":
                 lim = v0 + (v1 - v0) * (g - g0) / (g1 - g0)

@@ -9,7 +9,7 @@ from __future__ import annotations
 from ..model import Finding
 from ..stations import format_k
 from . import BOOL, FLOAT, SPEED_GRADE_TABLE, SPEED_TABLE, Context, rule
-from ._tables import grade_limit, speed_value
+from ._tables import grade_limit, grid, speed_value
 
 
 def _finding(code, p, seg, value, limit, unit, message, start=None, end=None):
@@ -81,7 +81,7 @@ def check_lsl(ctx: Context, p: dict) -> list[Finding]:
     (limit 600 m). Fail: 6 % × 650 m.
     """
     out = []
-    rows = speed_value(p["max_length_m"], ctx.speed_kmh)
+    rows = grid(speed_value(p["max_length_m"], ctx.speed_kmh))
     res = 100 * ctx.grade_resolution
     for seg in ctx.geometry.segments:
         g = 100 * seg.grade
@@ -150,7 +150,7 @@ def check_lsl_sum(ctx: Context, p: dict) -> list[Finding]:
     its own limit is LSL). Pass at 30 km/h: 6 % × 300 m then 5 % × 400 m (0.43 + 0.44).
     Fail: 6 % × 400 m then 5 % × 900 m (0.57 + 1.00 = 1.57).
     """
-    rows = speed_value(p["max_length_m"], ctx.speed_kmh)
+    rows = grid(speed_value(p["max_length_m"], ctx.speed_kmh))
     relief_min = float(speed_value(p["relief_min_length_m"], ctx.speed_kmh))
     res = 100 * ctx.grade_resolution
     segs = ctx.geometry.segments
