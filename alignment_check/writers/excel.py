@@ -56,90 +56,93 @@ def _t(key: str, lang: str, table=HEAD) -> str:
 
 
 def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) -> None:
-    """Write the workbook atomically: a temporary file beside the target, then a rename."""
+    """Write the workbook atomically: a temporary file beside the target, then a rename.
+
+    openpyxl's write-only mode: rows stream to the file as they are appended (a batch of
+    hundreds of profiles writes in a fraction of the time and memory of the normal mode).
+    """
     from openpyxl import Workbook
+    from openpyxl.cell import WriteOnlyCell
     from openpyxl.chart import Reference, ScatterChart, Series
     from openpyxl.formatting.rule import FormulaRule
-    from openpyxl.styles import Alignment, Font, PatternFill
+    from openpyxl.styles import Font, PatternFill
     from openpyxl.utils import get_column_letter
 
-    wb = Workbook()
+    wb = Workbook(write_only=True)
     bold = Font(bold=True)
+    link_font = Font(color="0563C1", underline="single")
     fills = {k: PatternFill("solid", fgColor=c) for k, c in
              {"error": RED, "failed": RED, "warning": AMBER, "pass": GREEN, "head": GREY}.items()}
 
-    def put(ws, row, col, value, fmt=None):
-        cell = ws.cell(row=row, column=col)
+    def cell(ws, value, fmt=None, font=None, fill=None, link=None):
+        """A plain value, or a styled cell; text is always a string cell, never a formula."""
+        if fmt is None and font is None and fill is None and link is None and not (
+                isinstance(value, str) and value[:1] == "="):
+            return value
+        c = WriteOnlyCell(ws, value)
         if isinstance(value, str):
-            cell.value = value
-            cell.data_type = "s"  # never a formula, whatever the text starts with
-        else:
-            cell.value = value
+            c.data_type = "s"
         if fmt:
-            cell.number_format = fmt
-        return cell
+            c.number_format = fmt
+        if font:
+            c.font = font
+        if fill:
+            c.fill = fill
+        if link:
+            c.hyperlink = link
+        return c
 
-    def sheet(ws, keys, rows, formats=None, widths=None, status_col=None):
+    def sheet(title, keys, rows, formats=None, widths=None, status_col=None, links=None):
+        ws = wb.create_sheet(title)
         formats = formats or {}
-        for c, k in enumerate(keys, start=1):
-            cell = put(ws, 1, c, _t(k, lang))
-            cell.font = bold
-            cell.fill = fills["head"]
-            cell.alignment = Alignment(wrap_text=True, vertical="top")
-        texts_like_formulas = []
-        for r, row in enumerate(rows, start=2):
-            ws.append(row)
-            for c, v in enumerate(row, start=1):
-                if isinstance(v, str) and v.startswith("="):
-                    texts_like_formulas.append((r, c))
-        # ws.append parses a string starting with "=" as a formula: make each such cell text.
-        for r, c in texts_like_formulas:
-            ws.cell(row=r, column=c).data_type = "s"
-        for c, k in enumerate(keys, start=1):
-            fmt = formats.get(k)
-            if fmt and rows:
-                for (cell,) in ws.iter_rows(min_row=2, min_col=c, max_col=c):
-                    cell.number_format = fmt
-        if status_col is not None and rows:
-            # Conditional fills on the whole row, keyed on the status/severity column.
-            col = get_column_letter(status_col + 1)
-            span = f"A2:{get_column_letter(len(keys))}{len(rows) + 1}"
-            for value, key in (("error", "error"), ("failed", "failed"), ("warning", "warning"), ("pass", "pass")):
-                ws.conditional_formatting.add(span, FormulaRule(formula=[f'${col}2="{value}"'], fill=fills[key]))
-        ws.freeze_panes = "A2"
-        if rows:
-            ws.auto_filter.ref = f"A1:{get_column_letter(len(keys))}{len(rows) + 1}"
         for c, k in enumerate(keys, start=1):
             width = (widths or {}).get(k)
             if width is None:
                 longest = max([len(str(_t(k, lang)))] + [len(str(r[c - 1])) for r in rows[:500] if r[c - 1] is not None])
                 width = min(60, max(8, longest + 2))
             ws.column_dimensions[get_column_letter(c)].width = width
-        ws.page_setup.orientation = "landscape"
-        ws.page_setup.fitToWidth = 1
-        ws.page_setup.fitToHeight = 0
-        ws.sheet_properties.pageSetUpPr.fitToPage = True
-        ws.print_title_rows = "1:1"
+        ws.freeze_panes = "A2"
+        # Write-only: what the file puts before the rows (sheet properties, views, columns)
+        # must be set before the first append.
+        _print_setup(ws, "1:1")
+        ws.append([cell(ws, _t(k, lang), font=bold, fill=fills["head"]) for k in keys])
+        fmts = [formats.get(k) for k in keys]
+        for r, row in enumerate(rows):
+            link = (links or {}).get(r)
+            out = [cell(ws, v, fmts[c]) if (fmts[c] and v is not None) or isinstance(v, str) and v[:1] == "=" else v
+                   for c, v in enumerate(row)]
+            if link:
+                col, target = link
+                out[col] = cell(ws, row[col], font=link_font, link=target)
+            ws.append(out)
+        if rows:
+            ws.auto_filter.ref = f"A1:{get_column_letter(len(keys))}{len(rows) + 1}"
+        if status_col is not None and rows:
+            # Conditional fills on the whole row, keyed on the status/severity column.
+            col = get_column_letter(status_col + 1)
+            span = f"A2:{get_column_letter(len(keys))}{len(rows) + 1}"
+            for value in ("error", "failed", "warning", "pass"):
+                ws.conditional_formatting.add(span, FormulaRule(formula=[f'${col}2="{value}"'], fill=fills[value]))
+        return ws
 
     rs = report.ruleset
     profs = report.profiles
-    # Detail (speed) sheets first, so the Summary can link to them.
     detail_names: dict[int, str] = {}
-    simulated = [(i, fr, pr) for i, (fr, pr) in enumerate(profs) if pr.traces]
-    for n, (i, fr, pr) in enumerate(simulated[:detail_sheets], start=1):
+    simulated = [i for i, (fr, pr) in enumerate(profs) if pr.traces]
+    for n, i in enumerate(simulated[:detail_sheets], start=1):
         detail_names[i] = f"Speed {n}"
 
-    summary = wb.active
-    summary.title = _t("summary", lang, SHEETS)
     s_keys = ["file", "alignment", "profile", "speed", "speed_source", "ruleset", "segments", "steepest", "longest",
               "errors", "warnings", "min_speed", "passing", "status", "detail"]
-    s_rows = []
+    s_rows, links = [], {}
     for i, (fr, pr) in enumerate(profs):
         longest = None
         if pr.geometry:
             steep = [s.length_m for s in pr.geometry.segments if abs(s.grade) >= 0.03]
             longest = round(max(steep), 1) if steep else None
         detail = detail_names.get(i, "" if not pr.traces else f"not written (limit {detail_sheets})")
+        if i in detail_names:
+            links[len(s_rows)] = (len(s_keys) - 1, f"#'{detail_names[i]}'!A1")
         s_rows.append([fr.path, pr.alignment, pr.profile, pr.design_speed_kmh, pr.speed_source, rs.name,
                        len(pr.geometry.segments) if pr.geometry else None,
                        round(pr.steepest_percent, 3) if pr.steepest_percent is not None else None, longest,
@@ -149,24 +152,17 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         if fr.status == "failed":
             s_rows.append([fr.path, "", "", None, "", rs.name, None, None, None, None, None, None, None, "failed",
                            (fr.error or "")[:200]])
-    sheet(summary, s_keys, s_rows, {"steepest": "0.000", "min_speed": "0.0"}, {"file": 40, "detail": 16},
-          status_col=s_keys.index("status"))
-    for r, (i, _) in enumerate(enumerate(profs), start=2):
-        if i in detail_names:
-            cell = summary.cell(row=r, column=len(s_keys))
-            cell.hyperlink = f"#'{detail_names[i]}'!A1"
-            cell.font = Font(color="0563C1", underline="single")
+    sheet(_t("summary", lang, SHEETS), s_keys, s_rows, {"steepest": "0.000", "min_speed": "0.0"},
+          {"file": 40, "detail": 16}, status_col=s_keys.index("status"), links=links)
 
-    ws = wb.create_sheet(_t("findings", lang, SHEETS))
     f_keys = ["file", "alignment", "profile", "start_k", "end_k", "start_m", "end_m", "code", "severity",
               "direction", "value", "limit", "unit", "clause", "message"]
     f_rows = [[fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), round(f.start_m, 3),
                round(f.end_m, 3), f.code, f.severity, f.direction or "", round(f.value, 3), round(f.limit, 3), f.unit,
                f.clause, f.message] for fr, pr in profs for f in pr.findings]
-    # No per-cell number formats here (values are rounded already): a batch has thousands of rows.
-    sheet(ws, f_keys, f_rows, None, {"message": 80, "file": 30}, status_col=f_keys.index("severity"))
+    sheet(_t("findings", lang, SHEETS), f_keys, f_rows, None, {"message": 80, "file": 30},
+          status_col=f_keys.index("severity"))
 
-    ws = wb.create_sheet(_t("grades", lang, SHEETS))
     g_keys = ["file", "alignment", "profile", "pvi_no", "pvi_k", "pvi_m", "elevation", "grade", "slope_len",
               "radius", "curve_len", "kind"]
     g_rows = []
@@ -185,21 +181,20 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
                            round(seg.length_m, 3) if seg else None, round(c.radius_m, 1) if c else None,
                            round(c.length_m, 3) if c else None,
                            ("凸" if c.kind == "crest" else "凹") if (c and lang == "zh") else (c.kind if c else "")])
-    sheet(ws, g_keys, g_rows, {"pvi_m": "0.000", "elevation": "0.000", "grade": "0.000", "slope_len": "0.000",
-                               "radius": "0.0", "curve_len": "0.000"}, {"file": 30})
+    sheet(_t("grades", lang, SHEETS), g_keys, g_rows, {"pvi_m": "0.000", "elevation": "0.000", "grade": "0.000",
+                                                      "slope_len": "0.000", "radius": "0.0", "curve_len": "0.000"},
+          {"file": 30})
 
-    ws = wb.create_sheet(_t("issues", lang, SHEETS))
     i_keys = ["file", "alignment", "code", "severity", "location", "message"]
     i_rows = [[fr.path, "", i.code, i.severity, i.location, i.message] for fr in report.files for i in fr.issues]
     i_rows += [[fr.path, pr.alignment, i.code, i.severity, i.location, i.message] for fr, pr in profs for i in pr.issues]
     i_rows += [[fr.path, pr.alignment, "PROFILE-FAILED", "error", "", pr.error] for fr, pr in profs if pr.error]
-    sheet(ws, i_keys, i_rows, widths={"message": 90, "file": 30}, status_col=i_keys.index("severity"))
+    sheet(_t("issues", lang, SHEETS), i_keys, i_rows, widths={"message": 90, "file": 30},
+          status_col=i_keys.index("severity"))
 
-    ws = wb.create_sheet(_t("failed", lang, SHEETS))
-    sheet(ws, ["file", "reason"], [[fr.path, fr.error] for fr in report.files if fr.status == "failed"],
-          widths={"file": 40, "reason": 100})
+    sheet(_t("failed", lang, SHEETS), ["file", "reason"],
+          [[fr.path, fr.error] for fr in report.files if fr.status == "failed"], widths={"file": 40, "reason": 100})
 
-    ws = wb.create_sheet(_t("ruleset", lang, SHEETS))
     r_keys = ["rule", "parameter", "speed", "value", "clause", "source"]
     r_rows = [["ruleset", "name", None, rs.name, rs.title, rs.source],
               ["ruleset", "between_rows", None, rs.between_rows, "", rs.between_rows_reason]]
@@ -215,90 +210,11 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
             else:
                 r_rows.append([code, key, None, str(val), rc.params["clause"], rc.params["source"]])
         r_rows.append([code, "severity", None, rc.params["severity"], rc.params["clause"], rc.params["source"]])
-    sheet(ws, r_keys, r_rows, widths={"source": 80, "value": 40, "clause": 30})
+    sheet(_t("ruleset", lang, SHEETS), r_keys, r_rows, widths={"source": 80, "value": 40, "clause": 30})
 
     for i, name in detail_names.items():
         fr, pr = profs[i]
-        ws = wb.create_sheet(name)
-        put(ws, 1, 1, f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h").font = bold
-        keys = ["station", "fwd", "rev_station", "rev", "station", "elevation"]
-        for c, k in enumerate(keys, start=1):
-            put(ws, 2, c, _t(k, lang)).font = bold
-        fwd = next((t for t in pr.traces if t.direction == "forward"), None)
-        rev = next((t for t in pr.traces if t.direction == "reverse"), None)
-        series_len = {}
-        for col, t in ((1, fwd), (3, rev)):
-            if t is None:
-                continue
-            pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS)
-            series_len[col] = len(pts)
-            for r, (x, v) in enumerate(pts, start=3):
-                put(ws, r, col, round(x, 2))
-                put(ws, r, col + 1, round(v, 3))
-        g = pr.geometry
-        elev = [(pc.start_m, pc.elevation_at(pc.start_m)) for pc in g.pieces] + \
-               [(g.pieces[-1].end_m, g.pieces[-1].elevation_at(g.pieces[-1].end_m))]
-        for r, (x, z) in enumerate(elev, start=3):
-            put(ws, r, 5, round(x, 2))
-            put(ws, r, 6, round(z, 3))
-        # Threshold lines: two points each, in columns H-K.
-        p_ivl = rs.rules.get("IVL")
-        p_mvl = rs.rules.get("MVL")
-        lines = []
-        if p_ivl:
-            lines.append(("IVL", pr.design_speed_kmh - p_ivl.params["ivl_kmh"]))
-        if p_mvl:
-            lines.append(("MVL", pr.design_speed_kmh * (1 - p_mvl.params["mvl_fraction"])))
-        for n, (label, val) in enumerate(lines):
-            col = 8 + 2 * n
-            put(ws, 2, col, f"{label} station m").font = bold
-            put(ws, 2, col + 1, f"{label} km/h").font = bold
-            for r, x in enumerate((g.start_m, g.end_m), start=3):
-                put(ws, r, col, round(x, 2))
-                put(ws, r, col + 1, round(val, 3))
-        chart = ScatterChart()
-        chart.title = f"{pr.alignment}: {'速度与高程' if lang == 'zh' else 'speed and elevation'}"
-        chart.x_axis.title = _t("station", lang)
-        chart.y_axis.title = "km/h"
-        chart.style = 13
-        chart.height, chart.width = 12, 26
-        for col, t, label in ((1, fwd, _t("fwd", lang)), (3, rev, _t("rev", lang))):
-            if t is None:
-                continue
-            xs = Reference(ws, min_col=col, min_row=3, max_row=2 + series_len[col])
-            ys = Reference(ws, min_col=col + 1, min_row=3, max_row=2 + series_len[col])
-            s = Series(ys, xs, title=label)
-            s.marker.symbol = "none"
-            chart.series.append(s)
-        for n, (label, _) in enumerate(lines):
-            col = 8 + 2 * n
-            s = Series(Reference(ws, min_col=col + 1, min_row=3, max_row=4),
-                       Reference(ws, min_col=col, min_row=3, max_row=4), title=label)
-            s.marker.symbol = "none"
-            s.graphicalProperties.line.dashStyle = "dash"
-            chart.series.append(s)
-        elev_chart = ScatterChart()
-        xs = Reference(ws, min_col=5, min_row=3, max_row=2 + len(elev))
-        ys = Reference(ws, min_col=6, min_row=3, max_row=2 + len(elev))
-        s = Series(ys, xs, title=_t("elevation", lang))
-        s.marker.symbol = "none"
-        elev_chart.series.append(s)
-        elev_chart.y_axis.axId = 200
-        elev_chart.y_axis.title = _t("elevation", lang)
-        elev_chart.y_axis.crosses = "max"
-        elev_chart.x_axis.delete = True  # shares the speed chart's station axis
-        chart.x_axis.scaling.min = float(g.start_m)
-        chart.x_axis.scaling.max = float(g.end_m)
-        chart += elev_chart
-        for col in range(1, 12):
-            ws.column_dimensions[get_column_letter(col)].width = 13
-        ws.add_chart(chart, "M3")
-        ws.freeze_panes = "A3"
-        ws.page_setup.orientation = "landscape"
-        ws.page_setup.fitToWidth = 1
-        ws.page_setup.fitToHeight = 0
-        ws.sheet_properties.pageSetUpPr.fitToPage = True
-        ws.print_title_rows = "2:2"
+        _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series, get_column_letter)
 
     directory = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=".aligncheck-", suffix=".xlsx", dir=directory)
@@ -310,6 +226,87 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series, get_column_letter):
+    """A speed sheet: both directions' speeds, the elevation and the IVL/MVL lines, and a chart."""
+    ws = wb.create_sheet(name)
+    for col in range(1, 12):
+        ws.column_dimensions[get_column_letter(col)].width = 13
+    ws.freeze_panes = "A3"
+    _print_setup(ws, "2:2")
+    g = pr.geometry
+    fwd = next((t for t in pr.traces if t.direction == "forward"), None)
+    rev = next((t for t in pr.traces if t.direction == "reverse"), None)
+    columns: list[list] = []  # column-wise data from row 3 on
+    header = []
+    for t, k1, k2 in ((fwd, "station", "fwd"), (rev, "rev_station", "rev")):
+        pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS) if t else []
+        columns += [[round(x, 2) for x, _ in pts], [round(v, 3) for _, v in pts]]
+        header += [_t(k1, lang), _t(k2, lang)]
+    elev = [(pc.start_m, pc.elevation_at(pc.start_m)) for pc in g.pieces] + \
+        [(g.pieces[-1].end_m, g.pieces[-1].elevation_at(g.pieces[-1].end_m))]
+    columns += [[round(x, 2) for x, _ in elev], [round(z, 3) for _, z in elev], []]
+    header += [_t("station", lang), _t("elevation", lang), ""]
+    lines = []
+    if "IVL" in rs.rules:
+        lines.append(("IVL", pr.design_speed_kmh - rs.rules["IVL"].params["ivl_kmh"]))
+    if "MVL" in rs.rules:
+        lines.append(("MVL", pr.design_speed_kmh * (1 - rs.rules["MVL"].params["mvl_fraction"])))
+    for label, val in lines:
+        columns += [[round(g.start_m, 2), round(g.end_m, 2)], [round(val, 3)] * 2]
+        header += [f"{label} station m", f"{label} km/h"]
+    ws.append([cell(ws, f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", font=bold)])
+    ws.append([cell(ws, h, font=bold) if h else None for h in header])
+    for r in range(max(len(c) for c in columns)):
+        row = [c[r] if r < len(c) else None for c in columns]
+        while row and row[-1] is None:  # no empty cells written past a row's last value
+            row.pop()
+        ws.append(row)
+
+    chart = ScatterChart()
+    chart.title = f"{pr.alignment}: {'速度与高程' if lang == 'zh' else 'speed and elevation'}"
+    chart.x_axis.title = _t("station", lang)
+    chart.y_axis.title = "km/h"
+    chart.style = 13
+    chart.height, chart.width = 12, 26
+    for col, t, label in ((1, fwd, _t("fwd", lang)), (3, rev, _t("rev", lang))):
+        n = len(columns[col - 1])
+        if t is None or not n:
+            continue
+        s = Series(Reference(ws, min_col=col + 1, min_row=3, max_row=2 + n),
+                   Reference(ws, min_col=col, min_row=3, max_row=2 + n), title=label)
+        s.marker.symbol = "none"
+        chart.series.append(s)
+    for n_line, (label, _) in enumerate(lines):
+        col = 8 + 2 * n_line
+        s = Series(Reference(ws, min_col=col + 1, min_row=3, max_row=4),
+                   Reference(ws, min_col=col, min_row=3, max_row=4), title=label)
+        s.marker.symbol = "none"
+        s.graphicalProperties.line.dashStyle = "dash"
+        chart.series.append(s)
+    elev_chart = ScatterChart()
+    s = Series(Reference(ws, min_col=6, min_row=3, max_row=2 + len(elev)),
+               Reference(ws, min_col=5, min_row=3, max_row=2 + len(elev)), title=_t("elevation", lang))
+    s.marker.symbol = "none"
+    elev_chart.series.append(s)
+    elev_chart.y_axis.axId = 200
+    elev_chart.y_axis.title = _t("elevation", lang)
+    elev_chart.y_axis.crosses = "max"
+    elev_chart.x_axis.delete = True  # shares the speed chart's station axis
+    chart.x_axis.scaling.min = float(g.start_m)
+    chart.x_axis.scaling.max = float(g.end_m)
+    chart += elev_chart
+    ws.add_chart(chart, "M3")
+
+
+def _print_setup(ws, title_rows: str) -> None:
+    """Landscape, fit to the page width, header rows repeated on every printed page."""
+    ws.page_setup.orientation = "landscape"
+    ws.page_setup.fitToWidth = 1
+    ws.page_setup.fitToHeight = 0
+    ws.sheet_properties.pageSetUpPr.fitToPage = True
+    ws.print_title_rows = title_rows
 
 
 __all__ = ["write", "format_k"]
