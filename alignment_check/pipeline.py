@@ -107,8 +107,9 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     vehicle = options.vehicle
     if vehicle is not None and options.simulate:
         traces = tuple(climb.simulate(geometry.pieces, vehicle, speed, d) for d in options.directions)
-    ctx = Context(geometry, speed, ruleset.between_rows, ruleset.grade_resolution, traces,
-                  {"reconstruction": options.reconstruction, "road_class": options.road_class})
+    opts = {"reconstruction": options.reconstruction, "road_class": options.road_class}
+    ctx = Context(geometry, speed, ruleset.between_rows, ruleset.grade_resolution, traces, opts,
+                  prof.station_equations)
     codes = None
     if not ruleset.has_speed(speed):
         # Only `simulate` lets an untabulated speed through: the table rules cannot apply.
@@ -119,8 +120,7 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     # The highest tabulated speed at which the profile has no MLS/LSL error.
     passing = None
     for s in sorted(ruleset.speeds_kmh, reverse=True):
-        c = Context(geometry, float(s), ruleset.between_rows, ruleset.grade_resolution, (),
-                    {"reconstruction": options.reconstruction, "road_class": options.road_class})
+        c = Context(geometry, float(s), ruleset.between_rows, ruleset.grade_resolution, (), opts)
         if not any(f.severity == "error" for f in run_rules(c, ruleset, ("MLS", "LSL"))):
             passing = float(s)
             break

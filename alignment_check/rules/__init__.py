@@ -34,6 +34,13 @@ class Context:
     grade_resolution: float
     traces: tuple[SpeedTrace, ...] = ()
     options: dict = field(default_factory=dict)
+    equations: tuple = ()  # station equations: messages show display stations
+
+    def k(self, station_m: float) -> str:
+        """A station as the drawings show it (K notation, station equations applied)."""
+        from ..stations import display_station_m, format_k
+
+        return format_k(display_station_m(station_m, self.equations))
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,6 @@ warning); below the limit value: the rule's ``severity`` (an error).
 from __future__ import annotations
 
 from ..model import Finding
-from ..stations import format_k
 from . import SPEED_TABLE, STR, Context, rule
 from ._tables import speed_value
 
@@ -21,7 +20,7 @@ def _tiered(code, ctx, p, value, general, limit, curve, what, unit):
     else:
         return None
     return Finding(code, sev, curve.start_m, curve.end_m, value, bound, unit, p["clause"],
-                   f"{curve.kind} curve at {format_k(curve.pvi_m)}: {what} {value:.1f} {unit} below the {word} value "
+                   f"{curve.kind} curve at {ctx.k(curve.pvi_m)}: {what} {value:.1f} {unit} below the {word} value "
                    f"{bound:g} {unit} at {ctx.speed_kmh:g} km/h")
 
 
@@ -65,6 +64,6 @@ def check_vc_length(ctx: Context, p: dict) -> list[Finding]:
         dg = segs[i].grade - segs[i - 1].grade
         if round(pvi, 6) not in with_curve and abs(dg) > ctx.grade_resolution:
             out.append(Finding("VC-L", p["severity"], pvi, pvi, 0.0, limit, "m", p["clause"],
-                               f"grade change {100 * dg:+.2f} % at {format_k(pvi)} has no vertical curve "
+                               f"grade change {100 * dg:+.2f} % at {ctx.k(pvi)} has no vertical curve "
                                f"(the minimum length is {limit:g} m at {ctx.speed_kmh:g} km/h)"))
     return out

@@ -7,7 +7,6 @@ direction of stationing is a climb for the other direction.
 from __future__ import annotations
 
 from ..model import Finding
-from ..stations import format_k
 from . import BOOL, FLOAT, SPEED_GRADE_TABLE, SPEED_TABLE, Context, rule
 from ._tables import grade_limit, grid, speed_value
 
@@ -109,8 +108,8 @@ def check_min_len(ctx: Context, p: dict) -> list[Finding]:
             continue
         if seg.length_m < limit - 1e-6:
             out.append(_finding("MIN-LEN", p, seg, seg.length_m, limit, "m",
-                                f"slope {100 * seg.grade:+.2f} % between {format_k(seg.start_m)} and "
-                                f"{format_k(seg.end_m)} is {seg.length_m:.1f} m, shorter than the minimum "
+                                f"slope {100 * seg.grade:+.2f} % between {ctx.k(seg.start_m)} and "
+                                f"{ctx.k(seg.end_m)} is {seg.length_m:.1f} m, shorter than the minimum "
                                 f"{limit:.0f} m at {ctx.speed_kmh:g} km/h"))
     return out
 
@@ -177,8 +176,8 @@ def check_lsl_sum(ctx: Context, p: dict) -> list[Finding]:
             hi = max(segs[i].end_m for i in climb)
             parts = " + ".join(f"{g:.2f} %×{segs[i].length_m:.0f} m→{s:.2f}" for i, g, s in shares)
             out.append(Finding("LSL-SUM", p["severity"], lo, hi, total, 1.0, "share", p["clause"],
-                               f"{direction} climb {format_k(lo)}–{format_k(hi)}: Σ L/Lmax = {parts} = {total:.2f} > 1; "
-                               f"passes 1 on the segment {format_k(segs[passed_at].start_m)}–{format_k(segs[passed_at].end_m)} "
+                               f"{direction} climb {ctx.k(lo)}–{ctx.k(hi)}: Σ L/Lmax = {parts} = {total:.2f} > 1; "
+                               f"passes 1 on the segment {ctx.k(segs[passed_at].start_m)}–{ctx.k(segs[passed_at].end_m)} "
                                f"({ctx.speed_kmh:g} km/h)", direction))
     return out
 
@@ -256,6 +255,6 @@ def check_avg(ctx: Context, p: dict) -> list[Finding]:
             wavg = 100 * abs(z(best + w) - z(best)) / w
             if wavg > p["window_max_percent"] + 100 * ctx.grade_resolution:
                 out.append(Finding("AVG", p["severity"], best, best + w, wavg, p["window_max_percent"], "%", p["clause"],
-                                   f"the {w:g} m of the {kind} from {format_k(best)} average {wavg:.2f} % > "
+                                   f"the {w:g} m of the {kind} from {ctx.k(best)} average {wavg:.2f} % > "
                                    f"{p['window_max_percent']:g} %{note}"))
     return out

@@ -8,7 +8,6 @@ along the real profile, in each direction of travel.
 from __future__ import annotations
 
 from ..model import Finding, SpeedTrace
-from ..stations import format_k
 from . import FLOAT, Context, rule
 
 
@@ -47,10 +46,10 @@ def _loss_findings(code: str, ctx: Context, p: dict, threshold: float, what: str
     for t in ctx.traces:
         for a, b, vmin, at in stretches_below(t, threshold):
             lo, hi = min(a, b), max(a, b)
-            stall = f"; the vehicle stalls at {format_k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""
+            stall = f"; the vehicle stalls at {ctx.k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""
             out.append(Finding(code, p["severity"], lo, hi, t.entry_speed_kmh - vmin, t.entry_speed_kmh - threshold,
                                "km/h", p["clause"],
-                               f"{t.vehicle} {t.direction}: speed falls to {vmin:.1f} km/h at {format_k(at)} "
+                               f"{t.vehicle} {t.direction}: speed falls to {vmin:.1f} km/h at {ctx.k(at)} "
                                f"(loss {t.entry_speed_kmh - vmin:.1f} km/h > {what}){stall}", t.direction))
     return out
 
