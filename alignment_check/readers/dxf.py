@@ -239,33 +239,36 @@ def _as_profile(path, layer, name, pts, issues, sampled: bool = False) -> Profil
                    kind="points" if (sampled and len(pvis) > 3) or looks_dense(pvis) else "pvi")
 
 
+def _join_pieces(chains, layer, issues):
+    """Join centreline pieces whose ends meet, in either orientation (shapely's linemerge).
+
+    Ends closer than JOIN_M are first snapped to one point (reported when more than a
+    micrometre apart): linemerge joins exactly coincident ends only. Z is carried through.
+    """
+    from shapely.geometry import MultiLineString
+    from shapely.ops import linemerge
+
+    if len(chains) == 1:
+        return chains
+    ends = [(k, 0) for k in range(len(chains))] + [(k, -1) for k in range(len(chains))]
+    for n, (k, e) in enumerate(ends):
+        for k2, e2 in ends[n + 1:]:
+            if k2 == k:
+                continue
+            a, b = chains[k][e], chains[k2][e2]
+            gap = math.dist(a, b)
+            if EXACT_M < gap <= JOIN_M:
+                issues.append(Issue("DXF-JOINED", f"centreline pieces {gap:.3f} m apart joined", f"layer {layer}",
+                                    "warning"))
+            if gap <= JOIN_M:
+                chains[k2][e2] = a
+    merged = linemerge(MultiLineString([c for c in chains if len(c) >= 2]))
+    lines = list(merged.geoms) if hasattr(merged, "geoms") else [merged]
+    return [[tuple(pt) for pt in line.coords] for line in lines]
+
+
 def _centrelines(path, layer, pieces, station0, issues) -> list[Profile]:
-    chains = [list(_dedupe(p)) for p in pieces]
-    # Join pieces whose ends meet (either orientation), greedily.
-    merged = True
-    while merged and len(chains) > 1:
-        merged = False
-        for i in range(len(chains)):
-            for j in range(len(chains)):
-                if i == j:
-                    continue
-                a, b = chains[i], chains[j]
-                for a_end, b_start, fa, fb in ((a[-1], b[0], False, False), (a[-1], b[-1], False, True),
-                                               (a[0], b[0], True, False), (a[0], b[-1], True, True)):
-                    if math.dist(a_end, b_start) <= JOIN_M:
-                        aa = a[::-1] if fa else a
-                        bb = b[::-1] if fb else b
-                        if math.dist(a_end, b_start) > EXACT_M:
-                            issues.append(Issue("DXF-JOINED", f"centreline pieces {math.dist(a_end, b_start):.3f} m apart "
-                                                "joined", f"layer {layer}", "warning"))
-                        chains[i] = aa + bb[1:]
-                        del chains[j]
-                        merged = True
-                        break
-                if merged:
-                    break
-            if merged:
-                break
+    chains = _join_pieces([list(_dedupe(p)) for p in pieces], layer, issues)
     if len(chains) > 1:
         issues.append(Issue("DXF-PIECES", f"the centreline on layer {layer!r} is in {len(chains)} pieces that do "
                             "not meet: each is its own profile", f"layer {layer}", "warning"))
