@@ -36,7 +36,7 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                     lines.append(f"{where}: {i.severity}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else ""))
             for f in pr.findings:
                 unit = " %" if f.unit == "%" else f" {f.unit}"
-                op = ">" if f.code not in ("MIN-LEN", "VC-R", "VC-L") else "<"
+                op = "<" if f.code in ("MIN-LEN", "VC-R", "VC-L", "DRAIN") else ">"
                 lines.append(f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {f.severity} "
                              f"{f.value:.2f}{unit} {op} {f.limit:.2f}{unit} ({f.clause}): {f.message}")
     lines.append(summary_line(report))
