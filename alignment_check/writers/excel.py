@@ -11,7 +11,6 @@ import os
 import tempfile
 
 from ..report import Report
-from ..stations import format_k
 
 HEAD = {
     "file": ("文件", "File"), "alignment": ("路线", "Alignment"), "profile": ("纵断面", "Profile"),
@@ -309,4 +308,4 @@ def _print_setup(ws, title_rows: str) -> None:
     ws.print_title_rows = title_rows
 
 
-__all__ = ["write", "format_k"]
+__all__ = ["write"]
