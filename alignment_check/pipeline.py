@@ -126,4 +126,15 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
             break
     return ProfileReport(prof.alignment, prof.name, speed, source, issues, geometry, tuple(findings), traces,
                          vehicle.params() if vehicle is not None and traces else None, passing,
-                         prof.station_equations)
+                         prof.station_equations, longest_steep_m=_longest_steep(geometry, ruleset, speed))
+
+
+def _longest_steep(geometry, ruleset: Ruleset, speed: float) -> float | None:
+    """The longest segment steep enough to have a slope-length limit at this speed (LSL rows)."""
+    rc = ruleset.rules.get("LSL")
+    if rc is None or not ruleset.has_speed(speed):
+        return None
+    rows = rc.params["max_length_m"][ruleset.speed_key(speed)]
+    first = min(float(g) for g in rows) / 100 - ruleset.grade_resolution
+    steep = [s.length_m for s in geometry.segments if abs(s.grade) >= first]
+    return max(steep) if steep else None

@@ -23,6 +23,7 @@ class ProfileReport:
     max_passing_speed_kmh: float | None = None
     station_equations: tuple[StationEquation, ...] = ()
     error: str | None = None         # the profile could not be checked (e.g. speed not tabulated)
+    longest_steep_m: float | None = None  # longest segment that has a slope-length limit (LSL)
 
     def display(self, station_m: float) -> str:
         return format_k(display_station_m(station_m, self.station_equations))
@@ -123,6 +124,7 @@ def profile_dict(p: ProfileReport) -> dict:
                     "type": c.curve_type} for c in (g.curves if g else ())],
         "findings": [finding_dict(f) for f in p.findings],
         "max_passing_speed_kmh": p.max_passing_speed_kmh,
+        "longest_steep_m": None if p.longest_steep_m is None else round(p.longest_steep_m, 3),
         "simulations": [trace_dict(t, p.vehicle) for t in p.traces],
     }
     return d

@@ -55,6 +55,7 @@ def test_sample_findings(run_json, name, rs, expected):
     assert got == sorted(expected)
     assert [s["grade_percent"] for s in p["segments"]] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0]
     assert p["max_passing_speed_kmh"] is None
+    assert p["longest_steep_m"] == 550.0  # the 8.5 % slope: the longest with a length limit either way
 
 
 def test_sample_curves_from_radii_and_lengths(run_json):

@@ -16,7 +16,7 @@ HEAD = {
     "file": ("文件", "File"), "alignment": ("路线", "Alignment"), "profile": ("纵断面", "Profile"),
     "speed": ("设计速度 km/h", "Speed km/h"), "speed_source": ("速度来源", "Speed source"),
     "ruleset": ("规则集", "Ruleset"), "segments": ("坡段数", "Segments"),
-    "steepest": ("最大纵坡 %", "Steepest grade %"), "longest": ("最长陡坡 m", "Longest steep slope m"),
+    "steepest": ("最大纵坡 %", "Steepest grade %"), "longest": ("最长限长坡段 m", "Longest steep slope m"),
     "errors": ("错误", "Errors"), "warnings": ("警告", "Warnings"), "min_speed": ("模拟最低速度 km/h", "Min simulated speed km/h"),
     "passing": ("通过的最高速度 km/h", "Highest passing speed km/h"), "status": ("状态", "Status"),
     "detail": ("明细", "Detail"), "start_k": ("起点桩号", "Start station"), "end_k": ("终点桩号", "End station"),
@@ -135,10 +135,7 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
               "errors", "warnings", "min_speed", "passing", "status", "detail"]
     s_rows, links = [], {}
     for i, (fr, pr) in enumerate(profs):
-        longest = None
-        if pr.geometry:
-            steep = [s.length_m for s in pr.geometry.segments if abs(s.grade) >= 0.03]
-            longest = round(max(steep), 1) if steep else None
+        longest = None if pr.longest_steep_m is None else round(pr.longest_steep_m, 1)
         detail = detail_names.get(i, "" if not pr.traces else f"not written (limit {detail_sheets})")
         if i in detail_names:
             links[len(s_rows)] = (len(s_keys) - 1, f"#'{detail_names[i]}'!A1")
