@@ -173,3 +173,11 @@ def test_station_equation_is_for_display_only(run_json, run, write):
     assert (seg["start_display"], seg["end_display"]) == ("K5+000.000", "K5+400.000")
     code, out, _ = run(path, "--ruleset", "jtg", "--design-speed", "40")
     assert ":K5+000.000–K5+400.000: MLS error 8.00 %" in out
+
+
+def test_undeclared_latin1_is_read_and_said(write):
+    body = "<PVI>0 100</PVI><PVI>100 102</PVI>"
+    path = write("l1.xml", lx(body).replace('name="A"', 'name="Tiev\xe4"'), encoding="latin-1")
+    r = read(path)
+    assert r.profiles[0].alignment == "Tiev\xe4"
+    assert any(i.code == "ENCODING-ASSUMED" for i in r.issues)

@@ -9,6 +9,7 @@ exporters use landxml.org 1.x/2.0 and the Finnish Inframodel namespace alike.
 
 from __future__ import annotations
 
+import io
 from xml.etree.ElementTree import Element, ParseError
 
 from defusedxml import DefusedXmlException
@@ -31,6 +32,25 @@ def _children(elem: Element, name: str) -> list[Element]:
     return [c for c in elem if _local(c.tag) == name]
 
 
+def _undeclared_non_utf8(path: str) -> bool:
+    """True when the XML declaration names no encoding and the bytes are not valid UTF-8."""
+    import codecs
+
+    with open(path, "rb") as fh:
+        head = fh.read(512)
+        if b"encoding=" in head.split(b"?>", 1)[0]:
+            return False
+        fh.seek(0)
+        dec = codecs.getincrementaldecoder("utf-8")()
+        try:
+            while chunk := fh.read(1 << 20):
+                dec.decode(chunk)
+            dec.decode(b"", final=True)
+        except UnicodeDecodeError:
+            return True
+    return False
+
+
 def _drop(parent: Element | None, elem: Element) -> None:
     """Remove one finished element from its parent (inside an alignment: few children)."""
     if parent is not None:
@@ -51,52 +71,69 @@ def _drop_all(parent: Element | None) -> None:
         del parent[:]
 
 
-def read(path: str, **options) -> ReadResult:
-    """Read every design profile (``ProfAlign``) of every alignment in a LandXML file."""
-    path = str(path)
+def _parse(fh, path: str):
+    """Stream the document: the alignments (whole) and the units; everything else dropped."""
     units: dict[str, str] = {}
     raw_alignments: list[Element] = []
     stack: list[Element] = []
     in_alignment = 0
-    try:
-        with open(path, "rb") as fh:
-            names: dict[str, str] = {}  # tag -> local name (tags repeat: compute each once)
-            for event, elem in iterparse(fh, events=("start", "end"), forbid_dtd=True,
-                                         forbid_entities=True, forbid_external=True):
-                tag = elem.tag
-                name = names.get(tag)
-                if name is None:
-                    name = names[tag] = _local(tag)
-                if event == "start":
-                    if not stack and name != "LandXML":
-                        raise InputError(path, f"root element is <{name}>, not <LandXML>")
-                    stack.append(elem)
-                    if name == "Alignment":
-                        in_alignment += 1
-                    continue
-                stack.pop()
-                if not in_alignment:
-                    # Outside the alignments nothing is kept but the units; unlink in batches
-                    # (see _drop_all), so a TIN of millions of faces never accumulates.
-                    if stack:
-                        parent = stack[-1]
-                        if name in ("Metric", "Imperial") and _local(parent.tag) == "Units":
-                            units = {"system": name, **elem.attrib}
-                        if len(parent) > 32 or name in ("Metric", "Imperial"):
-                            _drop_all(parent)
-                    continue
-                parent = stack[-1] if stack else None
-                if name == "Alignment":
-                    in_alignment -= 1
-                    raw_alignments.append(elem)
+    names: dict[str, str] = {}  # tag -> local name (tags repeat: compute each once)
+    for event, elem in iterparse(fh, events=("start", "end"), forbid_dtd=True,
+                                 forbid_entities=True, forbid_external=True):
+        tag = elem.tag
+        name = names.get(tag)
+        if name is None:
+            name = names[tag] = _local(tag)
+        if event == "start":
+            if not stack and name != "LandXML":
+                raise InputError(path, f"root element is <{name}>, not <LandXML>")
+            stack.append(elem)
+            if name == "Alignment":
+                in_alignment += 1
+            continue
+        stack.pop()
+        if not in_alignment:
+            # Outside the alignments nothing is kept but the units; unlink in batches
+            # (see _drop_all), so a TIN of millions of faces never accumulates.
+            if stack:
+                parent = stack[-1]
+                if name in ("Metric", "Imperial") and _local(parent.tag) == "Units":
+                    units = {"system": name, **elem.attrib}
+                if len(parent) > 32 or name in ("Metric", "Imperial"):
                     _drop_all(parent)
-                elif name == "ProfSurf":
-                    # Keep only the fact that a ground line was there, not its points.
-                    ground = elem.get("name", "ground")
-                    elem.clear()
-                    elem.set("name", ground)
-                elif name in _DROP_IN_ALIGNMENT:
-                    _drop(parent, elem)
+            continue
+        parent = stack[-1] if stack else None
+        if name == "Alignment":
+            in_alignment -= 1
+            raw_alignments.append(elem)
+            _drop_all(parent)
+        elif name == "ProfSurf":
+            # Keep only the fact that a ground line was there, not its points.
+            ground = elem.get("name", "ground")
+            elem.clear()
+            elem.set("name", ground)
+        elif name in _DROP_IN_ALIGNMENT:
+            _drop(parent, elem)
+    return units, raw_alignments
+
+
+def read(path: str, **options) -> ReadResult:
+    """Read every design profile (``ProfAlign``) of every alignment in a LandXML file."""
+    path = str(path)
+    issues: list[Issue] = []
+    try:
+        try:
+            with open(path, "rb") as fh:
+                units, raw_alignments = _parse(fh, path)
+        except ParseError:
+            if not _undeclared_non_utf8(path):
+                raise
+            # No encoding declared and not UTF-8: exporters that write ISO-8859-1 without
+            # saying so. Read as Windows-1252 (a superset), still streamed, and say so.
+            with open(path, "rb") as raw, io.TextIOWrapper(raw, encoding="cp1252", errors="replace") as fh:
+                units, raw_alignments = _parse(fh, path)
+            issues.append(Issue("ENCODING-ASSUMED", "no encoding declared and not UTF-8: read as "
+                                "Windows-1252 / ISO-8859-1", "", "warning"))
     except InputError:
         raise
     except DefusedXmlException as exc:
@@ -109,10 +146,6 @@ def read(path: str, **options) -> ReadResult:
         raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
     except (LookupError, ValueError) as exc:  # expat: an unknown or unsupported declared encoding
         raise InputError(path, f"cannot decode the XML ({str(exc)[:80]})") from None
-    if not stack and not raw_alignments and not units:
-        pass  # an empty LandXML document is reported below as having no alignment
-
-    issues: list[Issue] = []
     if units:
         lin = units.get("linearUnit") or ("meter" if units["system"] == "Metric" else "foot")
         factor = unit_factor(lin, path, f"Units/{units['system']}@linearUnit")
