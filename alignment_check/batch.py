@@ -82,17 +82,31 @@ def _init_worker(configs: dict) -> None:
     _CONFIGS.update(configs)
 
 
-def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport]]:
-    """Check a chunk of files in a worker; each file's config is looked up, not re-sent."""
+def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport, str | None]]:
+    """Check a chunk of files in a worker; each file's config is looked up, not re-sent.
+
+    With ``json`` the worker also encodes the file's JSON entry (in parallel, instead of the
+    parent doing all of them at the end); with ``light`` it returns the report without the
+    geometry and speed traces, which then only the JSON carries.
+    """
+    from .report import file_dict
+    from .writers.json import encode
+
     out = []
     for i, path, key in chunk:
         rs, opts = _CONFIGS[key]
-        out.append((i, check_file(path, rs, opts)))
+        fr = check_file(path, rs, opts)
+        text = encode(file_dict(fr)) if _CONFIGS.get("json") else None
+        if _CONFIGS.get("light"):
+            fr = replace(fr, profiles=tuple(replace(p, geometry=None, traces=()) for p in fr.profiles))
+        out.append((i, fr, text))
     return out
 
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
-              manifest: list[ManifestRow] | None = None, progress=None) -> Report:
+              manifest: list[ManifestRow] | None = None, progress=None, json_only: bool = False) -> Report:
+    """Check every file; ``json_only``: the caller renders only the JSON report (no workbook,
+    no text), so parallel workers encode it and return light reports."""
     per_file: list[tuple[str, Ruleset, Options]] = []
     by_path = {m.path: m for m in (manifest or [])}
     cache: dict[str, Ruleset] = {}
@@ -113,10 +127,12 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
         per_file.append((f, rs, opts))
     jobs = jobs or os.cpu_count() or 1
     results: list[FileReport | None] = [None] * len(per_file)
+    texts: list[str | None] = [None] * len(per_file)
     started = time.monotonic()
     failed = 0
     last = 0.0
-    if jobs <= 1 or len(per_file) <= 1:
+    parallel = not (jobs <= 1 or len(per_file) <= 1)
+    if not parallel:
         for i, (f, rs, opts) in enumerate(per_file):
             results[i] = check_file(f, rs, opts)
             failed += results[i].status == "failed"
@@ -135,6 +151,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
             k = keys.setdefault(id(rs) * 31 + id(opts), len(keys))
             configs[k] = (rs, opts)
             tasks.append((i, f, k))
+        configs.update({"json": json_only, "light": json_only})
         workers = min(jobs, len(per_file))
         size = max(1, min(16, len(tasks) // (workers * 4)))
         chunks = [tasks[k:k + size] for k in range(0, len(tasks), size)]
@@ -147,10 +164,11 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
                     try:
                         pairs = fut.result()
                     except Exception as exc:  # a crashed worker: its files fail, the batch goes on
-                        pairs = [(i, FileReport(f, "failed", f"internal error ({type(exc).__name__}: {exc})"))
+                        pairs = [(i, FileReport(f, "failed", f"internal error ({type(exc).__name__}: {exc})"), None)
                                  for i, f, _ in chunk]
-                    for i, fr in pairs:
+                    for i, fr, text in pairs:
                         results[i] = fr
+                        texts[i] = text
                         failed += fr.status == "failed"
                     done += len(chunk)
                     if progress and (time.monotonic() - last > 2 or done == len(per_file)):
@@ -161,4 +179,10 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
                     fut.cancel()
                 pool.shutdown(wait=False, cancel_futures=True)
                 raise
+    if parallel and json_only:
+        from .report import file_dict
+        from .writers.json import encode
+
+        file_json = tuple(t if t is not None else encode(file_dict(fr)) for t, fr in zip(texts, results))
+        return Report(ruleset, tuple(results), skipped, file_json=file_json)
     return Report(ruleset, tuple(results), skipped)

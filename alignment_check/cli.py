@@ -171,7 +171,8 @@ def cmd_check(argv: list[str]) -> int:
         raise UsageError("no input files found" + (f" ({skipped} other files skipped)" if skipped else ""))
     _check_out(args.out, files)
     report = run_batch(files, rs, opts, jobs=args.jobs, skipped=skipped, manifest=manifest_rows,
-                       progress=None if args.quiet else _progress)
+                       progress=None if args.quiet else _progress,
+                       json_only=args.format == "json" and not args.out)
     return _emit(report, args)
 
 

@@ -68,6 +68,8 @@ class Report:
     files: tuple[FileReport, ...]
     skipped: int = 0
     notes: tuple[str, ...] = field(default_factory=tuple)
+    #: each file's JSON entry, already encoded by the batch workers (None: encode here)
+    file_json: tuple[str, ...] | None = None
 
     @property
     def profiles(self) -> list[tuple[FileReport, ProfileReport]]:
@@ -130,7 +132,13 @@ def profile_dict(p: ProfileReport) -> dict:
     return d
 
 
-def to_dict(report: Report) -> dict:
+def file_dict(f: FileReport) -> dict:
+    return {"path": f.path, "status": f.status, "error": f.error, "issues": [issue_dict(i) for i in f.issues],
+            "profiles": [profile_dict(p) for p in f.profiles]}
+
+
+def header_dict(report: Report) -> dict:
+    """The report without its files and summary (schema_version, tool, ruleset)."""
     rs = report.ruleset
     return {
         "schema_version": 1,
@@ -138,8 +146,9 @@ def to_dict(report: Report) -> dict:
         "ruleset": {"name": rs.name, "title": rs.title, "source": rs.source, "path": rs.path,
                     "policy": {"between_rows": rs.between_rows},
                     "notes": list(rs.notes)} if rs else None,
-        "files": [{"path": f.path, "status": f.status, "error": f.error,
-                   "issues": [issue_dict(i) for i in f.issues],
-                   "profiles": [profile_dict(p) for p in f.profiles]} for f in report.files],
-        "summary": {**report.summary(), "skipped": report.skipped},
     }
+
+
+def to_dict(report: Report) -> dict:
+    return {**header_dict(report), "files": [file_dict(f) for f in report.files],
+            "summary": {**report.summary(), "skipped": report.skipped}}

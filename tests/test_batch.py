@@ -26,7 +26,7 @@ def test_folder_batch_parallel_stable_order(run_json, submissions):
     assert code1 == code2 == 2
     assert [f["path"] for f in rep1["files"]] == [f["path"] for f in rep2["files"]]
     assert [f["path"].rsplit("/", 1)[-1] for f in rep1["files"]] == ["b.csv", "a.xml", "broken.xml", "c.ZDM"]
-    assert rep1["summary"] == rep2["summary"]
+    assert rep1 == rep2  # the workers' spliced JSON is the very report a single process writes
     assert rep1["summary"]["skipped"] == 1 and rep1["summary"]["failed"] == 1 and rep1["summary"]["profiles"] == 3
     assert "aligncheck: 4 file(s), 3 profile(s), 1 failed" in err
 
