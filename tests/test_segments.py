@@ -86,3 +86,19 @@ def test_dense_points_recover_tangents_and_curves(step, noise):
     for got, want in zip(g.curves, truth.curves):
         assert got.length_m == pytest.approx(want.length_m, abs=max(10.0, 0.25 * want.length_m))
         assert got.kind == want.kind
+
+
+def test_dense_points_with_large_radius_curves():
+    # R = 5000, 5000 and 15 000 m (L = R·|Δg| = 400, 300, 300 m): long flat curves whose
+    # straight-looking runs must not be taken for tangents.
+    design = [PVI(0, 500), PVI(600, 530, 200, 200), PVI(1100, 515, 150, 150), PVI(1700, 533, 150, 150),
+              PVI(2300, 539)]
+    x, z = _sample(design, 5.0, 0.0)
+    g = segments.build(prof(*tuple(PVI(float(a), float(b)) for a, b in zip(x, z)), kind="points"))
+    truth = segments.build(prof(*design))
+    assert len(g.pvis) == len(design)
+    for got, want in zip(g.pvis[1:-1], design[1:-1]):
+        assert got.station_m == pytest.approx(want.station_m, abs=2.0)
+    for got, want in zip(g.segments, truth.segments):
+        assert 100 * got.grade == pytest.approx(100 * want.grade, abs=0.05)
+    assert [round(c.radius_m, -2) for c in g.curves] == [5000, 5000, 15000]
