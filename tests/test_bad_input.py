@@ -71,3 +71,13 @@ def test_one_batch_with_a_good_file(run_json, run, tmp_path):
         for row in ws.iter_rows():
             for c in row:
                 assert c.data_type != "f"
+
+
+def test_oversized_table_refused_without_reading(run_json, tmp_path, monkeypatch):
+    from alignment_check.readers import _common
+
+    monkeypatch.setattr(_common, "MAX_TABLE_BYTES", 1000)
+    p = tmp_path / "big.csv"
+    p.write_text("station,elevation\n" + "".join(f"{i},{i / 100}\n" for i in range(500)))
+    code, rep, _ = run_json(p, "--jobs", "1")
+    assert code == 2 and "larger than any profile table" in rep["files"][0]["error"]

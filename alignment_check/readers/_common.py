@@ -35,6 +35,10 @@ UNIT_TO_M = {
 # Beyond these an elevation is not on this planet's roads (Dead Sea shore to above Everest);
 # flagged, not refused: datum-shifted drawings exist.
 ELEVATION_RANGE_M = (-500.0, 9000.0)
+# A PVI table or .zdm file is kilobytes (20 000 survey points are 0.4 MB); beyond this a file
+# is not a profile table, and reading it whole would only exhaust memory.
+MAX_TABLE_BYTES = 256 * 1024 * 1024
+
 # No road profile is longer than this; beyond it the units or the columns are wrong (and a
 # simulation over it would never end).
 MAX_PROFILE_LENGTH_M = 2_000_000.0
@@ -58,6 +62,21 @@ def parse_number(text: str, path: str, location: str) -> float:
     if not math.isfinite(value):
         raise InputError(path, f"{s[:40]!r} is not a finite number", location)
     return value
+
+
+def read_table_bytes(path: str) -> bytes:
+    """The bytes of a text table, refusing files too large to be one."""
+    import os
+
+    try:
+        size = os.path.getsize(path)
+        if size > MAX_TABLE_BYTES:
+            raise InputError(path, f"{size / 2**20:.0f} MB: larger than any profile table "
+                             f"(limit {MAX_TABLE_BYTES // 2**20} MB)")
+        with open(path, "rb") as fh:
+            return fh.read()
+    except OSError as exc:
+        raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
 
 
 def decode_text(data: bytes, path: str) -> tuple[str, list[Issue]]:

@@ -18,7 +18,7 @@ import re
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation
 from ..stations import parse_station
-from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense
+from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense, read_table_bytes
 
 ALIASES = {
     "station": ["station", "chainage", "sta", "pvi station", "pvi_station", "stationing", "kp",
@@ -74,10 +74,7 @@ def _is_number(cell: str) -> bool:
 def read(path: str, units: str | None = None, **options) -> ReadResult:
     """Read one PVI table. ``units``: ``m``, ``ft`` or ``usft`` where the file cannot say (default m)."""
     path = str(path)
-    try:
-        data = open(path, "rb").read()
-    except OSError as exc:
-        raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    data = read_table_bytes(path)
     text, issues = decode_text(data, path)
     rows, delim = _split_rows(text, path)
     numbered = [(i + 1, r) for i, r in enumerate(rows) if any(c for c in r)]

@@ -35,6 +35,7 @@ _DESIGN = re.compile(r"(^|[^a-z])(fg|pgl|design|profile|prof|grade|vertical|cent
                      r"align)([^a-z]|$)|设计|纵断|纵坡|拉坡|中线|中心线", re.IGNORECASE)
 _NOT_DESIGN = re.compile(r"ground|(^|[^a-z])(eg|og|exist\w*|terrain|survey)([^a-z]|$)|grid|text|dim|axis|frame|border|"
                          r"title|label|anno|defpoints|地面|网格|标注|文字|原地|图框|坐标|表格", re.IGNORECASE)
+MAX_DXF_BYTES = 512 * 1024 * 1024
 #: Gaps and overlaps between pieces closed silently below this and with an issue up to JOIN_M.
 EXACT_M = 1e-6
 JOIN_M = 0.5
@@ -47,6 +48,17 @@ def read(path: str, dxf_mode: str = "auto", dxf_layer: str | None = None, dxf_or
     from ezdxf import recover
 
     path = str(path)
+    import os
+
+    try:
+        size = os.path.getsize(path)
+    except OSError as exc:
+        raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    if size > MAX_DXF_BYTES:
+        # ezdxf holds a drawing in memory (several times its size): refuse what cannot be a
+        # profile drawing rather than exhaust the machine.
+        raise InputError(path, f"{size / 2**20:.0f} MB: larger than the {MAX_DXF_BYTES // 2**20} MB a profile "
+                         "drawing is allowed")
     try:
         doc, auditor = recover.readfile(path)
     except IOError as exc:

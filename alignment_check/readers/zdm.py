@@ -13,17 +13,14 @@ import re
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult
 from ..stations import parse_station
-from ._common import clean_pvis, decode_text, parse_number
+from ._common import clean_pvis, decode_text, parse_number, read_table_bytes
 
 _MAGIC = re.compile(r"^HINTCAD[\w.]*_ZDM_SHUJU$", re.IGNORECASE)
 
 
 def read(path: str, **options) -> ReadResult:
     path = str(path)
-    try:
-        data = open(path, "rb").read()
-    except OSError as exc:
-        raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    data = read_table_bytes(path)
     text, issues = decode_text(data, path)
     lines = text.splitlines()
     if not lines or not _MAGIC.match(lines[0].strip()):
