@@ -124,7 +124,8 @@ def profile_dict(p: ProfileReport) -> dict:
         "curves": [{"pvi_m": round(c.pvi_m, 3), "start_m": round(c.start_m, 3), "end_m": round(c.end_m, 3),
                     "length_m": round(c.length_m, 3), "radius_m": round(c.radius_m, 3), "kind": c.kind,
                     "type": c.curve_type} for c in (g.curves if g else ())],
-        "findings": [finding_dict(f) for f in p.findings],
+        "findings": [{**finding_dict(f), "start_display": p.display(f.start_m), "end_display": p.display(f.end_m)}
+                     for f in p.findings],
         "max_passing_speed_kmh": p.max_passing_speed_kmh,
         "longest_steep_m": None if p.longest_steep_m is None else round(p.longest_steep_m, 3),
         "simulations": [trace_dict(t, p.vehicle) for t in p.traces],
