@@ -15,7 +15,7 @@ import bisect
 import math
 
 from .model import PVI, Geometry, GradeSegment, Issue, Piece, Profile, VerticalCurve
-from .stations import format_k
+from .stations import display_station_m, format_k
 
 #: Default grade tolerance [fraction] for merging PVIs and for the dense-point fit (0.05 %).
 MERGE_TOLERANCE = 0.0005
@@ -33,40 +33,44 @@ def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometr
         pvis, fit_issues = fit_points(np.array([p.station_m for p in pvis]),
                                       np.array([p.elevation_m for p in pvis]), merge_tolerance)
         issues += fit_issues
-    pvis = _merge(pvis, merge_tolerance, issues)
+    def k(station_m: float) -> str:  # messages show the stations the drawings show
+        return format_k(display_station_m(station_m, profile.station_equations))
+
+    pvis = _merge(pvis, merge_tolerance, issues, k)
     segments = tuple(GradeSegment(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
                      for a, b in zip(pvis, pvis[1:]))
-    sides = _curve_sides(pvis, segments, issues)
+    sides = _curve_sides(pvis, segments, issues, k)
     curves = _curves(pvis, segments, sides)
-    _check_overlaps(pvis, sides, issues)
+    _check_overlaps(pvis, sides, issues, k)
     pieces = _pieces(pvis, segments, sides)
     return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues))
 
 
-def _merge(pvis: list[PVI], tol: float, issues: list[Issue]) -> list[PVI]:
+def _merge(pvis: list[PVI], tol: float, issues: list[Issue], k=format_k) -> list[PVI]:
     kept = [pvis[0]]
     for i in range(1, len(pvis) - 1):
         a, p, b = kept[-1], pvis[i], pvis[i + 1]
         g_in = (p.elevation_m - a.elevation_m) / (p.station_m - a.station_m)
         g_out = (b.elevation_m - p.elevation_m) / (b.station_m - p.station_m)
         if abs(g_out - g_in) < tol:
-            issues.append(Issue("PVI-MERGED", f"PVI at {format_k(p.station_m)} merged: grades "
+            issues.append(Issue("PVI-MERGED", f"PVI at {k(p.station_m)} merged: grades "
                                 f"{100 * g_in:.3f} % and {100 * g_out:.3f} % differ by less than "
-                                f"{100 * tol:.3f} %", p.location or format_k(p.station_m), "info"))
+                                f"{100 * tol:.3f} %", p.location or k(p.station_m), "info"))
             continue
         kept.append(p)
     kept.append(pvis[-1])
     return kept
 
 
-def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[Issue]) -> list[tuple[float, float]]:
+def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[Issue],
+                 k=format_k) -> list[tuple[float, float]]:
     """Curve lengths before/after each PVI [m]; a radius alone gives L = R·|Δg|."""
     sides = []
     for i, p in enumerate(pvis):
         lin, lout = p.length_in_m, p.length_out_m
         if i == 0 or i == len(pvis) - 1:
             if lin + lout > 0 or p.radius_m:
-                issues.append(Issue("CURVE-AT-END", f"vertical curve at the profile end {format_k(p.station_m)} "
+                issues.append(Issue("CURVE-AT-END", f"vertical curve at the profile end {k(p.station_m)} "
                                     "ignored (no grade on its other side)", p.location, "info"))
             sides.append((0.0, 0.0))
             continue
@@ -102,20 +106,20 @@ def _curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:
     return tuple(out)
 
 
-def _check_overlaps(pvis, sides, issues) -> None:
+def _check_overlaps(pvis, sides, issues, k=format_k) -> None:
     for i in range(len(pvis) - 1):
         a, b = pvis[i], pvis[i + 1]
         tangent = b.station_m - a.station_m
         need = sides[i][1] + sides[i + 1][0]
         if need > tangent + 1e-6:
             if sides[i][1] > 0 and sides[i + 1][0] > 0:
-                what = (f"vertical curves at {format_k(a.station_m)} and {format_k(b.station_m)} overlap "
+                what = (f"vertical curves at {k(a.station_m)} and {k(b.station_m)} overlap "
                         f"by {need - tangent:.3f} m")
             else:
-                what = (f"vertical curve at {format_k((a if sides[i][1] else b).station_m)} is longer than its "
-                        f"tangent {format_k(a.station_m)}–{format_k(b.station_m)} ({need:.3f} m > {tangent:.3f} m)")
+                what = (f"vertical curve at {k((a if sides[i][1] else b).station_m)} is longer than its "
+                        f"tangent {k(a.station_m)}–{k(b.station_m)} ({need:.3f} m > {tangent:.3f} m)")
             issues.append(Issue("CURVE-OVERLAP", what + "; the grade line shortens them to meet for the "
-                                "simulation", b.location or format_k(b.station_m), "warning"))
+                                "simulation", b.location or k(b.station_m), "warning"))
 
 
 def _pieces(pvis, segs, sides) -> tuple[Piece, ...]:
