@@ -339,16 +339,27 @@ def _gap_residual(x, z, la, lb, a, b) -> float:
     return float(np.abs(zs - model).max())
 
 
-def _parabola_model(xs, s, zp, ga, gb, length):
+def _tangent_lines(xs, s, zp, ga, gb):
+    """Elevations [m] of the two tangents meeting at the PVI (s, zp), each on its own side."""
     import numpy as np
 
-    tangent = np.where(xs < s, zp + ga * (xs - s), zp + gb * (xs - s))
-    if length <= 0:
-        return tangent
-    b = s - length / 2
-    d = np.clip(xs - b, 0.0, length)
-    inside = (xs > b) & (xs < s + length / 2)
-    return np.where(inside, zp + ga * (xs - s) + (gb - ga) * d * d / (2 * length), tangent)
+    return np.where(xs < s, zp + ga * (xs - s), zp + gb * (xs - s))
+
+
+def _curve_offset(u, dg, length):
+    """Height [m] of a symmetric parabola of length L above its tangents, at distance u [m]
+    from the PVI: Δg·(L/2 − u)²/(2L) inside the curve, 0 outside (arrays broadcast, so one
+    call serves many candidate lengths)."""
+    import numpy as np
+
+    half = length / 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(u < half, dg * (half - u) ** 2 / (2 * length), 0.0)
+
+
+def _parabola_model(xs, s, zp, ga, gb, length):
+    model = _tangent_lines(xs, s, zp, ga, gb)
+    return model + _curve_offset(abs(xs - s), gb - ga, length) if length > 0 else model
 
 
 def _quadratic_coefficient(xs, zs) -> float:
@@ -452,16 +463,12 @@ def _fit_length(x, z, s, zp, ga, gb, left, right, around: float | None = None) -
     lmax = 2 * min(s - left, right - s)
     if lmax <= 0:
         return 0.0
-    dz = zs - np.where(xs < s, zp + ga * (xs - s), zp + gb * (xs - s))  # misses of the bare tangents
-    u = np.abs(xs - s)
-    dg = gb - ga
+    dz = zs - _tangent_lines(xs, s, zp, ga, gb)  # misses of the bare tangents
+    u = np.abs(xs - s)[None, :]
 
     def sse(lengths):
         """Sum of squared misses for each candidate length (one array operation for all)."""
-        half = lengths[:, None] / 2
-        with np.errstate(divide="ignore", invalid="ignore"):
-            off = np.where(u[None, :] < half, dg * (half - u[None, :]) ** 2 / (2 * lengths[:, None]), 0.0)
-        return ((dz[None, :] - off) ** 2).sum(axis=1)
+        return ((dz[None, :] - _curve_offset(u, gb - ga, lengths[:, None])) ** 2).sum(axis=1)
 
     # Grid search, then a finer grid around the best: two array evaluations, about 0.1 m.
     # A refinement (``around``: the length found before) needs only the finer grid.
