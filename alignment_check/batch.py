@@ -76,18 +76,20 @@ def read_manifest(path: str) -> list[ManifestRow]:
 
 
 _CONFIGS: dict = {}  # in a worker: configuration key -> (ruleset, options), sent once
+_JSON_ONLY = [False]  # in a worker: encode each file's JSON entry and return light reports
 
 
-def _init_worker(configs: dict) -> None:
+def _init_worker(configs: dict, json_only: bool) -> None:
     _CONFIGS.update(configs)
+    _JSON_ONLY[0] = json_only
 
 
 def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport, str | None]]:
     """Check a chunk of files in a worker; each file's config is looked up, not re-sent.
 
-    With ``json`` the worker also encodes the file's JSON entry (in parallel, instead of the
-    parent doing all of them at the end); with ``light`` it returns the report without the
-    geometry and speed traces, which then only the JSON carries.
+    With ``json_only`` the worker also encodes the file's JSON entry (in parallel, instead of
+    the parent doing all of them at the end) and returns the report without the geometry and
+    speed traces, which then only the JSON carries.
     """
     from .report import file_dict
     from .writers.json import encode
@@ -96,8 +98,9 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
     for i, path, key in chunk:
         rs, opts = _CONFIGS[key]
         fr = check_file(path, rs, opts)
-        text = encode(file_dict(fr)) if _CONFIGS.get("json") else None
-        if _CONFIGS.get("light"):
+        text = None
+        if _JSON_ONLY[0]:
+            text = encode(file_dict(fr))
             fr = replace(fr, profiles=tuple(replace(p, geometry=None, traces=()) for p in fr.profiles))
         out.append((i, fr, text))
     return out
@@ -144,19 +147,18 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
 
         # The rulesets and options go to each worker once; tasks carry a key. Files go in
         # chunks: one inter-process round trip per chunk, not per file.
-        keys: dict[int, int] = {}
+        keys: dict[tuple[int, int], int] = {}
         configs: dict[int, tuple] = {}
         tasks = []
         for i, (f, rs, opts) in enumerate(per_file):
-            k = keys.setdefault(id(rs) * 31 + id(opts), len(keys))
+            k = keys.setdefault((id(rs), id(opts)), len(keys))
             configs[k] = (rs, opts)
             tasks.append((i, f, k))
-        configs.update({"json": json_only, "light": json_only})
         workers = min(jobs, len(per_file))
         size = max(1, min(16, len(tasks) // (workers * 4)))
         chunks = [tasks[k:k + size] for k in range(0, len(tasks), size)]
         done = 0
-        with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(configs,)) as pool:
+        with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(configs, json_only)) as pool:
             futures = {pool.submit(_run_chunk, c): c for c in chunks}
             try:
                 for fut in as_completed(futures):

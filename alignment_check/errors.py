@@ -18,8 +18,12 @@ class InputError(AlignCheckError):
         self.path = str(path)
         self.location = location
         self.reason = message
-        where = f"{self.path}: {location}: " if location else f"{self.path}: "
-        super().__init__(where + message)
+        super().__init__(f"{self.path}: {self.detail}")
+
+    @property
+    def detail(self) -> str:
+        """The message without the file name: ``location: reason``."""
+        return f"{self.location}: {self.reason}" if self.location else self.reason
 
 
 class ConfigError(AlignCheckError):

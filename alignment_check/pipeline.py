@@ -14,6 +14,7 @@ from .errors import AlignCheckError, InputError
 from .model import Issue, Profile
 from .report import FileReport, ProfileReport
 from .rules import RULES, Context, load_all
+from .rules._tables import grade_limit, grid
 from .ruleset import Ruleset
 
 
@@ -35,7 +36,7 @@ def check_file(path: str, ruleset: Ruleset, options: Options) -> FileReport:
     try:
         result = readers.read(path, **options.reader_options)
     except InputError as exc:
-        return FileReport(str(path), "failed", f"{exc.location}: {exc.reason}" if exc.location else exc.reason)
+        return FileReport(str(path), "failed", exc.detail)
     except AlignCheckError as exc:
         return FileReport(str(path), "failed", str(exc))
     except Exception as exc:  # a reader bug must not stop a batch
@@ -134,7 +135,7 @@ def _longest_steep(geometry, ruleset: Ruleset, speed: float) -> float | None:
     rc = ruleset.rules.get("LSL")
     if rc is None or not ruleset.has_speed(speed):
         return None
-    rows = rc.params["max_length_m"][ruleset.speed_key(speed)]
-    first = min(float(g) for g in rows) / 100 - ruleset.grade_resolution
-    steep = [s.length_m for s in geometry.segments if abs(s.grade) >= first]
+    rows = grid(rc.params["max_length_m"][ruleset.speed_key(speed)])
+    steep = [s.length_m for s in geometry.segments
+             if grade_limit(rows, 100 * s.grade, ruleset.between_rows, 100 * ruleset.grade_resolution)[0] is not None]
     return max(steep) if steep else None
