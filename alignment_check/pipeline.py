@@ -14,7 +14,7 @@ from .errors import AlignCheckError, InputError
 from .model import Issue, Profile
 from .report import FileReport, ProfileReport
 from .rules import RULES, Context, load_all
-from .rules._tables import grade_limit, grid
+from .rules._tables import grade_limit, grid, speed_value
 from .ruleset import Ruleset
 
 
@@ -135,7 +135,7 @@ def _longest_steep(geometry, ruleset: Ruleset, speed: float) -> float | None:
     rc = ruleset.rules.get("LSL")
     if rc is None or not ruleset.has_speed(speed):
         return None
-    rows = grid(rc.params["max_length_m"][ruleset.speed_key(speed)])
+    rows = grid(speed_value(rc.params["max_length_m"], speed))
     steep = [s.length_m for s in geometry.segments
              if grade_limit(rows, 100 * s.grade, ruleset.between_rows, 100 * ruleset.grade_resolution)[0] is not None]
     return max(steep) if steep else None

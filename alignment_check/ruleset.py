@@ -92,10 +92,6 @@ class Ruleset:
     extends: str | None = None
     notes: tuple[str, ...] = field(default_factory=tuple)
 
-    def speed_key(self, speed_kmh: float) -> str:
-        """The table key of a tabulated speed; ConfigError-free: callers check ``has_speed`` first."""
-        return str(int(round(speed_kmh)))
-
     def has_speed(self, speed_kmh: float) -> bool:
         return any(abs(speed_kmh - s) < 1e-6 for s in self.speeds_kmh)
 
