@@ -70,7 +70,13 @@ def rule(code: str, params: dict[str, str], optional: dict[str, str] | None = No
     return register
 
 
+_LOADED: list[bool] = []
+
+
 def load_all() -> dict[str, RuleSpec]:
-    for fam in _FAMILIES:
-        importlib.import_module(f"{__name__}.{fam}")
+    """Import every rule family once (later calls, one per rule run, return at once)."""
+    if not _LOADED:
+        for fam in _FAMILIES:
+            importlib.import_module(f"{__name__}.{fam}")
+        _LOADED.append(True)
     return RULES
