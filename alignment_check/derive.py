@@ -7,6 +7,7 @@ import math
 from . import climb
 from . import ruleset as ruleset_mod
 from .vehicles import Vehicle
+from .writers import atomic_write
 
 
 def default_losses(ivl_kmh: float | None, mvl_fraction: float | None) -> tuple[float, float]:
@@ -92,13 +93,11 @@ def write_ruleset(table: dict, vehicle_ref: str, path: str) -> None:
               'source = "aligncheck derive --ivl"', f"ivl_kmh = {table['ivl_kmh']:g}",
               "", "[rules.MVL]", 'severity = "error"', 'clause = "derived (MVL)"',
               'source = "aligncheck derive --mvl-fraction"', f"mvl_fraction = {table['mvl_fraction']:g}", ""]
-    import os
-    import tempfile
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".aligncheck-", suffix=".toml", dir=directory)
-    with os.fdopen(fd, "w", encoding="utf-8") as fh:
-        fh.write("\n".join(lines))
-    os.replace(tmp, path)
+    def save(tmp: str) -> None:
+        with open(tmp, "w", encoding="utf-8") as fh:
+            fh.write("\n".join(lines))
+
+    atomic_write(path, save)
 
 
 def _toml_str(s: str) -> str:

@@ -7,10 +7,8 @@ never as a formula, whatever character it starts with.
 
 from __future__ import annotations
 
-import os
-import tempfile
-
 from ..report import Report
+from . import atomic_write
 
 HEAD = {
     "file": ("文件", "File"), "alignment": ("路线", "Alignment"), "profile": ("纵断面", "Profile"),
@@ -212,16 +210,7 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         fr, pr = profs[i]
         _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series, get_column_letter)
 
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".aligncheck-", suffix=".xlsx", dir=directory)
-    os.close(fd)
-    try:
-        wb.save(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    atomic_write(path, wb.save)
 
 
 def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series, get_column_letter):
