@@ -241,7 +241,12 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
         k1 = rhs(0.0, V)
         atol, hmax = settings.atol_kmh, settings.max_step_m
         while s < length - 1e-9:
-            h = min(h, hmax, length - s)
+            # The step is cut to end on the piece's end; ``h`` keeps the size the error
+            # control asked for, so the next piece does not start from the cut step.
+            h = min(h, hmax)
+            h_asked = h
+            h = min(h, length - s)
+            cut = h < h_asked
             # One Dormand-Prince 5(4) step, stages written out (the hot loop of a batch).
             k2 = rhs(s + _C[1] * h, V + h * (a21 * k1))
             k3 = rhs(s + _C[2] * h, V + h * (a31 * k1 + a32 * k2))
@@ -261,7 +266,8 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
                     return SpeedTrace(v.name, direction, float(speed_kmh), tuple(stations), tuple(speeds),
                                       stalled_at_m=stations[-1])
             fac = 0.9 * (atol / err) ** 0.2 if err > 0 else 5.0
-            h *= 5.0 if fac > 5.0 else (0.2 if fac < 0.2 else fac)
+            grown = h * (5.0 if fac > 5.0 else (0.2 if fac < 0.2 else fac))
+            h = max(grown, h_asked) if cut and err <= atol else grown
     return SpeedTrace(v.name, direction, float(speed_kmh), tuple(stations), tuple(speeds))
 
 

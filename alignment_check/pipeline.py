@@ -84,10 +84,9 @@ def resolve_speed(prof: Profile, ruleset: Ruleset, options: Options) -> tuple[fl
         f"is used ({ruleset.default_speed_reason})", "", "info")]
 
 
-def run_rules(ctx: Context, ruleset: Ruleset, codes: tuple[str, ...] | None = None, speed_rules: bool = False):
-    """Every enabled rule; ``speed_rules`` also runs disabled simulation rules (``--vehicle``)."""
+def _findings(ctx: Context, ruleset: Ruleset, codes: tuple[str, ...] | None = None, speed_rules: bool = False):
+    """The findings of every enabled rule, one rule after the other, as they come."""
     load_all()
-    findings = []
     for code, rc in ruleset.rules.items():
         if codes is not None and code not in codes:
             continue
@@ -96,8 +95,12 @@ def run_rules(ctx: Context, ruleset: Ruleset, codes: tuple[str, ...] | None = No
             continue
         if spec.needs_simulation and not ctx.traces:
             continue
-        findings.extend(spec.func(ctx, rc.params))
-    return sorted(findings, key=lambda f: (f.start_m, f.end_m, f.code))
+        yield from spec.func(ctx, rc.params)
+
+
+def run_rules(ctx: Context, ruleset: Ruleset, codes: tuple[str, ...] | None = None, speed_rules: bool = False):
+    """Every enabled rule; ``speed_rules`` also runs disabled simulation rules (``--vehicle``)."""
+    return sorted(_findings(ctx, ruleset, codes, speed_rules), key=lambda f: (f.start_m, f.end_m, f.code))
 
 
 def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileReport:
@@ -122,7 +125,8 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     passing = None
     for s in sorted(ruleset.speeds_kmh, reverse=True):
         c = Context(geometry, float(s), ruleset.between_rows, ruleset.grade_resolution, (), opts)
-        if not any(f.severity == "error" for f in run_rules(c, ruleset, ("MLS", "LSL"))):
+        # Stops at the first error: at the speeds a steep road fails, that comes early.
+        if not any(f.severity == "error" for f in _findings(c, ruleset, ("MLS", "LSL"))):
             passing = float(s)
             break
     return ProfileReport(prof.alignment, prof.name, speed, source, issues, geometry, tuple(findings), traces,
@@ -137,5 +141,5 @@ def _longest_steep(geometry, ruleset: Ruleset, speed: float) -> float | None:
         return None
     rows = grid(speed_value(rc.params["max_length_m"], speed))
     steep = [s.length_m for s in geometry.segments
-             if grade_limit(rows, 100 * s.grade, ruleset.between_rows, 100 * ruleset.grade_resolution)[0] is not None]
+             if grade_limit(rows, 100 * s.grade, ruleset.between_rows, 100 * ruleset.grade_resolution, False)[0] is not None]
     return max(steep) if steep else None

@@ -42,6 +42,8 @@ def parse_station(text: str, plus_unit: float = 1000.0) -> float:
 
 def display_station_m(station_m: float, equations: tuple[StationEquation, ...] = ()) -> float:
     """The station a drawing shows for an internal station, applying station equations."""
+    if not equations:
+        return station_m
     shown = station_m
     for eq in sorted(equations, key=lambda e: e.internal_m):
         if station_m >= eq.internal_m:
@@ -51,9 +53,7 @@ def display_station_m(station_m: float, equations: tuple[StationEquation, ...] =
 
 def format_k(station_m: float, decimals: int = 3) -> str:
     """``K0+600.000`` for 600 m; negative stations as ``-K0+001.545``."""
-    sign = "-" if station_m < 0 else ""
     value = round(abs(station_m), decimals)
     km = int(value // 1000)
-    rest = value - km * 1000
-    width = 4 + decimals if decimals else 3
-    return f"{sign}K{km}+{rest:0{width}.{decimals}f}"
+    return "%sK%d+%0*.*f" % ("-" if station_m < 0 else "", km, 4 + decimals if decimals else 3, decimals,
+                              value - km * 1000)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import importlib
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, Iterable
 
 from ..model import Finding, Geometry, SpeedTrace
 
@@ -48,7 +48,7 @@ class RuleSpec:
     code: str
     family: str
     params: dict[str, str]
-    func: Callable[[Context, dict], list[Finding]]
+    func: Callable[[Context, dict], Iterable[Finding]]  # a list or a generator
     summary: str
     optional: dict[str, str] = field(default_factory=dict)
     needs_simulation: bool = False

@@ -6,6 +6,8 @@ direction of stationing is a climb for the other direction.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 from ..model import Finding
 from . import BOOL, FLOAT, SPEED_GRADE_TABLE, SPEED_TABLE, Context, rule
 from ._tables import grade_limit, grid, speed_value
@@ -16,20 +18,25 @@ def _finding(code, p, seg, value, limit, unit, message, start=None, end=None):
                    value, limit, unit, p["clause"], message)
 
 
-def mls_limit(ctx: Context, p: dict, elevation_m: float) -> tuple[float, str]:
-    """The maximum grade [%] at one place, with the altitude reduction and reconstruction allowance."""
+def mls_limit(ctx: Context, p: dict, elevation_m: float, explain: bool = True) -> tuple[float, str]:
+    """The maximum grade [%] at one place, with the altitude reduction and reconstruction allowance.
+
+    ``explain=False`` skips the wording (``""``): the rule words only the places that fail.
+    """
     base = float(speed_value(p["max_grade_percent"], ctx.speed_kmh))
-    limit, why = base, f"{base:g} % at {ctx.speed_kmh:g} km/h"
+    limit, why = base, (f"{base:g} % at {ctx.speed_kmh:g} km/h" if explain else "")
     if ctx.options.get("reconstruction") and "reconstruction_allowance_percent" in p:
         speeds = [int(s) for s in p.get("reconstruction_speeds_kmh", [])]
         if int(round(ctx.speed_kmh)) in speeds:
             limit += p["reconstruction_allowance_percent"]
-            why += f" + {p['reconstruction_allowance_percent']:g} % reconstruction allowance"
+            if explain:
+                why += f" + {p['reconstruction_allowance_percent']:g} % reconstruction allowance"
     road_class = ctx.options.get("road_class")
     if road_class == 4 and "class4_altitude_m" in p and elevation_m > p["class4_altitude_m"]:
         if limit > p["class4_max_grade_percent"]:
             limit = p["class4_max_grade_percent"]
-            why += f", class-4 road above {p['class4_altitude_m']:g} m: at most {limit:g} %"
+            if explain:
+                why += f", class-4 road above {p['class4_altitude_m']:g} m: at most {limit:g} %"
     steps = p.get("altitude_steps_m")
     if steps:
         cuts = p["altitude_reduction_percent"]
@@ -40,8 +47,10 @@ def mls_limit(ctx: Context, p: dict, elevation_m: float) -> tuple[float, str]:
                 reduction = r
         if reduction:
             reduced = max(limit - reduction, min(limit, floor))
-            why += (f", reduced by {reduction:g} % for altitude {elevation_m:.0f} m (> {max(h for h in steps if elevation_m > h):g} m)"
-                    f"{'; not below ' + format(floor, 'g') + ' %' if reduced > limit - reduction else ''}")
+            if explain:
+                why += (f", reduced by {reduction:g} % for altitude {elevation_m:.0f} m "
+                        f"(> {max(h for h in steps if elevation_m > h):g} m)"
+                        f"{'; not below ' + format(floor, 'g') + ' %' if reduced > limit - reduction else ''}")
             limit = reduced
     return limit, why
 
@@ -51,7 +60,7 @@ def mls_limit(ctx: Context, p: dict, elevation_m: float) -> tuple[float, str]:
                 "altitude_floor_percent": FLOAT, "reconstruction_allowance_percent": FLOAT,
                 "reconstruction_speeds_kmh": "float_list", "class4_altitude_m": FLOAT,
                 "class4_max_grade_percent": FLOAT})
-def check_mls(ctx: Context, p: dict) -> list[Finding]:
+def check_mls(ctx: Context, p: dict) -> Iterator[Finding]:
     """Maximum grade: a segment steeper (either way) than the maximum for the speed.
 
     Parameters: ``max_grade_percent`` [%] per speed; optionally the altitude reduction
@@ -60,36 +69,33 @@ def check_mls(ctx: Context, p: dict) -> list[Finding]:
     ``reconstruction_speeds_kmh`` when ``--reconstruction`` is given.
     Pass: 6.0 % at 60 km/h under JTG (max 6 %). Fail: 6.5 % at 60 km/h.
     """
-    out = []
     res = 100 * ctx.grade_resolution
     for seg in ctx.geometry.segments:
         g = 100 * seg.grade
-        limit, why = mls_limit(ctx, p, max(seg.start_elevation_m, seg.end_elevation_m))
+        elevation = max(seg.start_elevation_m, seg.end_elevation_m)
+        limit, _ = mls_limit(ctx, p, elevation, explain=False)
         if abs(g) > limit + res:
-            out.append(_finding("MLS", p, seg, abs(g), limit, "%",
-                                f"grade {g:+.2f} % steeper than the maximum {limit:.2f} % ({why})"))
-    return out
+            why = mls_limit(ctx, p, elevation)[1]
+            yield _finding("MLS", p, seg, abs(g), limit, "%", f"grade {g:+.2f} % steeper than the maximum {limit:.2f} % ({why})")
 
 
 @rule("LSL", {"max_length_m": SPEED_GRADE_TABLE})
-def check_lsl(ctx: Context, p: dict) -> list[Finding]:
+def check_lsl(ctx: Context, p: dict) -> Iterator[Finding]:
     """Slope length: one grade longer than the limit for its steepness and the speed.
 
     Parameters: ``max_length_m`` [m] per speed and whole-percent grade; grades between rows
     follow the ruleset's ``between_rows`` policy. Pass: 6 % × 600 m at 60 km/h under JTG
     (limit 600 m). Fail: 6 % × 650 m.
     """
-    out = []
     rows = grid(speed_value(p["max_length_m"], ctx.speed_kmh))
     res = 100 * ctx.grade_resolution
     for seg in ctx.geometry.segments:
         g = 100 * seg.grade
-        limit, why = grade_limit(rows, g, ctx.between_rows, res)
+        limit, _ = grade_limit(rows, g, ctx.between_rows, res, explain=False)
         if limit is not None and seg.length_m > limit + 1e-6:
-            out.append(_finding("LSL", p, seg, seg.length_m, limit, "m",
-                                f"slope {g:+.2f} % is {seg.length_m:.1f} m long, more than {limit:.0f} m "
-                                f"({why}, {ctx.speed_kmh:g} km/h)"))
-    return out
+            why = grade_limit(rows, g, ctx.between_rows, res)[1]
+            yield _finding("LSL", p, seg, seg.length_m, limit, "m", f"slope {g:+.2f} % is {seg.length_m:.1f} m long, "
+                           f"more than {limit:.0f} m ({why}, {ctx.speed_kmh:g} km/h)")
 
 
 @rule("MIN-LEN", {"min_length_m": SPEED_TABLE}, optional={"include_end_segments": BOOL})
@@ -162,7 +168,7 @@ def check_lsl_sum(ctx: Context, p: dict) -> list[Finding]:
                 g = 100 * sign * segs[i].grade
                 if g <= 0:
                     continue
-                limit, _ = grade_limit(rows, g, ctx.between_rows, res)
+                limit, _ = grade_limit(rows, g, ctx.between_rows, res, explain=False)
                 if limit is None:
                     continue
                 share = segs[i].length_m / limit
