@@ -185,6 +185,22 @@ def _piece_rhs(c: Coefficients, target_kmh: float, g0: float, k: float, z0: floa
     return rhs
 
 
+def _holds(c: Coefficients, target_kmh: float, pc: Piece, d0: float, sign: float) -> bool:
+    """Whether the driver holds ``target_kmh`` over the whole piece: full power at the target
+    speed is at least the resistance at its start, middle and end (``_piece_rhs`` would be 0
+    there; the grade is linear along a piece, so those three decide). Tested equal to it."""
+    f = c.power_term / target_kmh
+    if f > c.traction_max_n:
+        f = c.traction_max_n
+    f -= c.roll0_n + c.roll1 * target_kmh
+    air = c.air_term * target_kmh * target_kmh
+    g0, k, length = pc.g0, pc.k_per_m, pc.end_m - pc.start_m
+    for d in (d0, d0 + sign * 0.5 * length, d0 + sign * length):
+        if f - (air * (1.0 - c.xi * (pc.z0_m + g0 * d + 0.5 * k * d * d)) + c.grade_term_n * sign * (g0 + k * d)) < 0.0:
+            return False
+    return True
+
+
 # Dormand-Prince 5(4) coefficients (Dormand & Prince 1980).
 _C = (0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0)
 _A = ((), (1 / 5,), (3 / 40, 9 / 40), (44 / 45, -56 / 15, 32 / 9),
@@ -229,14 +245,12 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
         x0, x1 = (pc.start_m, pc.end_m) if sign > 0 else (pc.end_m, pc.start_m)
         length = abs(x1 - x0)
 
-        rhs = _piece_rhs(coeffs, float(speed_kmh), pc.g0, pc.k_per_m, pc.z0_m, x0 - pc.start_m, sign)
-
-        if V >= speed_kmh - 1e-9 and all(rhs(f * length, speed_kmh) == 0.0 for f in (0.0, 0.5, 1.0)):
-            # Held at the operating speed over the whole piece (the grade is linear along it,
-            # so holding at both ends and the middle holds throughout): nothing to integrate.
+        if V >= speed_kmh - 1e-9 and _holds(coeffs, float(speed_kmh), pc, x0 - pc.start_m, sign):
+            # Held at the operating speed over the whole piece: nothing to integrate.
             stations.append(x1)
             speeds.append(V)
             continue
+        rhs = _piece_rhs(coeffs, float(speed_kmh), pc.g0, pc.k_per_m, pc.z0_m, x0 - pc.start_m, sign)
         s = 0.0
         k1 = rhs(0.0, V)
         atol, hmax = settings.atol_kmh, settings.max_step_m

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from . import __version__
 from .model import Finding, Geometry, Issue, SpeedTrace, StationEquation
@@ -103,28 +104,44 @@ def finding_dict(f: Finding) -> dict:
     return d
 
 
+class Samples(NamedTuple):
+    """A long run of numbers the JSON writer prints with ``decimals`` decimals (in one go, not
+    one ``round`` per number: a batch has hundreds of thousands of trace samples)."""
+
+    values: tuple[float, ...]
+    decimals: int = 3
+
+
 def trace_dict(t: SpeedTrace, vehicle: dict | None) -> dict:
     return {"vehicle": vehicle, "direction": t.direction, "entry_speed_kmh": t.entry_speed_kmh,
             "min_speed_kmh": round(t.min_speed_kmh, 3), "max_drop_kmh": round(t.max_drop_kmh, 3),
             "stalled_at_m": None if t.stalled_at_m is None else round(t.stalled_at_m, 3),
-            "station_m": [round(x, 3) for x in t.station_m], "speed_kmh": [round(v, 3) for v in t.speed_kmh]}
+            "station_m": Samples(tuple(t.station_m)), "speed_kmh": Samples(tuple(t.speed_kmh))}
 
 
 def profile_dict(p: ProfileReport) -> dict:
     g = p.geometry
+    shown: dict[float, str] = {}  # a segment's end is the next one's start: format each once
+
+    def k(station_m: float) -> str:
+        text = shown.get(station_m)
+        if text is None:
+            text = shown[station_m] = p.display(station_m)
+        return text
+
     d = {
         "alignment": p.alignment, "profile": p.profile, "design_speed_kmh": p.design_speed_kmh,
         "speed_source": p.speed_source, "status": p.status, "error": p.error,
         "issues": [issue_dict(i) for i in p.issues],
         "segments": [{"start_m": round(s.start_m, 3), "end_m": round(s.end_m, 3),
-                      "start_display": p.display(s.start_m), "end_display": p.display(s.end_m),
+                      "start_display": k(s.start_m), "end_display": k(s.end_m),
                       "grade_percent": round(100 * s.grade, 4), "length_m": round(s.length_m, 3),
                       "start_elevation_m": round(s.start_elevation_m, 3),
                       "end_elevation_m": round(s.end_elevation_m, 3)} for s in (g.segments if g else ())],
         "curves": [{"pvi_m": round(c.pvi_m, 3), "start_m": round(c.start_m, 3), "end_m": round(c.end_m, 3),
                     "length_m": round(c.length_m, 3), "radius_m": round(c.radius_m, 3), "kind": c.kind,
                     "type": c.curve_type} for c in (g.curves if g else ())],
-        "findings": [{**finding_dict(f), "start_display": p.display(f.start_m), "end_display": p.display(f.end_m)}
+        "findings": [{**finding_dict(f), "start_display": k(f.start_m), "end_display": k(f.end_m)}
                      for f in p.findings],
         "max_passing_speed_kmh": p.max_passing_speed_kmh,
         "longest_steep_m": None if p.longest_steep_m is None else round(p.longest_steep_m, 3),

@@ -4,10 +4,12 @@
 
 A nested folder of N profiles in three formats (LandXML, GBK CSV, .zdm; 10 km mountain roads),
 two broken files and a stray text file; one command audits it with a workbook. Compared with
-checking a single one of the files, in the same run.
+checking a single one of the files (the same command on one file: JSON, or JSON + workbook), in
+the same run, best of ``--repeat`` runs each, taking turns.
 """
 
 import argparse
+import json
 import subprocess
 import sys
 import tempfile
@@ -21,6 +23,7 @@ import make_profiles  # noqa: E402
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=300)
+    ap.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args()
     with tempfile.TemporaryDirectory() as d:
         root = Path(d) / "submissions"
@@ -42,22 +45,27 @@ def main():
         (root / "notes.txt").write_text("cover letter")
         single = next(root.rglob("road0.xml"))
         cmd = [sys.executable, "-m", "alignment_check.cli"]
-        t = time.perf_counter()
-        subprocess.run(cmd + [str(single), "--format", "json", "-q"], stdout=subprocess.DEVNULL)
-        t_single = time.perf_counter() - t
-        t = time.perf_counter()
-        r = subprocess.run(cmd + [str(root), "--format", "json", "-q", "--out", str(Path(d) / "review.xlsx")],
-                           stdout=subprocess.PIPE)
-        t_batch = time.perf_counter() - t
-        t = time.perf_counter()
-        subprocess.run(cmd + [str(root), "--format", "json", "-q"], stdout=subprocess.DEVNULL)
-        print(f"batch without the workbook: {time.perf_counter() - t:.2f} s")
-        import json
-        rep = json.loads(r.stdout)
-        print(f"single file: {t_single:.2f} s; batch of {a.n} profiles + 2 broken + 1 stray: {t_batch:.2f} s "
-              f"({t_batch / t_single:.1f}x), exit {r.returncode}, files {rep['summary']['files']}, "
-              f"failed {rep['summary']['failed']}, skipped {rep['summary']['skipped']}, profiles {rep['summary']['profiles']}")
-
+        cases = {
+            "one file, JSON": cmd + [str(single), "--format", "json", "-q"],
+            "one file, JSON + workbook": cmd + [str(single), "--format", "json", "-q", "--out", str(Path(d) / "one.xlsx")],
+            "batch, JSON": cmd + [str(root), "--format", "json", "-q"],
+            "batch, JSON + workbook": cmd + [str(root), "--format", "json", "-q", "--out", str(Path(d) / "review.xlsx")],
+        }
+        # This machine's speed varies from run to run: the cases take turns, best of N each.
+        best = dict.fromkeys(cases, float("inf"))
+        for _ in range(a.repeat):
+            for name, c in cases.items():
+                t = time.perf_counter()
+                r = subprocess.run(c, stdout=subprocess.PIPE)
+                best[name] = min(best[name], time.perf_counter() - t)
+                if name == "batch, JSON + workbook":
+                    rep = json.loads(r.stdout)
+                    code = r.returncode
+        for name, t in best.items():
+            base = best["one file, JSON + workbook" if "workbook" in name else "one file, JSON"]
+            print(f"| {name} | {t:.2f} | {t / base:.1f}x |")
+        print(f"exit {code}, files {rep['summary']['files']}, failed {rep['summary']['failed']}, "
+              f"skipped {rep['summary']['skipped']}, profiles {rep['summary']['profiles']}")
 
 if __name__ == "__main__":
     main()

@@ -1,5 +1,7 @@
 """The command-line and JSON contract (shared/spec/interface.md), the workbook, exit codes."""
 
+import os
+
 from conftest import CORPUS, SAMPLES, landxml
 
 
@@ -107,6 +109,9 @@ def test_workbook(run, tmp_path):
     assert [g.cell(row=r, column=8).value for r in range(2, 9)] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0]
     assert wb["Speed 1"]._charts
     assert not list(tmp_path.glob(".aligncheck-*"))  # no temporary file left
+    umask = os.umask(0)
+    os.umask(umask)
+    assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # not the temporary file's private 0600
 
 
 def test_workbook_chinese_headers(run, tmp_path):

@@ -202,3 +202,21 @@ def test_piece_form_equals_the_equations():
             for V in (20.0, 39.0, 40.0):
                 want = climb.speed_slope(V, sign * pc.grade_at(x), pc.elevation_at(x), BUS, 40.0)
                 assert rhs(s, V) == pytest.approx(want, rel=1e-12, abs=1e-15)
+
+
+@pytest.mark.parametrize("veh", [BUS, WULING])
+def test_hold_check_agrees_with_the_equations(veh):
+    """_holds(piece) ⇔ speed_slope at the target speed is 0 at the piece's start, middle and end."""
+    from alignment_check.model import Piece
+
+    c = climb.coefficients(veh)
+    seen = set()
+    for g0 in (-0.09, -0.02, 0.0, 0.03, 0.05, 0.07, 0.09, 0.12):
+        for k in (-0.0004, 0.0, 0.0003):
+            pc = Piece(100.0, 300.0, 2500.0, g0, k)
+            for sign, x0 in ((1.0, 100.0), (-1.0, 300.0)):
+                want = all(climb.speed_slope(40.0, sign * pc.grade_at(x), pc.elevation_at(x), veh, 40.0) == 0.0
+                           for x in (100.0, 200.0, 300.0))
+                assert climb._holds(c, 40.0, pc, x0 - pc.start_m, sign) == want, (g0, k, sign)
+                seen.add(want)
+    assert seen == {True, False}

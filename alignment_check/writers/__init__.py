@@ -19,6 +19,10 @@ def atomic_write(path: str, save: Callable[[str], None]) -> None:
     os.close(fd)
     try:
         save(tmp)
+        # mkstemp makes the file private (0600); a report gets the usual mode (umask).
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

@@ -8,7 +8,7 @@ never as a formula, whatever character it starts with.
 from __future__ import annotations
 
 from ..report import Report
-from . import atomic_write
+from . import _sheetxml, atomic_write
 
 HEAD = {
     "file": ("文件", "File"), "alignment": ("路线", "Alignment"), "profile": ("纵断面", "Profile"),
@@ -55,8 +55,9 @@ def _t(key: str, lang: str, table=HEAD) -> str:
 def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) -> None:
     """Write the workbook atomically: a temporary file beside the target, then a rename.
 
-    openpyxl's write-only mode: rows stream to the file as they are appended (a batch of
-    hundreds of profiles writes in a fraction of the time and memory of the normal mode).
+    openpyxl's write-only mode writes the structure, the header rows, the Summary (styled
+    cells, links) and the charts; the bulk rows of the other sheets (plain values, a number
+    format per column) are serialised by ``_sheetxml`` and spliced in, ten times faster.
     """
     from openpyxl import Workbook
     from openpyxl.cell import WriteOnlyCell
@@ -65,7 +66,17 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     from openpyxl.styles import Font, PatternFill
     from openpyxl.utils import get_column_letter
 
+    import io
+
     wb = Workbook(write_only=True)
+    bulk: dict[str, str] = {}  # sheet title -> its data rows as SpreadsheetML
+
+    def style_id(ws, fmt):
+        if not fmt:
+            return None
+        c = WriteOnlyCell(ws, 0)
+        c.number_format = fmt
+        return c.style_id
     bold = Font(bold=True)
     link_font = Font(color="0563C1", underline="single")
     fills = {k: PatternFill("solid", fgColor=c) for k, c in
@@ -90,6 +101,7 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         return c
 
     def sheet(title, keys, rows, formats=None, widths=None, status_col=None, links=None):
+        """A table sheet; with ``links`` (the Summary) every cell goes through openpyxl."""
         ws = wb.create_sheet(title)
         formats = formats or {}
         for c, k in enumerate(keys, start=1):
@@ -104,8 +116,10 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         _print_setup(ws, "1:1")
         ws.append([cell(ws, _t(k, lang), font=bold, fill=fills["head"]) for k in keys])
         fmts = [formats.get(k) for k in keys]
-        for r, row in enumerate(rows):
-            link = (links or {}).get(r)
+        if links is None:
+            bulk[title] = _sheetxml.rows_xml(rows, 2, [style_id(ws, f) for f in fmts])
+        for r, row in enumerate(rows if links is not None else ()):
+            link = links.get(r)
             out = [cell(ws, v, fmts[c]) if (fmts[c] and v is not None) or isinstance(v, str) and v[:1] == "=" else v
                    for c, v in enumerate(row)]
             if link:
@@ -208,13 +222,18 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
 
     for i, name in detail_names.items():
         fr, pr = profs[i]
-        _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series, get_column_letter)
+        bulk[name] = _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series,
+                                  get_column_letter)
 
-    atomic_write(path, wb.save)
+    buffer = io.BytesIO()
+    wb.save(buffer)
+    atomic_write(path, lambda tmp: _sheetxml.splice(buffer.getvalue(), bulk, tmp))
 
 
 def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series, get_column_letter):
-    """A speed sheet: both directions' speeds, the elevation and the IVL/MVL lines, and a chart."""
+    """A speed sheet: both directions' speeds, the elevation and the IVL/MVL lines, and a chart.
+
+    Returns the data rows (from row 3) as SpreadsheetML for ``_sheetxml.splice``."""
     ws = wb.create_sheet(name)
     for col in range(1, 12):
         ws.column_dimensions[get_column_letter(col)].width = 13
@@ -243,11 +262,7 @@ def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart
         header += [f"{label} station m", f"{label} km/h"]
     ws.append([cell(ws, f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", font=bold)])
     ws.append([cell(ws, h, font=bold) if h else None for h in header])
-    for r in range(max(len(c) for c in columns)):
-        row = [c[r] if r < len(c) else None for c in columns]
-        while row and row[-1] is None:  # no empty cells written past a row's last value
-            row.pop()
-        ws.append(row)
+    data = [[c[r] if r < len(c) else None for c in columns] for r in range(max(len(c) for c in columns))]
 
     chart = ScatterChart()
     chart.title = f"{pr.alignment}: {'速度与高程' if lang == 'zh' else 'speed and elevation'}"
@@ -283,6 +298,7 @@ def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart
     chart.x_axis.scaling.max = float(g.end_m)
     chart += elev_chart
     ws.add_chart(chart, "M3")
+    return _sheetxml.rows_xml(data, 3)
 
 
 def _print_setup(ws, title_rows: str) -> None:

@@ -2,13 +2,25 @@
 
 from __future__ import annotations
 
-import json
+import math
 
-from ..report import Report, header_dict, to_dict
+import orjson
+
+from ..report import Report, Samples, header_dict, to_dict
+
+
+def _samples(obj):
+    if isinstance(obj, Samples):
+        values = obj.values
+        if not all(map(math.isfinite, values)):  # never from the simulator: null, as orjson writes
+            return [round(x, obj.decimals) if math.isfinite(x) else None for x in values]
+        return orjson.Fragment("[" + ",".join([f"%.{obj.decimals}f"] * len(values)) % tuple(values) + "]")
+    raise TypeError(f"not JSON-serialisable: {type(obj).__name__}")
 
 
 def encode(obj) -> str:
-    return json.dumps(obj, ensure_ascii=False)
+    """Compact UTF-8 JSON (orjson: dicts, lists, str, int, float, None; a non-finite float is null)."""
+    return orjson.dumps(obj, default=_samples).decode("utf-8")
 
 
 def render(report: Report) -> str:
@@ -17,5 +29,5 @@ def render(report: Report) -> str:
         return encode(to_dict(report))
     head = encode(header_dict(report))
     summary = encode({**report.summary(), "skipped": report.skipped})
-    return f'{head[:-1]}, "files": [{", ".join(report.file_json)}], "summary": {summary}}}'
+    return f'{head[:-1]},"files":[{",".join(report.file_json)}],"summary":{summary}}}'
 

@@ -1,0 +1,112 @@
+"""Bulk worksheet rows written straight as SpreadsheetML, spliced into the workbook openpyxl wrote.
+
+openpyxl spends about 10 µs on each cell it writes (a cell object, its style, an lxml
+element); a batch workbook has a quarter of a million plain cells (every finding of every
+file, the speed samples). Those rows are serialised here, about 1 µs a cell, as the same
+markup openpyxl's write-only mode writes (inline strings, numbers, a style index per
+column), and put into the sheet parts of the finished workbook. Everything else in the
+file (header rows, styles, conditional fills, filters, print set-up, links, charts) is
+openpyxl's.
+
+Text is always an inline string (never a formula, whatever it starts with); characters
+XML cannot carry are replaced by U+FFFD.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import re
+import zipfile
+import xml.etree.ElementTree as ET
+
+_ILLEGAL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
+_NS = {"m": "http://schemas.openxmlformats.org/spreadsheetml/2006/main",
+       "r": "http://schemas.openxmlformats.org/officeDocument/2006/relationships",
+       "p": "http://schemas.openxmlformats.org/package/2006/relationships"}
+
+
+def column_letters(n: int) -> list[str]:
+    """``A``, ``B``, ... for the first ``n`` columns."""
+    out = []
+    for i in range(1, n + 1):
+        s = ""
+        while i:
+            i, rem = divmod(i - 1, 26)
+            s = chr(65 + rem) + s
+        out.append(s)
+    return out
+
+
+def _text(value: str) -> str:
+    value = _ILLEGAL.sub("\ufffd", value).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+    space = ' xml:space="preserve"' if value[:1].isspace() or value[-1:].isspace() else ""
+    return f"<t{space}>{value}</t>"
+
+
+def rows_xml(rows, first_row: int, styles: list[int | None] | None = None) -> str:
+    """``<row>`` elements for ``rows`` (lists of str, int, float, bool or None) from ``first_row``.
+
+    ``styles``: a cell-style index per column (openpyxl's ``style_id``) or None.
+    """
+    width = max((len(r) for r in rows), default=0)
+    styles = list(styles or []) + [None] * width
+    # Per column, what comes before and after the row number in a cell's reference.
+    heads = [f'<c r="{letter}' for letter in column_letters(width)]
+    tails = [f'" s="{s}"' if s else '"' for s in styles]
+    texts: dict[str, str] = {}  # the same file, code and clause recur on every row
+    out = []
+    for r, row in enumerate(rows, first_row):
+        cells = [f'<row r="{r}">']
+        for c, v in enumerate(row):
+            if v is None:
+                continue
+            if isinstance(v, str):
+                t = texts.get(v)
+                if t is None:
+                    t = texts[v] = _text(v)
+                cells.append(f'{heads[c]}{r}{tails[c]} t="inlineStr"><is>{t}</is></c>')
+            elif isinstance(v, bool):
+                cells.append(f'{heads[c]}{r}{tails[c]} t="b"><v>{int(v)}</v></c>')
+            elif isinstance(v, int):
+                cells.append(f"{heads[c]}{r}{tails[c]}><v>{v}</v></c>")
+            else:
+                x = float(v)
+                if math.isfinite(x):
+                    cells.append(f"{heads[c]}{r}{tails[c]}><v>{x!r}</v></c>")
+        cells.append("</row>")
+        out.append("".join(cells))
+    return "".join(out)
+
+
+def _sheet_parts(z: zipfile.ZipFile) -> dict[str, str]:
+    """Sheet title -> part name, read from the workbook and its relationships."""
+    rels = {rel.get("Id"): rel.get("Target") for rel in
+            ET.fromstring(z.read("xl/_rels/workbook.xml.rels")).findall("p:Relationship", _NS)}
+    out = {}
+    for sh in ET.fromstring(z.read("xl/workbook.xml")).find("m:sheets", _NS).findall("m:sheet", _NS):
+        target = rels[sh.get(f"{{{_NS['r']}}}id")]
+        out[sh.get("name")] = target.lstrip("/") if target.startswith("/") else "xl/" + target
+    return out
+
+
+def splice(workbook: bytes, rows: dict[str, str], path: str) -> None:
+    """Write ``workbook`` (an .xlsx in memory) to ``path`` with each sheet's extra rows
+    (title -> ``rows_xml`` text) added after the rows openpyxl wrote."""
+    with zipfile.ZipFile(io.BytesIO(workbook)) as zin, \
+            zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED, compresslevel=1) as zout:
+        parts = {part: rows[title] for title, part in _sheet_parts(zin).items() if rows.get(title)}
+        for info in zin.infolist():
+            data = zin.read(info.filename)
+            if info.filename in parts:
+                text = data.decode("utf-8")
+                if "</sheetData>" in text:
+                    at = text.rindex("</sheetData>")
+                    text = text[:at] + parts[info.filename] + text[at:]
+                else:  # no rows of openpyxl's own: an empty element
+                    text = re.sub(r"<sheetData\s*/>", lambda _: f"<sheetData>{parts[info.filename]}</sheetData>", text, 1)
+                data = text.encode("utf-8")
+            zout.writestr(info.filename, data)
+
+
+__all__ = ["column_letters", "rows_xml", "splice"]
