@@ -162,12 +162,16 @@ def coefficients(v: Vehicle) -> Coefficients:
     )
 
 
-def _piece_rhs(c: Coefficients, target_kmh: float, g0: float, k: float, z0: float, d0: float, sign: float):
+def _piece_rhs(c: Coefficients, target_kmh: float, g0: float, k: float, z0: float, d0: float, sign: float,
+               hold: bool = True):
     """``slope`` along one piece as a function of (distance travelled s [m], V [km/h]): the
-    grade and elevation of the piece folded in, so each Runge-Kutta stage is one call."""
+    grade and elevation of the piece folded in, so each Runge-Kutta stage is one call.
+
+    ``hold=False``: full power everywhere, the smooth right-hand side the integrator steps
+    with; it handles holding the target itself (``_hold_end``, ``_crossing``)."""
     pt, fmax, air, xi, r0, r1, gt, inv = (c.power_term, c.traction_max_n, c.air_term, c.xi, c.roll0_n, c.roll1,
                                           c.grade_term_n, c.inv_mass)
-    hold = target_kmh - 1e-9
+    held = target_kmh - 1e-9 if hold else math.inf
     half_k = 0.5 * k
 
     def rhs(s: float, V: float) -> float:
@@ -178,27 +182,74 @@ def _piece_rhs(c: Coefficients, target_kmh: float, g0: float, k: float, z0: floa
         if f > fmax:
             f = fmax
         a = f - (air * (1.0 - xi * (z0 + g0 * d + half_k * d * d)) * V * V + r0 + r1 * V + gt * sign * (g0 + k * d))
-        if a >= 0.0 and V >= hold:
+        if a >= 0.0 and V >= held:
             return 0.0
         return inv * a / V
 
     return rhs
 
 
-def _holds(c: Coefficients, target_kmh: float, pc: Piece, d0: float, sign: float) -> bool:
-    """Whether the driver holds ``target_kmh`` over the whole piece: full power at the target
-    speed is at least the resistance at its start, middle and end (``_piece_rhs`` would be 0
-    there; the grade is linear along a piece, so those three decide). Tested equal to it."""
+def _hold_terms(c: Coefficients, target_kmh: float) -> tuple[float, float]:
+    """At the target speed: full power less rolling resistance [N], and R_a/C_h [N] (eqs. 1-3)."""
     f = c.power_term / target_kmh
     if f > c.traction_max_n:
         f = c.traction_max_n
-    f -= c.roll0_n + c.roll1 * target_kmh
-    air = c.air_term * target_kmh * target_kmh
-    g0, k, length = pc.g0, pc.k_per_m, pc.end_m - pc.start_m
-    for d in (d0, d0 + sign * 0.5 * length, d0 + sign * length):
-        if f - (air * (1.0 - c.xi * (pc.z0_m + g0 * d + 0.5 * k * d * d)) + c.grade_term_n * sign * (g0 + k * d)) < 0.0:
-            return False
-    return True
+    return f - (c.roll0_n + c.roll1 * target_kmh), c.air_term * target_kmh * target_kmh
+
+
+def _hold_end(c: Coefficients, target_kmh: float, pc: Piece, d0: float, sign: float, s: float,
+              length: float, terms: tuple[float, float] | None = None) -> float:
+    """How far along the piece [m travelled] the driver holds ``target_kmh`` from ``s``.
+
+    Holding lasts while full power at the target speed is at least the resistance (the
+    acceleration of :func:`speed_slope` at V = target is then ≥ 0 and it returns 0). That
+    acceleration is a quadratic in the distance (the grade is linear along a piece and the
+    elevation in C_h quadratic), so where it turns negative is a root: returns that root,
+    ``s`` when it is negative already, or ``length`` when holding lasts to the piece's end.
+    ``terms``: :func:`_hold_terms`, when the caller has them.
+    """
+    f, air = terms if terms is not None else _hold_terms(c, target_kmh)
+    g0, k, gt, xi = pc.g0, pc.k_per_m, c.grade_term_n, c.xi
+    # a(d) = f − air·(1 − ξ·(z0 + g0·d + k·d²/2)) − gt·sign·(g0 + k·d), d = d0 + sign·u (eqs. 1-4, 6)
+    A = f - air * (1.0 - xi * pc.z0_m) - gt * sign * g0
+    B = air * xi * g0 - gt * sign * k
+    C = 0.5 * air * xi * k
+    P, Q, R = A + B * d0 + C * d0 * d0, sign * (B + 2.0 * C * d0), C  # a(u) = P + Q·u + R·u²
+    if P + s * (Q + R * s) < 0.0:
+        return s
+    # The common case first: a ≥ 0 at the end and, for a convex a, at its lowest point.
+    if P + length * (Q + R * length) >= 0.0:
+        low = -0.5 * Q / R if R > 0.0 else length
+        if not s < low < length or P + low * (Q + R * low) >= 0.0:
+            return length
+    if R == 0.0:
+        roots = (-P / Q,) if Q != 0.0 else ()
+    else:
+        disc = Q * Q - 4.0 * R * P
+        if disc < 0.0:
+            return length
+        q = -0.5 * (Q + math.copysign(math.sqrt(disc), Q))
+        roots = tuple(sorted((q / R, P / q))) if q != 0.0 else (0.0,)
+    for r in roots:
+        if r >= s - 1e-9 and Q + 2.0 * R * r < 0.0:  # falling through zero: holding ends here
+            return min(max(r, s), length)
+    return length
+
+
+def _crossing(v0: float, v1: float, k0: float, k1: float, h: float, target_kmh: float) -> float:
+    """Where in a step [fraction] the speed rises through ``target_kmh``: the root of the cubic
+    Hermite interpolant of the step's end speeds and slopes (4th-order accurate), by bisection."""
+    lo, hi = 0.0, 1.0
+    for _ in range(32):
+        t = 0.5 * (lo + hi)
+        t2 = t * t
+        t3 = t2 * t
+        v = (2 * t3 - 3 * t2 + 1) * v0 + (t3 - 2 * t2 + t) * h * k0 + (3 * t2 - 2 * t3) * v1 + (t3 - t2) * h * k1
+        if v < target_kmh:
+            lo = t
+        else:
+            hi = t
+    return hi
 
 
 # Dormand-Prince 5(4) coefficients (Dormand & Prince 1980).
@@ -241,20 +292,32 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
     V = float(speed_kmh)
     h = 1.0
     coeffs = coefficients(v)
+    target = float(speed_kmh)
+    terms = _hold_terms(coeffs, target)
+    atol, hmax = settings.atol_kmh, settings.max_step_m
     for pc in order:
         x0, x1 = (pc.start_m, pc.end_m) if sign > 0 else (pc.end_m, pc.start_m)
         length = abs(x1 - x0)
-
-        if V >= speed_kmh - 1e-9 and _holds(coeffs, float(speed_kmh), pc, x0 - pc.start_m, sign):
-            # Held at the operating speed over the whole piece: nothing to integrate.
-            stations.append(x1)
-            speeds.append(V)
-            continue
-        rhs = _piece_rhs(coeffs, float(speed_kmh), pc.g0, pc.k_per_m, pc.z0_m, x0 - pc.start_m, sign)
+        d0 = x0 - pc.start_m
+        rhs = None
+        k1 = None
         s = 0.0
-        k1 = rhs(0.0, V)
-        atol, hmax = settings.atol_kmh, settings.max_step_m
         while s < length - 1e-9:
+            if V >= target - 1e-9:
+                # At the operating speed: held (less power, or brakes downhill) until full
+                # power no longer suffices; no integration while held.
+                V = target
+                u = _hold_end(coeffs, target, pc, d0, sign, s, length, terms)
+                if u > s + 1e-9:
+                    s = u
+                    stations.append(x1 if s >= length - 1e-9 else x0 + sign * s)
+                    speeds.append(V)
+                    k1 = None
+                    continue
+            if rhs is None:
+                rhs = _piece_rhs(coeffs, target, pc.g0, pc.k_per_m, pc.z0_m, d0, sign, hold=False)
+            if k1 is None:
+                k1 = rhs(s, V)
             # The step is cut to end on the piece's end; ``h`` keeps the size the error
             # control asked for, so the next piece does not start from the cut step.
             h = min(h, hmax)
@@ -271,13 +334,23 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
             k7 = rhs(s + h, V5)
             err = abs(h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7))
             if err <= atol or h < 1e-6:
-                s += h
-                V = V5 if V5 < speed_kmh else speed_kmh
-                k1 = k7 if V5 <= speed_kmh else rhs(s, V)
+                if V5 >= target and V < target - 1e-9:
+                    # Back up to the operating speed within the step (the full-power solution
+                    # would go on above it): the step is redone to end about where it is
+                    # reached, then the interpolant places the point within that short step.
+                    theta = _crossing(V, V5, k1, k7, h, target)
+                    if theta < 0.999 and theta * h > 1e-3:
+                        h *= theta * (1.0 + 1e-6)
+                        continue
+                    s += theta * h
+                    V, k1 = target, None
+                else:
+                    s += h
+                    V, k1 = (V5, k7) if V5 < target else (target, None)
                 stations.append(x0 + sign * s)
                 speeds.append(V)
                 if V < settings.stall_kmh:
-                    return SpeedTrace(v.name, direction, float(speed_kmh), tuple(stations), tuple(speeds),
+                    return SpeedTrace(v.name, direction, target, tuple(stations), tuple(speeds),
                                       stalled_at_m=stations[-1])
             fac = 0.9 * (atol / err) ** 0.2 if err > 0 else 5.0
             grown = h * (5.0 if fac > 5.0 else (0.2 if fac < 0.2 else fac))

@@ -2,6 +2,8 @@
 time domain, SI units), and properties (limits, monotonicity, convergence)."""
 
 
+import math
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -205,18 +207,36 @@ def test_piece_form_equals_the_equations():
 
 
 @pytest.mark.parametrize("veh", [BUS, WULING])
-def test_hold_check_agrees_with_the_equations(veh):
-    """_holds(piece) ⇔ speed_slope at the target speed is 0 at the piece's start, middle and end."""
+def test_hold_end_agrees_with_the_equations(veh):
+    """_hold_end is where speed_slope at the target speed stops being 0 (held) along a piece."""
     from alignment_check.model import Piece
 
     c = climb.coefficients(veh)
-    seen = set()
+    kinds = set()
     for g0 in (-0.09, -0.02, 0.0, 0.03, 0.05, 0.07, 0.09, 0.12):
         for k in (-0.0004, 0.0, 0.0003):
             pc = Piece(100.0, 300.0, 2500.0, g0, k)
             for sign, x0 in ((1.0, 100.0), (-1.0, 300.0)):
-                want = all(climb.speed_slope(40.0, sign * pc.grade_at(x), pc.elevation_at(x), veh, 40.0) == 0.0
-                           for x in (100.0, 200.0, 300.0))
-                assert climb._holds(c, 40.0, pc, x0 - pc.start_m, sign) == want, (g0, k, sign)
-                seen.add(want)
-    assert seen == {True, False}
+                def held(u):
+                    x = x0 + sign * u
+                    return climb.speed_slope(40.0, sign * pc.grade_at(x), pc.elevation_at(x), veh, 40.0) == 0.0
+
+                u = climb._hold_end(c, 40.0, pc, x0 - pc.start_m, sign, 0.0, 200.0)
+                assert 0.0 <= u <= 200.0
+                assert all(held(w) for w in (0.0, 0.3 * u, 0.999 * u) if w < u) and (u == 200.0 or not held(u + 0.01))
+                if 0.0 < u < 200.0:
+                    assert held(u - 0.01)
+                    # from a later start on the piece, the same end
+                    assert climb._hold_end(c, 40.0, pc, x0 - pc.start_m, sign, 0.5 * u, 200.0) == pytest.approx(u)
+                kinds.add("whole" if u == 200.0 else ("none" if u == 0.0 else "part"))
+    assert kinds == {"whole", "none", "part"}
+
+
+def test_crossing_of_a_cubic():
+    """_crossing finds where the Hermite cubic through (0, v0, k0), (h, v1, k1) reaches the target."""
+    # V(s) = 30 + 0.2·s − 0.001·s² over a 50 m step (a cubic Hermite reproduces a quadratic):
+    # V = 37 where 0.001·s² − 0.2·s + 7 = 0, s = (0.2 − √(0.04 − 0.028)) / 0.002 = 45.23 m
+    v = lambda x: 30 + 0.2 * x - 0.001 * x * x
+    dv = lambda x: 0.2 - 0.002 * x
+    t = climb._crossing(v(0), v(50), dv(0), dv(50), 50.0, 37.0)
+    assert 50 * t == pytest.approx((0.2 - math.sqrt(0.04 - 0.028)) / 0.002, abs=1e-6)

@@ -18,11 +18,8 @@ def _finding(code, p, seg, value, limit, unit, message, start=None, end=None):
                    value, limit, unit, p["clause"], message)
 
 
-def mls_limit(ctx: Context, p: dict, elevation_m: float, explain: bool = True) -> tuple[float, str]:
-    """The maximum grade [%] at one place, with the altitude reduction and reconstruction allowance.
-
-    ``explain=False`` skips the wording (``""``): the rule words only the places that fail.
-    """
+def _mls_base(ctx: Context, p: dict, explain: bool) -> tuple[float, str]:
+    """The maximum grade [%] for the speed, with the reconstruction allowance (no altitude yet)."""
     base = float(speed_value(p["max_grade_percent"], ctx.speed_kmh))
     limit, why = base, (f"{base:g} % at {ctx.speed_kmh:g} km/h" if explain else "")
     if ctx.options.get("reconstruction") and "reconstruction_allowance_percent" in p:
@@ -31,6 +28,17 @@ def mls_limit(ctx: Context, p: dict, elevation_m: float, explain: bool = True) -
             limit += p["reconstruction_allowance_percent"]
             if explain:
                 why += f" + {p['reconstruction_allowance_percent']:g} % reconstruction allowance"
+    return limit, why
+
+
+def mls_limit(ctx: Context, p: dict, elevation_m: float, explain: bool = True,
+              base: tuple[float, str] | None = None) -> tuple[float, str]:
+    """The maximum grade [%] at one place, with the altitude reduction and reconstruction allowance.
+
+    ``explain=False`` skips the wording (``""``): the rule words only the places that fail.
+    ``base``: ``_mls_base`` for this speed, when the caller has it already.
+    """
+    limit, why = base if base is not None else _mls_base(ctx, p, explain)
     road_class = ctx.options.get("road_class")
     if road_class == 4 and "class4_altitude_m" in p and elevation_m > p["class4_altitude_m"]:
         if limit > p["class4_max_grade_percent"]:
@@ -70,10 +78,11 @@ def check_mls(ctx: Context, p: dict) -> Iterator[Finding]:
     Pass: 6.0 % at 60 km/h under JTG (max 6 %). Fail: 6.5 % at 60 km/h.
     """
     res = 100 * ctx.grade_resolution
+    base = _mls_base(ctx, p, False)
     for seg in ctx.geometry.segments:
         g = 100 * seg.grade
         elevation = max(seg.start_elevation_m, seg.end_elevation_m)
-        limit, _ = mls_limit(ctx, p, elevation, explain=False)
+        limit, _ = mls_limit(ctx, p, elevation, False, base)
         if abs(g) > limit + res:
             why = mls_limit(ctx, p, elevation)[1]
             yield _finding("MLS", p, seg, abs(g), limit, "%", f"grade {g:+.2f} % steeper than the maximum {limit:.2f} % ({why})")
