@@ -238,9 +238,10 @@ def _hold_end(c: Coefficients, target_kmh: float, pc: Piece, d0: float, sign: fl
 
 def _crossing(v0: float, v1: float, k0: float, k1: float, h: float, target_kmh: float) -> float:
     """Where in a step [fraction] the speed rises through ``target_kmh``: the root of the cubic
-    Hermite interpolant of the step's end speeds and slopes (4th-order accurate), by bisection."""
+    Hermite interpolant of the step's end speeds and slopes (4th-order accurate), by bisection
+    (to 1e-6 of the step: the step it places the point in is redone short when it is long)."""
     lo, hi = 0.0, 1.0
-    for _ in range(32):
+    for _ in range(20):
         t = 0.5 * (lo + hi)
         t2 = t * t
         t3 = t2 * t

@@ -239,4 +239,4 @@ def test_crossing_of_a_cubic():
     v = lambda x: 30 + 0.2 * x - 0.001 * x * x
     dv = lambda x: 0.2 - 0.002 * x
     t = climb._crossing(v(0), v(50), dv(0), dv(50), 50.0, 37.0)
-    assert 50 * t == pytest.approx((0.2 - math.sqrt(0.04 - 0.028)) / 0.002, abs=1e-6)
+    assert 50 * t == pytest.approx((0.2 - math.sqrt(0.04 - 0.028)) / 0.002, abs=50 * 1e-6)
