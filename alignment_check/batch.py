@@ -76,40 +76,46 @@ def read_manifest(path: str) -> list[ManifestRow]:
 
 
 _CONFIGS: dict = {}  # in a worker: configuration key -> (ruleset, options), sent once
-_JSON_ONLY = [False]  # in a worker: encode each file's JSON entry and return light reports
+_RENDER = [False, False, False]  # in a worker: encode JSON, render workbook rows, return light reports
 
 
-def _init_worker(configs: dict, json_only: bool) -> None:
+def _init_worker(configs: dict, render: tuple[bool, bool, bool]) -> None:
     _CONFIGS.update(configs)
-    _JSON_ONLY[0] = json_only
+    _RENDER[:] = render
 
 
-def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport, str | None]]:
+def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport, str | None, dict | None]]:
     """Check a chunk of files in a worker; each file's config is looked up, not re-sent.
 
-    With ``json_only`` the worker also encodes the file's JSON entry (in parallel, instead of
-    the parent doing all of them at the end) and returns the report without the geometry and
-    speed traces, which then only the JSON carries.
+    The worker also renders what the parent will write, in parallel instead of all at the end:
+    each file's JSON entry, its workbook rows (Findings, Issues), and with ``light`` it returns
+    the report without the geometry and speed traces, which then only the JSON carries.
     """
     from .report import file_dict
     from .writers.json import encode
 
+    encode_json, render_sheets, light = _RENDER
     out = []
     for i, path, key in chunk:
         rs, opts = _CONFIGS[key]
         fr = check_file(path, rs, opts)
-        text = None
-        if _JSON_ONLY[0]:
-            text = encode(file_dict(fr))
+        text = encode(file_dict(fr)) if encode_json else None
+        rows = None
+        if render_sheets:
+            from .writers.excel import file_rows
+            rows = file_rows(fr)
+        if light:
             fr = replace(fr, profiles=tuple(replace(p, geometry=None, traces=()) for p in fr.profiles))
-        out.append((i, fr, text))
+        out.append((i, fr, text, rows))
     return out
 
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
-              manifest: list[ManifestRow] | None = None, progress=None, json_only: bool = False) -> Report:
-    """Check every file; ``json_only``: the caller renders only the JSON report (no workbook,
-    no text), so parallel workers encode it and return light reports."""
+              manifest: list[ManifestRow] | None = None, progress=None, encode_json: bool = False,
+              render_sheets: bool = False, light: bool = False) -> Report:
+    """Check every file. Parallel workers also encode the files' JSON entries (``encode_json``)
+    and render their workbook rows (``render_sheets``); ``light``: nothing but the JSON needs
+    the geometry and traces (no text, no workbook), so the workers return reports without them."""
     per_file: list[tuple[str, Ruleset, Options]] = []
     by_path = {m.path: m for m in (manifest or [])}
     cache: dict[str, Ruleset] = {}
@@ -131,6 +137,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     jobs = jobs or os.cpu_count() or 1
     results: list[FileReport | None] = [None] * len(per_file)
     texts: list[str | None] = [None] * len(per_file)
+    sheets: list[dict | None] = [None] * len(per_file)
     started = time.monotonic()
     failed = 0
     last = 0.0
@@ -158,7 +165,8 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
         size = max(1, min(16, len(tasks) // (workers * 4)))
         chunks = [tasks[k:k + size] for k in range(0, len(tasks), size)]
         done = 0
-        with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker, initargs=(configs, json_only)) as pool:
+        with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker,
+                                 initargs=(configs, (encode_json, render_sheets, light))) as pool:
             futures = {pool.submit(_run_chunk, c): c for c in chunks}
             try:
                 for fut in as_completed(futures):
@@ -166,11 +174,12 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
                     try:
                         pairs = fut.result()
                     except Exception as exc:  # a crashed worker: its files fail, the batch goes on
-                        pairs = [(i, FileReport(f, "failed", f"internal error ({type(exc).__name__}: {exc})"), None)
-                                 for i, f, _ in chunk]
-                    for i, fr, text in pairs:
+                        pairs = [(i, FileReport(f, "failed", f"internal error ({type(exc).__name__}: {exc})"),
+                                  None, None) for i, f, _ in chunk]
+                    for i, fr, text, rows in pairs:
                         results[i] = fr
                         texts[i] = text
+                        sheets[i] = rows
                         failed += fr.status == "failed"
                     done += len(chunk)
                     if progress and (time.monotonic() - last > 2 or done == len(per_file)):
@@ -181,10 +190,14 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
                     fut.cancel()
                 pool.shutdown(wait=False, cancel_futures=True)
                 raise
-    if parallel and json_only:
+    file_json = file_sheets = None
+    if parallel and encode_json:
         from .report import file_dict
         from .writers.json import encode
 
         file_json = tuple(t if t is not None else encode(file_dict(fr)) for t, fr in zip(texts, results))
-        return Report(ruleset, tuple(results), skipped, file_json=file_json)
-    return Report(ruleset, tuple(results), skipped)
+    if parallel and render_sheets:
+        from .writers.excel import file_rows
+
+        file_sheets = tuple(r if r is not None else file_rows(fr) for r, fr in zip(sheets, results))
+    return Report(ruleset, tuple(results), skipped, file_json=file_json, file_sheets=file_sheets)

@@ -172,7 +172,8 @@ def cmd_check(argv: list[str]) -> int:
     _check_out(args.out, files)
     report = run_batch(files, rs, opts, jobs=args.jobs, skipped=skipped, manifest=manifest_rows,
                        progress=None if args.quiet else _progress,
-                       json_only=args.format == "json" and not args.out)
+                       encode_json=args.format == "json", render_sheets=bool(args.out),
+                       light=args.format == "json" and not args.out)
     return _emit(report, args)
 
 

@@ -71,6 +71,8 @@ class Report:
     notes: tuple[str, ...] = field(default_factory=tuple)
     #: each file's JSON entry, already encoded by the batch workers (None: encode here)
     file_json: tuple[str, ...] | None = None
+    #: each file's workbook rows, already rendered by the batch workers (``excel.file_rows``)
+    file_sheets: tuple[dict, ...] | None = None
 
     @property
     def profiles(self) -> list[tuple[FileReport, ProfileReport]]:

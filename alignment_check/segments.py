@@ -266,8 +266,8 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
         for k, (i0, i1) in enumerate(merged):
             lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
             hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
-            idx = np.nonzero((x >= lo) & (x <= hi))[0]
-            lines.append(_line(x, z, int(idx[0]), int(idx[-1])) if len(idx) >= 5 else merged_lines[k])
+            i0, i1 = int(np.searchsorted(x, lo, side="left")), int(np.searchsorted(x, hi, side="right")) - 1
+            lines.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= 5 else merged_lines[k])
         merged_lines = lines
         joints = solve(merged_lines, joints)
     pvis = [PVI(float(x[0]), _at(merged_lines[0], x[0]))]
@@ -331,8 +331,7 @@ def _gap_residual(x, z, la, lb, a, b) -> float:
     s, zp = _pvi_between(x, la, lb, a, b)
     left, right = x[(a[0] + a[1]) // 2], x[(b[0] + b[1]) // 2]
     length = _fit_length(x, z, s, zp, la[0], lb[0], left, right)
-    mask = (x >= x[a[1]]) & (x <= x[b[0]])
-    xs, zs = x[mask], z[mask]
+    xs, zs = x[a[1]:b[0] + 1], z[a[1]:b[0] + 1]  # x is sorted: the points from a's end to b's start
     if len(xs) == 0:
         return 0.0
     model = _parabola_model(xs, s, zp, la[0], lb[0], length)
@@ -363,18 +362,19 @@ def _parabola_model(xs, s, zp, ga, gb, length):
 
 
 def _quadratic_coefficient(xs, zs) -> float:
-    """c2 of the least-squares parabola z = c0 + c1·u + c2·u², u = x − mean(x) (normal equations)."""
-    import numpy as np
+    """c2 of the least-squares parabola z = c0 + c1·u + c2·u², u = x − mean(x).
 
+    The normal equations with centred u (Σu = 0) solved in closed form: eliminating c0 and c1
+    leaves c2 = (Σu²z − S2·Σz/n − S3·Σuz/S2) / (S4 − S2²/n − S3²/S2), S_k = Σu^k.
+    """
     u = xs - xs.mean()
     u2 = u * u
-    n, s2, s3, s4 = len(u), u2.sum(), (u2 * u).sum(), (u2 * u2).sum()
-    t0, t1, t2 = zs.sum(), (u * zs).sum(), (u2 * zs).sum()
-    m = np.array([[n, 0.0, s2], [0.0, s2, s3], [s2, s3, s4]])
-    try:
-        return float(np.linalg.solve(m, np.array([t0, t1, t2]))[2])
-    except np.linalg.LinAlgError:
+    n, s2, s3, s4 = len(u), float(u2.sum()), float(u2 @ u), float(u2 @ u2)
+    t0, t1, t2 = float(zs.sum()), float(u @ zs), float(u2 @ zs)
+    if s2 <= 0.0:
         return 0.0
+    den = s4 - s2 * s2 / n - s3 * s3 / s2
+    return (t2 - s2 * t0 / n - s3 * t1 / s2) / den if den > 0.0 else 0.0
 
 
 def _line(x, z, i0, i1):
@@ -456,19 +456,35 @@ def _fit_length(x, z, s, zp, ga, gb, left, right, around: float | None = None) -
     """Least-squares length of the symmetric parabola joining two tangents at PVI (s, zp)."""
     import numpy as np
 
-    mask = (x >= left) & (x <= right)
-    xs, zs = x[mask], z[mask]
+    i0, i1 = int(np.searchsorted(x, left, side="left")), int(np.searchsorted(x, right, side="right"))
+    xs, zs = x[i0:i1], z[i0:i1]  # x is sorted: the points from left to right
     if len(xs) < 3:
         return 0.0
     lmax = 2 * min(s - left, right - s)
     if lmax <= 0:
         return 0.0
     dz = zs - _tangent_lines(xs, s, zp, ga, gb)  # misses of the bare tangents
-    u = np.abs(xs - s)[None, :]
+    dg = gb - ga
+    # SSE(L) = Σdz² − 2·Σ dz·c + Σ c² with c = Δg·(h − u)²/(2L) for the points with u < h = L/2.
+    # Expanded in powers of u, both sums come from prefix sums over the points sorted by u, so
+    # every candidate length costs O(1) (the points inside its curve are a prefix).
+    order = np.argsort(np.abs(xs - s))
+    u = np.abs(xs - s)[order]
+    d = dz[order]
+    pre = np.zeros((8, len(u) + 1))
+    u2 = u * u
+    for row, values in enumerate((d, d * u, d * u2, np.ones_like(u), u, u2, u2 * u, u2 * u2)):
+        np.cumsum(values, out=pre[row, 1:])
+    total = float(d @ d)
 
     def sse(lengths):
-        """Sum of squared misses for each candidate length (one array operation for all)."""
-        return ((dz[None, :] - _curve_offset(u, gb - ga, lengths[:, None])) ** 2).sum(axis=1)
+        """Sum of squared misses for each candidate length [m] (vectorised over the lengths)."""
+        h = lengths / 2
+        k = np.searchsorted(u, h, side="left")  # points strictly inside each curve
+        sd, sdu, sdu2, s0, s1, s2, s3, s4 = pre[:, k]
+        cross = dg / (2 * lengths) * (h * h * sd - 2 * h * sdu + sdu2)
+        square = (dg / (2 * lengths)) ** 2 * (h ** 4 * s0 - 4 * h ** 3 * s1 + 6 * h * h * s2 - 4 * h * s3 + s4)
+        return total - 2 * cross + square
 
     # Grid search, then a finer grid around the best: two array evaluations, about 0.1 m.
     # A refinement (``around``: the length found before) needs only the finer grid.

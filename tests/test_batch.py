@@ -90,3 +90,19 @@ def test_ground_only_file_says_so(run_json, write):
                                              '<ProfSurf name="EG"><PntList2D>0 1 10 2</PntList2D></ProfSurf>')
     code, rep, _ = run_json(write("g.xml", xml))
     assert code == 2 and "only a ground line" in rep["files"][0]["error"]
+
+
+def test_parallel_workbook_equals_serial(run, submissions, tmp_path):
+    """Rows the workers render are the rows one process writes, in the same places."""
+    from openpyxl import load_workbook
+
+    books = {}
+    for jobs in ("1", "2"):
+        out = tmp_path / f"r{jobs}.xlsx"
+        run(submissions, "--out", out, "--jobs", jobs, "--format", "json", "-q")
+        wb = load_workbook(out)
+        books[jobs] = {ws.title: [[c.value for c in row] for row in ws.iter_rows()] for ws in wb.worksheets}
+    assert books["1"] == books["2"]
+    findings = books["2"]["Findings"]
+    assert len(findings) > 10 and findings[0][:3] == ["File", "Alignment", "Profile"]
+    assert all(r[8] in ("error", "warning", "info") for r in findings[1:])

@@ -20,6 +20,7 @@ import re
 import zipfile
 import xml.etree.ElementTree as ET
 
+ROW = "\x01"  # stands for the row number in rendered rows; input text cannot carry it (_ILLEGAL)
 _ILLEGAL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
 _NS = {"m": "http://schemas.openxmlformats.org/spreadsheetml/2006/main",
        "r": "http://schemas.openxmlformats.org/officeDocument/2006/relationships",
@@ -44,20 +45,22 @@ def _text(value: str) -> str:
     return f"<t{space}>{value}</t>"
 
 
-def rows_xml(rows, first_row: int, styles: list[int | None] | None = None) -> str:
-    """``<row>`` elements for ``rows`` (lists of str, int, float, bool or None) from ``first_row``.
+def row_bodies(rows, styles: list[int | None] | None = None) -> list[str]:
+    """The cells of each row (lists of str, int, float, bool or None) as SpreadsheetML, with
+    ``ROW`` where the row number goes: rows can be rendered before their place is known (a
+    batch worker renders its files' rows; the parent numbers them in order).
 
     ``styles``: a cell-style index per column (openpyxl's ``style_id``) or None.
     """
     width = max((len(r) for r in rows), default=0)
     styles = list(styles or []) + [None] * width
     # Per column, what comes before and after the row number in a cell's reference.
-    heads = [f'<c r="{letter}' for letter in column_letters(width)]
+    heads = [f'<c r="{letter}{ROW}' for letter in column_letters(width)]
     tails = [f'" s="{s}"' if s else '"' for s in styles]
     texts: dict[str, str] = {}  # the same file, code and clause recur on every row
     out = []
-    for r, row in enumerate(rows, first_row):
-        cells = [f'<row r="{r}">']
+    for row in rows:
+        cells = []
         for c, v in enumerate(row):
             if v is None:
                 continue
@@ -65,18 +68,27 @@ def rows_xml(rows, first_row: int, styles: list[int | None] | None = None) -> st
                 t = texts.get(v)
                 if t is None:
                     t = texts[v] = _text(v)
-                cells.append(f'{heads[c]}{r}{tails[c]} t="inlineStr"><is>{t}</is></c>')
+                cells.append(f'{heads[c]}{tails[c]} t="inlineStr"><is>{t}</is></c>')
             elif isinstance(v, bool):
-                cells.append(f'{heads[c]}{r}{tails[c]} t="b"><v>{int(v)}</v></c>')
+                cells.append(f'{heads[c]}{tails[c]} t="b"><v>{int(v)}</v></c>')
             elif isinstance(v, int):
-                cells.append(f"{heads[c]}{r}{tails[c]}><v>{v}</v></c>")
+                cells.append(f"{heads[c]}{tails[c]}><v>{v}</v></c>")
             else:
                 x = float(v)
                 if math.isfinite(x):
-                    cells.append(f"{heads[c]}{r}{tails[c]}><v>{x!r}</v></c>")
-        cells.append("</row>")
+                    cells.append(f"{heads[c]}{tails[c]}><v>{x!r}</v></c>")
         out.append("".join(cells))
-    return "".join(out)
+    return out
+
+
+def number_rows(bodies: list[str], first_row: int) -> str:
+    """``<row>`` elements for ``row_bodies`` output, numbered from ``first_row``."""
+    return "".join(f'<row r="{r}">{body.replace(ROW, str(r))}</row>' for r, body in enumerate(bodies, first_row))
+
+
+def rows_xml(rows, first_row: int, styles: list[int | None] | None = None) -> str:
+    """``<row>`` elements for ``rows`` from ``first_row`` (see :func:`row_bodies`)."""
+    return number_rows(row_bodies(rows, styles), first_row)
 
 
 def _sheet_parts(z: zipfile.ZipFile) -> dict[str, str]:
@@ -109,4 +121,4 @@ def splice(workbook: bytes, rows: dict[str, str], path: str) -> None:
             zout.writestr(info.filename, data)
 
 
-__all__ = ["column_letters", "rows_xml", "splice"]
+__all__ = ["ROW", "column_letters", "number_rows", "row_bodies", "rows_xml", "splice"]

@@ -52,6 +52,30 @@ def _t(key: str, lang: str, table=HEAD) -> str:
     return zh if lang == "zh" else en
 
 
+F_KEYS = ["file", "alignment", "profile", "start_k", "end_k", "start_m", "end_m", "code", "severity",
+          "direction", "value", "limit", "unit", "clause", "message"]
+I_KEYS = ["file", "alignment", "code", "severity", "location", "message"]
+# Column widths of the sheets whose rows a batch worker renders (no values at hand to measure).
+F_WIDTHS = {"file": 30, "alignment": 16, "profile": 12, "start_k": 14, "end_k": 14, "start_m": 11, "end_m": 11,
+            "code": 9, "severity": 9, "direction": 10, "value": 10, "limit": 10, "unit": 7, "clause": 24,
+            "message": 80}
+I_WIDTHS = {"file": 30, "alignment": 16, "code": 24, "severity": 9, "location": 20, "message": 90}
+
+
+def file_rows(fr) -> dict[str, list[str]]:
+    """One file's rows of the Findings and Issues sheets, rendered (``_sheetxml.row_bodies``)
+    before their place in the workbook is known: a batch worker calls this for its files."""
+    findings = [[fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), round(f.start_m, 3),
+                 round(f.end_m, 3), f.code, f.severity, f.direction or "", round(f.value, 3), round(f.limit, 3),
+                 f.unit, f.clause, f.message] for pr in fr.profiles for f in pr.findings]
+    issues = [[fr.path, "", i.code, i.severity, i.location, i.message] for i in fr.issues]
+    for pr in fr.profiles:
+        issues += [[fr.path, pr.alignment, i.code, i.severity, i.location, i.message] for i in pr.issues]
+        if pr.error:
+            issues.append([fr.path, pr.alignment, "PROFILE-FAILED", "error", "", pr.error])
+    return {"findings": _sheetxml.row_bodies(findings), "issues": _sheetxml.row_bodies(issues)}
+
+
 def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) -> None:
     """Write the workbook atomically: a temporary file beside the target, then a rename.
 
@@ -100,9 +124,11 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
             c.hyperlink = link
         return c
 
-    def sheet(title, keys, rows, formats=None, widths=None, status_col=None, links=None):
-        """A table sheet; with ``links`` (the Summary) every cell goes through openpyxl."""
+    def sheet(title, keys, rows, formats=None, widths=None, status_col=None, links=None, bodies=None):
+        """A table sheet; with ``links`` (the Summary) every cell goes through openpyxl.
+        ``bodies``: the rows already rendered (``file_rows``) instead of ``rows``."""
         ws = wb.create_sheet(title)
+        count = len(bodies) if bodies is not None else len(rows)
         formats = formats or {}
         for c, k in enumerate(keys, start=1):
             width = (widths or {}).get(k)
@@ -116,9 +142,11 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         _print_setup(ws, "1:1")
         ws.append([cell(ws, _t(k, lang), font=bold, fill=fills["head"]) for k in keys])
         fmts = [formats.get(k) for k in keys]
-        if links is None:
+        if bodies is not None:
+            bulk[title] = _sheetxml.number_rows(bodies, 2)
+        elif links is None:
             bulk[title] = _sheetxml.rows_xml(rows, 2, [style_id(ws, f) for f in fmts])
-        for r, row in enumerate(rows if links is not None else ()):
+        for r, row in enumerate(rows if links is not None and bodies is None else ()):
             link = links.get(r)
             out = [cell(ws, v, fmts[c]) if (fmts[c] and v is not None) or isinstance(v, str) and v[:1] == "=" else v
                    for c, v in enumerate(row)]
@@ -126,12 +154,12 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
                 col, target = link
                 out[col] = cell(ws, row[col], font=link_font, link=target)
             ws.append(out)
-        if rows:
-            ws.auto_filter.ref = f"A1:{get_column_letter(len(keys))}{len(rows) + 1}"
-        if status_col is not None and rows:
+        if count:
+            ws.auto_filter.ref = f"A1:{get_column_letter(len(keys))}{count + 1}"
+        if status_col is not None and count:
             # Conditional fills on the whole row, keyed on the status/severity column.
             col = get_column_letter(status_col + 1)
-            span = f"A2:{get_column_letter(len(keys))}{len(rows) + 1}"
+            span = f"A2:{get_column_letter(len(keys))}{count + 1}"
             for value in ("error", "failed", "warning", "pass"):
                 ws.conditional_formatting.add(span, FormulaRule(formula=[f'${col}2="{value}"'], fill=fills[value]))
         return ws
@@ -163,13 +191,10 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     sheet(_t("summary", lang, SHEETS), s_keys, s_rows, {"steepest": "0.000", "min_speed": "0.0"},
           {"file": 40, "detail": 16}, status_col=s_keys.index("status"), links=links)
 
-    f_keys = ["file", "alignment", "profile", "start_k", "end_k", "start_m", "end_m", "code", "severity",
-              "direction", "value", "limit", "unit", "clause", "message"]
-    f_rows = [[fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), round(f.start_m, 3),
-               round(f.end_m, 3), f.code, f.severity, f.direction or "", round(f.value, 3), round(f.limit, 3), f.unit,
-               f.clause, f.message] for fr, pr in profs for f in pr.findings]
-    sheet(_t("findings", lang, SHEETS), f_keys, f_rows, None, {"message": 80, "file": 30},
-          status_col=f_keys.index("severity"))
+    # Each file's Findings and Issues rows: rendered by the batch workers, or here.
+    per_file = report.file_sheets or tuple(file_rows(fr) for fr in report.files)
+    sheet(_t("findings", lang, SHEETS), F_KEYS, None, widths=F_WIDTHS, status_col=F_KEYS.index("severity"),
+          bodies=[b for rows in per_file for b in rows["findings"]])
 
     g_keys = ["file", "alignment", "profile", "pvi_no", "pvi_k", "pvi_m", "elevation", "grade", "slope_len",
               "radius", "curve_len", "kind"]
@@ -193,12 +218,8 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
                                                       "slope_len": "0.000", "radius": "0.0", "curve_len": "0.000"},
           {"file": 30})
 
-    i_keys = ["file", "alignment", "code", "severity", "location", "message"]
-    i_rows = [[fr.path, "", i.code, i.severity, i.location, i.message] for fr in report.files for i in fr.issues]
-    i_rows += [[fr.path, pr.alignment, i.code, i.severity, i.location, i.message] for fr, pr in profs for i in pr.issues]
-    i_rows += [[fr.path, pr.alignment, "PROFILE-FAILED", "error", "", pr.error] for fr, pr in profs if pr.error]
-    sheet(_t("issues", lang, SHEETS), i_keys, i_rows, widths={"message": 90, "file": 30},
-          status_col=i_keys.index("severity"))
+    sheet(_t("issues", lang, SHEETS), I_KEYS, None, widths=I_WIDTHS, status_col=I_KEYS.index("severity"),
+          bodies=[b for rows in per_file for b in rows["issues"]])
 
     sheet(_t("failed", lang, SHEETS), ["file", "reason"],
           [[fr.path, fr.error] for fr in report.files if fr.status == "failed"], widths={"file": 40, "reason": 100})
