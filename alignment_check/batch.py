@@ -76,10 +76,10 @@ def read_manifest(path: str) -> list[ManifestRow]:
 
 
 _CONFIGS: dict = {}  # in a worker: configuration key -> (ruleset, options), sent once
-_RENDER = [False, False, False]  # in a worker: encode JSON, render workbook rows, return light reports
+_RENDER: list = [False, False, 0]  # in a worker: encode JSON, render workbook rows, files kept whole
 
 
-def _init_worker(configs: dict, render: tuple[bool, bool, bool]) -> None:
+def _init_worker(configs: dict, render: tuple[bool, bool, int]) -> None:
     _CONFIGS.update(configs)
     _RENDER[:] = render
 
@@ -88,13 +88,14 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
     """Check a chunk of files in a worker; each file's config is looked up, not re-sent.
 
     The worker also renders what the parent will write, in parallel instead of all at the end:
-    each file's JSON entry, its workbook rows (Findings, Issues), and with ``light`` it returns
-    the report without the geometry and speed traces, which then only the JSON carries.
+    each file's JSON entry, its workbook rows (Findings, Issues). Only the first ``keep_whole``
+    files come back with their geometry and speed traces (the workbook's detail sheets need
+    them; the JSON has them already): the rest are light, which is most of the pickling saved.
     """
     from .report import file_dict
     from .writers.json import encode
 
-    encode_json, render_sheets, light = _RENDER
+    encode_json, render_sheets, keep_whole = _RENDER
     out = []
     for i, path, key in chunk:
         rs, opts = _CONFIGS[key]
@@ -104,18 +105,18 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
         if render_sheets:
             from .writers.excel import file_rows
             rows = file_rows(fr)
-        if light:
-            fr = replace(fr, profiles=tuple(replace(p, geometry=None, traces=()) for p in fr.profiles))
+        if i >= keep_whole:
+            fr = replace(fr, profiles=tuple(p.light() for p in fr.profiles))
         out.append((i, fr, text, rows))
     return out
 
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
               manifest: list[ManifestRow] | None = None, progress=None, encode_json: bool = False,
-              render_sheets: bool = False, light: bool = False) -> Report:
+              render_sheets: bool = False, detail_sheets: int = 0) -> Report:
     """Check every file. Parallel workers also encode the files' JSON entries (``encode_json``)
-    and render their workbook rows (``render_sheets``); ``light``: nothing but the JSON needs
-    the geometry and traces (no text, no workbook), so the workers return reports without them."""
+    and render their workbook rows (``render_sheets``). The geometry and speed traces come back
+    only for the profiles the workbook details (``detail_sheets``; none for JSON or text)."""
     per_file: list[tuple[str, Ruleset, Options]] = []
     by_path = {m.path: m for m in (manifest or [])}
     cache: dict[str, Ruleset] = {}
@@ -166,7 +167,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
         chunks = [tasks[k:k + size] for k in range(0, len(tasks), size)]
         done = 0
         with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker,
-                                 initargs=(configs, (encode_json, render_sheets, light))) as pool:
+                                 initargs=(configs, (encode_json, render_sheets, detail_sheets))) as pool:
             futures = {pool.submit(_run_chunk, c): c for c in chunks}
             try:
                 for fut in as_completed(futures):
@@ -190,6 +191,15 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
                     fut.cancel()
                 pool.shutdown(wait=False, cancel_futures=True)
                 raise
+    if parallel and detail_sheets:
+        # The workers kept whole the first files; a detail profile further on (where files
+        # before it failed or had no profile) is checked again here for its geometry and traces.
+        report = Report(ruleset, tuple(results), skipped)
+        owner = [i for i, fr in enumerate(results) for _ in fr.profiles]
+        for k in report.detail_profiles(detail_sheets):
+            i = owner[k]
+            if any(p.geometry is None and p.error is None for p in results[i].profiles):
+                results[i] = check_file(*per_file[i])
     file_json = file_sheets = None
     if parallel and encode_json:
         from .report import file_dict

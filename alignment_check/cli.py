@@ -35,7 +35,8 @@ def _check_parser() -> argparse.ArgumentParser:
     p.add_argument("--reconstruction", action="store_true", help="apply the +1 %% reconstruction allowance (JTG)")
     p.add_argument("--road-class", type=int, choices=(1, 2, 3, 4), help="JTG road class (class-4 altitude "
                    "limit; the average-grade rule applies to classes 2-4)")
-    p.add_argument("--detail-sheets", type=int, default=50, metavar="N", help="speed sheets at most (default 50)")
+    p.add_argument("--detail-sheets", type=int, default=50, metavar="N",
+                   help="profiles with detail (grades table, speed sheet) at most (default 50)")
     p.add_argument("--jobs", type=int, default=0, metavar="N", help="parallel processes (default: CPU count)")
     p.add_argument("--manifest", metavar="FILE", help="CSV with path, design speed, ruleset, alignment columns")
     _dxf_options(p)
@@ -173,7 +174,7 @@ def cmd_check(argv: list[str]) -> int:
     report = run_batch(files, rs, opts, jobs=args.jobs, skipped=skipped, manifest=manifest_rows,
                        progress=None if args.quiet else _progress,
                        encode_json=args.format == "json", render_sheets=bool(args.out),
-                       light=args.format == "json" and not args.out)
+                       detail_sheets=args.detail_sheets if args.out else 0)
     return _emit(report, args)
 
 

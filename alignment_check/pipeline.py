@@ -131,7 +131,10 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
             break
     return ProfileReport(prof.alignment, prof.name, speed, source, issues, geometry, tuple(findings), traces,
                          vehicle.params() if vehicle is not None and traces else None, passing,
-                         prof.station_equations, longest_steep_m=_longest_steep(geometry, ruleset, speed))
+                         prof.station_equations, longest_steep_m=_longest_steep(geometry, ruleset, speed),
+                         segment_count=len(geometry.segments),
+                         steepest_percent=max(abs(100 * s.grade) for s in geometry.segments),
+                         min_speed_kmh=min((t.min_speed_kmh for t in traces), default=None))
 
 
 def _longest_steep(geometry, ruleset: Ruleset, speed: float) -> float | None:

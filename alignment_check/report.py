@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import NamedTuple
 
 from . import __version__
@@ -25,6 +25,11 @@ class ProfileReport:
     station_equations: tuple[StationEquation, ...] = ()
     error: str | None = None         # the profile could not be checked (e.g. speed not tabulated)
     longest_steep_m: float | None = None  # longest segment that has a slope-length limit (LSL)
+    # Read off the geometry and the traces when the report is made, so that a report without
+    # them (a batch worker's light report) still has what the Summary shows.
+    segment_count: int | None = None
+    steepest_percent: float | None = None  # steepest segment, either way [%]
+    min_speed_kmh: float | None = None     # lowest simulated speed, either direction; None: not simulated
 
     def display(self, station_m: float) -> str:
         return format_k(display_station_m(station_m, self.station_equations))
@@ -43,15 +48,9 @@ class ProfileReport:
             return "failed"
         return "error" if self.errors else ("warning" if self.warnings else "pass")
 
-    @property
-    def steepest_percent(self) -> float | None:
-        if not self.geometry:
-            return None
-        return max(abs(100 * s.grade) for s in self.geometry.segments)
-
-    @property
-    def min_speed_kmh(self) -> float | None:
-        return min((t.min_speed_kmh for t in self.traces), default=None)
+    def light(self) -> "ProfileReport":
+        """The report without its geometry and speed traces (everything else kept)."""
+        return replace(self, geometry=None, traces=())
 
 
 @dataclass(frozen=True)
@@ -77,6 +76,11 @@ class Report:
     @property
     def profiles(self) -> list[tuple[FileReport, ProfileReport]]:
         return [(f, p) for f in self.files for p in f.profiles]
+
+    def detail_profiles(self, limit: int) -> list[int]:
+        """Indexes into :attr:`profiles` of the ones whose details the workbook shows (grades
+        table; speed sheet when simulated): the first ``limit`` that were checked."""
+        return [i for i, (_, p) in enumerate(self.profiles) if p.error is None][:limit]
 
     def summary(self) -> dict:
         profs = self.profiles

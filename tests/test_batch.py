@@ -106,3 +106,27 @@ def test_parallel_workbook_equals_serial(run, submissions, tmp_path):
     findings = books["2"]["Findings"]
     assert len(findings) > 10 and findings[0][:3] == ["File", "Alignment", "Profile"]
     assert all(r[8] in ("error", "warning", "info") for r in findings[1:])
+
+
+def test_detail_sheets_after_failed_files(run, tmp_path):
+    """The workers keep the geometry and traces of the first files only; a detail profile after
+    failed files is still written whole (checked again in the parent)."""
+    from openpyxl import load_workbook
+
+    root = tmp_path / "subs"
+    root.mkdir()
+    for name in ("a1.xml", "a2.xml", "a3.xml"):
+        (root / name).write_text("<LandXML><Alignments>")
+    shutil.copy(SAMPLES / "huashan-scenic.xml", root / "b.xml")
+    shutil.copy(SAMPLES / "scenic.zdm", root / "c.zdm")
+    out = tmp_path / "r.xlsx"
+    code, _, _ = run(root, "--out", out, "--jobs", "2", "--detail-sheets", "1", "--format", "json", "-q")
+    assert code == 2
+    wb = load_workbook(out)
+    assert [ws for ws in wb.sheetnames if ws.startswith("Speed")] == ["Speed 1"]
+    assert wb["Speed 1"]["A1"].value.startswith(str(root / "b.xml"))
+    grades = [r for r in wb["Grades"].iter_rows(min_row=2, values_only=True)]
+    assert grades and {r[0] for r in grades} == {str(root / "b.xml")}
+    s = wb["Summary"]
+    assert s["G2"].value == 7 and s["H2"].value == 10.5  # segments and steepest of the light-free report
+    assert s["G3"].value is not None and s["L3"].value is not None  # c.zdm came back light: values kept

@@ -167,8 +167,8 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     rs = report.ruleset
     profs = report.profiles
     detail_names: dict[int, str] = {}
-    simulated = [i for i, (fr, pr) in enumerate(profs) if pr.traces]
-    for n, i in enumerate(simulated[:detail_sheets], start=1):
+    detailed = report.detail_profiles(detail_sheets)
+    for n, i in enumerate([i for i in detailed if profs[i][1].min_speed_kmh is not None], start=1):
         detail_names[i] = f"Speed {n}"
 
     s_keys = ["file", "alignment", "profile", "speed", "speed_source", "ruleset", "segments", "steepest", "longest",
@@ -176,11 +176,11 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     s_rows, links = [], {}
     for i, (fr, pr) in enumerate(profs):
         longest = None if pr.longest_steep_m is None else round(pr.longest_steep_m, 1)
-        detail = detail_names.get(i, "" if not pr.traces else f"not written (limit {detail_sheets})")
+        detail = detail_names.get(i, "" if pr.min_speed_kmh is None else f"not written (limit {detail_sheets})")
         if i in detail_names:
             links[len(s_rows)] = (len(s_keys) - 1, f"#'{detail_names[i]}'!A1")
         s_rows.append([fr.path, pr.alignment, pr.profile, pr.design_speed_kmh, pr.speed_source, rs.name,
-                       len(pr.geometry.segments) if pr.geometry else None,
+                       pr.segment_count,
                        round(pr.steepest_percent, 3) if pr.steepest_percent is not None else None, longest,
                        pr.errors, pr.warnings, round(pr.min_speed_kmh, 2) if pr.min_speed_kmh is not None else None,
                        pr.max_passing_speed_kmh, pr.status, detail])
@@ -199,12 +199,11 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     g_keys = ["file", "alignment", "profile", "pvi_no", "pvi_k", "pvi_m", "elevation", "grade", "slope_len",
               "radius", "curve_len", "kind"]
     g_rows = []
-    # The 纵坡竖曲线表 of the first ``detail_sheets`` profiles (the same limit as the speed
-    # sheets: a batch of hundreds would otherwise write tens of thousands of rows nobody pages).
-    for n, (fr, pr) in enumerate(profs):
+    # The 纵坡竖曲线表 of the detail profiles (the same limit as the speed sheets: a batch of
+    # hundreds would otherwise write tens of thousands of rows nobody pages).
+    for n in detailed:
+        fr, pr = profs[n]
         g = pr.geometry
-        if not g or n >= detail_sheets:
-            continue
         curves = {round(c.pvi_m, 6): c for c in g.curves}
         for k, p in enumerate(g.pvis):
             seg = g.segments[k] if k < len(g.segments) else None

@@ -28,7 +28,7 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                 continue
             if verbose:
                 lines.append(f"{where}: checked at {pr.design_speed_kmh:g} km/h ({pr.speed_source}), "
-                             f"{len(pr.geometry.segments)} segments, steepest {pr.steepest_percent:.2f} %, "
+                             f"{pr.segment_count} segments, steepest {pr.steepest_percent:.2f} %, "
                              "MLS/LSL pass at up to "
                              + (f"{pr.max_passing_speed_kmh:g} km/h" if pr.max_passing_speed_kmh else "none of the tabulated speeds"))
             for i in pr.issues:
