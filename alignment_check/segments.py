@@ -347,8 +347,8 @@ def _tangent_lines(xs, s, zp, ga, gb):
 
 def _curve_offset(u, dg, length):
     """Height [m] of a symmetric parabola of length L above its tangents, at distance u [m]
-    from the PVI: Δg·(L/2 − u)²/(2L) inside the curve, 0 outside (arrays broadcast, so one
-    call serves many candidate lengths)."""
+    from the PVI: Δg·(L/2 − u)²/(2L) inside the curve, 0 outside (arrays broadcast).
+    ``_fit_length`` sums the same formula expanded in powers of u."""
     import numpy as np
 
     half = length / 2

@@ -102,3 +102,18 @@ def test_dense_points_with_large_radius_curves():
     for got, want in zip(g.segments, truth.segments):
         assert 100 * got.grade == pytest.approx(100 * want.grade, abs=0.05)
     assert [round(c.radius_m, -2) for c in g.curves] == [5000, 5000, 15000]
+
+
+@pytest.mark.parametrize("noise", [0.0, 0.01])
+def test_curve_length_fit_is_the_least_squares_length(noise):
+    """_fit_length's prefix-sum search finds the length a brute-force least-squares scan finds."""
+    rng = np.random.default_rng(5)
+    s, zp, ga, gb, true_length = 500.0, 100.0, 0.04, -0.03, 120.0
+    x = np.arange(380.0, 620.0, 2.5)
+    z = segments._parabola_model(x, s, zp, ga, gb, true_length) + rng.normal(0, noise, len(x))
+    got = segments._fit_length(x, z, s, zp, ga, gb, 380.0, 617.5)
+    grid = np.arange(1.0, 235.0, 0.01)
+    sse = [float(((z - segments._parabola_model(x, s, zp, ga, gb, L)) ** 2).sum()) for L in grid]
+    best = float(grid[int(np.argmin(sse))])
+    assert got == pytest.approx(best, abs=0.2)
+    assert got == pytest.approx(true_length, abs=0.5 if noise else 0.05)
