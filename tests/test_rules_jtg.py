@@ -106,3 +106,14 @@ def test_class4_high_altitude():
     (f,) = run(high, 20, codes=("MLS",), road_class=4)
     assert f.limit == 8 and "class-4" in f.message
     assert run(high, 20, codes=("MLS",), road_class=3) == []
+
+
+def test_messages_tell_value_and_limit_apart():
+    """A grade just under 0.3 % reads 0.298 %, not 0.30 % (which would seem to pass)."""
+    (f,) = run(build([(0.298, 300), (0.5, 300)]), 60, codes=("DRAIN",))
+    assert "grade +0.298 % is flatter than 0.3 %" in f.message
+    from alignment_check.numbers import apart
+
+    assert apart(0.2996, 0.3) == ("0.2996", "0.3000")
+    assert apart(9.96, 9.7) == ("9.96", "9.70")
+    assert apart(600.04, 600.0, 1, 3) == ("600.04", "600.00")

@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ..model import Finding
+from ..numbers import apart
 from . import BOOL, FLOAT, SPEED_GRADE_TABLE, SPEED_TABLE, Context, rule
 from ._tables import grade_limit, grid, speed_value
 
@@ -103,8 +104,9 @@ def check_lsl(ctx: Context, p: dict) -> Iterator[Finding]:
         limit, _ = grade_limit(rows, g, ctx.between_rows, res, explain=False)
         if limit is not None and seg.length_m > limit + 1e-6:
             why = grade_limit(rows, g, ctx.between_rows, res)[1]
-            yield _finding("LSL", p, seg, seg.length_m, limit, "m", f"slope {g:+.2f} % is {seg.length_m:.1f} m long, "
-                           f"more than {limit:.0f} m ({why}, {ctx.speed_kmh:g} km/h)")
+            length, _ = apart(seg.length_m, limit, 1, 3)
+            yield _finding("LSL", p, seg, seg.length_m, limit, "m", f"slope {g:+.2f} % is {length} m long, "
+                           f"more than {limit:g} m ({why}, {ctx.speed_kmh:g} km/h)")
 
 
 @rule("MIN-LEN", {"min_length_m": SPEED_TABLE}, optional={"include_end_segments": BOOL})
@@ -122,10 +124,11 @@ def check_min_len(ctx: Context, p: dict) -> list[Finding]:
         if not p.get("include_end_segments", False) and (i == 0 or i == len(segs) - 1):
             continue
         if seg.length_m < limit - 1e-6:
+            length, _ = apart(seg.length_m, limit, 1, 3)
             out.append(_finding("MIN-LEN", p, seg, seg.length_m, limit, "m",
                                 f"slope {100 * seg.grade:+.2f} % between {ctx.k(seg.start_m)} and "
-                                f"{ctx.k(seg.end_m)} is {seg.length_m:.1f} m, shorter than the minimum "
-                                f"{limit:.0f} m at {ctx.speed_kmh:g} km/h"))
+                                f"{ctx.k(seg.end_m)} is {length} m, shorter than the minimum "
+                                f"{limit:g} m at {ctx.speed_kmh:g} km/h"))
     return out
 
 
@@ -207,8 +210,9 @@ def check_drain(ctx: Context, p: dict) -> list[Finding]:
     for seg in ctx.geometry.segments:
         g = 100 * seg.grade
         if abs(g) < p["min_grade_percent"] - 100 * ctx.grade_resolution:
+            shown, _ = apart(abs(g), p["min_grade_percent"])
             out.append(_finding("DRAIN", p, seg, abs(g), p["min_grade_percent"], "%",
-                                f"grade {g:+.2f} % is flatter than {p['min_grade_percent']:g} %: needs longitudinal "
+                                f"grade {'+' if g >= 0 else '-'}{shown} % is flatter than {p['min_grade_percent']:g} %: needs longitudinal "
                                 "drainage where it lies in a cut, a low fill or a poorly drained section"))
     return out
 

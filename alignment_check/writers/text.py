@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ..numbers import apart
 from ..report import Report
 
 
@@ -37,8 +38,9 @@ def render(report: Report, verbose: bool = False) -> list[str]:
             for f in pr.findings:
                 unit = " %" if f.unit == "%" else f" {f.unit}"
                 op = "<" if f.code in ("MIN-LEN", "VC-R", "VC-L", "DRAIN") else ">"
+                value, limit = apart(f.value, f.limit)
                 lines.append(f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {f.severity} "
-                             f"{f.value:.2f}{unit} {op} {f.limit:.2f}{unit} ({f.clause}): {f.message}")
+                             f"{value}{unit} {op} {limit}{unit} ({f.clause}): {f.message}")
     lines.append(summary_line(report))
     return lines
 
