@@ -113,10 +113,12 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
               manifest: list[ManifestRow] | None = None, progress=None, encode_json: bool = False,
-              render_sheets: bool = False, detail_sheets: int = 0) -> Report:
+              render_sheets: bool = False, detail_sheets: int = 0, meanwhile=None) -> Report:
     """Check every file. Parallel workers also encode the files' JSON entries (``encode_json``)
     and render their workbook rows (``render_sheets``). The geometry and speed traces come back
-    only for the profiles the workbook details (``detail_sheets``; none for JSON or text)."""
+    only for the profiles the workbook details (``detail_sheets``; none for JSON or text).
+    ``meanwhile``: called in the parent once the workers are running (it is idle until their
+    results come), e.g. to load the workbook writer."""
     per_file: list[tuple[str, Ruleset, Options]] = []
     by_path = {m.path: m for m in (manifest or [])}
     cache: dict[str, Ruleset] = {}
@@ -144,6 +146,8 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     last = 0.0
     parallel = not (jobs <= 1 or len(per_file) <= 1)
     if not parallel:
+        if meanwhile:
+            meanwhile()
         for i, (f, rs, opts) in enumerate(per_file):
             results[i] = check_file(f, rs, opts)
             failed += results[i].status == "failed"
@@ -170,6 +174,8 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
                                  initargs=(configs, (encode_json, render_sheets, detail_sheets))) as pool:
             futures = {pool.submit(_run_chunk, c): c for c in chunks}
             try:
+                if meanwhile:  # after the submits: the workers are forked and busy
+                    meanwhile()
                 for fut in as_completed(futures):
                     chunk = futures[fut]
                     try:

@@ -171,10 +171,14 @@ def cmd_check(argv: list[str]) -> int:
     if not files:
         raise UsageError("no input files found" + (f" ({skipped} other files skipped)" if skipped else ""))
     _check_out(args.out, files)
+    meanwhile = None
+    if args.out:
+        from .writers import excel
+        meanwhile = excel.preload
     report = run_batch(files, rs, opts, jobs=args.jobs, skipped=skipped, manifest=manifest_rows,
                        progress=None if args.quiet else _progress,
                        encode_json=args.format == "json", render_sheets=bool(args.out),
-                       detail_sheets=args.detail_sheets if args.out else 0)
+                       detail_sheets=args.detail_sheets if args.out else 0, meanwhile=meanwhile)
     return _emit(report, args)
 
 

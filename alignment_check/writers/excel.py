@@ -76,6 +76,13 @@ def file_rows(fr) -> dict[str, list[str]]:
     return {"findings": _sheetxml.row_bodies(findings), "issues": _sheetxml.row_bodies(issues)}
 
 
+def preload() -> None:
+    """Import what :func:`write` needs (openpyxl takes about 0.15 s): a batch does it while its
+    workers check the files."""
+    import openpyxl.chart  # noqa: F401
+    import openpyxl.formatting.rule  # noqa: F401
+
+
 def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) -> None:
     """Write the workbook atomically: a temporary file beside the target, then a rename.
 
