@@ -19,6 +19,7 @@ import math
 import re
 import zipfile
 import xml.etree.ElementTree as ET
+from typing import NamedTuple
 
 ROW = "\x01"  # stands for the row number in rendered rows; input text cannot carry it (_ILLEGAL)
 _ILLEGAL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\ud800-\udfff\ufffe\uffff]")
@@ -45,6 +46,13 @@ def _text(value: str) -> str:
     return f"<t{space}>{value}</t>"
 
 
+class Styled(NamedTuple):
+    """A cell with a style of its own (a link, say) among a column's plain ones."""
+
+    value: object
+    style: int
+
+
 def row_bodies(rows, styles: list[int | None] | None = None) -> list[str]:
     """The cells of each row (lists of str, int, float, bool or None) as SpreadsheetML, with
     ``ROW`` where the row number goes: rows can be rendered before their place is known (a
@@ -63,6 +71,10 @@ def row_bodies(rows, styles: list[int | None] | None = None) -> list[str]:
         cells = []
         for c, v in enumerate(row):
             if v is None:
+                continue
+            if type(v) is Styled:
+                v, tail = v.value, f'" s="{v.style}"'
+                cells.append(f'{heads[c]}{tail} t="inlineStr"><is>{_text(str(v))}</is></c>')
                 continue
             if isinstance(v, str):
                 t = texts.get(v)
@@ -102,23 +114,46 @@ def _sheet_parts(z: zipfile.ZipFile) -> dict[str, str]:
     return out
 
 
-def splice(workbook: bytes, rows: dict[str, str], path: str) -> None:
+def hyperlinks_xml(links: list[tuple[str, str]]) -> str:
+    """A sheet's ``<hyperlinks>`` to places in the workbook: (cell reference, location)."""
+    items = "".join(f'<hyperlink ref="{ref}" location="{_attr(loc)}"/>' for ref, loc in links)
+    return f"<hyperlinks>{items}</hyperlinks>" if items else ""
+
+
+def _attr(value: str) -> str:
+    return _ILLEGAL.sub("\ufffd", value).replace("&", "&amp;").replace("<", "&lt;").replace('"', "&quot;")
+
+
+def splice(workbook: bytes, rows: dict[str, str], path: str, links: dict[str, str] | None = None) -> None:
     """Write ``workbook`` (an .xlsx in memory) to ``path`` with each sheet's extra rows
-    (title -> ``rows_xml`` text) added after the rows openpyxl wrote."""
+    (title -> ``rows_xml`` text) added after the rows openpyxl wrote, and its ``links``
+    (title -> ``hyperlinks_xml``) where the schema puts them (before the page margins)."""
+    links = links or {}
     with zipfile.ZipFile(io.BytesIO(workbook)) as zin, \
             zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED, compresslevel=1) as zout:
-        parts = {part: rows[title] for title, part in _sheet_parts(zin).items() if rows.get(title)}
+        titles = {part: title for title, part in _sheet_parts(zin).items() if rows.get(title) or links.get(title)}
         for info in zin.infolist():
             data = zin.read(info.filename)
-            if info.filename in parts:
+            title = titles.get(info.filename)
+            if title is not None:
                 text = data.decode("utf-8")
-                if "</sheetData>" in text:
-                    at = text.rindex("</sheetData>")
-                    text = text[:at] + parts[info.filename] + text[at:]
-                else:  # no rows of openpyxl's own: an empty element
-                    text = re.sub(r"<sheetData\s*/>", lambda _: f"<sheetData>{parts[info.filename]}</sheetData>", text, 1)
+                if links.get(title):
+                    at = min(i for i in (text.find("<printOptions"), text.find("<pageMargins"), text.find("<pageSetup"),
+                                         text.rfind("</worksheet>")) if i >= 0)
+                    text = text[:at] + links[title] + text[at:]
+                text = _add_rows(text, rows.get(title, ""))
                 data = text.encode("utf-8")
             zout.writestr(info.filename, data)
 
 
-__all__ = ["ROW", "column_letters", "number_rows", "row_bodies", "rows_xml", "splice"]
+def _add_rows(text: str, rows: str) -> str:
+    if not rows:
+        return text
+    if "</sheetData>" in text:
+        at = text.rindex("</sheetData>")
+        return text[:at] + rows + text[at:]
+    # no rows of openpyxl's own: an empty element
+    return re.sub(r"<sheetData\s*/>", lambda _: f"<sheetData>{rows}</sheetData>", text, 1)
+
+
+__all__ = ["ROW", "Styled", "column_letters", "hyperlinks_xml", "number_rows", "row_bodies", "rows_xml", "splice"]

@@ -1,6 +1,9 @@
 """Excel workbook (openpyxl, imported only here): Summary, Findings, Grades, Issues, Failed,
 Ruleset and one speed sheet per simulated profile with a native line chart.
 
+openpyxl writes the structure, the header rows, styles, conditional fills, print set-up and
+charts; the rows themselves are serialised by ``_sheetxml`` and spliced in (ten times faster).
+
 Text that comes from an input file (names, messages) is always written as a string cell,
 never as a formula, whatever character it starts with.
 """
@@ -79,8 +82,10 @@ def file_rows(fr) -> dict[str, list[str]]:
 def preload() -> None:
     """Import what :func:`write` needs (openpyxl takes about 0.15 s): a batch does it while its
     workers check the files."""
-    import openpyxl.chart  # noqa: F401
-    import openpyxl.formatting.rule  # noqa: F401
+    import importlib
+
+    for name in ("openpyxl", "openpyxl.chart", "openpyxl.formatting.rule"):
+        importlib.import_module(name)
 
 
 def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) -> None:
@@ -101,39 +106,37 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
 
     wb = Workbook(write_only=True)
     bulk: dict[str, str] = {}  # sheet title -> its data rows as SpreadsheetML
+    hyperlinks: dict[str, str] = {}  # sheet title -> its <hyperlinks>
 
-    def style_id(ws, fmt):
-        if not fmt:
+    def style_id(ws, fmt, font=None):
+        """openpyxl's index of a cell style, for the rows ``_sheetxml`` writes."""
+        if not fmt and not font:
             return None
         c = WriteOnlyCell(ws, 0)
-        c.number_format = fmt
+        if fmt:
+            c.number_format = fmt
+        if font:
+            c.font = font
         return c.style_id
     bold = Font(bold=True)
     link_font = Font(color="0563C1", underline="single")
     fills = {k: PatternFill("solid", fgColor=c) for k, c in
              {"error": RED, "failed": RED, "warning": AMBER, "pass": GREEN, "head": GREY}.items()}
 
-    def cell(ws, value, fmt=None, font=None, fill=None, link=None):
-        """A plain value, or a styled cell; text is always a string cell, never a formula."""
-        if fmt is None and font is None and fill is None and link is None and not (
-                isinstance(value, str) and value[:1] == "="):
-            return value
+    def cell(ws, value, font=None, fill=None):
+        """A header cell: styled, and text is always a string cell, never a formula."""
         c = WriteOnlyCell(ws, value)
         if isinstance(value, str):
             c.data_type = "s"
-        if fmt:
-            c.number_format = fmt
         if font:
             c.font = font
         if fill:
             c.fill = fill
-        if link:
-            c.hyperlink = link
         return c
 
     def sheet(title, keys, rows, formats=None, widths=None, status_col=None, links=None, bodies=None):
-        """A table sheet; with ``links`` (the Summary) every cell goes through openpyxl.
-        ``bodies``: the rows already rendered (``file_rows``) instead of ``rows``."""
+        """A table sheet: ``rows`` of values (``links``: row -> (column, place in the workbook)),
+        or ``bodies``, the rows already rendered (``file_rows``)."""
         ws = wb.create_sheet(title)
         count = len(bodies) if bodies is not None else len(rows)
         formats = formats or {}
@@ -151,16 +154,15 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         fmts = [formats.get(k) for k in keys]
         if bodies is not None:
             bulk[title] = _sheetxml.number_rows(bodies, 2)
-        elif links is None:
+        else:
+            if links:
+                link_style = style_id(ws, None, link_font)
+                rows = [list(row) for row in rows]
+                for r, (col, _) in links.items():
+                    rows[r][col] = _sheetxml.Styled(rows[r][col], link_style)
+                hyperlinks[title] = _sheetxml.hyperlinks_xml(
+                    [(f"{get_column_letter(col + 1)}{r + 2}", place) for r, (col, place) in sorted(links.items())])
             bulk[title] = _sheetxml.rows_xml(rows, 2, [style_id(ws, f) for f in fmts])
-        for r, row in enumerate(rows if links is not None and bodies is None else ()):
-            link = links.get(r)
-            out = [cell(ws, v, fmts[c]) if (fmts[c] and v is not None) or isinstance(v, str) and v[:1] == "=" else v
-                   for c, v in enumerate(row)]
-            if link:
-                col, target = link
-                out[col] = cell(ws, row[col], font=link_font, link=target)
-            ws.append(out)
         if count:
             ws.auto_filter.ref = f"A1:{get_column_letter(len(keys))}{count + 1}"
         if status_col is not None and count:
@@ -185,7 +187,7 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         longest = None if pr.longest_steep_m is None else round(pr.longest_steep_m, 1)
         detail = detail_names.get(i, "" if pr.min_speed_kmh is None else f"not written (limit {detail_sheets})")
         if i in detail_names:
-            links[len(s_rows)] = (len(s_keys) - 1, f"#'{detail_names[i]}'!A1")
+            links[len(s_rows)] = (len(s_keys) - 1, f"'{detail_names[i]}'!A1")
         s_rows.append([fr.path, pr.alignment, pr.profile, pr.design_speed_kmh, pr.speed_source, rs.name,
                        pr.segment_count,
                        round(pr.steepest_percent, 3) if pr.steepest_percent is not None else None, longest,
@@ -254,7 +256,7 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
 
     buffer = io.BytesIO()
     wb.save(buffer)
-    atomic_write(path, lambda tmp: _sheetxml.splice(buffer.getvalue(), bulk, tmp))
+    atomic_write(path, lambda tmp: _sheetxml.splice(buffer.getvalue(), bulk, tmp, hyperlinks))
 
 
 def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series, get_column_letter):
