@@ -3,17 +3,20 @@
 Every length and station is in metres, every grade a fraction (0.05 = 5 %), speeds km/h.
 Readers produce :class:`Profile` values inside a :class:`ReadResult`; nothing downstream
 changes them.
+
+The values made many times per profile (points, segments, curves, grade-line pieces,
+findings, issues) are named tuples, not dataclasses: a tuple is built several times faster
+(a frozen dataclass sets each field through ``object.__setattr__``), pickles faster between
+batch processes, and is just as immutable.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
 from typing import NamedTuple
 
 
-@dataclass(frozen=True)
-class Issue:
+class Issue(NamedTuple):
     """Something a stage repaired, assumed or could not use.
 
     ``severity`` is ``info`` (a note), ``warning`` (repaired or assumed) or ``error`` (a
@@ -88,28 +91,28 @@ class ReadResult:
     issues: tuple[Issue, ...] = field(default_factory=tuple)
 
 
-@dataclass(frozen=True)
-class GradeSegment:
-    """A straight grade between two adjacent PVIs (JTG slope length is their horizontal distance)."""
+class GradeSegment(NamedTuple):
+    """A straight grade between two adjacent PVIs (JTG slope length is their horizontal distance).
+
+    Make one with :meth:`between`: the length and the grade are stored, not recomputed (the
+    rules read them many times per segment).
+    """
 
     start_m: float
     end_m: float
     start_elevation_m: float
     end_elevation_m: float
+    length_m: float
+    grade: float
 
-    # cached: the rules read them many times per segment (it writes the instance __dict__
-    # directly, which a frozen dataclass allows)
-    @cached_property
-    def length_m(self) -> float:
-        return self.end_m - self.start_m
-
-    @cached_property
-    def grade(self) -> float:
-        return (self.end_elevation_m - self.start_elevation_m) / self.length_m
+    @classmethod
+    def between(cls, start_m: float, end_m: float, start_elevation_m: float, end_elevation_m: float) -> "GradeSegment":
+        length = end_m - start_m
+        return cls(start_m, end_m, start_elevation_m, end_elevation_m, length,
+                   (end_elevation_m - start_elevation_m) / length)
 
 
-@dataclass(frozen=True)
-class VerticalCurve:
+class VerticalCurve(NamedTuple):
     """A vertical curve at a PVI. ``kind`` is ``crest`` or ``sag`` (from the adjacent grades)."""
 
     pvi_m: float
@@ -127,8 +130,7 @@ class VerticalCurve:
         return self.end_m - self.start_m
 
 
-@dataclass(frozen=True)
-class Piece:
+class Piece(NamedTuple):
     """A stretch of the finished grade line with z(x) = z0 + g0·d + k·d²/2, d = x − start_m."""
 
     start_m: float
@@ -164,8 +166,7 @@ class Geometry:
         return self.pvis[-1].station_m
 
 
-@dataclass(frozen=True)
-class Finding:
+class Finding(NamedTuple):
     """One rule violation. ``value``/``limit`` carry the unit the rule names in ``unit``."""
 
     code: str

@@ -37,7 +37,7 @@ def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometr
         return format_k(display_station_m(station_m, profile.station_equations))
 
     pvis = _merge(pvis, merge_tolerance, issues, k)
-    segments = tuple(GradeSegment(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
+    segments = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
                      for a, b in zip(pvis, pvis[1:]))
     sides = _curve_sides(pvis, segments, issues, k)
     curves = _curves(pvis, segments, sides)
