@@ -224,39 +224,45 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     candidates.sort()
     starts = [c[0] for c in candidates]
 
-    def gap(a, b):
-        """Worst miss [m] of the tangents-and-curve model between tangent runs a and b (cached)."""
-        key = (a[0], a[1], b[0], b[1])
-        if key not in memo:
-            memo[key] = _gap_residual(x, z, _line(x, z, *a), _line(x, z, *b), a, b)
-        return memo[key]
+    def key(a, b):
+        return (a[0], a[1], b[0], b[1])
+
+    def gaps(pairs):
+        """Worst misses [m] of the tangents-and-curve model between tangent runs (a, b), for
+        every pair not yet known, in one pass (cached)."""
+        todo = list({key(a, b): (a, b) for a, b in pairs if key(a, b) not in memo}.items())
+        for k, value in zip([k for k, _ in todo], _gap_residuals(x, z, [ab for _, ab in todo])):
+            memo[k] = value
 
     while True:
         chosen.sort()
         chosen_set = set(chosen)
         merged, merged_lines = _merge_tangents(x, z, chosen, tol)
-        added = False
+        open_gaps = []
         for k in range(len(merged) - 1):
             a, b = merged[k], merged[k + 1]
             lo_k = bisect.bisect_left(starts, a[1])
             inside = [c for c in candidates[lo_k:bisect.bisect_right(starts, b[0])] if c[1] <= b[0] and c not in chosen_set]
-            if not inside:
-                continue
-            if gap(a, b) > 2 * eps:
-                # the candidate that best explains the gap: the smaller worst residual either side
-                chosen.append(tuple(min(inside, key=lambda c: max(gap(a, c), gap(c, b)))))
-                added = True
-        if not added:
+            if inside:
+                open_gaps.append((a, b, inside))
+        gaps([(a, b) for a, b, _ in open_gaps])
+        missing = [(a, b, inside) for a, b, inside in open_gaps if memo[key(a, b)] > 2 * eps]
+        gaps([pair for a, b, inside in missing for c in inside for pair in ((a, c), (c, b))])
+        for a, b, inside in missing:
+            # the candidate that best explains the gap: the smaller worst residual either side
+            chosen.append(tuple(min(inside, key=lambda c: max(memo[key(a, c)], memo[key(c, b)]))))
+        if not missing:
             break
     def solve(lines, before=None):
-        out = []
+        """Each PVI (the tangents' intersection) with its curve length, all curves in one pass."""
+        joints = []
         for k in range(len(merged) - 1):
             s, zp = _pvi_between(x, lines[k], lines[k + 1], merged[k], merged[k + 1])
             left = x[(merged[k][0] + merged[k][1]) // 2]
             right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
-            out.append((s, zp, _fit_length(x, z, s, zp, lines[k][0], lines[k + 1][0], left, right,
-                                           before[k][2] if before else None)))
-        return out
+            joints.append((s, zp, lines[k][0], lines[k + 1][0], left, right, before[k][2] if before else None))
+        lengths = _fit_lengths(x, z, joints)
+        return [(s, zp, float(length)) for (s, zp, *_), length in zip(joints, lengths)]
 
     joints = solve(merged_lines)
     # Refine once: refit each tangent on the points between the curves found either side of
@@ -325,17 +331,22 @@ def _pvi_between(x, la, lb, a, b):
     return s, za + ga * (s - xa)
 
 
-def _gap_residual(x, z, la, lb, a, b) -> float:
+def _gap_residuals(x, z, pairs) -> list[float]:
+    """For each pair of tangent runs (a, b): the worst miss [m] of the model (their lines, the
+    PVI where they meet, the least-squares curve) over the points between them."""
     import numpy as np
 
-    s, zp = _pvi_between(x, la, lb, a, b)
-    left, right = x[(a[0] + a[1]) // 2], x[(b[0] + b[1]) // 2]
-    length = _fit_length(x, z, s, zp, la[0], lb[0], left, right)
-    xs, zs = x[a[1]:b[0] + 1], z[a[1]:b[0] + 1]  # x is sorted: the points from a's end to b's start
-    if len(xs) == 0:
-        return 0.0
-    model = _parabola_model(xs, s, zp, la[0], lb[0], length)
-    return float(np.abs(zs - model).max())
+    joints = []
+    for a, b in pairs:
+        la, lb = _line(x, z, *a), _line(x, z, *b)
+        s, zp = _pvi_between(x, la, lb, a, b)
+        joints.append((s, zp, la[0], lb[0], x[(a[0] + a[1]) // 2], x[(b[0] + b[1]) // 2], None))
+    lengths = _fit_lengths(x, z, joints) if joints else []
+    out = []
+    for (a, b), (s, zp, ga, gb, *_), length in zip(pairs, joints, lengths):
+        xs, zs = x[a[1]:b[0] + 1], z[a[1]:b[0] + 1]  # x is sorted: the points from a's end to b's start
+        out.append(float(np.abs(zs - _parabola_model(xs, s, zp, ga, gb, length)).max()) if len(xs) else 0.0)
+    return out
 
 
 def _tangent_lines(xs, s, zp, ga, gb):
@@ -454,48 +465,85 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
 
 def _fit_length(x, z, s, zp, ga, gb, left, right, around: float | None = None) -> float:
     """Least-squares length of the symmetric parabola joining two tangents at PVI (s, zp)."""
+    return float(_fit_lengths(x, z, [(s, zp, ga, gb, left, right, around)])[0])
+
+
+def _fit_lengths(x, z, joints, block: int = 64):
+    """:func:`_fit_length` for many PVIs at once, ``joints`` = [(s, zp, ga, gb, left, right,
+    around)]: the points from ``left`` to ``right`` [m] are fitted; ``around`` is a length found
+    before (a refinement) or None. One array pass per block of PVIs instead of dozens of small
+    array operations per PVI (a dense survey has hundreds of them).
+
+    SSE(L) = Σdz² − 2·Σ dz·c + Σ c², with dz the misses of the bare tangents and
+    c = Δg·(h − u)²/(2L) for the points with u = |x − s| < h = L/2 (``_curve_offset``). Expanded
+    in powers of u, both sums come from prefix sums over the points sorted by u: every
+    candidate length costs O(1). A grid of 65 lengths from 0 to the largest that fits, then
+    65 between the best one's neighbours (about 0.1 m); a refinement needs only the finer grid.
+    """
     import numpy as np
 
-    i0, i1 = int(np.searchsorted(x, left, side="left")), int(np.searchsorted(x, right, side="right"))
-    xs, zs = x[i0:i1], z[i0:i1]  # x is sorted: the points from left to right
-    if len(xs) < 3:
-        return 0.0
-    lmax = 2 * min(s - left, right - s)
-    if lmax <= 0:
-        return 0.0
-    dz = zs - _tangent_lines(xs, s, zp, ga, gb)  # misses of the bare tangents
-    dg = gb - ga
-    # SSE(L) = Σdz² − 2·Σ dz·c + Σ c² with c = Δg·(h − u)²/(2L) for the points with u < h = L/2.
-    # Expanded in powers of u, both sums come from prefix sums over the points sorted by u, so
-    # every candidate length costs O(1) (the points inside its curve are a prefix).
-    order = np.argsort(np.abs(xs - s))
-    u = np.abs(xs - s)[order]
-    d = dz[order]
-    pre = np.zeros((8, len(u) + 1))
+    out = np.zeros(len(joints))
+    for b0 in range(0, len(joints), block):
+        out[b0:b0 + block] = _fit_block(np, x, z, joints[b0:b0 + block])
+    return out
+
+
+def _fit_block(np, x, z, joints):
+    s, zp, ga, gb, left, right = (np.array([j[k] for j in joints], dtype=float) for k in range(6))
+    around = np.array([np.nan if j[6] is None else j[6] for j in joints])
+    i0 = np.searchsorted(x, left, side="left")
+    n = np.searchsorted(x, right, side="right") - i0  # x is sorted: the points from left to right
+    lmax = 2 * np.minimum(s - left, right - s)
+    ok = (n >= 3) & (lmax > 0)
+    if not ok.any():
+        return np.zeros(len(joints))
+    width = int(n.max())
+    col = np.arange(width)
+    valid = col[None, :] < n[:, None]
+    idx = np.minimum(i0[:, None] + col[None, :], len(x) - 1)
+    xs, zs = x[idx], z[idx]
+    S = s[:, None]
+    dz = np.where(valid, zs - np.where(xs < S, zp[:, None] + ga[:, None] * (xs - S), zp[:, None] + gb[:, None] * (xs - S)), 0.0)
+    u = np.where(valid, np.abs(xs - S), np.inf)
+    order = np.argsort(u, axis=1, kind="stable")
+    u = np.take_along_axis(u, order, axis=1)
+    d = np.take_along_axis(dz, order, axis=1)
+    inside = np.isfinite(u)
+    u = np.where(inside, u, 0.0)
     u2 = u * u
-    for row, values in enumerate((d, d * u, d * u2, np.ones_like(u), u, u2, u2 * u, u2 * u2)):
-        np.cumsum(values, out=pre[row, 1:])
-    total = float(d @ d)
+    one = inside.astype(float)
+    pre = np.zeros((8, len(joints), width + 1))
+    for q, values in enumerate((d, d * u, d * u2, one, u * one, u2, u2 * u, u2 * u2)):
+        np.cumsum(values, axis=1, out=pre[q, :, 1:])
+    total = (d * d).sum(axis=1)
+    dg = (gb - ga)[:, None]
+    ukey = np.where(inside, u, np.inf)
 
     def sse(lengths):
-        """Sum of squared misses for each candidate length [m] (vectorised over the lengths)."""
+        """Sum of squared misses for each PVI (row) and candidate length (column) [m²]."""
         h = lengths / 2
-        k = np.searchsorted(u, h, side="left")  # points strictly inside each curve
-        sd, sdu, sdu2, s0, s1, s2, s3, s4 = pre[:, k]
-        cross = dg / (2 * lengths) * (h * h * sd - 2 * h * sdu + sdu2)
-        square = (dg / (2 * lengths)) ** 2 * (h ** 4 * s0 - 4 * h ** 3 * s1 + 6 * h * h * s2 - 4 * h * s3 + s4)
-        return total - 2 * cross + square
+        k = (ukey[:, None, :] < h[:, :, None]).sum(axis=2)  # points strictly inside each curve
+        sd, sdu, sdu2, s0, s1, s2, s3, s4 = pre[:, rows[:, None], k]
+        a = dg / (2 * lengths)
+        cross = a * (h * h * sd - 2 * h * sdu + sdu2)
+        square = a * a * (h ** 4 * s0 - 4 * h ** 3 * s1 + 6 * h * h * s2 - 4 * h * s3 + s4)
+        return total[:, None] - 2 * cross + square
 
-    # Grid search, then a finer grid around the best: two array evaluations, about 0.1 m.
-    # A refinement (``around``: the length found before) needs only the finer grid.
-    if around is not None and 0 < around < lmax:
-        fine = np.linspace(max(1e-9, 0.7 * around - 2.0), min(lmax, 1.3 * around + 2.0), 65)
-    else:
-        grid = np.linspace(0.0, lmax, 65)
-        grid[0] = 1e-9
-        k = int(np.argmin(sse(grid)))
-        fine = np.linspace(grid[max(k - 1, 0)], grid[min(k + 1, 64)], 65)
+    rows = np.arange(len(joints))
+    safe = np.where(ok, lmax, 1.0)
+    refine = ok & np.isfinite(around) & (around > 0) & (around < safe)
+    lo = hi = np.zeros(len(joints))
+    if not refine.all():
+        grid = np.linspace(0.0, safe, 65, axis=1)
+        grid[:, 0] = 1e-9
+        k = np.argmin(sse(grid), axis=1)
+        lo = grid[rows, np.maximum(k - 1, 0)]
+        hi = grid[rows, np.minimum(k + 1, 64)]
+    lo = np.where(refine, np.maximum(1e-9, 0.7 * around - 2.0), lo)
+    hi = np.where(refine, np.minimum(safe, 1.3 * around + 2.0), hi)
+    fine = np.linspace(lo, hi, 65, axis=1)
     f = sse(fine)
-    j = int(np.argmin(f))
-    best = float(fine[j])
-    return best if f[j] < sse(np.array([1e-9]))[0] and best > 1e-6 else 0.0
+    j = np.argmin(f, axis=1)
+    best = fine[rows, j]
+    none = sse(np.full((len(joints), 1), 1e-9))[:, 0]
+    return np.where(ok & (f[rows, j] < none) & (best > 1e-6), best, 0.0)

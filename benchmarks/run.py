@@ -2,9 +2,10 @@
 
   python benchmarks/run.py [--repeat 3]
 
-Each case is timed as a whole command (a new Python process, best of N wall times) against
-`python -c "import numpy"` (and, for the TIN file, a bare ElementTree iterparse of the same
-file) measured in the same run on the same machine. Peak memory is the child's max RSS.
+Each case is timed as a whole command (a new Python process, best of N wall times, the cases
+taking turns) against `python -c "import numpy"` (and, for the TIN file, a bare ElementTree
+iterparse of the same file) measured in the same run on the same machine. Peak memory is the
+child's max RSS.
 """
 
 import argparse
@@ -23,15 +24,16 @@ _RSS = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], stdout=s
         "stderr=subprocess.DEVNULL); print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
 
 
-def timed(cmd, repeat):
-    """Best wall time of ``repeat`` runs, and the peak RSS [MB] of one more run of the command alone."""
-    best = float("inf")
-    for _ in range(repeat):
-        t = time.perf_counter()
-        subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        best = min(best, time.perf_counter() - t)
+def wall(cmd) -> float:
+    t = time.perf_counter()
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - t
+
+
+def peak_rss_mb(cmd) -> float:
+    """Peak RSS [MB] of one run of the command alone."""
     out = subprocess.run([sys.executable, "-c", _RSS, *cmd], capture_output=True, text=True).stdout
-    return best, int(out.strip() or 0) / 1024
+    return int(out.strip() or 0) / 1024
 
 
 def main():
@@ -42,30 +44,40 @@ def main():
     check = [py, "-m", "alignment_check.cli"]
     with tempfile.TemporaryDirectory() as d:
         d = Path(d)
-        base, _ = timed([py, "-c", "import numpy"], a.repeat)
-        rows = [("python -c 'import numpy'", base, None, "1.0")]
+        cases = [("python -c 'import numpy'", [py, "-c", "import numpy"], False)]
         for km in (1, 10, 100):
             p = make_profiles.road(km)
             xml = d / f"road-{km}km.xml"
             xml.write_text(make_profiles.landxml(p))
             csv = d / f"road-{km}km.csv"
             csv.write_text(make_profiles.points_csv(p))
-            t, m = timed(check + [str(xml), "--format", "json", "-q"], a.repeat)
-            rows.append((f"{km} km, {len(p)} PVIs, LandXML, scenic + simulation both ways", t, m, f"{t / base:.1f}"))
-            t, m = timed(check + [str(csv), "--format", "json", "-q"], a.repeat)
-            rows.append((f"{km} km as {int(km * 200)} dense points (CSV), fit + check", t, m, f"{t / base:.1f}"))
+            cases.append((f"{km} km, {len(p)} PVIs, LandXML, scenic + simulation both ways",
+                          check + [str(xml), "--format", "json", "-q"], True))
+            cases.append((f"{km} km as {int(km * 200)} dense points (CSV), fit + check",
+                          check + [str(csv), "--format", "json", "-q"], True))
         tin = d / "tin.xml"
         tin.write_text(make_profiles.landxml(make_profiles.road(5), make_profiles.tin(60)))
         size = tin.stat().st_size / 1e6
-        bare, bare_m = timed([py, "-c", "import sys, xml.etree.ElementTree as ET\nfor e in ET.iterparse(sys.argv[1]): pass", str(tin)], a.repeat)
-        t, m = timed(check + [str(tin), "--format", "json", "-q"], a.repeat)
-        rows.append((f"bare ElementTree.iterparse of the {size:.0f} MB TIN file", bare, bare_m, "-"))
-        rows.append((f"{size:.0f} MB LandXML, TIN before the alignment (vs bare iterparse: {t / bare:.2f}x)", t, m, f"{t / base:.1f}"))
+        cases.append((f"bare ElementTree.iterparse of the {size:.0f} MB TIN file",
+                      [py, "-c", "import sys, xml.etree.ElementTree as ET\nfor e in ET.iterparse(sys.argv[1]): pass",
+                       str(tin)], False))
+        cases.append((f"{size:.0f} MB LandXML, TIN before the alignment", check + [str(tin), "--format", "json", "-q"], True))
+        # This machine's speed drifts from minute to minute: the cases take turns, best of N each.
+        best = [float("inf")] * len(cases)
+        for _ in range(a.repeat):
+            for k, (_, cmd, _) in enumerate(cases):
+                best[k] = min(best[k], wall(cmd))
+        rows = []
+        for k, (name, cmd, ours) in enumerate(cases):
+            rows.append((name, best[k], peak_rss_mb(cmd) if ours or "iterparse" in name else None))
+    base = best[0]
+    bare = best[-2]
     print("| case | wall s (best of %d) | peak RSS MB | x import numpy |" % a.repeat)
     print("|---|---|---|---|")
-    for name, t, m, ratio in rows:
-        print(f"| {name} | {t:.2f} | {'' if m is None else f'{m:.0f}'} | {ratio} |")
-
+    for k, (name, t, m) in enumerate(rows):
+        ratio = "1.0" if k == 0 else ("-" if "iterparse" in name else f"{t / base:.1f}")
+        extra = f" (vs bare iterparse: {t / bare:.2f}x)" if k == len(rows) - 1 else ""
+        print(f"| {name}{extra} | {t:.2f} | {'' if m is None else f'{m:.0f}'} | {ratio} |")
 
 if __name__ == "__main__":
     main()
