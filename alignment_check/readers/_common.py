@@ -152,7 +152,7 @@ DENSE_SPACING_M = 25.0
 
 def looks_dense(pvis) -> bool:
     """True for sampled points (fitted into tangents and curves), False for a PVI list."""
-    if len(pvis) <= 3 or any(p.curve_length_m or p.radius_m for p in pvis):
+    if len(pvis) <= 3 or any(p.length_in_m or p.length_out_m or p.radius_m for p in pvis):
         return False
     spans = sorted(b.station_m - a.station_m for a, b in zip(pvis, pvis[1:]))
     return spans[len(spans) // 2] < DENSE_SPACING_M

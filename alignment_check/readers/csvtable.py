@@ -77,7 +77,7 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
     data = read_table_bytes(path)
     text, issues = decode_text(data, path)
     rows, delim = _split_rows(text, path)
-    numbered = [(i + 1, r) for i, r in enumerate(rows) if any(c for c in r)]
+    numbered = [(i + 1, r) for i, r in enumerate(rows) if any(r)]
     if not numbered:
         raise InputError(path, "empty table")
     factor = 1.0
@@ -123,6 +123,18 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
     pvis_raw: list[tuple[float, float, float, float | None, int]] = []
     i_sta, i_z = cols["station"], cols["elevation"]
     i_len, i_rad = cols.get("length"), cols.get("radius")
+    if i_len is None and i_rad is None:
+        # The common dense table (station, elevation, plain numbers) in one pass; anything
+        # else (K-stations, blanks, bad cells) goes through the row-by-row checks below.
+        try:
+            stas = [float(r[i_sta]) for _, r in data_rows]
+            zs = [float(r[i_z]) for _, r in data_rows]
+        except (ValueError, IndexError):
+            pass
+        else:
+            if all(map(math.isfinite, stas)) and all(map(math.isfinite, zs)):
+                pvis_raw = [(sta, z, 0.0, None, n) for sta, z, (n, _) in zip(stas, zs, data_rows)]
+                data_rows = []
     for n, r in data_rows:
         width = len(r)
         sta_text = r[i_sta] if i_sta < width else ""
@@ -149,6 +161,11 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
     offset = 0.0
     eq_iter = list(equations_raw)
     prev_display = None
+    if not eq_iter:  # no station equation: every row as it is
+        pvis = [PVI(sta * factor, z * factor, length * factor / 2, length * factor / 2,
+                    radius * factor if radius else None, "parabolic" if length else ("circular" if radius else None),
+                    f"line {n}") for sta, z, length, radius, n in pvis_raw]
+        pvis_raw = []
     for sta, z, length, radius, n in pvis_raw:
         if prev_display is not None and sta < prev_display - 1e-9 and eq_iter:
             back, ahead, eq_row = eq_iter.pop(0)
