@@ -227,17 +227,26 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     def key(a, b):
         return (a[0], a[1], b[0], b[1])
 
+    line_memo: dict = {}
+
+    def line(i0, i1):
+        """The least-squares line of points i0..i1 (cached: a run meets many neighbours)."""
+        ln = line_memo.get((i0, i1))
+        if ln is None:
+            ln = line_memo[(i0, i1)] = _line(x, z, i0, i1)
+        return ln
+
     def gaps(pairs):
         """Worst misses [m] of the tangents-and-curve model between tangent runs (a, b), for
         every pair not yet known, in one pass (cached)."""
         todo = list({key(a, b): (a, b) for a, b in pairs if key(a, b) not in memo}.items())
-        for k, value in zip([k for k, _ in todo], _gap_residuals(x, z, [ab for _, ab in todo])):
+        for k, value in zip([k for k, _ in todo], _gap_residuals(x, z, [ab for _, ab in todo], line)):
             memo[k] = value
 
     while True:
         chosen.sort()
         chosen_set = set(chosen)
-        merged, merged_lines = _merge_tangents(x, z, chosen, tol)
+        merged, merged_lines = _merge_tangents(x, z, chosen, tol, line)
         open_gaps = []
         for k in range(len(merged) - 1):
             a, b = merged[k], merged[k + 1]
@@ -305,14 +314,15 @@ def _straight(x, z, i0, i1, eps, min_tangent_m):
     return None
 
 
-def _merge_tangents(x, z, chosen, tol):
+def _merge_tangents(x, z, chosen, tol, line=None):
+    line = line or (lambda i0, i1: _line(x, z, i0, i1))
     merged = [list(chosen[0])]
-    lines = [_line(x, z, *chosen[0])]
+    lines = [line(*chosen[0])]
     for t in chosen[1:]:
-        ln = _line(x, z, *t)
+        ln = line(*t)
         if abs(ln[0] - lines[-1][0]) < tol:
             merged[-1] = [merged[-1][0], t[1]]
-            lines[-1] = _line(x, z, merged[-1][0], merged[-1][1])
+            lines[-1] = line(merged[-1][0], merged[-1][1])
         else:
             merged.append(list(t))
             lines.append(ln)
@@ -331,14 +341,15 @@ def _pvi_between(x, la, lb, a, b):
     return s, za + ga * (s - xa)
 
 
-def _gap_residuals(x, z, pairs) -> list[float]:
+def _gap_residuals(x, z, pairs, line=None) -> list[float]:
     """For each pair of tangent runs (a, b): the worst miss [m] of the model (their lines, the
     PVI where they meet, the least-squares curve) over the points between them."""
     import numpy as np
 
+    line = line or (lambda i0, i1: _line(x, z, i0, i1))
     joints = []
     for a, b in pairs:
-        la, lb = _line(x, z, *a), _line(x, z, *b)
+        la, lb = line(*a), line(*b)
         s, zp = _pvi_between(x, la, lb, a, b)
         joints.append((s, zp, la[0], lb[0], x[(a[0] + a[1]) // 2], x[(b[0] + b[1]) // 2], None))
     lengths = _fit_lengths(x, z, joints) if joints else []
