@@ -425,10 +425,11 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
 
     n = len(x)
     u = x - x[0]
-    cu = np.concatenate(([0.0], np.cumsum(u)))
-    cz = np.concatenate(([0.0], np.cumsum(z)))
-    cuu = np.concatenate(([0.0], np.cumsum(u * u)))
-    cuz = np.concatenate(([0.0], np.cumsum(u * z)))
+    # As lists: the sums are read one at a time, and Python floats compute faster than numpy's.
+    cu = [0.0] + np.cumsum(u).tolist()
+    cz = [0.0] + np.cumsum(z).tolist()
+    cuu = [0.0] + np.cumsum(u * u).tolist()
+    cuz = [0.0] + np.cumsum(u * z).tolist()
 
     def miss(i0, i1) -> float:
         m = i1 - i0 + 1
@@ -448,9 +449,9 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
             runs.append((i, i + 1))
             i += 1
             continue
-        step = 2
+        step = 4  # i + 2 fits (just tested); gallop on from i + 4
         hi = lo
-        while True:
+        while hi < n - 1:
             cand = min(i + step, n - 1)
             if miss(i, cand) <= eps:
                 hi = cand
