@@ -10,6 +10,8 @@ never as a formula, whatever character it starts with.
 
 from __future__ import annotations
 
+import io
+
 from ..report import Report
 from . import _sheetxml, atomic_write
 
@@ -102,8 +104,6 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     from openpyxl.styles import Font, PatternFill
     from openpyxl.utils import get_column_letter
 
-    import io
-
     wb = Workbook(write_only=True)
     bulk: dict[str, str] = {}  # sheet title -> its data rows as SpreadsheetML
     hyperlinks: dict[str, str] = {}  # sheet title -> its <hyperlinks>
@@ -118,6 +118,7 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         if font:
             c.font = font
         return c.style_id
+
     bold = Font(bold=True)
     link_font = Font(color="0563C1", underline="single")
     fills = {k: PatternFill("solid", fgColor=c) for k, c in
