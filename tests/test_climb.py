@@ -3,9 +3,11 @@ time domain, SI units), and properties (limits, monotonicity, convergence)."""
 
 
 import math
+import os
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
@@ -240,3 +242,56 @@ def test_crossing_of_a_cubic():
     dv = lambda x: 0.2 - 0.002 * x
     t = climb._crossing(v(0), v(50), dv(0), dv(50), 50.0, 37.0)
     assert 50 * t == pytest.approx((0.2 - math.sqrt(0.04 - 0.028)) / 0.002, abs=50 * 1e-6)
+
+
+# --- the event-driven integrator against a plain one, on random profiles -------------------
+
+
+@st.composite
+def _random_road(draw):
+    n = draw(st.integers(2, 6))
+    grades = draw(st.lists(st.floats(-0.12, 0.12), min_size=n, max_size=n))
+    lengths = draw(st.lists(st.floats(60.0, 500.0), min_size=n, max_size=n))
+    radius = draw(st.sampled_from([0.0, 800.0, 3000.0]))
+    pvis, s, z = [PVI(0.0, 1500.0)], 0.0, 1500.0
+    for g, length in zip(grades, lengths):
+        s, z = s + length, z + g * length
+        pvis.append(PVI(s, z, radius_m=radius if radius else None))
+    return Profile("t", "A", "FG", tuple(pvis[:1]) + tuple(p._replace(radius_m=None) if i == len(pvis) - 2 else p
+                                                      for i, p in enumerate(pvis[1:])))
+
+
+@settings(max_examples=int(os.environ.get("ALIGNCHECK_EXAMPLES", 25)), deadline=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(_random_road(), st.sampled_from([(BUS, 40.0), (BUS, 60.0), (WULING, 30.0)]), st.sampled_from(["forward", "reverse"]))
+def test_events_match_a_plain_integration_of_the_driver(prof, vehicle_speed, direction):
+    """simulate() finds holding and recovery as events; a plain integration of speed_slope (the
+    driver with its hold, eqs. 1-7) in tiny steps must give the same speeds (within 0.05 km/h)."""
+    veh, speed = vehicle_speed
+    geo = segments.build(prof)
+    tr = climb.simulate(geo.pieces, veh, speed, direction)
+    sign = 1.0 if direction == "forward" else -1.0
+    pieces = geo.pieces if sign > 0 else tuple(reversed(geo.pieces))
+    v0, runs = speed, []
+    for pc in pieces:
+        x0, x1 = (pc.start_m, pc.end_m) if sign > 0 else (pc.end_m, pc.start_m)
+
+        def rhs(s, y, pc=pc, x0=x0):
+            x = x0 + sign * s
+            v = min(max(y[0], 1e-3), speed)
+            return [climb.speed_slope(v, sign * pc.grade_at(x), pc.elevation_at(x), veh, speed)]
+
+        sol = solve_ivp(rhs, (0.0, abs(x1 - x0)), [v0], method="RK45", rtol=1e-10, atol=1e-10, max_step=0.5,
+                        dense_output=True)
+        runs.append((min(x0, x1), max(x0, x1), x0, sol))
+        v0 = min(float(sol.y[0][-1]), speed)
+        if v0 < 1.0:
+            break
+    if tr.stalled_at_m is not None or v0 < 1.0:
+        return  # a stall: where exactly the speed reaches zero is not what this compares
+    got, want = [], []
+    for x, v in zip(tr.station_m, tr.speed_kmh):
+        lo, hi, x0, sol = next(r for r in runs if r[0] - 1e-9 <= x <= r[1] + 1e-9)
+        got.append(v)
+        want.append(min(float(sol.sol(abs(x - x0))[0]), speed))
+    assert np.max(np.abs(np.array(got) - np.array(want))) < 0.05
