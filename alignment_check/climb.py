@@ -11,8 +11,10 @@ Departures from the paper, and why:
 * Eq. (3) prints 9.8006 where eqs. (1) and (4) print 9.8066: 9.8066 (standard gravity) is used
   throughout; the vehicle file states it.
 * Eq. (7) is explicit Euler in time; here the motion is integrated in distance with an
-  embedded Dormand-Prince 5(4) scheme whose error is controlled (``rtol``), so a grade change or
-  a vertical curve is met exactly where it is. Convergence is tested.
+  embedded Dormand-Prince 5(4) scheme whose error is controlled (``atol_kmh``), so a grade
+  change or a vertical curve is met exactly where it is. The driver's switches (holding the
+  operating speed, reaching it again) are located as events rather than stepped over, so the
+  steps see a smooth right-hand side. Convergence is tested.
 * A rotating-mass factor δ multiplies M in eq. (6); δ = 1 reproduces the paper.
 """
 
@@ -282,7 +284,8 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
 
     ``pieces`` is the grade line (``segments.build``); reverse travel runs from the last
     station to the first, where every grade changes sign. Integrated piece by piece so that
-    no step straddles a change of grade or curvature.
+    no step straddles a change of grade or curvature. The trace has a sample at every step, at
+    the end of every held stretch and where the operating speed is reached again.
     """
     if direction not in ("forward", "reverse"):
         raise ValueError(direction)
