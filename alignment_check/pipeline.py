@@ -124,9 +124,13 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     # The highest tabulated speed at which the profile has no MLS/LSL error.
     passing = None
     for s in sorted(ruleset.speeds_kmh, reverse=True):
-        c = Context(geometry, float(s), ruleset.between_rows, ruleset.grade_resolution, (), opts)
-        # Stops at the first error: at the speeds a steep road fails, that comes early.
-        if not any(f.severity == "error" for f in _findings(c, ruleset, ("MLS", "LSL"))):
+        if float(s) == speed and codes is None:  # checked already, at the design speed
+            failed = any(f.severity == "error" and f.code in ("MLS", "LSL") for f in findings)
+        else:
+            c = Context(geometry, float(s), ruleset.between_rows, ruleset.grade_resolution, (), opts)
+            # Stops at the first error: at the speeds a steep road fails, that comes early.
+            failed = any(f.severity == "error" for f in _findings(c, ruleset, ("MLS", "LSL")))
+        if not failed:
             passing = float(s)
             break
     return ProfileReport(prof.alignment, prof.name, speed, source, issues, geometry, tuple(findings), traces,
