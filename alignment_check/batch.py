@@ -167,8 +167,14 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
             configs[k] = (rs, opts)
             tasks.append((i, f, k))
         workers = min(jobs, len(per_file))
-        size = max(1, min(16, len(tasks) // (workers * 4)))
-        chunks = [tasks[k:k + size] for k in range(0, len(tasks), size)]
+        # Chunks of up to 16 files, shrinking towards the end (a quarter of what is left per
+        # worker) so that the workers finish together instead of one waiting on the other's
+        # last big chunk.
+        chunks, k = [], 0
+        while k < len(tasks):
+            size = max(1, min(16, (len(tasks) - k) // (workers * 4)))
+            chunks.append(tasks[k:k + size])
+            k += size
         done = 0
         with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker,
                                  initargs=(configs, (encode_json, render_sheets, detail_sheets))) as pool:
