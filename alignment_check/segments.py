@@ -206,11 +206,7 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     sigma = 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0)
     eps = max(4.0 * sigma, 0.002)
     runs = _runs(x, z, eps)
-    candidates = []
-    for i0, i1 in runs:
-        run = _straight(x, z, i0, i1, eps, min_tangent_m)
-        if run is not None:
-            candidates.append(run)
+    candidates = [run for run in _straight_runs(x, z, runs, eps, min_tangent_m) if run is not None]
     if not candidates:
         issues.append(Issue("FIT-NO-TANGENT", "no straight stretch found in the points: kept as a polyline",
                             "", "warning"))
@@ -312,6 +308,46 @@ def _straight(x, z, i0, i1, eps, min_tangent_m):
         if abs(_quadratic_coefficient(xs, zs)) * ((xs[-1] - xs[0]) / 2) ** 2 <= 0.75 * eps:
             return (a, b)
     return None
+
+
+def _straight_runs(x, z, runs, eps, min_tangent_m, block: int = 256):
+    """:func:`_straight` for every run, the parabola coefficients of all the trimmed windows
+    computed together (blocks of windows of similar length, padded): one array pass instead of
+    a dozen small array operations per window."""
+    import numpy as np
+
+    windows = []  # (run, variant, a, b), in the order _straight tries them
+    for r, (i0, i1) in enumerate(runs):
+        n = i1 - i0
+        for v, (a, b) in enumerate(((i0, i1), (i0 + n // 4, i1), (i0, i1 - n // 4), (i0 + n // 4, i1 - n // 4))):
+            if b - a + 1 >= 5 and x[b] - x[a] >= min_tangent_m:
+                windows.append((r, v, a, b))
+    straight = np.zeros(len(windows), dtype=bool)
+    order = sorted(range(len(windows)), key=lambda k: windows[k][3] - windows[k][2])
+    for b0 in range(0, len(order), block):
+        ks = order[b0:b0 + block]
+        a = np.array([windows[k][2] for k in ks])
+        m = np.array([windows[k][3] - windows[k][2] + 1 for k in ks])
+        width = int(m.max())
+        col = np.arange(width)
+        valid = col[None, :] < m[:, None]
+        idx = np.minimum(a[:, None] + col[None, :], len(x) - 1)
+        xs, zs = np.where(valid, x[idx], 0.0), np.where(valid, z[idx], 0.0)
+        # c2 of the least-squares parabola, as in _quadratic_coefficient (centred u, closed form)
+        u = np.where(valid, xs - (xs.sum(axis=1) / m)[:, None], 0.0)
+        u2 = u * u
+        s2, s3, s4 = u2.sum(axis=1), (u2 * u).sum(axis=1), (u2 * u2).sum(axis=1)
+        t0, t1, t2 = zs.sum(axis=1), (u * zs).sum(axis=1), (u2 * zs).sum(axis=1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            den = s4 - s2 * s2 / m - s3 * s3 / s2
+            c2 = np.where((s2 > 0) & (den > 0), (t2 - s2 * t0 / m - s3 * t1 / s2) / den, 0.0)
+        half = (x[a + m - 1] - x[a]) / 2
+        straight[ks] = np.abs(c2) * half * half <= 0.75 * eps
+    out: list = [None] * len(runs)
+    for (r, _, a, b), ok in zip(windows, straight.tolist()):
+        if ok and out[r] is None:  # the first window _straight would accept
+            out[r] = (a, b)
+    return out
 
 
 def _merge_tangents(x, z, chosen, tol, line=None):

@@ -117,3 +117,18 @@ def test_curve_length_fit_is_the_least_squares_length(noise):
     best = float(grid[int(np.argmin(sse))])
     assert got == pytest.approx(best, abs=0.2)
     assert got == pytest.approx(true_length, abs=0.5 if noise else 0.05)
+
+
+def test_straight_runs_is_straight_for_every_run():
+    """The batched straightness test accepts exactly the windows the one-run test accepts."""
+    rng = np.random.default_rng(11)
+    pvis = [PVI(0.0, 100.0), PVI(400.0, 116.0, 60.0, 60.0), PVI(700.0, 101.0, 80.0, 80.0),
+            PVI(1300.0, 131.0, 40.0, 40.0), PVI(1500.0, 127.0)]
+    geo = segments.build(Profile("t", "A", "FG", tuple(pvis)))
+    x = np.arange(0.0, 1500.0, 5.0)
+    z = np.array([next(p for p in geo.pieces if p.start_m <= s <= p.end_m).elevation_at(s) for s in x])
+    z += rng.normal(0, 0.01, len(x))
+    runs = segments._runs(x, z, 0.04)
+    want = [segments._straight(x, z, i0, i1, 0.04, segments.MIN_TANGENT_M) for i0, i1 in runs]
+    assert segments._straight_runs(x, z, runs, 0.04, segments.MIN_TANGENT_M, block=7) == want
+    assert any(w is not None for w in want) and any(w is None for w in want)
