@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import bisect
 import math
+from operator import itemgetter
 
 from .model import PVI, Geometry, GradeSegment, Issue, Piece, Profile, VerticalCurve
 from .stations import display_station_m, format_k
@@ -30,8 +31,8 @@ def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometr
     if profile.kind == "points":
         import numpy as np
 
-        pvis, fit_issues = fit_points(np.array([p.station_m for p in pvis]),
-                                      np.array([p.elevation_m for p in pvis]), merge_tolerance)
+        xz = np.array(list(map(itemgetter(0, 1), pvis)))  # (station, elevation) of each point
+        pvis, fit_issues = fit_points(xz[:, 0].copy(), xz[:, 1].copy(), merge_tolerance)
         issues += fit_issues
     def k(station_m: float) -> str:  # messages show the stations the drawings show
         return format_k(display_station_m(station_m, profile.station_equations))

@@ -162,9 +162,13 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
     eq_iter = list(equations_raw)
     prev_display = None
     if not eq_iter:  # no station equation: every row as it is
-        pvis = [PVI(sta * factor, z * factor, length * factor / 2, length * factor / 2,
-                    radius * factor if radius else None, "parabolic" if length else ("circular" if radius else None),
-                    f"line {n}") for sta, z, length, radius, n in pvis_raw]
+        # tuple.__new__ with all seven fields: a PVI without the Python-level constructor (a
+        # dense survey has tens of thousands of rows).
+        new = tuple.__new__
+        pvis = [new(PVI, (sta * factor, z * factor, length * factor / 2, length * factor / 2,
+                          radius * factor if radius else None,
+                          "parabolic" if length else ("circular" if radius else None), f"line {n}"))
+                for sta, z, length, radius, n in pvis_raw]
         pvis_raw = []
     for sta, z, length, radius, n in pvis_raw:
         if prev_display is not None and sta < prev_display - 1e-9 and eq_iter:
