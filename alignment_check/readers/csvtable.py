@@ -29,6 +29,7 @@ ALIASES = {
                "竖曲线长"],
     "radius": ["radius", "r", "curve radius", "vc radius", "竖曲线半径", "半径"],
 }
+_SPACE = re.compile(r"[^\S\n]")
 _UNIT_SUFFIX = re.compile(r"\s*[\(\[（].*?[\)\]）]\s*$")
 
 
@@ -49,6 +50,8 @@ def _split_rows(text: str, path: str) -> tuple[list[list[str]], str]:
                 rows = list(csv.reader(io.StringIO(text), delimiter=delim))
             except csv.Error as exc:
                 raise InputError(path, f"not a readable {name}-separated table ({exc})") from None
+            if not _SPACE.search(text):  # no whitespace but line breaks: no cell to strip
+                return rows, name
             return [[c.strip() for c in r] for r in rows], name
     rows = []
     for ln in lines:
