@@ -468,6 +468,8 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
     cuu = [0.0] + np.cumsum(u * u).tolist()
     cuz = [0.0] + np.cumsum(u * z).tolist()
 
+    ul, zl = u.tolist(), z.tolist()
+
     def miss(i0, i1) -> float:
         m = i1 - i0 + 1
         su, sz = cu[i1 + 1] - cu[i0], cz[i1 + 1] - cz[i0]
@@ -476,6 +478,8 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
         if suu <= 0:
             return 0.0
         g = (cuz[i1 + 1] - cuz[i0] - su * zm) / suu
+        if m <= 24:  # a short window: plain floats beat numpy's per-call cost (the same numbers)
+            return max(abs(zl[t] - zm - g * (ul[t] - um)) for t in range(i0, i1 + 1))
         return float(np.abs(z[i0:i1 + 1] - zm - g * (u[i0:i1 + 1] - um)).max())
 
     runs = []
