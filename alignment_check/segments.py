@@ -192,7 +192,7 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     if n < 3:
         return [PVI(float(a), float(b)) for a, b in zip(x, z)], issues
     spacing = np.diff(x)
-    median = float(np.median(spacing))
+    median = _median(np, spacing)
     if spacing.max() > 3 * median:
         # Drawn lines mix long straight spans (two vertices) with finely sampled arcs: resample
         # uniformly, so that tangents carry points the line fit can count.
@@ -204,7 +204,7 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
         n = len(x)
         issues.append(Issue("RESAMPLED", f"unevenly spaced points resampled every {step:.2f} m before fitting", "", "info"))
     d2 = z[2:] - 2 * z[1:-1] + z[:-2]
-    sigma = 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0)
+    sigma = 1.4826 * _median(np, np.abs(d2 - _median(np, d2))) / math.sqrt(6.0)
     eps = max(4.0 * sigma, 0.002)
     runs = _runs(x, z, eps)
     candidates = [run for run in _straight_runs(x, z, runs, eps, min_tangent_m) if run is not None]
@@ -295,6 +295,14 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     issues.append(Issue("FITTED", f"{n} points fitted as {len(merged)} tangents and {len(clean) - 2} vertical "
                         f"curves (line tolerance {1000 * eps:.1f} mm)", "", "info"))
     return clean, issues
+
+
+def _median(np, values) -> float:
+    """The median of finite values (``numpy.median`` would import ``numpy.ma``, 15 ms, to
+    check for NaNs the readers have refused already)."""
+    s = np.sort(values)
+    n = len(s)
+    return float(s[n // 2]) if n % 2 else float(0.5 * (s[n // 2 - 1] + s[n // 2]))
 
 
 def _straight(x, z, i0, i1, eps, min_tangent_m):

@@ -132,3 +132,18 @@ def test_straight_runs_is_straight_for_every_run():
     want = [segments._straight(x, z, i0, i1, 0.04, segments.MIN_TANGENT_M) for i0, i1 in runs]
     assert segments._straight_runs(x, z, runs, 0.04, segments.MIN_TANGENT_M, block=7) == want
     assert any(w is not None for w in want) and any(w is None for w in want)
+
+
+def test_dense_fit_does_not_import_numpy_ma():
+    """numpy.median imports numpy.ma (15 ms of a run's start-up) to check for NaNs; the fit's
+    own median does not."""
+    import subprocess
+    import sys
+
+    code = ("import sys, numpy as np\n"
+            "from alignment_check import segments\n"
+            "x = np.arange(0.0, 2000.0, 5.0); z = 100 + 0.03 * x - 0.06 * np.maximum(x - 1000, 0)\n"
+            "segments.fit_points(x, z)\n"
+            "print('numpy.ma' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "False"
