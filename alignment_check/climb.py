@@ -284,8 +284,8 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
 
     ``pieces`` is the grade line (``segments.build``); reverse travel runs from the last
     station to the first, where every grade changes sign. Integrated piece by piece so that
-    no step straddles a change of grade or curvature. The trace has a sample at every step, at
-    the end of every held stretch and where the operating speed is reached again.
+    no step straddles a change of grade or curvature. The trace has a sample at every step and
+    at both ends of every stretch held at the operating speed (the speed is constant between).
     """
     if direction not in ("forward", "reverse"):
         raise ValueError(direction)
@@ -314,8 +314,12 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
                 u = _hold_end(coeffs, target, pc, d0, sign, s, length, terms)
                 if u > s + 1e-9:
                     s = u
-                    stations.append(x1 if s >= length - 1e-9 else x0 + sign * s)
-                    speeds.append(V)
+                    x = x1 if s >= length - 1e-9 else x0 + sign * s
+                    if len(speeds) > 1 and speeds[-1] == V and speeds[-2] == V:
+                        stations[-1] = x  # still held: one sample at each end of a held stretch
+                    else:
+                        stations.append(x)
+                        speeds.append(V)
                     k1 = None
                     continue
             if rhs is None:

@@ -144,10 +144,11 @@ def test_convergence_halving_tolerance():
     geo = segments.build(Profile("t", "A", "FG", (PVI(0, 0), PVI(300, 0, 40, 40), PVI(900, 60, 60, 60), PVI(1500, 48))))
     a = climb.simulate(geo.pieces, BUS, 40, "forward", climb.Settings(atol_kmh=1e-5, max_step_m=20))
     b = climb.simulate(geo.pieces, BUS, 40, "forward", climb.Settings(atol_kmh=5e-6, max_step_m=10))
-    # Compare where both traces have a sample: every piece boundary is one.
+    # Compare at every piece boundary (between two samples the speed is either integrated
+    # with a sample at each step or held constant, so interpolating is exact enough).
     for pc in geo.pieces:
-        va = a.speed_kmh[a.station_m.index(pc.end_m)]
-        vb = b.speed_kmh[b.station_m.index(pc.end_m)]
+        va = np.interp(pc.end_m, a.station_m, a.speed_kmh)
+        vb = np.interp(pc.end_m, b.station_m, b.speed_kmh)
         assert va == pytest.approx(vb, abs=1e-3)
     assert a.min_speed_kmh == pytest.approx(b.min_speed_kmh, abs=1e-3)
     assert a.min_speed_kmh < 36  # the 10 % grade is felt
