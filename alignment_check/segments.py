@@ -305,27 +305,18 @@ def _median(np, values) -> float:
     return float(s[n // 2]) if n % 2 else float(0.5 * (s[n // 2 - 1] + s[n // 2]))
 
 
-def _straight(x, z, i0, i1, eps, min_tangent_m):
-    """The run (or the run less a quarter at one or both ends) if it is straight: at least five
-    points, ``min_tangent_m`` long, and a fitted parabola bowing less than 0.75·eps. A long
-    tangent often ends a little way into a gentle curve; trimming keeps it."""
-    n = i1 - i0
-    for a, b in ((i0, i1), (i0 + n // 4, i1), (i0, i1 - n // 4), (i0 + n // 4, i1 - n // 4)):
-        xs, zs = x[a:b + 1], z[a:b + 1]
-        if len(xs) < 5 or xs[-1] - xs[0] < min_tangent_m:
-            continue
-        if abs(_quadratic_coefficient(xs, zs)) * ((xs[-1] - xs[0]) / 2) ** 2 <= 0.75 * eps:
-            return (a, b)
-    return None
-
-
 def _straight_runs(x, z, runs, eps, min_tangent_m, block: int = 256):
-    """:func:`_straight` for every run, the parabola coefficients of all the trimmed windows
-    computed together (blocks of windows of similar length, padded): one array pass instead of
-    a dozen small array operations per window."""
+    """For each run, the run (or the run less a quarter at one or both ends, tried in that
+    order) if it is straight: at least five points, ``min_tangent_m`` long, and a fitted
+    parabola bowing less than 0.75·eps; else None. A long tangent often ends a little way into
+    a gentle curve; trimming keeps it.
+
+    The parabola coefficients of all the windows are computed together (blocks of windows of
+    similar length, padded): one array pass instead of a dozen small array operations each.
+    """
     import numpy as np
 
-    windows = []  # (run, variant, a, b), in the order _straight tries them
+    windows = []  # (run, variant, a, b), in the order they are tried
     for r, (i0, i1) in enumerate(runs):
         n = i1 - i0
         for v, (a, b) in enumerate(((i0, i1), (i0 + n // 4, i1), (i0, i1 - n // 4), (i0 + n // 4, i1 - n // 4))):
@@ -342,7 +333,8 @@ def _straight_runs(x, z, runs, eps, min_tangent_m, block: int = 256):
         valid = col[None, :] < m[:, None]
         idx = np.minimum(a[:, None] + col[None, :], len(x) - 1)
         xs, zs = np.where(valid, x[idx], 0.0), np.where(valid, z[idx], 0.0)
-        # c2 of the least-squares parabola, as in _quadratic_coefficient (centred u, closed form)
+        # c2 of the least-squares parabola z = c0 + c1·u + c2·u², u centred (Σu = 0): the normal
+        # equations in closed form, c2 = (Σu²z − S2·Σz/n − S3·Σuz/S2) / (S4 − S2²/n − S3²/S2)
         u = np.where(valid, xs - (xs.sum(axis=1) / m)[:, None], 0.0)
         u2 = u * u
         s2, s3, s4 = u2.sum(axis=1), (u2 * u).sum(axis=1), (u2 * u2).sum(axis=1)
@@ -354,7 +346,7 @@ def _straight_runs(x, z, runs, eps, min_tangent_m, block: int = 256):
         straight[ks] = np.abs(c2) * half * half <= 0.75 * eps
     out: list = [None] * len(runs)
     for (r, _, a, b), ok in zip(windows, straight.tolist()):
-        if ok and out[r] is None:  # the first window _straight would accept
+        if ok and out[r] is None:  # the first straight window of the run
             out[r] = (a, b)
     return out
 
@@ -415,7 +407,7 @@ def _tangent_lines(xs, s, zp, ga, gb):
 def _curve_offset(u, dg, length):
     """Height [m] of a symmetric parabola of length L above its tangents, at distance u [m]
     from the PVI: Δg·(L/2 − u)²/(2L) inside the curve, 0 outside (arrays broadcast).
-    ``_fit_length`` sums the same formula expanded in powers of u."""
+    ``_fit_lengths`` sums the same formula expanded in powers of u."""
     import numpy as np
 
     half = length / 2
@@ -426,22 +418,6 @@ def _curve_offset(u, dg, length):
 def _parabola_model(xs, s, zp, ga, gb, length):
     model = _tangent_lines(xs, s, zp, ga, gb)
     return model + _curve_offset(abs(xs - s), gb - ga, length) if length > 0 else model
-
-
-def _quadratic_coefficient(xs, zs) -> float:
-    """c2 of the least-squares parabola z = c0 + c1·u + c2·u², u = x − mean(x).
-
-    The normal equations with centred u (Σu = 0) solved in closed form: eliminating c0 and c1
-    leaves c2 = (Σu²z − S2·Σz/n − S3·Σuz/S2) / (S4 − S2²/n − S3²/S2), S_k = Σu^k.
-    """
-    u = xs - xs.mean()
-    u2 = u * u
-    n, s2, s3, s4 = len(u), float(u2.sum()), float(u2 @ u), float(u2 @ u2)
-    t0, t1, t2 = float(zs.sum()), float(u @ zs), float(u2 @ zs)
-    if s2 <= 0.0:
-        return 0.0
-    den = s4 - s2 * s2 / n - s3 * s3 / s2
-    return (t2 - s2 * t0 / n - s3 * t1 / s2) / den if den > 0.0 else 0.0
 
 
 def _line(x, z, i0, i1):
@@ -524,13 +500,9 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
     return runs
 
 
-def _fit_length(x, z, s, zp, ga, gb, left, right, around: float | None = None) -> float:
-    """Least-squares length of the symmetric parabola joining two tangents at PVI (s, zp)."""
-    return float(_fit_lengths(x, z, [(s, zp, ga, gb, left, right, around)])[0])
-
-
 def _fit_lengths(x, z, joints, block: int = 64):
-    """:func:`_fit_length` for many PVIs at once, ``joints`` = [(s, zp, ga, gb, left, right,
+    """Least-squares lengths of the symmetric parabolas joining two tangents at PVIs (s, zp),
+    for many PVIs at once, ``joints`` = [(s, zp, ga, gb, left, right,
     around)]: the points from ``left`` to ``right`` [m] are fitted; ``around`` is a length found
     before (a refinement) or None. One array pass per block of PVIs instead of dozens of small
     array operations per PVI (a dense survey has hundreds of them).

@@ -106,12 +106,12 @@ def test_dense_points_with_large_radius_curves():
 
 @pytest.mark.parametrize("noise", [0.0, 0.01])
 def test_curve_length_fit_is_the_least_squares_length(noise):
-    """_fit_length's prefix-sum search finds the length a brute-force least-squares scan finds."""
+    """The prefix-sum curve-length search finds the length a brute-force least-squares scan finds."""
     rng = np.random.default_rng(5)
     s, zp, ga, gb, true_length = 500.0, 100.0, 0.04, -0.03, 120.0
     x = np.arange(380.0, 620.0, 2.5)
     z = segments._parabola_model(x, s, zp, ga, gb, true_length) + rng.normal(0, noise, len(x))
-    got = segments._fit_length(x, z, s, zp, ga, gb, 380.0, 617.5)
+    got = float(segments._fit_lengths(x, z, [(s, zp, ga, gb, 380.0, 617.5, None)])[0])
     grid = np.arange(1.0, 235.0, 0.01)
     sse = [float(((z - segments._parabola_model(x, s, zp, ga, gb, L)) ** 2).sum()) for L in grid]
     best = float(grid[int(np.argmin(sse))])
@@ -120,7 +120,8 @@ def test_curve_length_fit_is_the_least_squares_length(noise):
 
 
 def test_straight_runs_is_straight_for_every_run():
-    """The batched straightness test accepts exactly the windows the one-run test accepts."""
+    """The batched straightness test accepts exactly the windows the rule, applied one run at a
+    time with numpy's polyfit, accepts."""
     rng = np.random.default_rng(11)
     pvis = [PVI(0.0, 100.0), PVI(400.0, 116.0, 60.0, 60.0), PVI(700.0, 101.0, 80.0, 80.0),
             PVI(1300.0, 131.0, 40.0, 40.0), PVI(1500.0, 127.0)]
@@ -129,7 +130,19 @@ def test_straight_runs_is_straight_for_every_run():
     z = np.array([next(p for p in geo.pieces if p.start_m <= s <= p.end_m).elevation_at(s) for s in x])
     z += rng.normal(0, 0.01, len(x))
     runs = segments._runs(x, z, 0.04)
-    want = [segments._straight(x, z, i0, i1, 0.04, segments.MIN_TANGENT_M) for i0, i1 in runs]
+
+    def straight(i0, i1, eps=0.04):  # the rule, one run at a time, with numpy's own polyfit
+        n = i1 - i0
+        for a, b in ((i0, i1), (i0 + n // 4, i1), (i0, i1 - n // 4), (i0 + n // 4, i1 - n // 4)):
+            xs, zs = x[a:b + 1], z[a:b + 1]
+            if len(xs) < 5 or xs[-1] - xs[0] < segments.MIN_TANGENT_M:
+                continue
+            c2 = np.polyfit(xs - xs.mean(), zs, 2)[0]
+            if abs(c2) * ((xs[-1] - xs[0]) / 2) ** 2 <= 0.75 * eps:
+                return (a, b)
+        return None
+
+    want = [straight(i0, i1) for i0, i1 in runs]
     assert segments._straight_runs(x, z, runs, 0.04, segments.MIN_TANGENT_M, block=7) == want
     assert any(w is not None for w in want) and any(w is None for w in want)
 
