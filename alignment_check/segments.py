@@ -243,7 +243,7 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     while True:
         chosen.sort()
         chosen_set = set(chosen)
-        merged, merged_lines = _merge_tangents(x, z, chosen, tol, line)
+        merged, merged_lines = _merge_tangents(chosen, tol, line)
         open_gaps = []
         for k in range(len(merged) - 1):
             a, b = merged[k], merged[k + 1]
@@ -273,15 +273,14 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     joints = solve(merged_lines)
     # Refine once: refit each tangent on the points between the curves found either side of
     # it (a run reaches a little way into a curve and tilts the line), then solve again.
-    for _ in range(1):
-        lines = []
-        for k, (i0, i1) in enumerate(merged):
-            lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
-            hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
-            i0, i1 = int(np.searchsorted(x, lo, side="left")), int(np.searchsorted(x, hi, side="right")) - 1
-            lines.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= 5 else merged_lines[k])
-        merged_lines = lines
-        joints = solve(merged_lines, joints)
+    lines = []
+    for k in range(len(merged)):
+        lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
+        hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
+        i0, i1 = int(np.searchsorted(x, lo, side="left")), int(np.searchsorted(x, hi, side="right")) - 1
+        lines.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= 5 else merged_lines[k])
+    merged_lines = lines
+    joints = solve(merged_lines, joints)
     pvis = [PVI(float(x[0]), _at(merged_lines[0], x[0]))]
     for k, (s, zp, length) in enumerate(joints):
         pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
@@ -295,6 +294,13 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     issues.append(Issue("FITTED", f"{n} points fitted as {len(merged)} tangents and {len(clean) - 2} vertical "
                         f"curves (line tolerance {1000 * eps:.1f} mm)", "", "info"))
     return clean, issues
+
+
+def _padded(np, n_points: int, starts, counts):
+    """Windows of ``counts`` points from ``starts`` as one padded index array (rows × the longest,
+    clipped to the last point) and the mask of the places inside each window."""
+    col = np.arange(int(counts.max()))
+    return np.minimum(starts[:, None] + col[None, :], n_points - 1), col[None, :] < counts[:, None]
 
 
 def _median(np, values) -> float:
@@ -316,22 +322,19 @@ def _straight_runs(x, z, runs, eps, min_tangent_m, block: int = 256):
     """
     import numpy as np
 
-    windows = []  # (run, variant, a, b), in the order they are tried
+    windows = []  # (run, a, b), in the order they are tried
     for r, (i0, i1) in enumerate(runs):
         n = i1 - i0
-        for v, (a, b) in enumerate(((i0, i1), (i0 + n // 4, i1), (i0, i1 - n // 4), (i0 + n // 4, i1 - n // 4))):
+        for a, b in ((i0, i1), (i0 + n // 4, i1), (i0, i1 - n // 4), (i0 + n // 4, i1 - n // 4)):
             if b - a + 1 >= 5 and x[b] - x[a] >= min_tangent_m:
-                windows.append((r, v, a, b))
+                windows.append((r, a, b))
     straight = np.zeros(len(windows), dtype=bool)
-    order = sorted(range(len(windows)), key=lambda k: windows[k][3] - windows[k][2])
+    order = sorted(range(len(windows)), key=lambda k: windows[k][2] - windows[k][1])
     for b0 in range(0, len(order), block):
         ks = order[b0:b0 + block]
-        a = np.array([windows[k][2] for k in ks])
-        m = np.array([windows[k][3] - windows[k][2] + 1 for k in ks])
-        width = int(m.max())
-        col = np.arange(width)
-        valid = col[None, :] < m[:, None]
-        idx = np.minimum(a[:, None] + col[None, :], len(x) - 1)
+        a = np.array([windows[k][1] for k in ks])
+        m = np.array([windows[k][2] - windows[k][1] + 1 for k in ks])
+        idx, valid = _padded(np, len(x), a, m)
         xs, zs = np.where(valid, x[idx], 0.0), np.where(valid, z[idx], 0.0)
         # c2 of the least-squares parabola z = c0 + c1·u + c2·u², u centred (Σu = 0): the normal
         # equations in closed form, c2 = (Σu²z − S2·Σz/n − S3·Σuz/S2) / (S4 − S2²/n − S3²/S2)
@@ -345,14 +348,15 @@ def _straight_runs(x, z, runs, eps, min_tangent_m, block: int = 256):
         half = (x[a + m - 1] - x[a]) / 2
         straight[ks] = np.abs(c2) * half * half <= 0.75 * eps
     out: list = [None] * len(runs)
-    for (r, _, a, b), ok in zip(windows, straight.tolist()):
+    for (r, a, b), ok in zip(windows, straight.tolist()):
         if ok and out[r] is None:  # the first straight window of the run
             out[r] = (a, b)
     return out
 
 
-def _merge_tangents(x, z, chosen, tol, line=None):
-    line = line or (lambda i0, i1: _line(x, z, i0, i1))
+def _merge_tangents(chosen, tol, line):
+    """Adjacent tangent runs whose grades differ by less than ``tol`` joined, with their lines
+    (``line(i0, i1)``: the least-squares line of points i0..i1)."""
     merged = [list(chosen[0])]
     lines = [line(*chosen[0])]
     for t in chosen[1:]:
@@ -378,18 +382,17 @@ def _pvi_between(x, la, lb, a, b):
     return s, za + ga * (s - xa)
 
 
-def _gap_residuals(x, z, pairs, line=None) -> list[float]:
+def _gap_residuals(x, z, pairs, line) -> list[float]:
     """For each pair of tangent runs (a, b): the worst miss [m] of the model (their lines, the
     PVI where they meet, the least-squares curve) over the points between them."""
     import numpy as np
 
-    line = line or (lambda i0, i1: _line(x, z, i0, i1))
     joints = []
     for a, b in pairs:
         la, lb = line(*a), line(*b)
         s, zp = _pvi_between(x, la, lb, a, b)
         joints.append((s, zp, la[0], lb[0], x[(a[0] + a[1]) // 2], x[(b[0] + b[1]) // 2], None))
-    lengths = _fit_lengths(x, z, joints) if joints else []
+    lengths = _fit_lengths(x, z, joints)
     out = []
     for (a, b), (s, zp, ga, gb, *_), length in zip(pairs, joints, lengths):
         xs, zs = x[a[1]:b[0] + 1], z[a[1]:b[0] + 1]  # x is sorted: the points from a's end to b's start
@@ -530,27 +533,22 @@ def _fit_block(np, x, z, joints):
     ok = (n >= 3) & (lmax > 0)
     if not ok.any():
         return np.zeros(len(joints))
-    width = int(n.max())
-    col = np.arange(width)
-    valid = col[None, :] < n[:, None]
-    idx = np.minimum(i0[:, None] + col[None, :], len(x) - 1)
+    idx, valid = _padded(np, len(x), i0, n)
     xs, zs = x[idx], z[idx]
     S = s[:, None]
-    dz = np.where(valid, zs - np.where(xs < S, zp[:, None] + ga[:, None] * (xs - S), zp[:, None] + gb[:, None] * (xs - S)), 0.0)
-    u = np.where(valid, np.abs(xs - S), np.inf)
-    order = np.argsort(u, axis=1, kind="stable")
-    u = np.take_along_axis(u, order, axis=1)
+    dz = np.where(valid, zs - _tangent_lines(xs, S, zp[:, None], ga[:, None], gb[:, None]), 0.0)
+    dist = np.where(valid, np.abs(xs - S), np.inf)  # from the PVI; inf beyond the window
+    order = np.argsort(dist, axis=1, kind="stable")
+    ukey = np.take_along_axis(dist, order, axis=1)
     d = np.take_along_axis(dz, order, axis=1)
-    inside = np.isfinite(u)
-    u = np.where(inside, u, 0.0)
+    inside = np.isfinite(ukey)
+    u = np.where(inside, ukey, 0.0)
     u2 = u * u
-    one = inside.astype(float)
-    pre = np.zeros((8, len(joints), width + 1))
-    for q, values in enumerate((d, d * u, d * u2, one, u * one, u2, u2 * u, u2 * u2)):
+    pre = np.zeros((8, len(joints), idx.shape[1] + 1))
+    for q, values in enumerate((d, d * u, d * u2, inside.astype(float), u, u2, u2 * u, u2 * u2)):
         np.cumsum(values, axis=1, out=pre[q, :, 1:])
     total = (d * d).sum(axis=1)
     dg = (gb - ga)[:, None]
-    ukey = np.where(inside, u, np.inf)
 
     def sse(lengths):
         """Sum of squared misses for each PVI (row) and candidate length (column) [m²]."""
