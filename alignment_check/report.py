@@ -7,7 +7,7 @@ from typing import NamedTuple
 
 from . import __version__
 from .model import Finding, Geometry, Issue, SpeedTrace, StationEquation
-from .stations import display_station_m, format_k
+from .stations import shown_k
 
 
 @dataclass(frozen=True)
@@ -32,7 +32,7 @@ class ProfileReport:
     min_speed_kmh: float | None = None     # lowest simulated speed, either direction; None: not simulated
 
     def display(self, station_m: float) -> str:
-        return format_k(display_station_m(station_m, self.station_equations))
+        return shown_k(station_m, self.station_equations)
 
     @property
     def errors(self) -> int:

@@ -16,7 +16,7 @@ import math
 from operator import itemgetter
 
 from .model import PVI, Geometry, GradeSegment, Issue, Piece, Profile, VerticalCurve
-from .stations import display_station_m, format_k
+from .stations import format_k, shown_k
 
 #: Default grade tolerance [fraction] for merging PVIs and for the dense-point fit (0.05 %).
 MERGE_TOLERANCE = 0.0005
@@ -35,7 +35,7 @@ def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometr
         pvis, fit_issues = fit_points(xz[:, 0].copy(), xz[:, 1].copy(), merge_tolerance)
         issues += fit_issues
     def k(station_m: float) -> str:  # messages show the stations the drawings show
-        return format_k(display_station_m(station_m, profile.station_equations))
+        return shown_k(station_m, profile.station_equations)
 
     pvis = _merge(pvis, merge_tolerance, issues, k)
     segments = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)

@@ -51,6 +51,11 @@ def display_station_m(station_m: float, equations: tuple[StationEquation, ...] =
     return shown
 
 
+def shown_k(station_m: float, equations: tuple[StationEquation, ...] = ()) -> str:
+    """An internal station as the drawings show it: station equations applied, K notation."""
+    return format_k(display_station_m(station_m, equations))
+
+
 def format_k(station_m: float, decimals: int = 3) -> str:
     """``K0+600.000`` for 600 m; negative stations as ``-K0+001.545``."""
     value = round(abs(station_m), decimals)

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import Callable, Iterable
 
 from ..model import Finding, Geometry, SpeedTrace
+from ..stations import shown_k
 
 # Parameter types a rule may declare.
 FLOAT, INT, BOOL, STR = "float", "int", "bool", "str"
@@ -38,9 +39,7 @@ class Context:
 
     def k(self, station_m: float) -> str:
         """A station as the drawings show it (K notation, station equations applied)."""
-        from ..stations import display_station_m, format_k
-
-        return format_k(display_station_m(station_m, self.equations))
+        return shown_k(station_m, self.equations)
 
 
 @dataclass(frozen=True)
