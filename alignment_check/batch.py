@@ -96,15 +96,14 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
     from .writers.json import encode
 
     encode_json, render_sheets, keep_whole = _RENDER
+    if render_sheets:  # the workbook writer only where a workbook is written
+        from .writers.excel import file_rows
     out = []
     for i, path, key in chunk:
         rs, opts = _CONFIGS[key]
         fr = check_file(path, rs, opts)
         text = encode(file_dict(fr)) if encode_json else None
-        rows = None
-        if render_sheets:
-            from .writers.excel import file_rows
-            rows = file_rows(fr)
+        rows = file_rows(fr) if render_sheets else None
         if i >= keep_whole:
             fr = replace(fr, profiles=tuple(p.light() for p in fr.profiles))
         out.append((i, fr, text, rows))

@@ -113,8 +113,9 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
     issues: list[Issue] = []
     out: list[PVI] = []
     xs, zs = [p[0] for p in pvis], [p[1] for p in pvis]
-    if xs and ELEVATION_RANGE_M[0] <= min(zs) and max(zs) <= ELEVATION_RANGE_M[1] and \
-            all(b - a > 1e-3 for a, b in zip(xs, xs[1:])):
+    clean = bool(xs) and ELEVATION_RANGE_M[0] <= min(zs) and max(zs) <= ELEVATION_RANGE_M[1] and \
+        all(b - a > 1e-3 for a, b in zip(xs, xs[1:]))
+    if clean:
         pvis, out = [], list(pvis)  # in range and strictly increasing: nothing for the loop to do
     for p in pvis:
         if not (ELEVATION_RANGE_M[0] <= p.elevation_m <= ELEVATION_RANGE_M[1]):
@@ -140,7 +141,8 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
     if abs(out[0].station_m) > MAX_PROFILE_LENGTH_M or out[-1].station_m - out[0].station_m > MAX_PROFILE_LENGTH_M:
         raise InputError(path, f"stations {out[0].station_m:.6g} to {out[-1].station_m:.6g} m: longer than any road "
                          f"({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the units and columns", where)
-    xs, zs = [p[0] for p in out], [p[1] for p in out]
+    if not clean:  # the loop merged or dropped points
+        xs, zs = [p[0] for p in out], [p[1] for p in out]
     steep = [k for k in range(len(out) - 1) if abs(zs[k + 1] - zs[k]) > xs[k + 1] - xs[k]]
     for a, b in ((out[k], out[k + 1]) for k in steep):
         g = (b.elevation_m - a.elevation_m) / (b.station_m - a.station_m)
