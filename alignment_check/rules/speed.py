@@ -54,13 +54,18 @@ def _loss_findings(code: str, ctx: Context, p: dict, threshold: float, what: str
     return out
 
 
+#: The speed [km/h] below which each rule reports, at an operating speed [km/h], from its parameters.
+THRESHOLDS_KMH = {"IVL": lambda speed_kmh, p: speed_kmh - p["ivl_kmh"],
+                  "MVL": lambda speed_kmh, p: speed_kmh * (1 - p["mvl_fraction"])}
+
+
 @rule("IVL", {"ivl_kmh": FLOAT}, needs_simulation=True)
 def check_ivl(ctx: Context, p: dict) -> list[Finding]:
     """Ideal velocity loss: the simulated speed falls more than ``ivl_kmh`` [km/h] below the operating speed.
 
     Pass: the bus at 40 km/h slows to 32 km/h on a short 9 % ramp. Fail: it slows to 29 km/h.
     """
-    return _loss_findings("IVL", ctx, p, ctx.speed_kmh - p["ivl_kmh"], f"IVL {p['ivl_kmh']:g} km/h")
+    return _loss_findings("IVL", ctx, p, THRESHOLDS_KMH["IVL"](ctx.speed_kmh, p), f"IVL {p['ivl_kmh']:g} km/h")
 
 
 @rule("MVL", {"mvl_fraction": FLOAT}, needs_simulation=True)
@@ -69,5 +74,5 @@ def check_mvl(ctx: Context, p: dict) -> list[Finding]:
 
     Pass: at 40 km/h the bus never drops below 20 km/h. Fail: it reaches 19 km/h on a long 12 % climb.
     """
-    return _loss_findings("MVL", ctx, p, ctx.speed_kmh * (1 - p["mvl_fraction"]),
+    return _loss_findings("MVL", ctx, p, THRESHOLDS_KMH["MVL"](ctx.speed_kmh, p),
                           f"MVL {100 * p['mvl_fraction']:g} % of {ctx.speed_kmh:g} km/h")

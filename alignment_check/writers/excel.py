@@ -282,11 +282,10 @@ def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart
         [(g.pieces[-1].end_m, g.pieces[-1].elevation_at(g.pieces[-1].end_m))]
     columns += [[round(x, 2) for x, _ in elev], [round(z, 3) for _, z in elev], []]
     header += [_t("station", lang), _t("elevation", lang), ""]
-    lines = []
-    if "IVL" in rs.rules:
-        lines.append(("IVL", pr.design_speed_kmh - rs.rules["IVL"].params["ivl_kmh"]))
-    if "MVL" in rs.rules:
-        lines.append(("MVL", pr.design_speed_kmh * (1 - rs.rules["MVL"].params["mvl_fraction"])))
+    from ..rules.speed import THRESHOLDS_KMH
+
+    lines = [(code, below(pr.design_speed_kmh, rs.rules[code].params))
+             for code, below in THRESHOLDS_KMH.items() if code in rs.rules]
     for label, val in lines:
         columns += [[round(g.start_m, 2), round(g.end_m, 2)], [round(val, 3)] * 2]
         header += [f"{label} station m", f"{label} km/h"]
