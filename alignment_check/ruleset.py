@@ -57,14 +57,19 @@ def resolve(name_or_path: str, kind: str) -> Path:
     return found[name_or_path]
 
 
-def read_toml(path: Path) -> dict:
+def read_toml(path: Path, tables: tuple[str, ...] = ()) -> dict:
+    """A TOML file's data; with ``tables``, any other top-level key is an error."""
     try:
         with open(path, "rb") as fh:
-            return tomllib.load(fh)
+            data = tomllib.load(fh)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{path}: not valid TOML: {exc}") from None
     except OSError as exc:
         raise ConfigError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    unknown = set(data) - set(tables) if tables else set()
+    if unknown:
+        raise ConfigError(f"{path}: unknown top-level key(s) {sorted(unknown)} (allowed: {', '.join(tables)})")
+    return data
 
 
 @dataclass(frozen=True)
@@ -100,11 +105,8 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
     path = resolve(name_or_path, "rulesets")
     if str(path.resolve()) in _seen:
         raise ConfigError(f"{path}: 'extends' loops back to itself")
-    data = read_toml(path)
+    data = read_toml(path, ("ruleset", "rules"))
     where = str(path)
-    unknown = set(data) - {"ruleset", "rules"}
-    if unknown:
-        raise ConfigError(f"{where}: unknown top-level key(s) {sorted(unknown)} (allowed: ruleset, rules)")
     head = data.get("ruleset")
     if not isinstance(head, dict):
         raise ConfigError(f"{where}: missing [ruleset] table")

@@ -50,11 +50,8 @@ _POSITIVE = {"mass_kg", "power_kw", "eta", "frontal_area_m2", "drive_axle_mass_k
 
 def load(name_or_path: str) -> Vehicle:
     path = resolve(name_or_path, "vehicles")
-    data = read_toml(path)
+    data = read_toml(path, ("vehicle", "sources"))
     where = str(path)
-    unknown = set(data) - {"vehicle", "sources"}
-    if unknown:
-        raise ConfigError(f"{where}: unknown top-level key(s) {sorted(unknown)} (allowed: vehicle, sources)")
     v = data.get("vehicle")
     src = data.get("sources")
     if not isinstance(v, dict):
