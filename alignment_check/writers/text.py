@@ -10,6 +10,10 @@ def _where(fr, pr, multi: bool) -> str:
     return f"{fr.path}:{pr.alignment}/{pr.profile}" if multi else f"{fr.path}:{pr.alignment}"
 
 
+def _issue(where: str, i) -> str:
+    return f"{where}: {i.severity}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else "")
+
+
 def render(report: Report, verbose: bool = False) -> list[str]:
     lines: list[str] = []
     for fr in report.files:
@@ -19,9 +23,7 @@ def render(report: Report, verbose: bool = False) -> list[str]:
         counts: dict[str, int] = {}
         for pr in fr.profiles:
             counts[pr.alignment] = counts.get(pr.alignment, 0) + 1
-        for i in fr.issues:
-            if verbose or i.severity != "info":
-                lines.append(f"{fr.path}: {i.severity}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else ""))
+        lines += [_issue(fr.path, i) for i in fr.issues if verbose or i.severity != "info"]
         for pr in fr.profiles:
             where = _where(fr, pr, counts[pr.alignment] > 1)
             if pr.error:
@@ -32,9 +34,7 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                              f"{pr.segment_count} segments, steepest {pr.steepest_percent:.2f} %, "
                              "MLS/LSL pass at up to "
                              + (f"{pr.max_passing_speed_kmh:g} km/h" if pr.max_passing_speed_kmh else "none of the tabulated speeds"))
-            for i in pr.issues:
-                if verbose or i.severity != "info":
-                    lines.append(f"{where}: {i.severity}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else ""))
+            lines += [_issue(where, i) for i in pr.issues if verbose or i.severity != "info"]
             for f in pr.findings:
                 unit = " %" if f.unit == "%" else f" {f.unit}"
                 op = "<" if f.code in ("MIN-LEN", "VC-R", "VC-L", "DRAIN") else ">"
