@@ -92,8 +92,7 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
     files come back with their geometry and speed traces (the workbook's detail sheets need
     them; the JSON has them already): the rest are light, which is most of the pickling saved.
     """
-    from .report import file_dict
-    from .writers.json import encode
+    from .writers.json import file_entry
 
     encode_json, render_sheets, keep_whole = _RENDER
     if render_sheets:  # the workbook writer only where a workbook is written
@@ -102,7 +101,7 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
     for i, path, key in chunk:
         rs, opts = _CONFIGS[key]
         fr = check_file(path, rs, opts)
-        text = encode(file_dict(fr)) if encode_json else None
+        text = file_entry(fr) if encode_json else None
         rows = file_rows(fr) if render_sheets else None
         if i >= keep_whole:
             fr = replace(fr, profiles=tuple(p.light() for p in fr.profiles))
@@ -213,10 +212,9 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
                 results[i] = check_file(*per_file[i])
     file_json = file_sheets = None
     if parallel and encode_json:
-        from .report import file_dict
-        from .writers.json import encode
+        from .writers.json import file_entry
 
-        file_json = tuple(t if t is not None else encode(file_dict(fr)) for t, fr in zip(texts, results))
+        file_json = tuple(t if t is not None else file_entry(fr) for t, fr in zip(texts, results))
     if parallel and render_sheets:
         from .writers.excel import file_rows
 

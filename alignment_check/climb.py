@@ -240,19 +240,33 @@ def _hold_end(c: Coefficients, target_kmh: float, pc: Piece, d0: float, sign: fl
 
 def _crossing(v0: float, v1: float, k0: float, k1: float, h: float, target_kmh: float) -> float:
     """Where in a step [fraction] the speed rises through ``target_kmh``: the root of the cubic
-    Hermite interpolant of the step's end speeds and slopes (4th-order accurate), by bisection
-    (to 1e-6 of the step: the step it places the point in is redone short when it is long)."""
+    Hermite interpolant of the step's end speeds and slopes (4th-order accurate).
+
+    Newton's method from the straight-line guess, kept inside the bracket [0, 1] (where the
+    interpolant is below, then at or above the target) by bisecting when a Newton step would
+    leave it; to 1e-12 of the step. Over one step the interpolant is nearly straight, so two or
+    three iterations do."""
+    # p(t) = v0 + c1·t + c2·t² + c3·t³ (the Hermite basis multiplied out)
+    c1 = h * k0
+    c2 = 3.0 * (v1 - v0) - h * (2.0 * k0 + k1)
+    c3 = 2.0 * (v0 - v1) + h * (k0 + k1)
     lo, hi = 0.0, 1.0
-    for _ in range(20):
-        t = 0.5 * (lo + hi)
-        t2 = t * t
-        t3 = t2 * t
-        v = (2 * t3 - 3 * t2 + 1) * v0 + (t3 - 2 * t2 + t) * h * k0 + (3 * t2 - 2 * t3) * v1 + (t3 - t2) * h * k1
-        if v < target_kmh:
+    t = (target_kmh - v0) / (v1 - v0) if v1 > v0 else 0.5
+    for _ in range(60):
+        f = v0 + t * (c1 + t * (c2 + t * c3)) - target_kmh
+        if f < 0.0:
             lo = t
         else:
             hi = t
-    return hi
+        slope = c1 + t * (2.0 * c2 + 3.0 * t * c3)
+        nxt = t - f / slope if slope > 0.0 else -1.0
+        if not lo <= nxt <= hi:
+            nxt = 0.5 * (lo + hi)
+        done = abs(nxt - t) < 1e-12
+        t = nxt
+        if done:
+            break
+    return t
 
 
 # Dormand-Prince 5(4) coefficients (Dormand & Prince 1980).

@@ -6,7 +6,7 @@ reading a report can see where each number of the simulation came from.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 from .errors import ConfigError
@@ -37,13 +37,11 @@ class Vehicle:
 
     def params(self) -> dict:
         """Every parameter the simulation uses, with the interface's key names."""
-        d = asdict(self)
-        d.pop("title")
-        d.pop("path")
-        return d
+        return {k: getattr(self, k) for k in _PARAMS}
 
 
 _NUMERIC = [f.name for f in fields(Vehicle) if f.name not in ("name", "title", "path")]
+_PARAMS = ("name", *_NUMERIC)
 _POSITIVE = {"mass_kg", "power_kw", "eta", "frontal_area_m2", "drive_axle_mass_kg", "mass_factor",
              "gravity_m_s2", "air_divisor"}
 

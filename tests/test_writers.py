@@ -6,9 +6,8 @@ import math
 
 import pytest
 
-from alignment_check.report import Samples
 from alignment_check.writers import _sheetxml
-from alignment_check.writers.json import encode
+from alignment_check.writers.json import Samples, encode
 
 
 def test_samples_print_as_rounded_numbers():
@@ -70,3 +69,29 @@ def test_column_letters_match_openpyxl(n):
     from openpyxl.utils import get_column_letter
 
     assert _sheetxml.column_letters(n)[-1] == get_column_letter(n)
+
+
+def test_records_print_the_numbers_round_gives():
+    from alignment_check.writers.json import _records
+    fields = (("a", 3), ("b", 4), ("s", None))
+    rows = [(1.23456, -0.00001, '"x"'), (12345.6785, 2.0, '"y \\" z"')]
+    got = json.loads(encode({"r": _records(fields, rows)}))["r"]
+    assert got == [{"a": round(1.23456, 3), "b": round(-0.00001, 4), "s": "x"},
+                   {"a": round(12345.6785, 3), "b": 2.0, "s": 'y " z'}]
+    assert json.loads(encode({"r": _records(fields, [])}))["r"] == []
+    got = json.loads(encode({"r": _records(fields, [(math.nan, 1.0, '"n"'), (math.inf, 2.5, "null")])}))["r"]
+    assert got == [{"a": None, "b": 1.0, "s": "n"}, {"a": None, "b": 2.5, "s": None}]
+
+
+def test_findings_with_and_without_direction_keep_their_order():
+    from alignment_check.model import Finding
+    from alignment_check.writers.json import _findings
+    fs = (Finding("LSL", "error", 0.0, 100.0, 700.0, 600.0, "m", "JTG 8.3.2", 'a "quoted" message'),
+          Finding("IVL", "warning", 50.0, 120.0, 11.0, 10.0, "km/h", "paper", "m2", "reverse"),
+          Finding("MLS", "error", 200.0, 300.0, 9.0, 8.0, "%", "JTG 8.3.1", "m3"))
+    got = json.loads(encode({"f": _findings(fs, lambda s: f"K0+{s:07.3f}")}))["f"]
+    assert [f["code"] for f in got] == ["LSL", "IVL", "MLS"]
+    assert "direction" not in got[0] and got[1]["direction"] == "reverse" and "direction" not in got[2]
+    assert list(got[1]) == ["code", "severity", "start_m", "end_m", "value", "limit", "unit", "clause", "message",
+                            "direction", "start_display", "end_display"]
+    assert got[0]["message"] == 'a "quoted" message' and got[1]["start_display"] == "K0+050.000"
