@@ -84,7 +84,7 @@ def _init_worker(configs: dict, render: tuple[bool, bool, int]) -> None:
     _RENDER[:] = render
 
 
-def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport, str | None, dict | None]]:
+def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport, bytes | None, dict | None]]:
     """Check a chunk of files in a worker; each file's config is looked up, not re-sent.
 
     The worker also renders what the parent will write, in parallel instead of all at the end:
@@ -137,7 +137,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
         per_file.append((f, rs, opts))
     jobs = jobs or os.cpu_count() or 1
     results: list[FileReport | None] = [None] * len(per_file)
-    texts: list[str | None] = [None] * len(per_file)
+    texts: list[bytes | None] = [None] * len(per_file)
     sheets: list[dict | None] = [None] * len(per_file)
     started = time.monotonic()
     failed = 0

@@ -195,12 +195,23 @@ def _progress(done: int, total: int, failed: int, started: float) -> None:
         print(line, file=sys.stderr, flush=True)
 
 
+def _print_bytes(data: bytes) -> None:
+    """A line of UTF-8 output (the JSON report) as it is, whatever stdout's text encoding."""
+    sys.stdout.flush()
+    out = getattr(sys.stdout, "buffer", None)
+    if out is None:
+        print(data.decode("utf-8"))
+        return
+    out.write(data + b"\n")
+    out.flush()
+
+
 def _emit(report, args) -> int:
     from .writers import text
 
     if args.format == "json":
         from .writers import json as json_writer
-        print(json_writer.render(report))
+        _print_bytes(json_writer.render(report))
         if not args.quiet:
             _err(text.summary_line(report))
     else:
@@ -250,7 +261,7 @@ def cmd_simulate(argv: list[str]) -> int:
     report = run_batch([args.path], rs, opts, jobs=1, progress=None)
     if args.format == "json":
         from .writers import json as json_writer
-        print(json_writer.render(report))
+        _print_bytes(json_writer.render(report))
     else:
         for fr in report.files:
             if fr.status == "failed":

@@ -66,7 +66,7 @@ class Report:
     skipped: int = 0
     notes: tuple[str, ...] = field(default_factory=tuple)
     #: each file's JSON entry, already encoded by the batch workers (None: encode here)
-    file_json: tuple[str, ...] | None = None
+    file_json: tuple[bytes, ...] | None = None
     #: each file's workbook rows, already rendered by the batch workers (``excel.file_rows``)
     file_sheets: tuple[dict, ...] | None = None
 

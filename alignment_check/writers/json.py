@@ -37,9 +37,12 @@ def _default(obj):
     raise TypeError(f"not JSON-serialisable: {type(obj).__name__}")
 
 
-def encode(obj) -> str:
-    """Compact UTF-8 JSON (orjson: dicts, lists, str, int, float, None; a non-finite float is null)."""
-    return orjson.dumps(obj, default=_default).decode("utf-8")
+def encode(obj) -> bytes:
+    """Compact UTF-8 JSON (orjson: dicts, lists, str, int, float, None; a non-finite float is null).
+
+    Bytes, as they are written: a batch's entries go from the workers to the output without
+    being decoded and encoded again."""
+    return orjson.dumps(obj, default=_default)
 
 
 @lru_cache(maxsize=256)
@@ -148,7 +151,7 @@ def file_dict(f: FileReport) -> dict:
             "profiles": [profile_dict(p) for p in f.profiles]}
 
 
-def file_entry(f: FileReport) -> str:
+def file_entry(f: FileReport) -> bytes:
     """One file's entry of the report's ``files`` array, encoded (a batch worker makes these)."""
     return encode(file_dict(f))
 
@@ -165,9 +168,10 @@ def header_dict(report: Report) -> dict:
     }
 
 
-def render(report: Report) -> str:
-    """The schema_version 1 report; file entries the batch workers encoded are used as they are."""
+def render(report: Report) -> bytes:
+    """The schema_version 1 report (UTF-8); file entries the batch workers encoded are used as
+    they are."""
     entries = report.file_json if report.file_json is not None else [file_entry(f) for f in report.files]
     head = encode(header_dict(report))
     summary = encode({**report.summary(), "skipped": report.skipped})
-    return f'{head[:-1]},"files":[{",".join(entries)}],"summary":{summary}}}'
+    return b"".join((head[:-1], b',"files":[', b",".join(entries), b'],"summary":', summary, b"}"))
