@@ -53,12 +53,17 @@ def display_station_m(station_m: float, equations: tuple[StationEquation, ...] =
 
 def shown_k(station_m: float, equations: tuple[StationEquation, ...] = ()) -> str:
     """An internal station as the drawings show it: station equations applied, K notation."""
-    return format_k(display_station_m(station_m, equations))
+    return format_k(display_station_m(station_m, equations) if equations else station_m)
 
 
 def format_k(station_m: float, decimals: int = 3) -> str:
     """``K0+600.000`` for 600 m; negative stations as ``-K0+001.545``."""
-    value = round(abs(station_m), decimals)
-    km = int(value // 1000)
-    return "%sK%d+%0*.*f" % ("-" if station_m < 0 else "", km, 4 + decimals if decimals else 3, decimals,
-                              value - km * 1000)
+    # One correctly rounded formatting, then split at the thousands (999.9996 -> "1000.000"
+    # -> K1+000.000): no separate round, floor division and second formatting.
+    text = "%.*f" % (decimals, abs(station_m))  # abs: -0.0 prints "-0.000"
+    width = 4 + decimals if decimals else 3  # metres within the km: "345.678"
+    if len(text) > width:
+        km, m = text[:-width], text[-width:]
+    else:
+        km, m = "0", text.rjust(width, "0")
+    return ("-K" if station_m < 0 else "K") + km + "+" + m

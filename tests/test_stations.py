@@ -23,6 +23,9 @@ def test_format_k():
     assert format_k(12345.6789) == "K12+345.679"
     assert format_k(-1.5448) == "-K0+001.545"
     assert format_k(999.9996) == "K1+000.000"
+    assert format_k(0.0) == format_k(-0.0) == "K0+000.000" and format_k(5.5) == "K0+005.500"
+    assert format_k(99999.9999) == "K100+000.000"
+    assert format_k(1234.4, 0) == "K1+234" and format_k(12.34, 1) == "K0+012.3"
 
 
 def test_display_applies_equation():

@@ -5,21 +5,32 @@ import json
 import math
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from alignment_check.writers import _sheetxml
-from alignment_check.writers.json import Samples, encode
+from alignment_check.numbers import rounded as _rounded
+from alignment_check.writers.json import encode
 
 
-def test_samples_print_as_rounded_numbers():
-    values = (1.23456, -0.00001, 40.0, 12345.6785, 0.0005)
-    got = json.loads(encode({"v": Samples(values)}))["v"]
+def test_rounded_numbers_print_as_round_gives():
+    values = (1.23456, -0.00001, 40.0, 12345.6785, 0.0005, 7.9999999)
+    got = json.loads(encode({"v": _rounded(values, 3)}))["v"]
     assert got == [round(x, 3) for x in values]  # the same numbers round() gives
-    assert json.loads(encode({"v": Samples((1.26, 2.0), 1)}))["v"] == [1.3, 2.0]
-    assert json.loads(encode({"v": Samples(())}))["v"] == []
+    assert json.loads(encode(_rounded([(1.26, 2.0), (0.04, -3.15)], 1))) == [[1.3, 2.0], [0.0, -3.1]]  # -3.15 is -3.1499…
+    assert json.loads(encode(_rounded((), 3))) == []
+    assert encode(_rounded((600.0, 0.1 + 0.2), 3)) == b"[600.0,0.3]"  # shortest form, no float noise
 
 
-def test_non_finite_samples_are_null():
-    assert json.loads(encode({"v": Samples((1.0, math.nan, math.inf))}))["v"] == [1.0, None, None]
+@given(st.lists(st.floats(-1e7, 1e7) | st.integers(-10**7, 10**7).map(lambda n: n / 2000), max_size=40),
+       st.sampled_from([0, 1, 3, 4]))
+def test_rounded_agrees_with_round(values, decimals):
+    """Also at the halves (n/2000: x.xxx5 to 3 decimals), where scaling alone would differ."""
+    assert _rounded(values, decimals) == [round(x, decimals) for x in values]
+
+
+def test_non_finite_numbers_are_null():
+    assert json.loads(encode({"v": _rounded((1.0, math.nan, math.inf), 3)}))["v"] == [1.0, None, None]
 
 
 def test_rows_xml_cells():
@@ -71,18 +82,6 @@ def test_column_letters_match_openpyxl(n):
     assert _sheetxml.column_letters(n)[-1] == get_column_letter(n)
 
 
-def test_records_print_the_numbers_round_gives():
-    from alignment_check.writers.json import _records
-    fields = (("a", 3), ("b", 4), ("s", None))
-    rows = [(1.23456, -0.00001, '"x"'), (12345.6785, 2.0, '"y \\" z"')]
-    got = json.loads(encode({"r": _records(fields, rows)}))["r"]
-    assert got == [{"a": round(1.23456, 3), "b": round(-0.00001, 4), "s": "x"},
-                   {"a": round(12345.6785, 3), "b": 2.0, "s": 'y " z'}]
-    assert json.loads(encode({"r": _records(fields, [])}))["r"] == []
-    got = json.loads(encode({"r": _records(fields, [(math.nan, 1.0, '"n"'), (math.inf, 2.5, "null")])}))["r"]
-    assert got == [{"a": None, "b": 1.0, "s": "n"}, {"a": None, "b": 2.5, "s": None}]
-
-
 def test_findings_with_and_without_direction_keep_their_order():
     from alignment_check.model import Finding
     from alignment_check.writers.json import _findings
@@ -90,8 +89,27 @@ def test_findings_with_and_without_direction_keep_their_order():
           Finding("IVL", "warning", 50.0, 120.0, 11.0, 10.0, "km/h", "paper", "m2", "reverse"),
           Finding("MLS", "error", 200.0, 300.0, 9.0, 8.0, "%", "JTG 8.3.1", "m3"))
     got = json.loads(encode({"f": _findings(fs, lambda s: f"K0+{s:07.3f}")}))["f"]
+    assert got[0]["value"] == 700.0 and got[1]["limit"] == 10.0 and got[2]["end_m"] == 300.0
     assert [f["code"] for f in got] == ["LSL", "IVL", "MLS"]
     assert "direction" not in got[0] and got[1]["direction"] == "reverse" and "direction" not in got[2]
     assert list(got[1]) == ["code", "severity", "start_m", "end_m", "value", "limit", "unit", "clause", "message",
                             "direction", "start_display", "end_display"]
     assert got[0]["message"] == 'a "quoted" message' and got[1]["start_display"] == "K0+050.000"
+
+
+@pytest.mark.parametrize("labels,counts", [
+    (("Forward speed km/h", "Reverse speed km/h", "Elevation m", "Station m", ("IVL", "MVL")), (200, 57, 98)),
+    (("正向速度 km/h", None, "设计高程 m", "桩号 m", ("IVL",)), (12, 0, 5)),
+])
+def test_speed_chart_from_its_template_is_the_chart_openpyxl_builds(labels, counts):
+    from openpyxl.xml.functions import tostring
+
+    from alignment_check.writers import excel
+
+    charts = excel._SpeedCharts()
+    for sheet, title, lo, hi in (("Speed 3", "A&B <x>: speed and elevation", 12.5, 10345.678),
+                                 ("Speed 12", "线路一: 速度与高程", 0.0, 987654.321)):
+        got = charts.chart(sheet, title, labels, counts, lo, hi)
+        want = excel._build_speed_chart(sheet, title, labels, counts, lo, hi)
+        assert type(got) is charts._rendered  # from the template, not built again
+        assert tostring(got._write()) == tostring(want._write())

@@ -6,6 +6,8 @@ direction of stationing is a climb for the other direction.
 
 from __future__ import annotations
 
+import math
+from bisect import bisect_left
 from collections.abc import Iterator
 
 from ..model import Finding
@@ -64,6 +66,14 @@ def mls_limit(ctx: Context, p: dict, elevation_m: float, explain: bool = True,
     return limit, why
 
 
+def _mls_plain_below_m(ctx: Context, p: dict) -> float:
+    """The elevation [m] up to which :func:`mls_limit` is its base (no altitude or class-4 cut)."""
+    heights = list(p.get("altitude_steps_m") or ())
+    if ctx.options.get("road_class") == 4 and "class4_altitude_m" in p:
+        heights.append(p["class4_altitude_m"])
+    return min(heights, default=math.inf)
+
+
 @rule("MLS", {"max_grade_percent": SPEED_TABLE},
       optional={"altitude_steps_m": "float_list", "altitude_reduction_percent": "float_list",
                 "altitude_floor_percent": FLOAT, "reconstruction_allowance_percent": FLOAT,
@@ -80,10 +90,11 @@ def check_mls(ctx: Context, p: dict) -> Iterator[Finding]:
     """
     res = 100 * ctx.grade_resolution
     base = _mls_base(ctx, p, False)
+    plain_below_m = _mls_plain_below_m(ctx, p)
     for seg in ctx.geometry.segments:
         g = 100 * seg.grade
         elevation = max(seg.start_elevation_m, seg.end_elevation_m)
-        limit, _ = mls_limit(ctx, p, elevation, False, base)
+        limit = base[0] if elevation <= plain_below_m else mls_limit(ctx, p, elevation, False, base)[0]
         if abs(g) > limit + res:
             why = mls_limit(ctx, p, elevation)[1]
             yield _finding("MLS", p, seg, abs(g), limit, "%", f"grade {g:+.2f} % steeper than the maximum {limit:.2f} % ({why})")
@@ -260,14 +271,13 @@ def check_avg(ctx: Context, p: dict) -> list[Finding]:
                                f"> {limit:g} %{note}"))
         w = p["window_m"]
         if length > w:
-            pts = [(segs[i].start_m, segs[i].start_elevation_m) for i in run] + [(b.end_m, b.end_elevation_m)]
-            xs = [x for x, _ in pts]
+            xs = [segs[i].start_m for i in run] + [b.end_m]
+            zs = [segs[i].start_elevation_m for i in run] + [b.end_elevation_m]
 
             def z(x):
-                for (x0, z0), (x1, z1) in zip(pts, pts[1:]):
-                    if x0 <= x <= x1:
-                        return z0 + (z1 - z0) * (x - x0) / (x1 - x0)
-                return pts[-1][1]
+                j = min(max(bisect_left(xs, x), 1), len(xs) - 1)  # x within [xs[j-1], xs[j]]
+                x0, x1 = xs[j - 1], xs[j]
+                return zs[j - 1] + (zs[j] - zs[j - 1]) * (x - x0) / (x1 - x0)
 
             starts = sorted({x for x in xs if x + w <= b.end_m} | {x - w for x in xs if x - w >= a.start_m})
             best = max(starts, key=lambda s0: abs(z(s0 + w) - z(s0)))

@@ -40,8 +40,13 @@ def column_letters(n: int) -> list[str]:
     return out
 
 
+def xml_text(value: str) -> str:
+    """``value`` as XML character data: escaped, and what XML cannot carry replaced by U+FFFD."""
+    return _ILLEGAL.sub("\ufffd", value).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+
+
 def _text(value: str) -> str:
-    value = _ILLEGAL.sub("\ufffd", value).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+    value = xml_text(value)
     space = ' xml:space="preserve"' if value[:1].isspace() or value[-1:].isspace() else ""
     return f"<t{space}>{value}</t>"
 
@@ -156,4 +161,5 @@ def _add_rows(text: str, rows: str) -> str:
     return re.sub(r"<sheetData\s*/>", lambda _: f"<sheetData>{rows}</sheetData>", text, 1)
 
 
-__all__ = ["ROW", "Styled", "column_letters", "hyperlinks_xml", "number_rows", "row_bodies", "rows_xml", "splice"]
+__all__ = ["ROW", "Styled", "column_letters", "hyperlinks_xml", "number_rows", "row_bodies", "rows_xml", "splice",
+           "xml_text"]

@@ -11,6 +11,7 @@ never as a formula, whatever character it starts with.
 from __future__ import annotations
 
 import io
+import zipfile
 
 from ..report import Report
 from . import _sheetxml, atomic_write
@@ -99,7 +100,6 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     """
     from openpyxl import Workbook
     from openpyxl.cell import WriteOnlyCell
-    from openpyxl.chart import Reference, ScatterChart, Series
     from openpyxl.formatting.rule import FormulaRule
     from openpyxl.styles import Font, PatternFill
     from openpyxl.utils import get_column_letter
@@ -250,17 +250,21 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         r_rows.append([code, "severity", None, rc.params["severity"], rc.params["clause"], rc.params["source"]])
     sheet(_t("ruleset", lang, SHEETS), r_keys, r_rows, widths={"source": 80, "value": 40, "clause": 30})
 
+    charts = _SpeedCharts()
     for i, name in detail_names.items():
         fr, pr = profs[i]
-        bulk[name] = _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series,
-                                  get_column_letter)
+        bulk[name] = _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, charts, get_column_letter)
+
+    # openpyxl's save_workbook without its compression: the parts are read back at once by
+    # the splice, which compresses the finished file (once, not twice).
+    from openpyxl.writer.excel import ExcelWriter
 
     buffer = io.BytesIO()
-    wb.save(buffer)
+    ExcelWriter(wb, zipfile.ZipFile(buffer, "w", zipfile.ZIP_STORED, allowZip64=True)).save()
     atomic_write(path, lambda tmp: _sheetxml.splice(buffer.getvalue(), bulk, tmp, hyperlinks))
 
 
-def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart, Series, get_column_letter):
+def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, charts, get_column_letter):
     """A speed sheet: both directions' speeds, the elevation and the IVL/MVL lines, and a chart.
 
     Returns the data rows (from row 3) as SpreadsheetML for ``_sheetxml.splice``."""
@@ -293,41 +297,117 @@ def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, Reference, ScatterChart
     ws.append([cell(ws, h, font=bold) if h else None for h in header])
     data = [[c[r] if r < len(c) else None for c in columns] for r in range(max(len(c) for c in columns))]
 
+    labels = (_t("fwd", lang) if fwd else None, _t("rev", lang) if rev else None, _t("elevation", lang),
+              _t("station", lang), tuple(label for label, _ in lines))
+    counts = (len(columns[0]), len(columns[2]), len(elev))
+    title = f"{pr.alignment}: {'速度与高程' if lang == 'zh' else 'speed and elevation'}"
+    ws.add_chart(charts.chart(name, title, labels, counts, float(g.start_m), float(g.end_m)), "M3")
+    return _sheetxml.rows_xml(data, 3)
+
+
+def _build_speed_chart(sheet: str, title: str, labels: tuple, counts: tuple[int, int, int], x_min: float,
+                       x_max: float):
+    """The speed sheet's chart (openpyxl): both directions' speeds, the IVL/MVL lines (dashed)
+    and the elevation on a second axis, over the sheet's columns (see :func:`_speed_sheet`)."""
+    from openpyxl.chart import Reference, ScatterChart, Series
+    from openpyxl.utils import get_column_letter, quote_sheetname
+
+    fwd_label, rev_label, elev_label, station_label, line_labels = labels
+    q = quote_sheetname(sheet)
+
+    def series(x_col: str, y_col: str, last_row: int, label: str):
+        s = Series(Reference(range_string=f"{q}!${y_col}$3:${y_col}${last_row}"),
+                   Reference(range_string=f"{q}!${x_col}$3:${x_col}${last_row}"), title=label)
+        s.marker.symbol = "none"
+        return s
+
     chart = ScatterChart()
-    chart.title = f"{pr.alignment}: {'速度与高程' if lang == 'zh' else 'speed and elevation'}"
-    chart.x_axis.title = _t("station", lang)
+    chart.title = title
+    chart.x_axis.title = station_label
     chart.y_axis.title = "km/h"
     chart.style = 13
     chart.height, chart.width = 12, 26
-    for col, t, label in ((1, fwd, _t("fwd", lang)), (3, rev, _t("rev", lang))):
-        n = len(columns[col - 1])
-        if t is None or not n:
-            continue
-        s = Series(Reference(ws, min_col=col + 1, min_row=3, max_row=2 + n),
-                   Reference(ws, min_col=col, min_row=3, max_row=2 + n), title=label)
-        s.marker.symbol = "none"
-        chart.series.append(s)
-    for n_line, (label, _) in enumerate(lines):
-        col = 8 + 2 * n_line
-        s = Series(Reference(ws, min_col=col + 1, min_row=3, max_row=4),
-                   Reference(ws, min_col=col, min_row=3, max_row=4), title=label)
-        s.marker.symbol = "none"
+    for (x_col, y_col), label, n in ((("A", "B"), fwd_label, counts[0]), (("C", "D"), rev_label, counts[1])):
+        if label is not None and n:
+            chart.series.append(series(x_col, y_col, 2 + n, label))
+    for n_line, label in enumerate(line_labels):
+        s = series(get_column_letter(8 + 2 * n_line), get_column_letter(9 + 2 * n_line), 4, label)
         s.graphicalProperties.line.dashStyle = "dash"
         chart.series.append(s)
     elev_chart = ScatterChart()
-    s = Series(Reference(ws, min_col=6, min_row=3, max_row=2 + len(elev)),
-               Reference(ws, min_col=5, min_row=3, max_row=2 + len(elev)), title=_t("elevation", lang))
-    s.marker.symbol = "none"
-    elev_chart.series.append(s)
+    elev_chart.series.append(series("E", "F", 2 + counts[2], elev_label))
     elev_chart.y_axis.axId = 200
-    elev_chart.y_axis.title = _t("elevation", lang)
+    elev_chart.y_axis.title = elev_label
     elev_chart.y_axis.crosses = "max"
     elev_chart.x_axis.delete = True  # shares the speed chart's station axis
-    chart.x_axis.scaling.min = float(g.start_m)
-    chart.x_axis.scaling.max = float(g.end_m)
+    chart.x_axis.scaling.min = x_min
+    chart.x_axis.scaling.max = x_max
     chart += elev_chart
-    ws.add_chart(chart, "M3")
-    return _sheetxml.rows_xml(data, 3)
+    return chart
+
+
+class _SpeedCharts:
+    """The speed sheets' charts, one openpyxl chart rendered per shape and the rest filled in.
+
+    openpyxl takes about 4 ms to build and serialise a chart; a batch workbook has dozens that
+    differ only in their sheet, row counts, title and station range. The first of each shape
+    (which series there are, their labels) is built with recognisable stand-ins for those,
+    serialised once, and each sheet's chart is that XML with its own values put in; a stand-in
+    not found where expected means the chart is built by openpyxl as usual.
+    """
+
+    _SHEET, _TITLE = "ZQX SHEET", "ZQXTITLEZQX"
+    _ROWS = (900001, 900002, 900003)  # row numbers no sheet of ours reaches
+    _RANGE = (900004.25, 900005.25)
+
+    def __init__(self):
+        from openpyxl.chart import ScatterChart
+        from openpyxl.xml.functions import fromstring
+
+        class Rendered(ScatterChart):
+            """A chart whose XML is rendered already; openpyxl only places it."""
+
+            def __init__(self, xml: str):
+                super().__init__()
+                self.height, self.width = 12, 26
+                self._xml = xml
+
+            def _write(self):
+                return fromstring(self._xml.encode("utf-8"))
+
+        self._rendered = Rendered
+        self._templates: dict[tuple, str | None] = {}
+
+    def chart(self, sheet: str, title: str, labels: tuple, counts: tuple[int, int, int], x_min: float, x_max: float):
+        from openpyxl.compat import safe_string
+        from openpyxl.utils import quote_sheetname
+
+        key = (labels, tuple(n > 0 for n in counts))
+        if key not in self._templates:
+            self._templates[key] = self._template(labels, counts)
+        xml = self._templates[key]
+        if xml is None:
+            return _build_speed_chart(sheet, title, labels, counts, x_min, x_max)
+        for token, value in ((quote_sheetname(self._SHEET), _sheetxml.xml_text(quote_sheetname(sheet))), (self._TITLE, _sheetxml.xml_text(title)),
+                             *((f"${r}<", f"${2 + n}<") for r, n in zip(self._ROWS, counts)),
+                             *((f'val="{safe_string(t)}"', f'val="{safe_string(v)}"') for t, v in zip(self._RANGE, (x_min, x_max)))):
+            xml = xml.replace(token, value)
+        return self._rendered(xml)
+
+    def _template(self, labels: tuple, counts: tuple[int, int, int]) -> str | None:
+        from openpyxl.compat import safe_string
+        from openpyxl.utils import quote_sheetname
+        from openpyxl.xml.functions import tostring
+
+        rows = [r if n else 0 for r, n in zip(self._ROWS, counts)]
+        chart = _build_speed_chart(self._SHEET, self._TITLE, labels, tuple(r - 2 if r else 0 for r in rows),
+                                   *self._RANGE)
+        xml = tostring(chart._write()).decode("utf-8")
+        tokens = [quote_sheetname(self._SHEET), self._TITLE, *(f"${r}<" for r in rows if r),
+                  *(f'val="{safe_string(v)}"' for v in self._RANGE)]
+        if any(t not in xml for t in tokens) or xml.count(self._TITLE) != 1:
+            return None
+        return xml
 
 
 def _print_setup(ws, title_rows: str) -> None:
