@@ -238,18 +238,22 @@ def _hold_end(c: Coefficients, target_kmh: float, pc: Piece, d0: float, sign: fl
     return length
 
 
+def _hermite(v0: float, v1: float, k0: float, k1: float, h: float) -> tuple[float, float, float]:
+    """The cubic Hermite interpolant of a step (end speeds ``v0``, ``v1``, slopes ``k0``, ``k1``
+    per m, length ``h`` [m]) as p(t) = v0 + c1·t + c2·t² + c3·t³, t the fraction of the step:
+    returns (c1, c2, c3). 4th-order accurate, as the step is."""
+    return h * k0, 3.0 * (v1 - v0) - h * (2.0 * k0 + k1), 2.0 * (v0 - v1) + h * (k0 + k1)
+
+
 def _crossing(v0: float, v1: float, k0: float, k1: float, h: float, target_kmh: float) -> float:
-    """Where in a step [fraction] the speed rises through ``target_kmh``: the root of the cubic
-    Hermite interpolant of the step's end speeds and slopes (4th-order accurate).
+    """Where in a step [fraction] the speed rises through ``target_kmh``: the root of the step's
+    Hermite interpolant (:func:`_hermite`).
 
     Newton's method from the straight-line guess, kept inside the bracket [0, 1] (where the
     interpolant is below, then at or above the target) by bisecting when a Newton step would
     leave it; to 1e-12 of the step. Over one step the interpolant is nearly straight, so two or
     three iterations do."""
-    # p(t) = v0 + c1·t + c2·t² + c3·t³ (the Hermite basis multiplied out)
-    c1 = h * k0
-    c2 = 3.0 * (v1 - v0) - h * (2.0 * k0 + k1)
-    c3 = 2.0 * (v0 - v1) + h * (k0 + k1)
+    c1, c2, c3 = _hermite(v0, v1, k0, k1, h)
     lo, hi = 0.0, 1.0
     t = (target_kmh - v0) / (v1 - v0) if v1 > v0 else 0.5
     for _ in range(60):
@@ -267,6 +271,23 @@ def _crossing(v0: float, v1: float, k0: float, k1: float, h: float, target_kmh: 
         if done:
             break
     return t
+
+
+def _extremum(v0: float, v1: float, k0: float, k1: float, h: float) -> tuple[float, float]:
+    """The lowest (or highest) speed within a step whose end slopes ``k0``, ``k1`` differ in
+    sign: (fraction of the step, speed [km/h]), where the Hermite interpolant's slope is 0."""
+    c1, c2, c3 = _hermite(v0, v1, k0, k1, h)
+    # p'(t) = c1 + 2·c2·t + 3·c3·t², one root in (0, 1) since p'(0) and p'(1) differ in sign
+    a, b = 3.0 * c3, 2.0 * c2
+    if abs(a) < 1e-12 * (abs(b) + abs(c1)):
+        t = -c1 / b
+    else:
+        disc = math.sqrt(max(b * b - 4.0 * a * c1, 0.0))
+        q = -0.5 * (b + math.copysign(disc, b))
+        roots = [r for r in ((q / a, c1 / q) if q != 0.0 else (-b / (2.0 * a),)) if 0.0 <= r <= 1.0]
+        t = roots[0] if roots else (0.0 if abs(k0) < abs(k1) else 1.0)
+    t = min(max(t, 0.0), 1.0)
+    return t, v0 + t * (c1 + t * (c2 + t * c3))
 
 
 # Dormand-Prince 5(4) coefficients (Dormand & Prince 1980).
@@ -298,8 +319,9 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
 
     ``pieces`` is the grade line (``segments.build``); reverse travel runs from the last
     station to the first, where every grade changes sign. Integrated piece by piece so that
-    no step straddles a change of grade or curvature. The trace has a sample at every step and
-    at both ends of every stretch held at the operating speed (the speed is constant between).
+    no step straddles a change of grade or curvature. The trace has a sample at every step, where
+    the speed turns within a step (its lowest point in a dip), and at both ends of every stretch
+    held at the operating speed (the speed is constant between).
     """
     if direction not in ("forward", "reverse"):
         raise ValueError(direction)
@@ -367,6 +389,14 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
                     s += theta * h
                     V, k1 = target, None
                 else:
+                    if (k1 < 0.0) != (k7 < 0.0):
+                        # The speed turns within the step (the bottom of a dip on a crest curve,
+                        # say): a sample there, or the trace, the rules and the lowest speed
+                        # would see only the step's ends, up to tenths of a km/h off.
+                        theta, v_turn = _extremum(V, V5, k1, k7, h)
+                        if 1e-6 < theta < 1.0 - 1e-6:
+                            stations.append(x0 + sign * (s + theta * h))
+                            speeds.append(min(v_turn, target))
                     s += h
                     V, k1 = (V5, k7) if V5 < target else (target, None)
                 stations.append(x0 + sign * s)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from itertools import chain
+
 import numpy as np
 
 
@@ -30,9 +32,19 @@ def rounded(rows, decimals: int) -> list:
     scale = 10.0 ** decimals
     y = a * scale
     out = np.rint(y) / scale
-    with np.errstate(invalid="ignore"):
-        near_half = np.abs(y - np.floor(y) - 0.5) < 1e-6
+    near_half = np.abs(np.abs(np.modf(y)[0]) - 0.5) < 1e-6  # modf: no warning for inf, nan
     if near_half.any():
         for i in zip(*np.nonzero(near_half)):
             out[i] = round(float(a[i]), decimals)
     return out.tolist()
+
+
+def rounded_parts(parts: list[list[float]], decimals: int) -> list[list[float]]:
+    """Several lists of numbers :func:`rounded` in one go (numpy's cost is per call, not per
+    number), returned as the same lists."""
+    flat = rounded(list(chain.from_iterable(parts)), decimals)
+    out, at = [], 0
+    for part in parts:
+        out.append(flat[at:at + len(part)])
+        at += len(part)
+    return out

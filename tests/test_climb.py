@@ -245,6 +245,21 @@ def test_crossing_of_a_cubic():
     assert 50 * t == pytest.approx((0.2 - math.sqrt(0.04 - 0.028)) / 0.002, abs=50 * 1e-6)
 
 
+def test_extremum_of_a_step():
+    """_extremum finds the bottom of a dip within a step (a Hermite cubic reproduces a quadratic)."""
+    # V(s) = 30 − 0.2·s + 0.002·s² over a 100 m step: lowest at s = 0.2 / 0.004 = 50 m, V = 25
+    v = lambda x: 30 - 0.2 * x + 0.002 * x * x
+    dv = lambda x: -0.2 + 0.004 * x
+    t, vmin = climb._extremum(v(0), v(100), dv(0), dv(100), 100.0)
+    assert 100 * t == pytest.approx(50.0, abs=1e-9) and vmin == pytest.approx(25.0, abs=1e-12)
+    # a cubic one: V(s) = 40 − 0.3·s + 0.001·s² + 1e-5·s³, V'(s) = 0 at s = (−0.002 + √(4e-6 + 3.6e-5)) / 6e-5
+    v = lambda x: 40 - 0.3 * x + 0.001 * x * x + 1e-5 * x ** 3
+    dv = lambda x: -0.3 + 0.002 * x + 3e-5 * x * x
+    t, vmin = climb._extremum(v(0), v(150), dv(0), dv(150), 150.0)
+    s_min = (-0.002 + math.sqrt(4e-6 + 1.2e-5 * 3)) / 6e-5
+    assert 150 * t == pytest.approx(s_min, abs=1e-9) and vmin == pytest.approx(v(s_min), abs=1e-12)
+
+
 # --- the event-driven integrator against a plain one, on random profiles -------------------
 
 
@@ -296,3 +311,8 @@ def test_events_match_a_plain_integration_of_the_driver(prof, vehicle_speed, dir
         got.append(v)
         want.append(min(float(sol.sol(abs(x - x0))[0]), speed))
     assert np.max(np.abs(np.array(got) - np.array(want))) < 0.05
+    # The lowest speed too, wherever it falls (inside a long step, on a crest curve, say):
+    # the rules and the reports read it off the trace.
+    lowest = min(min(float(v) for v in sol.sol(np.linspace(0.0, hi - lo, int((hi - lo) / 0.5) + 2))[0])
+                 for lo, hi, _, sol in runs)
+    assert abs(tr.min_speed_kmh - min(lowest, speed)) < 0.05

@@ -84,17 +84,19 @@ def test_column_letters_match_openpyxl(n):
 
 def test_findings_with_and_without_direction_keep_their_order():
     from alignment_check.model import Finding
-    from alignment_check.writers.json import _findings
+    from alignment_check.report import ProfileReport
+    from alignment_check.writers.json import profile_dict
     fs = (Finding("LSL", "error", 0.0, 100.0, 700.0, 600.0, "m", "JTG 8.3.2", 'a "quoted" message'),
           Finding("IVL", "warning", 50.0, 120.0, 11.0, 10.0, "km/h", "paper", "m2", "reverse"),
           Finding("MLS", "error", 200.0, 300.0, 9.0, 8.0, "%", "JTG 8.3.1", "m3"))
-    got = json.loads(encode({"f": _findings(fs, lambda s: f"K0+{s:07.3f}")}))["f"]
+    got = json.loads(encode(profile_dict(ProfileReport("A", "FG", 40.0, "option", (), None, fs))))["findings"]
     assert got[0]["value"] == 700.0 and got[1]["limit"] == 10.0 and got[2]["end_m"] == 300.0
     assert [f["code"] for f in got] == ["LSL", "IVL", "MLS"]
     assert "direction" not in got[0] and got[1]["direction"] == "reverse" and "direction" not in got[2]
     assert list(got[1]) == ["code", "severity", "start_m", "end_m", "value", "limit", "unit", "clause", "message",
                             "direction", "start_display", "end_display"]
     assert got[0]["message"] == 'a "quoted" message' and got[1]["start_display"] == "K0+050.000"
+    assert got[2]["end_display"] == "K0+300.000"
 
 
 @pytest.mark.parametrize("labels,counts", [

@@ -1,9 +1,9 @@
 """JSON output: the interface's schema_version 1 report, rendered from the report records.
 
-A batch prints about a million numbers (segments, curves, findings, speed samples): each array
-of them is rounded in one numpy operation (:func:`numbers.rounded`) and printed by orjson, instead
-of one ``round`` per number (stations, lengths and speeds to 3 decimals, grades and finding values
-to 4).
+A batch prints about a million numbers (segments, curves, findings, speed samples): those of a
+profile are rounded in two numpy passes (:func:`numbers.rounded_parts`) and printed by orjson,
+instead of one ``round`` per number (stations, lengths and speeds to 3 decimals, grades and
+finding values to 4).
 """
 
 from __future__ import annotations
@@ -11,8 +11,8 @@ from __future__ import annotations
 import orjson
 
 from .. import __version__
-from ..model import Finding, GradeSegment, Issue, SpeedTrace, VerticalCurve
-from ..numbers import rounded
+from ..model import Finding, Issue, SpeedTrace
+from ..numbers import rounded_parts
 from ..report import FileReport, ProfileReport, Report
 
 
@@ -28,35 +28,23 @@ def issue_dict(i: Issue) -> dict:
     return {"code": i.code, "severity": i.severity, "message": i.message, "location": i.location}
 
 
-def trace_dict(t: SpeedTrace, vehicle: dict | None) -> dict:
+def trace_dict(t: SpeedTrace, vehicle: dict | None, station_m: list[float], speed_kmh: list[float]) -> dict:
+    """A simulation, its samples rounded already (:func:`profile_dict`)."""
     return {"vehicle": vehicle, "direction": t.direction, "entry_speed_kmh": t.entry_speed_kmh,
             "min_speed_kmh": round(t.min_speed_kmh, 3), "max_drop_kmh": round(t.max_drop_kmh, 3),
             "stalled_at_m": None if t.stalled_at_m is None else round(t.stalled_at_m, 3),
-            "station_m": rounded(t.station_m, 3), "speed_kmh": rounded(t.speed_kmh, 3)}
+            "station_m": station_m, "speed_kmh": speed_kmh}
 
 
-def _segments(segments: tuple[GradeSegment, ...], k) -> list[dict]:
-    if not segments:
-        return []
-    m = rounded([(s.start_m, s.end_m, s.length_m, s.start_elevation_m, s.end_elevation_m) for s in segments], 3)
-    g = rounded([100 * s.grade for s in segments], 4)
-    return [{"start_m": r[0], "end_m": r[1], "start_display": k(s.start_m), "end_display": k(s.end_m),
-             "grade_percent": gp, "length_m": r[2], "start_elevation_m": r[3], "end_elevation_m": r[4]}
-            for s, r, gp in zip(segments, m, g)]
+def _rows(values: list, width: int):
+    """``values`` in rows of ``width`` (as they were put in)."""
+    return zip(*[iter(values)] * width)
 
 
-def _curves(curves: tuple[VerticalCurve, ...]) -> list[dict]:
-    if not curves:
-        return []
-    m = rounded([(c.pvi_m, c.start_m, c.end_m, c.length_m, c.radius_m) for c in curves], 3)
-    return [{"pvi_m": r[0], "start_m": r[1], "end_m": r[2], "length_m": r[3], "radius_m": r[4], "kind": c.kind,
-             "type": c.curve_type} for c, r in zip(curves, m)]
-
-
-def finding_dict(f: Finding, stations: list[float], values: list[float], k) -> dict:
-    """A finding with its stations and value/limit rounded already (:func:`_findings`)."""
-    d = {"code": f.code, "severity": f.severity, "start_m": stations[0], "end_m": stations[1],
-         "value": values[0], "limit": values[1], "unit": f.unit, "clause": f.clause, "message": f.message}
+def finding_dict(f: Finding, start_m: float, end_m: float, value: float, limit: float, k) -> dict:
+    """A finding, its numbers rounded already (:func:`profile_dict`)."""
+    d = {"code": f.code, "severity": f.severity, "start_m": start_m, "end_m": end_m,
+         "value": value, "limit": limit, "unit": f.unit, "clause": f.clause, "message": f.message}
     if f.direction:
         d["direction"] = f.direction
     d["start_display"] = k(f.start_m)
@@ -64,17 +52,10 @@ def finding_dict(f: Finding, stations: list[float], values: list[float], k) -> d
     return d
 
 
-def _findings(findings: tuple[Finding, ...], k) -> list[dict]:
-    if not findings:
-        return []
-    stations = rounded([(f.start_m, f.end_m) for f in findings], 3)
-    values = rounded([(f.value, f.limit) for f in findings], 4)
-    return [finding_dict(f, s, v, k) for f, s, v in zip(findings, stations, values)]
-
-
 def profile_dict(p: ProfileReport) -> dict:
     g = p.geometry
     segments = g.segments if g else ()
+    curves = g.curves if g else ()
     shown: dict[float, str] = {}  # a segment's end is the next one's start: format each once
 
     def k(station_m: float) -> str:
@@ -83,16 +64,29 @@ def profile_dict(p: ProfileReport) -> dict:
             text = shown[station_m] = p.display(station_m)
         return text
 
+    # Every number of the profile rounded in two passes: to 3 decimals (stations, lengths,
+    # elevations, radii, speeds) and to 4 (grades, finding values).
+    seg3, curve3, find3, *samples = rounded_parts(
+        [[v for s in segments for v in (s.start_m, s.end_m, s.length_m, s.start_elevation_m, s.end_elevation_m)],
+         [v for c in curves for v in (c.pvi_m, c.start_m, c.end_m, c.length_m, c.radius_m)],
+         [v for f in p.findings for v in (f.start_m, f.end_m)],
+         *(part for t in p.traces for part in (t.station_m, t.speed_kmh))], 3)
+    grades, find4 = rounded_parts([[100 * s.grade for s in segments],
+                                   [v for f in p.findings for v in (f.value, f.limit)]], 4)
     return {
         "alignment": p.alignment, "profile": p.profile, "design_speed_kmh": p.design_speed_kmh,
         "speed_source": p.speed_source, "status": p.status, "error": p.error,
         "issues": [issue_dict(i) for i in p.issues],
-        "segments": _segments(segments, k),
-        "curves": _curves(g.curves if g else ()),
-        "findings": _findings(p.findings, k),
+        "segments": [{"start_m": a, "end_m": b, "start_display": k(s.start_m), "end_display": k(s.end_m),
+                      "grade_percent": gp, "length_m": length, "start_elevation_m": za, "end_elevation_m": zb}
+                     for s, (a, b, length, za, zb), gp in zip(segments, _rows(seg3, 5), grades)],
+        "curves": [{"pvi_m": pvi, "start_m": a, "end_m": b, "length_m": length, "radius_m": radius, "kind": c.kind,
+                    "type": c.curve_type} for c, (pvi, a, b, length, radius) in zip(curves, _rows(curve3, 5))],
+        "findings": [finding_dict(f, a, b, value, limit, k)
+                     for f, (a, b), (value, limit) in zip(p.findings, _rows(find3, 2), _rows(find4, 2))],
         "max_passing_speed_kmh": p.max_passing_speed_kmh,
         "longest_steep_m": None if p.longest_steep_m is None else round(p.longest_steep_m, 3),
-        "simulations": [trace_dict(t, p.vehicle) for t in p.traces],
+        "simulations": [trace_dict(t, p.vehicle, *pair) for t, pair in zip(p.traces, _rows(samples, 2))],
     }
 
 
