@@ -11,7 +11,7 @@ Departures from the paper, and why:
 * Eq. (3) prints 9.8006 where eqs. (1) and (4) print 9.8066: 9.8066 (standard gravity) is used
   throughout; the vehicle file states it.
 * Eq. (7) is explicit Euler in time; here the motion is integrated in distance with an
-  embedded Dormand-Prince 5(4) scheme whose error is controlled (``atol_kmh``), so a grade
+  embedded Bogacki-Shampine 3(2) scheme whose error is controlled (``atol_kmh``), so a grade
   change or a vertical curve is met exactly where it is. The driver's switches (holding the
   operating speed, reaching it again) are located as events rather than stepped over, so the
   steps see a smooth right-hand side. Convergence is tested.
@@ -290,25 +290,23 @@ def _extremum(v0: float, v1: float, k0: float, k1: float, h: float) -> tuple[flo
     return t, v0 + t * (c1 + t * (c2 + t * c3))
 
 
-# Dormand-Prince 5(4) coefficients (Dormand & Prince 1980).
-_C = (0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0)
-_A = ((), (1 / 5,), (3 / 40, 9 / 40), (44 / 45, -56 / 15, 32 / 9),
-      (19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729),
-      (9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656),
-      (35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84))
-_B5 = (35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0.0)
-_B4 = (5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40)
-_E = tuple(b5 - b4 for b5, b4 in zip(_B5, _B4))  # error estimate weights
-(a21,), (a31, a32), (a41, a42, a43), (a51, a52, a53, a54), (a61, a62, a63, a64, a65) = _A[1:6]
-b1, _, b3, b4, b5, b6, _ = _B5
-e1, _, e3, e4, e5, e6, e7 = _E
+# Bogacki-Shampine 3(2) (Bogacki & Shampine 1989): stages at 0, 1/2, 3/4 and 1 of the step,
+# the 3rd-order solution, and the weights of its difference from the embedded 2nd-order one.
+# The last stage is the next step's first (FSAL). Third order is enough: steps are capped at
+# ``max_step_m`` for the trace's sake, and at that length a 5th-order step was far more
+# accurate than asked, at twice the evaluations.
+_B3 = (2 / 9, 1 / 3, 4 / 9)
+_E3 = (2 / 9 - 7 / 24, 1 / 3 - 1 / 4, 4 / 9 - 1 / 3, -1 / 8)
+b1, b2, b3 = _B3
+e1, e2, e3, e4 = _E3
 
 
 @dataclass(frozen=True)
 class Settings:
-    """Integrator settings: absolute speed tolerance per step [km/h], largest step [m]."""
+    """Integrator settings: absolute speed tolerance per step [km/h], largest step [m] (the
+    trace's resolution), the speed [km/h] taken as a stall."""
 
-    atol_kmh: float = 1e-4
+    atol_kmh: float = 1e-3
     max_step_m: float = 50.0
     stall_kmh: float = 1.0
 
@@ -368,43 +366,40 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
             h_asked = h
             h = min(h, length - s)
             cut = h < h_asked
-            # One Dormand-Prince 5(4) step, stages written out (the hot loop of a batch).
-            k2 = rhs(s + _C[1] * h, V + h * (a21 * k1))
-            k3 = rhs(s + _C[2] * h, V + h * (a31 * k1 + a32 * k2))
-            k4 = rhs(s + _C[3] * h, V + h * (a41 * k1 + a42 * k2 + a43 * k3))
-            k5 = rhs(s + _C[4] * h, V + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4))
-            k6 = rhs(s + h, V + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5))
-            V5 = V + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6)
-            k7 = rhs(s + h, V5)
-            err = abs(h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7))
+            # One Bogacki-Shampine 3(2) step, stages written out (the hot loop of a batch).
+            k2 = rhs(s + 0.5 * h, V + 0.5 * h * k1)
+            k3 = rhs(s + 0.75 * h, V + 0.75 * h * k2)
+            V_next = V + h * (b1 * k1 + b2 * k2 + b3 * k3)
+            k4 = rhs(s + h, V_next)
+            err = abs(h * (e1 * k1 + e2 * k2 + e3 * k3 + e4 * k4))
             if err <= atol or h < 1e-6:
-                if V5 >= target and V < target - 1e-9:
+                if V_next >= target and V < target - 1e-9:
                     # Back up to the operating speed within the step (the full-power solution
                     # would go on above it): the step is redone to end about where it is
                     # reached, then the interpolant places the point within that short step.
-                    theta = _crossing(V, V5, k1, k7, h, target)
+                    theta = _crossing(V, V_next, k1, k4, h, target)
                     if theta < 0.999 and theta * h > 1e-3:
                         h *= theta * (1.0 + 1e-6)
                         continue
                     s += theta * h
                     V, k1 = target, None
                 else:
-                    if (k1 < 0.0) != (k7 < 0.0):
+                    if (k1 < 0.0) != (k4 < 0.0):
                         # The speed turns within the step (the bottom of a dip on a crest curve,
                         # say): a sample there, or the trace, the rules and the lowest speed
                         # would see only the step's ends, up to tenths of a km/h off.
-                        theta, v_turn = _extremum(V, V5, k1, k7, h)
+                        theta, v_turn = _extremum(V, V_next, k1, k4, h)
                         if 1e-6 < theta < 1.0 - 1e-6:
                             stations.append(x0 + sign * (s + theta * h))
                             speeds.append(min(v_turn, target))
                     s += h
-                    V, k1 = (V5, k7) if V5 < target else (target, None)
+                    V, k1 = (V_next, k4) if V_next < target else (target, None)
                 stations.append(x0 + sign * s)
                 speeds.append(V)
                 if V < settings.stall_kmh:
                     return SpeedTrace(v.name, direction, target, tuple(stations), tuple(speeds),
                                       stalled_at_m=stations[-1])
-            fac = 0.9 * (atol / err) ** 0.2 if err > 0 else 5.0
+            fac = 0.9 * (atol / err) ** (1.0 / 3.0) if err > 0 else 5.0
             grown = h * (5.0 if fac > 5.0 else (0.2 if fac < 0.2 else fac))
             h = max(grown, h_asked) if cut and err <= atol else grown
     return SpeedTrace(v.name, direction, float(speed_kmh), tuple(stations), tuple(speeds))
