@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import re
+from functools import lru_cache
 
 from .model import StationEquation
 
@@ -51,8 +52,12 @@ def display_station_m(station_m: float, equations: tuple[StationEquation, ...] =
     return shown
 
 
+@lru_cache(maxsize=4096)
 def shown_k(station_m: float, equations: tuple[StationEquation, ...] = ()) -> str:
-    """An internal station as the drawings show it: station equations applied, K notation."""
+    """An internal station as the drawings show it: station equations applied, K notation.
+
+    Cached: the rules' messages, the JSON and the workbook rows show the same stations of a
+    profile (segment ends, curve ends, findings) over and over."""
     return format_k(display_station_m(station_m, equations) if equations else station_m)
 
 

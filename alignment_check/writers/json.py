@@ -56,14 +56,7 @@ def profile_dict(p: ProfileReport) -> dict:
     g = p.geometry
     segments = g.segments if g else ()
     curves = g.curves if g else ()
-    shown: dict[float, str] = {}  # a segment's end is the next one's start: format each once
-
-    def k(station_m: float) -> str:
-        text = shown.get(station_m)
-        if text is None:
-            text = shown[station_m] = p.display(station_m)
-        return text
-
+    k = p.display
     # Every number of the profile rounded in two passes: to 3 decimals (stations, lengths,
     # elevations, radii, speeds) and to 4 (grades, finding values).
     seg3, curve3, find3, *samples = rounded_parts(
