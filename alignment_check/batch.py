@@ -76,10 +76,10 @@ def read_manifest(path: str) -> list[ManifestRow]:
 
 
 _CONFIGS: dict = {}  # in a worker: configuration key -> (ruleset, options), sent once
-_RENDER: list = [False, False, 0]  # in a worker: encode JSON, render workbook rows, files kept whole
+_RENDER: list = [False, False, 0, "en"]  # in a worker: encode JSON, render workbook rows, files kept whole, lang
 
 
-def _init_worker(configs: dict, render: tuple[bool, bool, int]) -> None:
+def _init_worker(configs: dict, render: tuple[bool, bool, int, str]) -> None:
     _CONFIGS.update(configs)
     _RENDER[:] = render
 
@@ -88,13 +88,14 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
     """Check a chunk of files in a worker; each file's config is looked up, not re-sent.
 
     The worker also renders what the parent will write, in parallel instead of all at the end:
-    each file's JSON entry, its workbook rows (Findings, Issues). Only the first ``keep_whole``
+    each file's JSON entry, its workbook rows (Findings, Issues; the speed sheets of the files
+    kept whole). Only the first ``keep_whole``
     files come back with their geometry and speed traces (the workbook's detail sheets need
     them; the JSON has them already): the rest are light, which is most of the pickling saved.
     """
     from .writers.json import file_entry
 
-    encode_json, render_sheets, keep_whole = _RENDER
+    encode_json, render_sheets, keep_whole, lang = _RENDER
     if render_sheets:  # the workbook writer only where a workbook is written
         from .writers.excel import file_rows
     out = []
@@ -102,7 +103,7 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
         rs, opts = _CONFIGS[key]
         fr = check_file(path, rs, opts)
         text = file_entry(fr) if encode_json else None
-        rows = file_rows(fr) if render_sheets else None
+        rows = file_rows(fr, (rs, lang) if i < keep_whole else None) if render_sheets else None
         if i >= keep_whole:
             fr = replace(fr, profiles=tuple(p.light() for p in fr.profiles))
         out.append((i, fr, text, rows))
@@ -111,9 +112,10 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
               manifest: list[ManifestRow] | None = None, progress=None, encode_json: bool = False,
-              render_sheets: bool = False, detail_sheets: int = 0, meanwhile=None) -> Report:
+              render_sheets: bool = False, detail_sheets: int = 0, meanwhile=None, lang: str = "en") -> Report:
     """Check every file. Parallel workers also encode the files' JSON entries (``encode_json``)
-    and render their workbook rows (``render_sheets``). The geometry and speed traces come back
+    and render their workbook rows (``render_sheets``; the detail files' speed sheets too, in
+    ``lang``). The geometry and speed traces come back
     only for the profiles the workbook details (``detail_sheets``; none for JSON or text).
     ``meanwhile``: called in the parent once the workers are running (it is idle until their
     results come), e.g. to load the workbook writer."""
@@ -175,7 +177,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
             k += size
         done = 0
         with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker,
-                                 initargs=(configs, (encode_json, render_sheets, detail_sheets))) as pool:
+                                 initargs=(configs, (encode_json, render_sheets, detail_sheets, lang))) as pool:
             futures = {pool.submit(_run_chunk, c): c for c in chunks}
             try:
                 if meanwhile:  # after the submits: the workers are forked and busy

@@ -178,7 +178,7 @@ def cmd_check(argv: list[str]) -> int:
     report = run_batch(files, rs, opts, jobs=args.jobs, skipped=skipped, manifest=manifest_rows,
                        progress=None if args.quiet else _progress,
                        encode_json=args.format == "json", render_sheets=bool(args.out),
-                       detail_sheets=args.detail_sheets if args.out else 0, meanwhile=meanwhile)
+                       detail_sheets=args.detail_sheets if args.out else 0, meanwhile=meanwhile, lang=args.lang)
     return _emit(report, args)
 
 

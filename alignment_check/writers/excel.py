@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import io
 import zipfile
+from typing import NamedTuple
 
 from ..report import Report
 from . import _sheetxml, atomic_write
@@ -68,9 +69,11 @@ F_WIDTHS = {"file": 30, "alignment": 16, "profile": 12, "start_k": 14, "end_k": 
 I_WIDTHS = {"file": 30, "alignment": 16, "code": 24, "severity": 9, "location": 20, "message": 90}
 
 
-def file_rows(fr) -> dict[str, list[str]]:
+def file_rows(fr, speed: tuple | None = None) -> dict[str, list]:
     """One file's rows of the Findings and Issues sheets, rendered (``_sheetxml.row_bodies``)
-    before their place in the workbook is known: a batch worker calls this for its files."""
+    before their place in the workbook is known: a batch worker calls this for its files.
+    ``speed``: (ruleset, lang) to render the speed sheets of its simulated profiles too
+    (:func:`speed_data`; for the files whose details the workbook shows)."""
     findings = [[fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), round(f.start_m, 3),
                  round(f.end_m, 3), f.code, f.severity, f.direction or "", round(f.value, 3), round(f.limit, 3),
                  f.unit, f.clause, f.message] for pr in fr.profiles for f in pr.findings]
@@ -79,7 +82,10 @@ def file_rows(fr) -> dict[str, list[str]]:
         issues += [[fr.path, pr.alignment, i.code, i.severity, i.location, i.message] for i in pr.issues]
         if pr.error:
             issues.append([fr.path, pr.alignment, "PROFILE-FAILED", "error", "", pr.error])
-    return {"findings": _sheetxml.row_bodies(findings), "issues": _sheetxml.row_bodies(issues)}
+    out = {"findings": _sheetxml.row_bodies(findings), "issues": _sheetxml.row_bodies(issues)}
+    if speed is not None:
+        out["speed"] = [speed_data(fr, pr, *speed) if pr.traces and pr.geometry else None for pr in fr.profiles]
+    return out
 
 
 def preload() -> None:
@@ -251,9 +257,13 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     sheet(_t("ruleset", lang, SHEETS), r_keys, r_rows, widths={"source": 80, "value": 40, "clause": 30})
 
     charts = _SpeedCharts()
+    # Speed sheets the batch workers rendered (for the files they kept whole), by profile index.
+    speed_of = {i: d for i, d in enumerate(d for fr, rows in zip(report.files, per_file)
+                                           for d in rows.get("speed") or [None] * len(fr.profiles)) if d}
     for i, name in detail_names.items():
         fr, pr = profs[i]
-        bulk[name] = _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, charts, get_column_letter)
+        d = speed_of.get(i) or speed_data(fr, pr, rs, lang)
+        bulk[name] = _speed_sheet(wb, name, d, cell, bold, charts, get_column_letter)
 
     # openpyxl's save_workbook without its compression: the parts are read back at once by
     # the splice, which compresses the finished file (once, not twice).
@@ -264,15 +274,23 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     atomic_write(path, lambda tmp: _sheetxml.splice(buffer.getvalue(), bulk, tmp, hyperlinks))
 
 
-def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, charts, get_column_letter):
-    """A speed sheet: both directions' speeds, the elevation and the IVL/MVL lines, and a chart.
+class SpeedData(NamedTuple):
+    """What a speed sheet shows, rendered (a batch worker makes these for the detail files)."""
 
-    Returns the data rows (from row 3) as SpreadsheetML for ``_sheetxml.splice``."""
-    ws = wb.create_sheet(name)
-    for col in range(1, 12):
-        ws.column_dimensions[get_column_letter(col)].width = 13
-    ws.freeze_panes = "A3"
-    _print_setup(ws, "2:2")
+    heading: str                      # the sheet's first row
+    header: list[str]                 # its second: the columns
+    rows_xml: str                     # the data rows from row 3 (``_sheetxml.rows_xml``)
+    labels: tuple                     # the chart's series labels (``_build_speed_chart``)
+    counts: tuple[int, int, int]      # rows of the forward, reverse and elevation columns
+    chart_title: str
+    x_range_m: tuple[float, float]    # the station axis
+
+
+def speed_data(fr, pr, rs, lang: str) -> SpeedData:
+    """Both directions' speeds (decimated for the chart), the elevation and the IVL/MVL lines of
+    a simulated profile, as the speed sheet shows them."""
+    from ..rules.speed import THRESHOLDS_KMH
+
     g = pr.geometry
     fwd = next((t for t in pr.traces if t.direction == "forward"), None)
     rev = next((t for t in pr.traces if t.direction == "reverse"), None)
@@ -286,23 +304,33 @@ def _speed_sheet(wb, name, fr, pr, rs, lang, cell, bold, charts, get_column_lett
         [(g.pieces[-1].end_m, g.pieces[-1].elevation_at(g.pieces[-1].end_m))]
     columns += [[round(x, 2) for x, _ in elev], [round(z, 3) for _, z in elev], []]
     header += [_t("station", lang), _t("elevation", lang), ""]
-    from ..rules.speed import THRESHOLDS_KMH
-
     lines = [(code, below(pr.design_speed_kmh, rs.rules[code].params))
              for code, below in THRESHOLDS_KMH.items() if code in rs.rules]
     for label, val in lines:
         columns += [[round(g.start_m, 2), round(g.end_m, 2)], [round(val, 3)] * 2]
         header += [f"{label} station m", f"{label} km/h"]
-    ws.append([cell(ws, f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", font=bold)])
-    ws.append([cell(ws, h, font=bold) if h else None for h in header])
     data = [[c[r] if r < len(c) else None for c in columns] for r in range(max(len(c) for c in columns))]
-
     labels = (_t("fwd", lang) if fwd else None, _t("rev", lang) if rev else None, _t("elevation", lang),
               _t("station", lang), tuple(label for label, _ in lines))
-    counts = (len(columns[0]), len(columns[2]), len(elev))
-    title = f"{pr.alignment}: {'速度与高程' if lang == 'zh' else 'speed and elevation'}"
-    ws.add_chart(charts.chart(name, title, labels, counts, float(g.start_m), float(g.end_m)), "M3")
-    return _sheetxml.rows_xml(data, 3)
+    return SpeedData(f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", header,
+                     _sheetxml.rows_xml(data, 3), labels, (len(columns[0]), len(columns[2]), len(elev)),
+                     f"{pr.alignment}: {'速度与高程' if lang == 'zh' else 'speed and elevation'}",
+                     (float(g.start_m), float(g.end_m)))
+
+
+def _speed_sheet(wb, name: str, d: SpeedData, cell, bold, charts, get_column_letter) -> str:
+    """A speed sheet: both directions' speeds, the elevation and the IVL/MVL lines, and a chart.
+
+    Returns the data rows (from row 3) as SpreadsheetML for ``_sheetxml.splice``."""
+    ws = wb.create_sheet(name)
+    for col in range(1, 12):
+        ws.column_dimensions[get_column_letter(col)].width = 13
+    ws.freeze_panes = "A3"
+    _print_setup(ws, "2:2")
+    ws.append([cell(ws, d.heading, font=bold)])
+    ws.append([cell(ws, h, font=bold) if h else None for h in d.header])
+    ws.add_chart(charts.chart(name, d.chart_title, d.labels, d.counts, *d.x_range_m), "M3")
+    return d.rows_xml
 
 
 def _build_speed_chart(sheet: str, title: str, labels: tuple, counts: tuple[int, int, int], x_min: float,
