@@ -155,11 +155,16 @@ def _pieces(pvis, segs, sides) -> tuple[Piece, ...]:
             else:  # a one-sided curve (only after clipping): one arc taking the whole change
                 k1 = dg / l1 if l1 > 0 else 0.0
                 k2 = dg / l2 if l2 > 0 else 0.0
-            if l1 > 0:
-                pieces.append(Piece(x, p.station_m, p.elevation_m - g1 * l1, g1, k1))
-            gm = g1 + k1 * l1
-            if l2 > 0:
-                pieces.append(Piece(p.station_m, p.station_m + l2, p.elevation_m + 0.5 * k1 * l1 * l1, gm, k2))
+            if l1 > 0 and l2 > 0 and k1 == k2:
+                # A symmetric parabola is one arc through the PVI (the same curvature on both
+                # sides): one piece, and the integrator's steps need not stop at the PVI.
+                pieces.append(Piece(x, p.station_m + l2, p.elevation_m - g1 * l1, g1, k1))
+            else:
+                if l1 > 0:
+                    pieces.append(Piece(x, p.station_m, p.elevation_m - g1 * l1, g1, k1))
+                gm = g1 + k1 * l1
+                if l2 > 0:
+                    pieces.append(Piece(p.station_m, p.station_m + l2, p.elevation_m + 0.5 * k1 * l1 * l1, gm, k2))
             x = p.station_m + l2
             z = p.elevation_m + g2 * l2
     if pvis[-1].station_m > x:

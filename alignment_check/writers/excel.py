@@ -300,7 +300,9 @@ def speed_data(fr, pr, rs, lang: str) -> SpeedData:
         pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS) if t else []
         columns += [[round(x, 2) for x, _ in pts], [round(v, 3) for _, v in pts]]
         header += [_t(k1, lang), _t(k2, lang)]
-    elev = [(pc.start_m, pc.elevation_at(pc.start_m)) for pc in g.pieces] + \
+    # The grade line at each piece's start, and at the middle of a curve (the chart draws lines).
+    elev = [(x, pc.elevation_at(x)) for pc in g.pieces
+            for x in ((pc.start_m, 0.5 * (pc.start_m + pc.end_m)) if pc.k_per_m else (pc.start_m,))] + \
         [(g.pieces[-1].end_m, g.pieces[-1].elevation_at(g.pieces[-1].end_m))]
     columns += [[round(x, 2) for x, _ in elev], [round(z, 3) for _, z in elev], []]
     header += [_t("station", lang), _t("elevation", lang), ""]
