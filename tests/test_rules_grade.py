@@ -1,6 +1,8 @@
 """MLS, LSL and MIN-LEN on tiny profiles; limits from the rulesets, expected values by hand."""
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from alignment_check import ruleset, segments
 from alignment_check.model import PVI, Profile
@@ -36,6 +38,31 @@ def test_lsl_next_steeper_and_linear():
     assert grade_limit(rows, 3.5, "next-steeper", 0.001)[0] is None  # below the 4 % row
     assert grade_limit(rows, 7.0000001, "next-steeper", 0.001)[0] == 500
     assert grade_limit(rows, 8.5, "next-steeper", 0.001)[0] == 300  # past the last row
+
+
+def _limit_by_scan(rows, g, policy, res):
+    """grade_limit as the table is read by eye: row by row, steepest last."""
+    pairs = sorted((float(k), float(v)) for k, v in rows.items())
+    g = abs(g)
+    if g < pairs[0][0] - res:
+        return None
+    for gr, v in pairs:
+        if abs(g - gr) <= res:
+            return v
+    if g > pairs[-1][0]:
+        return pairs[-1][1]
+    for (g0, v0), (g1, v1) in zip(pairs, pairs[1:]):
+        if g0 < g < g1:
+            return v0 + (v1 - v0) * (g - g0) / (g1 - g0) if policy == "linear" else v1
+
+
+@given(st.floats(-12, 12), st.sampled_from(["next-steeper", "linear"]), st.sampled_from(["20", "40", "60", "80"]))
+def test_grade_limit_reads_the_table_as_a_scan_does(g, policy, speed):
+    rows = JTG.rules["LSL"].params["max_length_m"][speed]
+    assert grade_limit(rows, g, policy, 0.001)[0] == _limit_by_scan(rows, g, policy, 0.001)
+    for row in rows:  # at a row, within the resolution either side
+        for x in (float(row) - 0.001, float(row), float(row) + 0.00099):
+            assert grade_limit(rows, x, policy, 0.001)[0] == _limit_by_scan(rows, x, policy, 0.001)
 
 
 def test_lsl_jtg_40():

@@ -33,10 +33,10 @@ def check_vc_radius(ctx: Context, p: dict) -> list[Finding]:
     Pass: a 2000 m crest at 60 km/h (general 2000 m). Fail: a 1300 m crest at 60 km/h (limit 1400 m).
     """
     out = []
+    bounds = {side: (float(speed_value(p[f"{side}_general_m"], ctx.speed_kmh)),
+                     float(speed_value(p[f"{side}_limit_m"], ctx.speed_kmh))) for side in ("crest", "sag")}
     for c in ctx.geometry.curves:
-        side = "crest" if c.kind == "crest" else "sag"
-        f = _tiered("VC-R", ctx, p, c.radius_m, float(speed_value(p[f"{side}_general_m"], ctx.speed_kmh)),
-                    float(speed_value(p[f"{side}_limit_m"], ctx.speed_kmh)), c, "radius", "m")
+        f = _tiered("VC-R", ctx, p, c.radius_m, *bounds["crest" if c.kind == "crest" else "sag"], c, "radius", "m")
         if f:
             out.append(f)
     return out
