@@ -105,7 +105,8 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
         text = file_entry(fr) if encode_json else None
         rows = file_rows(fr, (rs, lang) if i < keep_whole else None) if render_sheets else None
         if i >= keep_whole:
-            fr = replace(fr, profiles=tuple(p.light() for p in fr.profiles))
+            # The findings only where the parent still renders them (text output).
+            fr = replace(fr, profiles=tuple(p.light(findings=not encode_json) for p in fr.profiles))
         out.append((i, fr, text, rows))
     return out
 

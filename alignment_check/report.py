@@ -27,16 +27,22 @@ class ProfileReport:
     segment_count: int | None = None
     steepest_percent: float | None = None  # steepest segment, either way [%]
     min_speed_kmh: float | None = None     # lowest simulated speed, either direction; None: not simulated
+    #: (errors, warnings) of a light report that left its findings behind (see :meth:`light`)
+    counts: tuple[int, int] | None = None
 
     def display(self, station_m: float) -> str:
         return shown_k(station_m, self.station_equations)
 
     @property
     def errors(self) -> int:
+        if self.counts is not None:
+            return self.counts[0]
         return sum(f.severity == "error" for f in self.findings)
 
     @property
     def warnings(self) -> int:
+        if self.counts is not None:
+            return self.counts[1]
         return sum(f.severity == "warning" for f in self.findings)
 
     @property
@@ -45,9 +51,13 @@ class ProfileReport:
             return "failed"
         return "error" if self.errors else ("warning" if self.warnings else "pass")
 
-    def light(self) -> "ProfileReport":
-        """The report without its geometry and speed traces (everything else kept)."""
-        return replace(self, geometry=None, traces=())
+    def light(self, findings: bool = True) -> "ProfileReport":
+        """The report without its geometry and speed traces; ``findings=False``: without its
+        findings too, their counts kept (a batch worker's report when its findings are in the
+        JSON and the workbook rows it rendered already)."""
+        if findings:
+            return replace(self, geometry=None, traces=())
+        return replace(self, geometry=None, traces=(), findings=(), counts=(self.errors, self.warnings))
 
 
 @dataclass(frozen=True)

@@ -22,8 +22,11 @@ def submissions(tmp_path):
 
 def test_folder_batch_parallel_stable_order(run_json, submissions):
     code1, rep1, err = run_json(submissions, "--jobs", "2")
-    code2, rep2, _ = run_json(submissions, "--jobs", "1")
+    code2, rep2, err2 = run_json(submissions, "--jobs", "1")
     assert code1 == code2 == 2
+    # the summary line: the same counts from the workers' light reports (findings left behind)
+    assert err.strip().splitlines()[-1] == err2.strip().splitlines()[-1]
+    assert rep1["summary"]["errors"] + rep1["summary"]["warnings"] > 0
     assert [f["path"] for f in rep1["files"]] == [f["path"] for f in rep2["files"]]
     assert [f["path"].rsplit("/", 1)[-1] for f in rep1["files"]] == ["b.csv", "a.xml", "broken.xml", "c.ZDM"]
     assert rep1 == rep2  # the workers' spliced JSON is the very report a single process writes
