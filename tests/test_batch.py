@@ -71,6 +71,38 @@ def test_batch_workbook_links_and_detail_limit(run, submissions, tmp_path):
     assert s.page_setup.orientation == "landscape" and s.print_title_rows == "$1:$1"
 
 
+def test_speed_sheets_made_like_the_first_read_back_whole(run, submissions, tmp_path):
+    """The speed sheets after the first are the first one's parts with their own rows and chart
+    (_sheetxml.LikeSheet): each reads back with its heading, panes, print titles, chart and
+    links, and its chart refers to its own rows."""
+    import zipfile
+
+    from openpyxl import load_workbook
+
+    out = tmp_path / "review.xlsx"
+    run(submissions, "--out", out, "--lang", "zh", "-q")
+    wb = load_workbook(out)
+    speed = [n for n in wb.sheetnames if n.startswith("Speed")]
+    assert speed == ["Speed 1", "Speed 2", "Speed 3"] and wb.sheetnames[-3:] == speed
+    links = [wb["汇总"].cell(row=r, column=15).hyperlink for r in range(2, 5)]
+    assert [lk.location for lk in links] == [f"'{n}'!A1" for n in speed]
+    paths = [wb["汇总"].cell(row=r, column=1).value for r in range(2, 5)]
+    for name, path in zip(speed, paths):
+        ws = wb[name]
+        assert ws["A1"].value.startswith(path) and ws["A1"].font.b
+        assert ws["A2"].value == "桩号 m" and ws["B2"].value == "正向速度 km/h" and ws["B2"].font.b
+        assert isinstance(ws["A3"].value, float) and ws["B3"].value > 0
+        assert ws.freeze_panes == "A3" and ws.print_title_rows == "$2:$2"
+        assert ws.page_setup.orientation == "landscape" and len(ws._charts) == 1
+    with zipfile.ZipFile(out) as z:
+        assert z.testzip() is None
+        charts = sorted(n for n in z.namelist() if n.startswith("xl/charts/"))
+        assert len(charts) == 3
+        for n, name in enumerate(speed, start=1):
+            xml = z.read(f"xl/charts/chart{n}.xml").decode()
+            assert f"'{name}'!$B$3" in xml and all(f"'{other}'!" not in xml for other in speed if other != name)
+
+
 def test_xlsx_manifest(run_json, submissions):
     from openpyxl import Workbook
 

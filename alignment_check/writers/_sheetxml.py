@@ -129,16 +129,30 @@ def _attr(value: str) -> str:
     return _ILLEGAL.sub("\ufffd", value).replace("&", "&amp;").replace("<", "&lt;").replace('"', "&quot;")
 
 
-def splice(workbook: bytes, rows: dict[str, str], path: str, links: dict[str, str] | None = None) -> None:
+class LikeSheet(NamedTuple):
+    """A sheet made like another (its parts copied: columns, panes, print set-up, drawing),
+    with rows and a chart of its own: the speed sheets after the first are these, openpyxl
+    building one sheet, drawing and chart costing about 4 ms each."""
+
+    title: str
+    rows: str    # its ``<row>`` elements
+    chart: str   # its chart part (the model sheet's drawing holds one chart)
+
+
+def splice(workbook: bytes, rows: dict[str, str], path: str, links: dict[str, str] | None = None,
+           like: str | None = None, sheets: list[LikeSheet] | tuple = ()) -> None:
     """Write ``workbook`` (an .xlsx in memory) to ``path`` with each sheet's extra rows
     (title -> ``rows_xml`` text) added after the rows openpyxl wrote, and its ``links``
-    (title -> ``hyperlinks_xml``) where the schema puts them (before the page margins)."""
+    (title -> ``hyperlinks_xml``) where the schema puts them (before the page margins).
+    ``sheets`` are added after the last sheet, each made like the sheet titled ``like``."""
     links = links or {}
     with zipfile.ZipFile(io.BytesIO(workbook)) as zin, \
             zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED, compresslevel=1) as zout:
-        titles = {part: title for title, part in _sheet_parts(zin).items() if rows.get(title) or links.get(title)}
+        parts = _sheet_parts(zin)
+        titles = {part: title for title, part in parts.items() if rows.get(title) or links.get(title)}
+        changed = _like_sheets(zin, parts[like], sheets) if sheets else {}
         for info in zin.infolist():
-            data = zin.read(info.filename)
+            data = changed.pop(info.filename, None) or zin.read(info.filename)
             title = titles.get(info.filename)
             if title is not None:
                 text = data.decode("utf-8")
@@ -149,6 +163,74 @@ def splice(workbook: bytes, rows: dict[str, str], path: str, links: dict[str, st
                 text = _add_rows(text, rows.get(title, ""))
                 data = text.encode("utf-8")
             zout.writestr(info.filename, data)
+        for name, data in changed.items():  # the new parts
+            zout.writestr(name, data)
+
+
+_REL = "http://schemas.openxmlformats.org/officeDocument/2006/relationships"
+_TYPES = {"worksheets/sheet": "application/vnd.openxmlformats-officedocument.spreadsheetml.worksheet+xml",
+          "drawings/drawing": "application/vnd.openxmlformats-officedocument.drawing+xml",
+          "charts/chart": "application/vnd.openxmlformats-officedocument.drawingml.chart+xml"}
+
+
+def _like_sheets(z: zipfile.ZipFile, model: str, sheets) -> dict[str, bytes]:
+    """The parts that add ``sheets`` like the ``model`` sheet part: new sheets, drawings and
+    charts (numbered on from openpyxl's), and the workbook, its relationships and the content
+    types with them (name -> bytes)."""
+    names = z.namelist()
+
+    def last(kind: str) -> int:
+        return max([int(m.group(1)) for n in names if (m := re.fullmatch(rf"xl/{kind}(\d+)\.xml", n))], default=0)
+
+    def rels_of(part: str) -> str:
+        folder, name = part.rsplit("/", 1)
+        return f"{folder}/_rels/{name}.rels"
+
+    sheet_xml = z.read(model).decode("utf-8")
+    sheet_rels = z.read(rels_of(model)).decode("utf-8")
+    drawing = re.search(r'Target="/?(xl/drawings/drawing\d+\.xml)"', sheet_rels).group(1)
+    drawing_xml = z.read(drawing)
+    drawing_rels = z.read(rels_of(drawing)).decode("utf-8")
+    chart = re.search(r'Target="/?(xl/charts/chart\d+\.xml)"', drawing_rels).group(1)
+    workbook = z.read("xl/workbook.xml").decode("utf-8")
+    wb_rels = z.read("xl/_rels/workbook.xml.rels").decode("utf-8")
+    types = z.read("[Content_Types].xml").decode("utf-8")
+    model_title = next(t for t, p in _sheet_parts(z).items() if p == model)
+    titles_def = re.search(r"<definedName name=\"_xlnm\.Print_Titles\" localSheetId=\"\d+\">"
+                           rf"{re.escape(_attr(_quote(model_title)))}!([^<]*)</definedName>", workbook)
+    n_sheets = len(re.findall(r"<sheet ", workbook))
+    sheet_id = max(int(x) for x in re.findall(r'sheetId="(\d+)"', workbook))
+    rel_id = max(int(x) for x in re.findall(r'Id="rId(\d+)"', wb_rels))
+    k, d, c = last("worksheets/sheet"), last("drawings/drawing"), last("charts/chart")
+    out: dict[str, bytes] = {}
+    new_sheets, new_rels, new_types, new_names = [], [], [], []
+    for n, sh in enumerate(sheets, start=1):
+        sheet, draw, ch = f"xl/worksheets/sheet{k + n}.xml", f"xl/drawings/drawing{d + n}.xml", f"xl/charts/chart{c + n}.xml"
+        out[sheet] = _add_rows(sheet_xml, sh.rows).encode("utf-8")
+        out[rels_of(sheet)] = sheet_rels.replace(drawing, draw).encode("utf-8")
+        out[draw] = drawing_xml
+        out[rels_of(draw)] = drawing_rels.replace(chart, ch).encode("utf-8")
+        out[ch] = sh.chart.encode("utf-8")
+        new_sheets.append(f'<sheet xmlns:r="{_REL}" name="{_attr(sh.title)}" sheetId="{sheet_id + n}" '
+                          f'state="visible" r:id="rId{rel_id + n}"/>')
+        new_rels.append(f'<Relationship Type="{_REL}/worksheet" Target="/{sheet}" Id="rId{rel_id + n}"/>')
+        new_types += [f'<Override PartName="/{part}" ContentType="{_TYPES[kind]}"/>'
+                      for part, kind in ((sheet, "worksheets/sheet"), (draw, "drawings/drawing"), (ch, "charts/chart"))]
+        if titles_def:
+            new_names.append(f'<definedName name="_xlnm.Print_Titles" localSheetId="{n_sheets + n - 1}">'
+                             f"{_attr(_quote(sh.title))}!{titles_def.group(1)}</definedName>")
+    workbook = workbook.replace("</sheets>", "".join(new_sheets) + "</sheets>", 1)
+    if new_names:
+        workbook = workbook.replace("</definedNames>", "".join(new_names) + "</definedNames>", 1)
+    out["xl/workbook.xml"] = workbook.encode("utf-8")
+    out["xl/_rels/workbook.xml.rels"] = wb_rels.replace("</Relationships>", "".join(new_rels) + "</Relationships>", 1).encode("utf-8")
+    out["[Content_Types].xml"] = types.replace("</Types>", "".join(new_types) + "</Types>", 1).encode("utf-8")
+    return out
+
+
+def _quote(title: str) -> str:
+    """A sheet name as a formula refers to it (openpyxl's quoting)."""
+    return "'" + title.replace("'", "''") + "'"
 
 
 def _add_rows(text: str, rows: str) -> str:
@@ -161,5 +243,5 @@ def _add_rows(text: str, rows: str) -> str:
     return re.sub(r"<sheetData\s*/>", lambda _: f"<sheetData>{rows}</sheetData>", text, 1)
 
 
-__all__ = ["ROW", "Styled", "column_letters", "hyperlinks_xml", "number_rows", "row_bodies", "rows_xml", "splice",
+__all__ = ["ROW", "LikeSheet", "Styled", "column_letters", "hyperlinks_xml", "number_rows", "row_bodies", "rows_xml", "splice",
            "xml_text"]

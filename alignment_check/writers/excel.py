@@ -2,7 +2,10 @@
 Ruleset and one speed sheet per simulated profile with a native line chart.
 
 openpyxl writes the structure, the header rows, styles, conditional fills, print set-up and
-charts; the rows themselves are serialised by ``_sheetxml`` and spliced in (ten times faster).
+the first speed sheet with its chart; the rows themselves are serialised by ``_sheetxml`` and
+spliced in (ten times faster), and the other speed sheets are made like the first one there,
+each with its own rows and a chart filled into the first one's XML (openpyxl takes about 4 ms
+for a sheet with a chart, and a batch workbook has dozens).
 
 Text that comes from an input file (names, messages) is always written as a string cell,
 never as a formula, whatever character it starts with.
@@ -100,9 +103,10 @@ def preload() -> None:
 def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) -> None:
     """Write the workbook atomically: a temporary file beside the target, then a rename.
 
-    openpyxl's write-only mode writes the structure, the header rows, the Summary (styled
-    cells, links) and the charts; the bulk rows of the other sheets (plain values, a number
-    format per column) are serialised by ``_sheetxml`` and spliced in, ten times faster.
+    openpyxl's write-only mode writes the structure, the header rows and styles, and the
+    first speed sheet with its chart; the rows (plain values, a number format or a link style
+    per column) are serialised by ``_sheetxml`` and spliced in, ten times faster, where the
+    other speed sheets are added like the first (``_sheetxml.LikeSheet``).
     """
     from openpyxl import Workbook
     from openpyxl.cell import WriteOnlyCell
@@ -260,10 +264,22 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
     # Speed sheets the batch workers rendered (for the files they kept whole), by profile index.
     speed_of = {i: d for i, d in enumerate(d for fr, rows in zip(report.files, per_file)
                                            for d in rows.get("speed") or [None] * len(fr.profiles)) if d}
-    for i, name in detail_names.items():
+    # The first speed sheet is openpyxl's; the others are made like it in the splice
+    # (_sheetxml.LikeSheet), each with its rows and its chart.
+    like: list = []
+    heading_style = None
+    for n, (i, name) in enumerate(detail_names.items()):
         fr, pr = profs[i]
         d = speed_of.get(i) or speed_data(fr, pr, rs, lang)
-        bulk[name] = _speed_sheet(wb, name, d, cell, bold, charts, get_column_letter)
+        if n == 0:
+            ws = _speed_sheet(wb, name, d, charts, get_column_letter)
+            heading_style = style_id(ws, None, bold)
+        rows = _sheetxml.rows_xml([[d.heading], d.header], 1, [heading_style] * len(d.header)) + d.rows_xml
+        if n == 0:
+            bulk[name] = rows
+        else:
+            like.append(_sheetxml.LikeSheet(name, rows, charts.xml(name, d.chart_title, d.labels, d.counts,
+                                                                    *d.x_range_m)))
 
     # openpyxl's save_workbook without its compression: the parts are read back at once by
     # the splice, which compresses the finished file (once, not twice).
@@ -271,7 +287,8 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
 
     buffer = io.BytesIO()
     ExcelWriter(wb, zipfile.ZipFile(buffer, "w", zipfile.ZIP_STORED, allowZip64=True)).save()
-    atomic_write(path, lambda tmp: _sheetxml.splice(buffer.getvalue(), bulk, tmp, hyperlinks))
+    first = next(iter(detail_names.values()), None)
+    atomic_write(path, lambda tmp: _sheetxml.splice(buffer.getvalue(), bulk, tmp, hyperlinks, first, like))
 
 
 class SpeedData(NamedTuple):
@@ -320,19 +337,16 @@ def speed_data(fr, pr, rs, lang: str) -> SpeedData:
                      (float(g.start_m), float(g.end_m)))
 
 
-def _speed_sheet(wb, name: str, d: SpeedData, cell, bold, charts, get_column_letter) -> str:
-    """A speed sheet: both directions' speeds, the elevation and the IVL/MVL lines, and a chart.
-
-    Returns the data rows (from row 3) as SpreadsheetML for ``_sheetxml.splice``."""
+def _speed_sheet(wb, name: str, d: SpeedData, charts, get_column_letter):
+    """A speed sheet's structure: columns, frozen header rows, print set-up and the chart (the
+    rows, from the heading on, are spliced in: ``SpeedData``)."""
     ws = wb.create_sheet(name)
     for col in range(1, 12):
         ws.column_dimensions[get_column_letter(col)].width = 13
     ws.freeze_panes = "A3"
     _print_setup(ws, "2:2")
-    ws.append([cell(ws, d.heading, font=bold)])
-    ws.append([cell(ws, h, font=bold) if h else None for h in d.header])
     ws.add_chart(charts.chart(name, d.chart_title, d.labels, d.counts, *d.x_range_m), "M3")
-    return d.rows_xml
+    return ws
 
 
 def _build_speed_chart(sheet: str, title: str, labels: tuple, counts: tuple[int, int, int], x_min: float,
@@ -409,20 +423,29 @@ class _SpeedCharts:
         self._templates: dict[tuple, str | None] = {}
 
     def chart(self, sheet: str, title: str, labels: tuple, counts: tuple[int, int, int], x_min: float, x_max: float):
+        """The chart for openpyxl to place."""
+        return self._rendered(self.xml(sheet, title, labels, counts, x_min, x_max))
+
+    def xml(self, sheet: str, title: str, labels: tuple, counts: tuple[int, int, int], x_min: float,
+            x_max: float) -> str:
+        """The chart part (for a sheet made like another, ``_sheetxml.LikeSheet``)."""
         from openpyxl.compat import safe_string
         from openpyxl.utils import quote_sheetname
+        from openpyxl.xml.functions import tostring
 
         key = (labels, tuple(n > 0 for n in counts))
         if key not in self._templates:
             self._templates[key] = self._template(labels, counts)
         xml = self._templates[key]
         if xml is None:
-            return _build_speed_chart(sheet, title, labels, counts, x_min, x_max)
-        for token, value in ((quote_sheetname(self._SHEET), _sheetxml.xml_text(quote_sheetname(sheet))), (self._TITLE, _sheetxml.xml_text(title)),
+            return tostring(_build_speed_chart(sheet, title, labels, counts, x_min, x_max)._write()).decode("utf-8")
+        for token, value in ((quote_sheetname(self._SHEET), _sheetxml.xml_text(quote_sheetname(sheet))),
+                             (self._TITLE, _sheetxml.xml_text(title)),
                              *((f"${r}<", f"${2 + n}<") for r, n in zip(self._ROWS, counts)),
-                             *((f'val="{safe_string(t)}"', f'val="{safe_string(v)}"') for t, v in zip(self._RANGE, (x_min, x_max)))):
+                             *((f'val="{safe_string(t)}"', f'val="{safe_string(v)}"')
+                               for t, v in zip(self._RANGE, (x_min, x_max)))):
             xml = xml.replace(token, value)
-        return self._rendered(xml)
+        return xml
 
     def _template(self, labels: tuple, counts: tuple[int, int, int]) -> str | None:
         from openpyxl.compat import safe_string
