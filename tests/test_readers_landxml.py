@@ -128,13 +128,12 @@ def test_hostile_xml_refused(write, content, match):
 
 
 def test_bulk_outside_alignments_is_not_kept(write):
-    # 100 000 TIN faces before the alignment: held whole, ElementTree would need tens of MB;
-    # streamed, each face is dropped as it ends.
+    # 100 000 points before the alignment: held whole, ElementTree would need tens of MB;
+    # streamed, each point is dropped as it ends.
     import tracemalloc
 
-    faces = "".join(f"<F>{i} {i + 1} {i + 2}</F>" for i in range(100000))
-    xml = lx("<PVI>0 100</PVI><PVI>100 101</PVI>").replace(
-        "<Alignments>", f"<Surfaces><Surface><Definition><Faces>{faces}</Faces></Definition></Surface></Surfaces><Alignments>")
+    points = "".join(f'<CgPoint name="{i}">{i} {i + 1} {i + 2}</CgPoint>' for i in range(100000))
+    xml = lx("<PVI>0 100</PVI><PVI>100 101</PVI>").replace("<Alignments>", f"<CgPoints>{points}</CgPoints><Alignments>")
     path = write("big.xml", xml)
     tracemalloc.start()
     r = landxml.read(path)
@@ -142,6 +141,55 @@ def test_bulk_outside_alignments_is_not_kept(write):
     tracemalloc.stop()
     assert len(r.profiles) == 1
     assert peak < 5_000_000, peak
+
+
+_TRICKY = ('<?xml version="1.0"?>\n<!-- a <Surfaces> in a comment is text --><LandXML xmlns="x">'
+           '<?pi <Surfaces>?><![CDATA[<Surfaces>]]><lx:Surfaces xmlns:lx="x" note="a>b"><lx:Surface>'
+           '<P>1 2 3</P></lx:Surface></lx:Surfaces  ><Surfaces/><Surfaces >\n<Surface><F>1 2 3</F></Surface>'
+           '</Surfaces><Alignments/></LandXML>')
+_TRICKY_WITHOUT = ('<?xml version="1.0"?>\n<!-- a <Surfaces> in a comment is text --><LandXML xmlns="x">'
+                   '<?pi <Surfaces>?><![CDATA[<Surfaces>]]><lx:Surfaces xmlns:lx="x" note="a>b"></lx:Surfaces  >'
+                   '<Surfaces/><Surfaces ></Surfaces><Alignments/></LandXML>')
+
+
+@pytest.mark.parametrize("size", [1, 2, 3, 5, 8, 64, 1 << 16])
+def test_surfaces_are_left_out_before_parsing(size):
+    """The surfaces' content goes, whatever the read size; comments, CDATA, processing
+    instructions and quoted attributes are passed through as they are."""
+    import io
+
+    f = landxml._SkipSurfaces(io.BytesIO(_TRICKY.encode()))
+    got = b""
+    while chunk := f.read(size):
+        got += chunk
+    assert got.decode() == _TRICKY_WITHOUT and f.skipped
+
+
+def test_tin_surfaces_are_not_parsed_and_a_misleading_one_is(write, monkeypatch):
+    pvis = "<PVI>0 100</PVI><PVI>100 101</PVI>"
+    surface = '<Surfaces><Surface name="EG"><Definition surfType="TIN"><Pnts><P id="1">0 0 1</P></Pnts></Definition></Surface></Surfaces>'
+    plain = landxml.read(write("plain.xml", lx(pvis))).profiles
+    # The parser never sees the surface's elements...
+    seen = []
+    real = landxml._parse
+
+    def spy(fh, path):
+        out = real(fh, path)
+        seen.append(type(fh).__name__)
+        return out
+    monkeypatch.setattr(landxml, "_parse", spy)
+    with_tin = landxml.read(write("tin.xml", lx(pvis).replace("<Alignments>", surface + "<Alignments>"))).profiles
+    assert [p.pvis for p in with_tin] == [p.pvis for p in plain] and seen == ["_SkipSurfaces"]
+    # ...unless the scan is misled (an end tag in a comment inside it): then the file as it is.
+    seen.clear()
+    odd = surface.replace('<Pnts>', '<!-- </Surfaces> --><Pnts>')
+    r = landxml.read(write("odd.xml", lx(pvis).replace("<Alignments>", odd + "<Alignments>")))
+    assert [p.pvis for p in r.profiles] == [p.pvis for p in plain] and seen == ["BufferedReader"]
+    # A broken file after a surface: the error's line is the file's own.
+    broken = lx(pvis).replace("<Alignments>", surface + "\n\n<Alignments>").replace("</Alignments>", "</Alignment>")
+    with pytest.raises(InputError) as e:
+        landxml.read(write("broken.xml", broken))
+    assert "line 4," in str(e.value)
 
 
 def test_us_survey_feet_with_ground_decoy_findings(run_json, write):

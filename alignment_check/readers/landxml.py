@@ -1,7 +1,8 @@
 """LandXML 1.0/1.1/1.2/2.0 and Inframodel vertical profiles (``ProfAlign``), streamed.
 
-The file is parsed with defusedxml (no DTD, no entities, no network) as a stream: every
-element outside an ``<Alignment>`` is dropped as soon as it ends, and inside an alignment the
+The file is parsed with defusedxml (no DTD, no entities, no network) as a stream: the content
+of ``<Surfaces>`` is left out before parsing (:class:`_SkipSurfaces`), every other element
+outside an ``<Alignment>`` is dropped as soon as it ends, and inside an alignment the
 bulky parts (ground lines, plan geometry, cross sections) are dropped too, so a file whose bulk
 is TIN surfaces or CgPoints is never held whole. Namespaces are matched by local name because
 exporters use landxml.org 1.x/2.0 and the Finnish Inframodel namespace alike.
@@ -10,6 +11,7 @@ exporters use landxml.org 1.x/2.0 and the Finnish Inframodel namespace alike.
 from __future__ import annotations
 
 import io
+import re
 from xml.etree.ElementTree import Element, ParseError
 
 from defusedxml import DefusedXmlException
@@ -71,6 +73,106 @@ def _drop_all(parent: Element | None) -> None:
         del parent[:]
 
 
+_SURFACES = re.compile(rb"<([A-Za-z_][\w.\-]*:)?Surfaces(?=[\s/>])")
+_OPAQUE = ((b"<!--", b"-->"), (b"<![CDATA[", b"]]>"), (b"<?", b"?>"))  # markup a tag name may hide in
+
+
+class _SkipSurfaces:
+    """A binary file that reads as the one it wraps with the content of every ``<Surfaces>``
+    element left out (an empty element stays): the TIN surfaces that make up most of many
+    LandXML files, never needed for the vertical alignment, are not parsed at all instead of
+    element by element (a million faces cost the parser seconds).
+
+    A plain byte scan, aware of comments, CDATA and processing instructions (a ``<Surfaces``
+    in one is text); ``skipped`` says whether anything was left out. Should the scan be
+    misled (the result does not parse), the caller parses the file as it is.
+    """
+
+    _KEEP = 64  # bytes held back across reads: a tag or delimiter may straddle two
+
+    def __init__(self, raw):
+        self._raw = raw
+        self._buf = b""
+        self._eof = False
+        self._end: re.Pattern | None = None  # in a Surfaces element: its end tag
+        self.skipped = False
+
+    def read(self, n: int = -1) -> bytes:
+        """Some bytes (b"" only at the end)."""
+        size = max(n, 1 << 16)
+        if len(self._buf) < size:
+            self._fill(size)
+        while True:
+            piece = self._scan()
+            if piece or (self._eof and not self._buf):
+                return piece
+            if not self._eof:
+                self._fill(size)  # nothing to give yet (inside a surface, a long comment): read on
+
+    def _fill(self, size: int) -> None:
+        if not self._eof:
+            chunk = self._raw.read(size)
+            self._eof = not chunk
+            self._buf += chunk
+
+    def _scan(self) -> bytes:
+        buf, final = self._buf, self._eof
+        if self._end is not None:  # inside Surfaces: look for its end tag, drop the rest
+            m = self._end.search(buf)
+            if m is None:
+                self._buf = b"" if final else buf[-self._KEEP:]
+                return b""
+            self._end = None
+            self._buf = buf[m.start():]
+            return b""
+        m = _SURFACES.search(buf)
+        cut = m.start() if m else len(buf)
+        for start, stop in _OPAQUE:  # a comment, CDATA or PI before it: passed through whole
+            i = buf.find(start, 0, cut)
+            if i >= 0:
+                j = buf.find(stop, i + len(start))
+                if j < 0:
+                    if final:
+                        break
+                    self._buf = buf[i:]
+                    return buf[:i]
+                self._buf = buf[j + len(stop):]
+                return buf[:j + len(stop)]
+        if m is None:
+            keep = 0 if final else min(self._KEEP, len(buf))
+            self._buf = buf[len(buf) - keep:]
+            return buf[:len(buf) - keep]
+        close = _tag_end(buf, m.end())
+        if close < 0:
+            if final:
+                self._buf = b""
+                return buf
+            self._buf = buf[m.start():]
+            return buf[:m.start()]
+        self._buf = buf[close + 1:]
+        if buf[close - 1:close] != b"/":  # not <Surfaces/>: its content goes
+            prefix = re.escape(m.group(1) or b"")
+            self._end = re.compile(rb"</" + prefix + rb"Surfaces\s*>")
+            self.skipped = True
+        return buf[:close + 1]
+
+
+def _tag_end(buf: bytes, at: int) -> int:
+    """The index of the ``>`` closing a start tag whose attributes begin at ``at`` (a ``>``
+    may stand in a quoted value), or -1 when the buffer ends first."""
+    quote = None
+    for i in range(at, len(buf)):
+        c = buf[i]
+        if quote is not None:
+            if c == quote:
+                quote = None
+        elif c in (34, 39):  # " or '
+            quote = c
+        elif c == 62:  # >
+            return i
+    return -1
+
+
 def _parse(fh, path: str):
     """Stream the document: the alignments (whole) and the units; everything else dropped."""
     units: dict[str, str] = {}
@@ -124,7 +226,16 @@ def read(path: str, **options) -> ReadResult:
     try:
         try:
             with open(path, "rb") as fh:
-                units, raw_alignments = _parse(fh, path)
+                skipping = _SkipSurfaces(fh)
+                try:
+                    units, raw_alignments = _parse(skipping, path)
+                except ParseError:
+                    if not skipping.skipped:
+                        raise
+                    # Only if the surfaces were left out: parse the file as it is, for the
+                    # result or for the error and its position in the file.
+                    fh.seek(0)
+                    units, raw_alignments = _parse(fh, path)
         except ParseError:
             if not _undeclared_non_utf8(path):
                 raise
