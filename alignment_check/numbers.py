@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+import sys
+from collections.abc import Sequence
 from itertools import chain
-
-import numpy as np
 
 
 def apart(value: float, limit: float, decimals: int = 2, most: int = 4) -> tuple[str, str]:
@@ -17,25 +17,27 @@ def apart(value: float, limit: float, decimals: int = 2, most: int = 4) -> tuple
     return a, b
 
 
-def rounded(rows, decimals: int) -> list:
-    """Numbers (a sequence, or rows of them) rounded to ``decimals`` as ``round`` rounds them,
-    in a few numpy operations, back as Python floats, which orjson prints in their shortest
-    form: the rounded decimal. A non-finite number stays so and is written null.
+def rounded(values: Sequence[float], decimals: int) -> list[float]:
+    """Numbers rounded to ``decimals`` as ``round`` rounds them, as floats (orjson prints each
+    in its shortest form: the rounded decimal). A non-finite number stays so (written null).
 
-    ``round`` and a formatted ``%.3f`` each cost about half a microsecond a number in
-    CPython, and a batch prints about a million. Scaled by 10^d and rounded to the nearest
+    ``round`` costs about half a microsecond a number and a batch prints about a million, so
+    where numpy is loaded (a batch loads it; a single small file is not made to) a long run
+    goes through a few numpy operations instead: scaled by 10^d and rounded to the nearest
     integer n, n/10^d is the double nearest the decimal, as ``round`` gives, except where
-    x·10^d lies within rounding error of a half: there (rarely) ``round`` itself decides, so
+    x·10^d lies within rounding error of a half; there (rarely) ``round`` itself decides, so
     the numbers agree with the K-notation stations printed beside them.
     """
-    a = np.asarray(rows, dtype=float)
+    np = sys.modules.get("numpy")
+    if np is None or len(values) < 64:  # numpy's fixed cost is worth it from about 50 numbers
+        return [round(float(x), decimals) for x in values]
+    a = np.asarray(values, dtype=float)
     scale = 10.0 ** decimals
     y = a * scale
     out = np.rint(y) / scale
     near_half = np.abs(np.abs(np.modf(y)[0]) - 0.5) < 1e-6  # modf: no warning for inf, nan
-    if near_half.any():
-        for i in zip(*np.nonzero(near_half)):
-            out[i] = round(float(a[i]), decimals)
+    for i in np.flatnonzero(near_half).tolist():
+        out[i] = round(float(a[i]), decimals)
     return out.tolist()
 
 

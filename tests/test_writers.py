@@ -9,27 +9,39 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from alignment_check.writers import _sheetxml
-from alignment_check.numbers import rounded as _rounded
+from alignment_check.numbers import rounded as _rounded, rounded_parts
 from alignment_check.writers.json import encode
 
 
 def test_rounded_numbers_print_as_round_gives():
-    values = (1.23456, -0.00001, 40.0, 12345.6785, 0.0005, 7.9999999)
+    values = (1.23456, -0.00001, 40.0, 12345.6785, 0.0005, 7.9999999) * 20  # long: the numpy way
     got = json.loads(encode({"v": _rounded(values, 3)}))["v"]
     assert got == [round(x, 3) for x in values]  # the same numbers round() gives
-    assert json.loads(encode(_rounded([(1.26, 2.0), (0.04, -3.15)], 1))) == [[1.3, 2.0], [0.0, -3.1]]  # -3.15 is -3.1499…
+    assert json.loads(encode(rounded_parts([[1.26, 2.0], [0.04, -3.15]], 1))) == [[1.3, 2.0], [0.0, -3.1]]  # -3.15 is -3.1499…
     assert json.loads(encode(_rounded((), 3))) == []
     assert encode(_rounded((600.0, 0.1 + 0.2), 3)) == b"[600.0,0.3]"  # shortest form, no float noise
 
 
-@given(st.lists(st.floats(-1e7, 1e7) | st.integers(-10**7, 10**7).map(lambda n: n / 2000), max_size=40),
-       st.sampled_from([0, 1, 3, 4]))
-def test_rounded_agrees_with_round(values, decimals):
-    """Also at the halves (n/2000: x.xxx5 to 3 decimals), where scaling alone would differ."""
-    assert _rounded(values, decimals) == [round(x, decimals) for x in values]
+@given(st.lists(st.floats(-1e7, 1e7) | st.integers(-10**7, 10**7).map(lambda n: n / 2000), max_size=200),
+       st.sampled_from([0, 1, 3, 4]), st.booleans())
+def test_rounded_agrees_with_round(values, decimals, numpy_loaded):
+    """Either way (numpy loaded or not), also at the halves (n/2000: x.xxx5 to 3 decimals),
+    where scaling alone would differ."""
+    import types
+
+    from alignment_check import numbers
+
+    real = numbers.sys
+    if not numpy_loaded:
+        numbers.sys = types.SimpleNamespace(modules={})  # as if numpy were never imported
+    try:
+        assert _rounded(values, decimals) == [round(x, decimals) for x in values]
+    finally:
+        numbers.sys = real
 
 
 def test_non_finite_numbers_are_null():
+    assert json.loads(encode({"v": _rounded((1.0, math.nan, math.inf) * 30, 3)}))["v"] == [1.0, None, None] * 30
     assert json.loads(encode({"v": _rounded((1.0, math.nan, math.inf), 3)}))["v"] == [1.0, None, None]
 
 
