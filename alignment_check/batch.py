@@ -139,10 +139,6 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
                 opts = replace(opts, alignment=m.alignment)
         per_file.append((f, rs, opts))
     jobs = jobs or os.cpu_count() or 1
-    if len(per_file) > 1:
-        # Loaded once here (before the workers fork): numbers.rounded prints a batch's
-        # million numbers through it; one small file is not made to import it.
-        import numpy  # noqa: F401
     results: list[FileReport | None] = [None] * len(per_file)
     texts: list[bytes | None] = [None] * len(per_file)
     sheets: list[dict | None] = [None] * len(per_file)

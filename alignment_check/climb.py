@@ -290,6 +290,16 @@ def _extremum(v0: float, v1: float, k0: float, k1: float, h: float) -> tuple[flo
     return t, v0 + t * (c1 + t * (c2 + t * c3))
 
 
+def _held_sample(stations: list[float], speeds: list[float], x: float, V: float) -> None:
+    """The trace's sample at ``x``, held at V since the last: one sample at each end of a held
+    stretch (the speed is constant between), so a held sample replaces a held one before it."""
+    if len(speeds) > 1 and speeds[-1] == V and speeds[-2] == V:
+        stations[-1] = x
+    else:
+        stations.append(x)
+        speeds.append(V)
+
+
 # Bogacki-Shampine 3(2) (Bogacki & Shampine 1989): stages at 0, 1/2, 3/4 and 1 of the step,
 # the 3rd-order solution, and the weights of its difference from the embedded 2nd-order one.
 # The last stage is the next step's first (FSAL). Third order is enough: steps are capped at
@@ -333,9 +343,23 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
     target = float(speed_kmh)
     terms = _hold_terms(coeffs, target)
     atol, hmax = settings.atol_kmh, settings.max_step_m
-    for pc in order:
+    # Where holding the operating speed would end on each piece entered at it (its length:
+    # the whole piece), so that a run of such pieces is passed over in one go.
+    lengths = [pc.end_m - pc.start_m for pc in order]
+    entered = [_hold_end(coeffs, target, pc, 0.0 if sign > 0 else length, sign, 0.0, length, terms)
+               for pc, length in zip(order, lengths)]
+    j, n = 0, len(order)
+    while j < n:
+        if V >= target - 1e-9 and entered[j] >= lengths[j]:
+            while j < n and entered[j] >= lengths[j]:
+                j += 1
+            V = target
+            last = order[j - 1]
+            _held_sample(stations, speeds, last.end_m if sign > 0 else last.start_m, V)
+            continue
+        pc, length = order[j], lengths[j]
+        j += 1
         x0, x1 = (pc.start_m, pc.end_m) if sign > 0 else (pc.end_m, pc.start_m)
-        length = abs(x1 - x0)
         d0 = x0 - pc.start_m
         rhs = None
         k1 = None
@@ -345,15 +369,10 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
                 # At the operating speed: held (less power, or brakes downhill) until full
                 # power no longer suffices; no integration while held.
                 V = target
-                u = _hold_end(coeffs, target, pc, d0, sign, s, length, terms)
+                u = entered[j - 1] if s == 0.0 else _hold_end(coeffs, target, pc, d0, sign, s, length, terms)
                 if u > s + 1e-9:
                     s = u
-                    x = x1 if s >= length - 1e-9 else x0 + sign * s
-                    if len(speeds) > 1 and speeds[-1] == V and speeds[-2] == V:
-                        stations[-1] = x  # still held: one sample at each end of a held stretch
-                    else:
-                        stations.append(x)
-                        speeds.append(V)
+                    _held_sample(stations, speeds, x1 if s >= length - 1e-9 else x0 + sign * s, V)
                     k1 = None
                     continue
             if rhs is None:
