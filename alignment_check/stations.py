@@ -18,14 +18,15 @@ def parse_station(text: str, plus_unit: float = 1000.0) -> float:
     returned as it is. ``plus_unit`` is what the part before ``+`` counts (1000 for K notation,
     100 for US ``1131+00``). Raises ``ValueError`` for anything else.
     """
-    try:  # the common case first: a plain number
-        value = float(text)
-    except ValueError:
-        pass
-    else:
-        if not math.isfinite(value):
-            raise ValueError(f"station {text!r} is not a finite number")
-        return value
+    if "+" not in text and "＋" not in text:  # a plain number (no exception raised for K notation)
+        try:
+            value = float(text)
+        except ValueError:
+            pass
+        else:
+            if not math.isfinite(value):
+                raise ValueError(f"station {text!r} is not a finite number")
+            return value
     s = text.strip().replace("\u3000", "").replace("＋", "+")
     m = _PLUS.match(s)
     if m:
