@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import sys
 from collections.abc import Sequence
 from itertools import chain
@@ -18,26 +19,29 @@ def apart(value: float, limit: float, decimals: int = 2, most: int = 4) -> tuple
 
 
 def rounded(values: Sequence[float], decimals: int) -> list[float]:
-    """Numbers rounded to ``decimals`` as ``round`` rounds them, as floats (orjson prints each
-    in its shortest form: the rounded decimal). A non-finite number stays so (written null).
+    """Numbers rounded to ``decimals`` as ``round`` rounds them (but never -0.0), as floats:
+    orjson prints each in its shortest form, the rounded decimal. A non-finite number stays so
+    (written null).
 
-    ``round`` costs about half a microsecond a number and a batch prints about a million, so
-    where numpy is loaded (a batch loads it; a single small file is not made to) a long run
-    goes through a few numpy operations instead: scaled by 10^d and rounded to the nearest
-    integer n, n/10^d is the double nearest the decimal, as ``round`` gives, except where
-    x·10^d lies within rounding error of a half; there (rarely) ``round`` itself decides, so
-    the numbers agree with the K-notation stations printed beside them.
+    ``round(x, d)`` costs about 0.35 µs a number and a batch prints a quarter of a million.
+    Scaled by 10^d and rounded to the nearest integer n, n/10^d is the double nearest the
+    decimal, as ``round`` gives, except where x·10^d lies within rounding error of a half:
+    there (rarely) ``round`` itself decides, so the numbers agree with the K-notation stations
+    printed beside them. Where numpy is loaded (dense-point files load it; nothing else is
+    made to) a long run goes through a few numpy operations instead of a Python loop.
     """
+    scale = 10.0 ** decimals
     np = sys.modules.get("numpy")
     if np is None or len(values) < 64:  # numpy's fixed cost is worth it from about 50 numbers
-        return [round(float(x), decimals) for x in values]
+        floor = math.floor
+        return [round(y) / scale if (y := x * scale) - y == 0.0 and abs(y - floor(y) - 0.5) > 1e-6
+                else round(x, decimals) + 0.0 for x in values]
     a = np.asarray(values, dtype=float)
-    scale = 10.0 ** decimals
     y = a * scale
-    out = np.rint(y) / scale
+    out = np.rint(y) / scale + 0.0  # + 0.0: no -0.0
     near_half = np.abs(np.abs(np.modf(y)[0]) - 0.5) < 1e-6  # modf: no warning for inf, nan
     for i in np.flatnonzero(near_half).tolist():
-        out[i] = round(float(a[i]), decimals)
+        out[i] = round(float(a[i]), decimals) + 0.0
     return out.tolist()
 
 

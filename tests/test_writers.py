@@ -35,14 +35,17 @@ def test_rounded_agrees_with_round(values, decimals, numpy_loaded):
     if not numpy_loaded:
         numbers.sys = types.SimpleNamespace(modules={})  # as if numpy were never imported
     try:
-        assert _rounded(values, decimals) == [round(x, decimals) for x in values]
+        got = _rounded(values, decimals)
+        assert got == [round(x, decimals) for x in values]
+        assert all(type(x) is float and math.copysign(1.0, x) > 0 for x in got if x == 0)  # no -0.0
     finally:
         numbers.sys = real
 
 
 def test_non_finite_numbers_are_null():
     assert json.loads(encode({"v": _rounded((1.0, math.nan, math.inf) * 30, 3)}))["v"] == [1.0, None, None] * 30
-    assert json.loads(encode({"v": _rounded((1.0, math.nan, math.inf), 3)}))["v"] == [1.0, None, None]
+    assert json.loads(encode({"v": _rounded((1.0, math.nan, math.inf, -math.inf), 3)}))["v"] == [1.0, None, None, None]
+    assert encode(_rounded((-0.0001, -0.0), 3)) == b"[0.0,0.0]"
 
 
 def test_rows_xml_cells():
