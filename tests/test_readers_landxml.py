@@ -165,6 +165,25 @@ def test_surfaces_are_left_out_before_parsing(size):
     assert got.decode() == _TRICKY_WITHOUT and f.skipped
 
 
+def test_surface_scan_holds_little_whatever_the_input():
+    """Hostile or broken input (an unclosed comment, a huge start tag) is passed on as it
+    comes, never gathered whole; a comment start inside CDATA is CDATA."""
+    import io
+
+    big = b"x" * 2_000_000
+    cases = [(b"<!--" + big, b"<!--" + big, False),
+             (b"<Surfaces a='" + big + b"'><P>1</P></Surfaces>", b"<Surfaces a='" + big + b"'><P>1</P></Surfaces>", False),
+             (b"<![CDATA[<!--]]><Surfaces><P>1 2 3</P></Surfaces><!-- -->",
+              b"<![CDATA[<!--]]><Surfaces></Surfaces><!-- -->", True)]
+    for doc, want, skipped in cases:
+        f = landxml._SkipSurfaces(io.BytesIO(doc))
+        got, held = b"", 0
+        while chunk := f.read(16384):
+            got += chunk
+            held = max(held, len(f._buf))
+        assert got == want and f.skipped == skipped and held < 200_000, (doc[:20], held)
+
+
 def test_tin_surfaces_are_not_parsed_and_a_misleading_one_is(write, monkeypatch):
     pvis = "<PVI>0 100</PVI><PVI>100 101</PVI>"
     surface = '<Surfaces><Surface name="EG"><Definition surfType="TIN"><Pnts><P id="1">0 0 1</P></Pnts></Definition></Surface></Surfaces>'

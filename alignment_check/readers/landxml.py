@@ -73,8 +73,10 @@ def _drop_all(parent: Element | None) -> None:
         del parent[:]
 
 
-_SURFACES = re.compile(rb"<([A-Za-z_][\w.\-]*:)?Surfaces(?=[\s/>])")
-_OPAQUE = ((b"<!--", b"-->"), (b"<![CDATA[", b"]]>"), (b"<?", b"?>"))  # markup a tag name may hide in
+# What the scan looks for: the start of a comment, CDATA section or processing instruction (a
+# tag name in one is text), or of a Surfaces element (with any namespace prefix).
+_TOKEN = re.compile(rb"<!--|<!\[CDATA\[|<\?|<([A-Za-z_][\w.\-]*:)?Surfaces(?=[\s/>])")
+_OPAQUE_END = {b"<!--": b"-->", b"<![CDATA[": b"]]>", b"<?": b"?>"}
 
 
 class _SkipSurfaces:
@@ -85,16 +87,21 @@ class _SkipSurfaces:
 
     A plain byte scan, aware of comments, CDATA and processing instructions (a ``<Surfaces``
     in one is text); ``skipped`` says whether anything was left out. Should the scan be
-    misled (the result does not parse), the caller parses the file as it is.
+    misled (the result does not parse), the caller parses the file as it is. It holds at most
+    a few bytes across reads whatever the input (an unclosed comment is passed on as it comes,
+    a Surfaces start tag longer than ``_LONGEST_TAG`` ends the skipping).
     """
 
     _KEEP = 64  # bytes held back across reads: a tag or delimiter may straddle two
+    _LONGEST_TAG = 1 << 16
 
     def __init__(self, raw):
         self._raw = raw
         self._buf = b""
         self._eof = False
+        self._until: bytes | None = None     # in a comment, CDATA or PI: what ends it
         self._end: re.Pattern | None = None  # in a Surfaces element: its end tag
+        self._plain = False                  # skipping given up: the rest as it is
         self.skipped = False
 
     def read(self, n: int = -1) -> bytes:
@@ -107,7 +114,7 @@ class _SkipSurfaces:
             if piece or (self._eof and not self._buf):
                 return piece
             if not self._eof:
-                self._fill(size)  # nothing to give yet (inside a surface, a long comment): read on
+                self._fill(size)  # nothing to give yet (inside a surface, say): read on
 
     def _fill(self, size: int) -> None:
         if not self._eof:
@@ -115,8 +122,21 @@ class _SkipSurfaces:
             self._eof = not chunk
             self._buf += chunk
 
+    def _give(self, upto: int) -> bytes:
+        """The buffer up to ``upto`` given on, the rest kept."""
+        out, self._buf = self._buf[:upto], self._buf[upto:]
+        return out
+
     def _scan(self) -> bytes:
         buf, final = self._buf, self._eof
+        if self._plain:
+            return self._give(len(buf))
+        if self._until is not None:  # in a comment, CDATA or PI: on to its end, as it is
+            j = buf.find(self._until)
+            if j < 0:
+                return self._give(len(buf) if final else max(0, len(buf) - len(self._until) + 1))
+            upto, self._until = j + len(self._until), None
+            return self._give(upto)
         if self._end is not None:  # inside Surfaces: look for its end tag, drop the rest
             m = self._end.search(buf)
             if m is None:
@@ -125,36 +145,23 @@ class _SkipSurfaces:
             self._end = None
             self._buf = buf[m.start():]
             return b""
-        m = _SURFACES.search(buf)
-        cut = m.start() if m else len(buf)
-        for start, stop in _OPAQUE:  # a comment, CDATA or PI before it: passed through whole
-            i = buf.find(start, 0, cut)
-            if i >= 0:
-                j = buf.find(stop, i + len(start))
-                if j < 0:
-                    if final:
-                        break
-                    self._buf = buf[i:]
-                    return buf[:i]
-                self._buf = buf[j + len(stop):]
-                return buf[:j + len(stop)]
+        m = _TOKEN.search(buf)
         if m is None:
-            keep = 0 if final else min(self._KEEP, len(buf))
-            self._buf = buf[len(buf) - keep:]
-            return buf[:len(buf) - keep]
+            return self._give(len(buf) if final else max(0, len(buf) - self._KEEP))
+        if m.group(0) in _OPAQUE_END:
+            self._until = _OPAQUE_END[m.group(0)]
+            return self._give(m.end())
         close = _tag_end(buf, m.end())
         if close < 0:
-            if final:
-                self._buf = b""
-                return buf
-            self._buf = buf[m.start():]
-            return buf[:m.start()]
-        self._buf = buf[close + 1:]
+            if final or len(buf) - m.start() > self._LONGEST_TAG:
+                self._plain = True
+                return self._give(len(buf))
+            return self._give(m.start())  # the start tag is not all here yet
         if buf[close - 1:close] != b"/":  # not <Surfaces/>: its content goes
             prefix = re.escape(m.group(1) or b"")
             self._end = re.compile(rb"</" + prefix + rb"Surfaces\s*>")
             self.skipped = True
-        return buf[:close + 1]
+        return self._give(close + 1)
 
 
 def _tag_end(buf: bytes, at: int) -> int:
