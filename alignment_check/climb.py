@@ -241,7 +241,7 @@ def _hold_end(c: Coefficients, target_kmh: float, pc: Piece, d0: float, sign: fl
 def _hermite(v0: float, v1: float, k0: float, k1: float, h: float) -> tuple[float, float, float]:
     """The cubic Hermite interpolant of a step (end speeds ``v0``, ``v1``, slopes ``k0``, ``k1``
     per m, length ``h`` [m]) as p(t) = v0 + c1·t + c2·t² + c3·t³, t the fraction of the step:
-    returns (c1, c2, c3). 4th-order accurate, as the step is."""
+    returns (c1, c2, c3). Its error within the step is of 4th order, below the step's own."""
     return h * k0, 3.0 * (v1 - v0) - h * (2.0 * k0 + k1), 2.0 * (v0 - v1) + h * (k0 + k1)
 
 
@@ -421,7 +421,7 @@ def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction:
             fac = 0.9 * (atol / err) ** (1.0 / 3.0) if err > 0 else 5.0
             grown = h * (5.0 if fac > 5.0 else (0.2 if fac < 0.2 else fac))
             h = max(grown, h_asked) if cut and err <= atol else grown
-    return SpeedTrace(v.name, direction, float(speed_kmh), tuple(stations), tuple(speeds))
+    return SpeedTrace(v.name, direction, target, tuple(stations), tuple(speeds))
 
 
 # --- derive: the paper's Table 3 method ----------------------------------------------------

@@ -1,9 +1,8 @@
 """JSON output: the interface's schema_version 1 report, rendered from the report records.
 
-A batch prints about a million numbers (segments, curves, findings, speed samples): those of a
-profile are rounded in two numpy passes (:func:`numbers.rounded_parts`) and printed by orjson,
-instead of one ``round`` per number (stations, lengths and speeds to 3 decimals, grades and
-finding values to 4).
+A batch prints about a quarter of a million numbers (segments, curves, findings, speed
+samples): those of a profile are rounded in two passes (:func:`numbers.rounded_parts`) and
+printed by orjson (stations, lengths and speeds to 3 decimals, grades and finding values to 4).
 """
 
 from __future__ import annotations
