@@ -167,7 +167,14 @@ class Geometry:
 
 
 class Finding(NamedTuple):
-    """One rule violation. ``value``/``limit`` carry the unit the rule names in ``unit``."""
+    """One rule violation. ``value``/``limit`` carry the unit the rule names in ``unit``.
+
+    ``message`` is the English text the engine rendered from the rule's template with
+    ``params`` (name, value pairs), so a writer can render it again in another language
+    (``rules.catalogue``). ``uncertainty`` (the unit of ``value``) is set where the value was
+    fitted from sampled points; ``simulated`` is what the simulated vehicle did on the stretch
+    (the interface's optional ``simulated`` block), where a ruleset runs one.
+    """
 
     code: str
     severity: str
@@ -179,6 +186,9 @@ class Finding(NamedTuple):
     clause: str
     message: str
     direction: str | None = None
+    uncertainty: float | None = None
+    simulated: dict | None = None
+    params: tuple = ()
 
 
 @dataclass(frozen=True)
