@@ -156,6 +156,10 @@ class Geometry:
     curves: tuple[VerticalCurve, ...]
     pieces: tuple[Piece, ...]
     issues: tuple[Issue, ...] = ()
+    #: Dense points only: the largest vertical distance [m] between the built grade line and
+    #: the points it was fitted to (None where the file gave PVIs). The rules derive each fitted
+    #: value's uncertainty from it.
+    fit_deviation_m: float | None = None
 
     @property
     def start_m(self) -> float:

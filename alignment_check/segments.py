@@ -28,6 +28,7 @@ def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometr
     """The geometry of a profile: merge near-collinear PVIs, derive curves, build the grade line."""
     issues: list[Issue] = []
     pvis = list(profile.pvis)
+    xz = None
     if profile.kind == "points":
         import numpy as np
 
@@ -44,7 +45,22 @@ def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometr
     curves = _curves(pvis, segments, sides)
     _check_overlaps(pvis, sides, issues, k)
     pieces = _pieces(pvis, segments, sides)
-    return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues))
+    deviation = None if xz is None else grade_line_deviation_m(pieces, xz[:, 0], xz[:, 1])
+    return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues), deviation)
+
+
+def grade_line_deviation_m(pieces, x, z) -> float:
+    """The largest vertical distance [m] between the grade line (``pieces``) and points (x, z)."""
+    import numpy as np
+
+    starts = np.array([p.start_m for p in pieces])
+    j = np.clip(np.searchsorted(starts, x, side="right") - 1, 0, len(pieces) - 1)
+    s0 = starts[j]
+    z0 = np.array([p.z0_m for p in pieces])[j]
+    g0 = np.array([p.g0 for p in pieces])[j]
+    k = np.array([p.k_per_m for p in pieces])[j]
+    d = x - s0
+    return float(np.max(np.abs(z - (z0 + g0 * d + 0.5 * k * d * d)))) if len(x) else 0.0
 
 
 def _merge(pvis: list[PVI], tol: float, issues: list[Issue], k=format_k) -> list[PVI]:
