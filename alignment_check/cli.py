@@ -32,7 +32,10 @@ def _check_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("text", "json"), default="text")
     p.add_argument("--lang", choices=("zh", "en"), default="en", help="workbook headers (default en)")
     p.add_argument("--units", choices=("m", "ft", "usft"), help="length unit of CSV tables (they cannot say)")
-    p.add_argument("--reconstruction", action="store_true", help="apply the +1 %% reconstruction allowance (JTG)")
+    p.add_argument("--reconstruction", action="store_true", help="apply the +1 %% reconstruction allowance (JTG, "
+                   "40/30/20 km/h)")
+    p.add_argument("--justified-grade", action="store_true", help="apply JTG's +1 %% for expressways at "
+                   "120/100/80 km/h after technical-economic justification")
     p.add_argument("--road-class", type=int, choices=(1, 2, 3, 4), help="JTG road class (class-4 altitude "
                    "limit; the average-grade rule applies to classes 2-4)")
     p.add_argument("--detail-sheets", type=int, default=50, metavar="N",
@@ -158,7 +161,7 @@ def cmd_check(argv: list[str]) -> int:
         name = args.vehicle or rs.vehicle
         vehicle = vehicles.load(name) if name else None
     opts = Options(design_speed_kmh=args.design_speed, alignment=args.alignment, vehicle=vehicle,
-                   vehicle_requested=bool(args.vehicle), simulate=not args.no_simulation, reconstruction=args.reconstruction, road_class=args.road_class,
+                   vehicle_requested=bool(args.vehicle), simulate=not args.no_simulation, reconstruction=args.reconstruction, justified=args.justified_grade, road_class=args.road_class,
                    reader_options=_reader_options(args), verbose=args.verbose)
     if not args.paths and not args.manifest:
         raise UsageError("give at least one PATH or --manifest FILE (aligncheck --help)")
@@ -357,13 +360,16 @@ def cmd_vehicles(argv: list[str]) -> int:
 
 
 def cmd_rules(argv: list[str]) -> int:
-    from .rules import load_all
+    from . import rules
+    from . import ruleset as rs_mod
 
-    argparse.ArgumentParser(prog="aligncheck rules", description="List the rules").parse_args(argv)
-    for code, spec in sorted(load_all().items()):
-        params = ", ".join(f"{k} ({t})" for k, t in {**spec.params, **spec.optional}.items())
-        print(f"{code:8s} [{spec.family}] {spec.summary}")
-        print(f"         parameters: {params}")
+    p = argparse.ArgumentParser(prog="aligncheck rules", description="List the rules: what each measures, how "
+                                "its limit is looked up and compared; with --ruleset, every limit per speed")
+    p.add_argument("--ruleset", metavar="NAME|FILE", help="also list this ruleset's values of every rule")
+    args = p.parse_args(argv)
+    rs = rs_mod.load(args.ruleset) if args.ruleset else None
+    for line in rules.describe(rs):
+        print(line)
     return 0
 
 

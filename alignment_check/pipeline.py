@@ -11,11 +11,12 @@ from dataclasses import dataclass, field
 
 from . import climb, readers, segments
 from .errors import AlignCheckError, InputError
+from . import rules
 from .model import Issue, Profile
 from .report import FileReport, ProfileReport
-from .rules import RULES, Context, load_all
-from .rules._tables import grade_limit, grid, speed_value
+from .rules import Context
 from .ruleset import Ruleset
+from .stations import shown_k
 
 
 @dataclass(frozen=True)
@@ -27,6 +28,7 @@ class Options:
     simulate: bool = True
     directions: tuple[str, ...] = ("forward", "reverse")
     reconstruction: bool = False
+    justified: bool = False              # --justified-grade: JTG's +1 % for expressways after justification
     road_class: int | None = None
     reader_options: dict = field(default_factory=dict)
     verbose: bool = False
@@ -84,23 +86,29 @@ def resolve_speed(prof: Profile, ruleset: Ruleset, options: Options) -> tuple[fl
         f"is used ({ruleset.default_speed_reason})", "", "info")]
 
 
-def _findings(ctx: Context, ruleset: Ruleset, codes: tuple[str, ...] | None = None, speed_rules: bool = False):
-    """The findings of every enabled rule, one rule after the other, as they come."""
-    load_all()
-    for code, rc in ruleset.rules.items():
-        if codes is not None and code not in codes:
-            continue
-        spec = RULES[code]
-        if not rc.params.get("enabled", True) and not (speed_rules and spec.needs_simulation):
-            continue
-        if spec.needs_simulation and not ctx.traces:
-            continue
-        yield from spec.func(ctx, rc.params)
+def context(prof: Profile, geometry, ruleset: Ruleset, speed_kmh: float, options: Options, traces=()) -> Context:
+    """What the rules see of a profile at one speed."""
+    opts = {"reconstruction": options.reconstruction, "justified": options.justified,
+            "road_class": options.road_class}
+    equations = prof.station_equations
+    return Context(geometry, speed_kmh, ruleset.between_rows, ruleset.beyond_last_row, ruleset.tolerance,
+                   tuple(traces), opts, lambda station_m: shown_k(station_m, equations))
 
 
-def run_rules(ctx: Context, ruleset: Ruleset, codes: tuple[str, ...] | None = None, speed_rules: bool = False):
-    """Every enabled rule; ``speed_rules`` also runs disabled simulation rules (``--vehicle``)."""
-    return sorted(_findings(ctx, ruleset, codes, speed_rules), key=lambda f: (f.start_m, f.end_m, f.code))
+def passing_speed(prof: Profile, geometry, ruleset: Ruleset, options: Options, speed: float,
+                  findings, tabulated: bool) -> float | None:
+    """The highest tabulated speed at which the profile has no error of the rules that feed the
+    ``passing_speed`` summary (MLS, LSL)."""
+    codes = rules.with_summary("passing_speed")
+    for s in sorted(ruleset.speeds_kmh, reverse=True):
+        if float(s) == speed and tabulated:  # checked already, at the design speed
+            failed = any(f.severity == "error" and f.code in codes for f in findings)
+        else:
+            c = context(prof, geometry, ruleset, float(s), options)
+            failed = any(f.severity == "error" for f in rules.engine.run(rules.RULES, ruleset, c, codes))
+        if not failed:
+            return float(s)
+    return None
 
 
 def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileReport:
@@ -111,42 +119,22 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     vehicle = options.vehicle
     if vehicle is not None and options.simulate:
         traces = tuple(climb.simulate(geometry.pieces, vehicle, speed, d) for d in options.directions)
-    opts = {"reconstruction": options.reconstruction, "road_class": options.road_class}
-    ctx = Context(geometry, speed, ruleset.between_rows, ruleset.grade_resolution, traces, opts,
-                  prof.station_equations)
+    ctx = context(prof, geometry, ruleset, speed, options, traces)
     codes = None
-    if not ruleset.has_speed(speed):
+    tabulated = ruleset.has_speed(speed)
+    if not tabulated:
         # Only `simulate` lets an untabulated speed through: the table rules cannot apply.
-        codes = tuple(c for c, spec in RULES.items() if spec.needs_simulation)
+        codes = rules.simulation_codes()
         issues += (Issue("SPEED-NOT-TABULATED", f"{speed:g} km/h is not in ruleset {ruleset.name!r}: only the "
-                         "simulation rules (IVL, MVL) are applied", "", "info"),)
-    findings = run_rules(ctx, ruleset, codes, speed_rules=options.vehicle_requested)
-    # The highest tabulated speed at which the profile has no MLS/LSL error.
-    passing = None
-    for s in sorted(ruleset.speeds_kmh, reverse=True):
-        if float(s) == speed and codes is None:  # checked already, at the design speed
-            failed = any(f.severity == "error" and f.code in ("MLS", "LSL") for f in findings)
-        else:
-            c = Context(geometry, float(s), ruleset.between_rows, ruleset.grade_resolution, (), opts)
-            # Stops at the first error: at the speeds a steep road fails, that comes early.
-            failed = any(f.severity == "error" for f in _findings(c, ruleset, ("MLS", "LSL")))
-        if not failed:
-            passing = float(s)
-            break
+                         f"simulation rules ({', '.join(codes)}) are applied", "", "info"),)
+    else:
+        issues += tuple(Issue("RULE-NOTE", n, "", "info") for n in rules.notes(ruleset, ctx))
+    findings = rules.run(ruleset, ctx, codes, speed_rules=options.vehicle_requested)
     return ProfileReport(prof.alignment, prof.name, speed, source, issues, geometry, tuple(findings), traces,
-                         vehicle.params() if vehicle is not None and traces else None, passing,
-                         prof.station_equations, longest_steep_m=_longest_steep(geometry, ruleset, speed),
+                         vehicle.params() if vehicle is not None and traces else None,
+                         passing_speed(prof, geometry, ruleset, options, speed, findings, tabulated),
+                         prof.station_equations,
+                         longest_steep_m=rules.longest_steep_m(ruleset, ctx) if tabulated else None,
                          segment_count=len(geometry.segments),
                          steepest_percent=max(abs(100 * s.grade) for s in geometry.segments),
                          min_speed_kmh=min((t.min_speed_kmh for t in traces), default=None))
-
-
-def _longest_steep(geometry, ruleset: Ruleset, speed: float) -> float | None:
-    """The longest segment steep enough to have a slope-length limit at this speed (LSL rows)."""
-    rc = ruleset.rules.get("LSL")
-    if rc is None or not ruleset.has_speed(speed):
-        return None
-    rows = grid(speed_value(rc.params["max_length_m"], speed))
-    steep = [s.length_m for s in geometry.segments
-             if grade_limit(rows, 100 * s.grade, ruleset.between_rows, 100 * ruleset.grade_resolution, False)[0] is not None]
-    return max(steep) if steep else None

@@ -91,7 +91,9 @@ class Report:
 
     def summary(self) -> dict:
         profs = self.profiles
-        return {"files": len(self.files), "failed": sum(f.status == "failed" for f in self.files),
+        # A profile that could not be checked is a failure as a file is: "failed" counts both.
+        failed = sum(f.status == "failed" for f in self.files) + sum(p.error is not None for _, p in profs)
+        return {"files": len(self.files), "failed": failed,
                 "profiles": len(profs), "errors": sum(p.errors for _, p in profs),
                 "warnings": sum(p.warnings for _, p in profs)}
 

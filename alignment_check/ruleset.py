@@ -19,14 +19,21 @@ from pathlib import Path
 from .errors import ConfigError
 from .rules import (BOOL, COMMON_PARAMS, FLOAT, INT, OPTIONAL_COMMON, SEVERITIES, SPEED_GRADE_TABLE,
                     SPEED_TABLE, STR, load_all)
+from .rules.lookup import BETWEEN_ROWS, BEYOND_LAST_ROW
 
-POLICIES = ("next-steeper", "linear")
+POLICIES = BETWEEN_ROWS
+#: The largest tolerance a ruleset may state: 0.1 % of a limit.
+MAX_TOLERANCE = 0.001
 
 _HEADER = {
     "name": STR, "title": STR, "source": STR, "speeds_kmh": "speed_list", "default_speed_kmh": INT,
     "default_speed_reason": STR, "between_rows": STR, "between_rows_reason": STR,
-    "grade_resolution_percent": FLOAT,
+    "beyond_last_row": STR, "beyond_last_row_reason": STR,
+    "limit_tolerance_fraction": FLOAT, "limit_tolerance_reason": STR,
 }
+#: Header keys a child ruleset inherits from its parent.
+_INHERITED = ("between_rows", "between_rows_reason", "beyond_last_row", "beyond_last_row_reason",
+              "limit_tolerance_fraction", "limit_tolerance_reason")
 _HEADER_OPTIONAL = {"extends": STR, "inherited_speed_column": "speed_map", "vehicle": STR,
                     "speed_column_reason": STR, "note": STR}
 
@@ -91,11 +98,16 @@ class Ruleset:
     default_speed_reason: str
     between_rows: str
     between_rows_reason: str
-    grade_resolution: float
+    beyond_last_row: str
+    beyond_last_row_reason: str
+    tolerance: float
+    tolerance_reason: str
     rules: dict[str, RuleConfig]
     vehicle: str | None = None
     extends: str | None = None
     notes: tuple[str, ...] = field(default_factory=tuple)
+    #: the [ruleset] table as merged with the parent's (what a child inherits)
+    header: dict = field(default_factory=dict)
 
     def has_speed(self, speed_kmh: float) -> bool:
         return any(abs(speed_kmh - s) < 1e-6 for s in self.speeds_kmh)
@@ -119,8 +131,7 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
                                                      "default_speed_kmh", "default_speed_reason"}
     merged_head = {}
     if parent is not None:
-        merged_head = {"between_rows": parent.between_rows, "between_rows_reason": parent.between_rows_reason,
-                       "grade_resolution_percent": 100 * parent.grade_resolution}
+        merged_head = {k: v for k, v in parent.header.items() if k in _INHERITED}
     for key, value in head.items():
         if key not in spec and key not in _HEADER_OPTIONAL:
             raise ConfigError(f"{where}: [ruleset]: unknown key {key!r} (allowed: "
@@ -130,9 +141,13 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
     for key in sorted(required):
         if key not in head:
             raise ConfigError(f"{where}: [ruleset]: missing key {key!r}")
-    if merged_head["between_rows"] not in POLICIES:
-        raise ConfigError(f"{where}: [ruleset]: between_rows must be one of {', '.join(POLICIES)}, "
-                          f"not {merged_head['between_rows']!r}")
+    for key, allowed in (("between_rows", POLICIES), ("beyond_last_row", BEYOND_LAST_ROW)):
+        if merged_head[key] not in allowed:
+            raise ConfigError(f"{where}: [ruleset]: {key} must be one of {', '.join(allowed)}, "
+                              f"not {merged_head[key]!r}")
+    if not 0 <= merged_head["limit_tolerance_fraction"] <= MAX_TOLERANCE:
+        raise ConfigError(f"{where}: [ruleset]: limit_tolerance_fraction must be between 0 and {MAX_TOLERANCE} "
+                          f"(0.1 % of a limit), not {merged_head['limit_tolerance_fraction']!r}")
     speeds = tuple(int(s) for s in merged_head["speeds_kmh"])
     if merged_head["default_speed_kmh"] not in speeds:
         raise ConfigError(f"{where}: [ruleset]: default_speed_kmh {merged_head['default_speed_kmh']} is not "
@@ -158,7 +173,7 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
         for key, source_rule in specs[code].shared.items():
             if key not in rc.params and source_rule in rules and key in rules[source_rule].params:
                 rc.params[key] = rules[source_rule].params[key]
-                rules[code] = RuleConfig(code, rc.params, rc.origin, rc.shared_keys | {key})
+                rc = rules[code] = RuleConfig(code, rc.params, rc.origin, rc.shared_keys | {key})
     notes = []
     column_map = {int(k): int(v) for k, v in merged_head.get("inherited_speed_column", {}).items()}
     for code, rc in rules.items():
@@ -190,14 +205,35 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
                     continue
                 raise ConfigError(f"{ctx}: key {key!r} has no entry for {s} km/h (speeds_kmh = {list(speeds)})")
             rc.params[key] = table
+        _check_rows(ctx, rc.params)
     return Ruleset(
         name=merged_head["name"], title=merged_head["title"], source=merged_head["source"], path=where,
         speeds_kmh=speeds, default_speed_kmh=int(merged_head["default_speed_kmh"]),
         default_speed_reason=merged_head["default_speed_reason"], between_rows=merged_head["between_rows"],
         between_rows_reason=merged_head["between_rows_reason"],
-        grade_resolution=float(merged_head["grade_resolution_percent"]) / 100.0, rules=rules,
+        beyond_last_row=merged_head["beyond_last_row"], beyond_last_row_reason=merged_head["beyond_last_row_reason"],
+        tolerance=float(merged_head["limit_tolerance_fraction"]),
+        tolerance_reason=merged_head["limit_tolerance_reason"], rules=rules,
         vehicle=merged_head.get("vehicle", parent.vehicle if parent else None),
-        extends=head.get("extends"), notes=tuple(notes))
+        extends=head.get("extends"), notes=tuple(notes), header=dict(merged_head))
+
+
+def _check_rows(ctx: str, params: dict) -> None:
+    """Slope-length rows: a steeper grade never gets a longer length, and the free grade lies
+    at or below the first row (the look-up principle, ``rules.lookup``)."""
+    for key, table in params.items():
+        if not (isinstance(table, dict) and table and all(isinstance(r, dict) for r in table.values())):
+            continue
+        for speed, row in table.items():
+            pairs = sorted((float(g), v) for g, v in row.items())
+            for (g0, v0), (g1, v1) in zip(pairs, pairs[1:]):
+                if v1 > v0:
+                    raise ConfigError(f"{ctx}: {key}.{speed}: the {g1:g} % row ({v1:g} m) is longer than the "
+                                      f"{g0:g} % row ({v0:g} m): a steeper grade may not get a longer length")
+            free = params.get("free_grade_percent", {}).get(speed)
+            if free is not None and pairs and free > pairs[0][0]:
+                raise ConfigError(f"{ctx}: free_grade_percent.{speed} = {free:g} % lies above the first row "
+                                  f"({pairs[0][0]:g} %) of {key}")
 
 
 def _is_num(v) -> bool:

@@ -4,7 +4,7 @@ import pytest
 
 from alignment_check import ruleset, segments
 from alignment_check.model import PVI, Profile
-from alignment_check.pipeline import run_rules
+from alignment_check import rules
 from alignment_check.rules import Context
 
 JTG = ruleset.load("jtg")
@@ -23,7 +23,7 @@ def build(spec, start=1000.0):
 
 
 def run(geo, speed, rs=JTG, codes=None, **opts):
-    return run_rules(Context(geo, speed, rs.between_rows, rs.grade_resolution, (), opts), rs, codes)
+    return rules.run(rs, Context(geo, speed, rs.between_rows, rs.beyond_last_row, rs.tolerance, (), opts), codes)
 
 
 def test_lsl_sum_standard_example_each_passes_alone():
@@ -111,7 +111,7 @@ def test_class4_high_altitude():
 def test_messages_tell_value_and_limit_apart():
     """A grade just under 0.3 % reads 0.298 %, not 0.30 % (which would seem to pass)."""
     (f,) = run(build([(0.298, 300), (0.5, 300)]), 60, codes=("DRAIN",))
-    assert "grade +0.298 % is flatter than 0.3 %" in f.message
+    assert "grade +0.298 % is flatter than 0.300 %" in f.message
     from alignment_check.numbers import apart
 
     assert apart(0.2996, 0.3) == ("0.2996", "0.3000")

@@ -44,7 +44,10 @@ default_speed_kmh = 40
 default_speed_reason = "t"
 between_rows = "next-steeper"
 between_rows_reason = "t"
-grade_resolution_percent = 0.001
+beyond_last_row = "extrapolate"
+beyond_last_row_reason = "t"
+limit_tolerance_fraction = 0.001
+limit_tolerance_reason = "t"
 
 [rules.MLS]
 severity = "error"
@@ -67,6 +70,8 @@ max_grade_percent = { "40" = 7 }
     (lambda t: t.replace("speeds_kmh = [40]", 'speeds_kmh = "40"'), "speeds_kmh"),
     (lambda t: t + "\n[extra]\n", "unknown top-level"),
     (lambda t: t.replace("= 0.001", "= 0.001\nwhatever = 1"), r"\[ruleset\]: unknown key 'whatever'"),
+    (lambda t: t.replace("= 0.001", "= 0.01"), "limit_tolerance_fraction must be between 0 and 0.001"),
+    (lambda t: t.replace('beyond_last_row = "extrapolate"', 'beyond_last_row = "guess"'), "beyond_last_row must be"),
     (lambda t: t.replace("[ruleset]", "[ruleset"), "not valid TOML"),
 ])
 def test_strict_validation_names_file_rule_key(tmp_path, edit, match):

@@ -1,81 +1,87 @@
-"""Rules: pure functions with a small declaration; limits and severity come from the ruleset.
+"""Rules: each declared by a :class:`~.spec.RuleSpec` (the single source of its code, what it
+measures, its comparison, its look-up and its words), measured by a pure function and judged
+by the engine (``engine.py``); limits and severities come from the ruleset files.
 
-A rule module registers its rules with :func:`rule`. Each declaration names the rule's code,
-its parameters and their types; ``ruleset.py`` validates every ruleset against these
-declarations, so a rule never sees a missing or mistyped value.
+The registry is the explicit tuple :data:`SPECS`, one module per family (``grade``,
+``climbs``, ``curves``, ``speed``). Nothing outside this package spells a rule's code: the
+pipeline, the CLI, the writers and ``derive`` ask the specs (:func:`with_summary`,
+:func:`symbol`, ...).
 """
 
 from __future__ import annotations
 
-import importlib
-from dataclasses import dataclass, field
-from typing import Callable, Iterable
+from . import climbs, curves, engine, grade, speed
+from .spec import (BOOL, COMMON_PARAMS, FLOAT, FLOAT_LIST, INT, MAX, MIN, OPTIONAL_COMMON, SEVERITIES,
+                   SPEED_GRADE_TABLE, SPEED_TABLE, STR, Context, Measurement, RuleSpec, Tier)
 
-from ..model import Finding, Geometry, SpeedTrace
-from ..stations import shown_k
+SPECS: tuple[RuleSpec, ...] = (grade.MLS, grade.LSL, grade.MIN_LEN, climbs.LSL_SUM, curves.VC_R, curves.VC_L,
+                               curves.VC_OVERLAP, grade.DRAIN, climbs.AVG, speed.IVL, speed.MVL)
+RULES: dict[str, RuleSpec] = {s.code: s for s in SPECS}
 
-# Parameter types a rule may declare.
-FLOAT, INT, BOOL, STR = "float", "int", "bool", "str"
-SPEED_TABLE = "speed_table"              # {"60" = 7.8, ...}
-SPEED_GRADE_TABLE = "speed_grade_table"  # {"60" = {"5" = 955, ...}, ...}
-
-#: Keys every rule table has. ``enabled`` is optional (default true).
-COMMON_PARAMS = {"severity": STR, "clause": STR, "source": STR}
-OPTIONAL_COMMON = {"enabled": BOOL, "note": STR}
-SEVERITIES = ("error", "warning", "info")
-
-
-@dataclass(frozen=True)
-class Context:
-    """What a rule sees of one profile."""
-
-    geometry: Geometry
-    speed_kmh: float
-    between_rows: str
-    grade_resolution: float
-    traces: tuple[SpeedTrace, ...] = ()
-    options: dict = field(default_factory=dict)
-    equations: tuple = ()  # station equations: messages show display stations
-
-    def k(self, station_m: float) -> str:
-        """A station as the drawings show it (K notation, station equations applied)."""
-        return shown_k(station_m, self.equations)
-
-
-@dataclass(frozen=True)
-class RuleSpec:
-    code: str
-    family: str
-    params: dict[str, str]
-    func: Callable[[Context, dict], Iterable[Finding]]  # a list or a generator
-    summary: str
-    optional: dict[str, str] = field(default_factory=dict)
-    needs_simulation: bool = False
-    #: parameters taken from another rule of the same ruleset when the rule's table lacks them
-    shared: dict[str, str] = field(default_factory=dict)
-
-
-RULES: dict[str, RuleSpec] = {}
-_FAMILIES = ("grade", "speed", "curves")
-
-
-def rule(code: str, params: dict[str, str], optional: dict[str, str] | None = None,
-         needs_simulation: bool = False, shared: dict[str, str] | None = None):
-    def register(func):
-        doc = (func.__doc__ or "").strip().splitlines()
-        RULES[code] = RuleSpec(code, func.__module__.rsplit(".", 1)[-1], params, func,
-                               doc[0] if doc else code, optional or {}, needs_simulation, shared or {})
-        return func
-    return register
-
-
-_LOADED: list[bool] = []
+__all__ = ["BOOL", "COMMON_PARAMS", "FLOAT", "FLOAT_LIST", "INT", "MAX", "MIN", "OPTIONAL_COMMON", "RULES",
+           "SEVERITIES", "SPECS", "SPEED_GRADE_TABLE", "SPEED_TABLE", "STR", "Context", "Measurement", "RuleSpec",
+           "Tier", "load_all", "run", "with_summary", "symbol", "notes", "longest_steep_m", "speed_thresholds_kmh"]
 
 
 def load_all() -> dict[str, RuleSpec]:
-    """Import every rule family once (later calls, one per rule run, return at once)."""
-    if not _LOADED:
-        for fam in _FAMILIES:
-            importlib.import_module(f"{__name__}.{fam}")
-        _LOADED.append(True)
+    """Every rule spec by code."""
     return RULES
+
+
+def run(ruleset, ctx: Context, codes=None, speed_rules: bool = False) -> list:
+    """Every enabled rule's findings, sorted by station; ``speed_rules`` also runs disabled
+    simulation rules (``--vehicle``)."""
+    return sorted(engine.run(RULES, ruleset, ctx, codes, speed_rules), key=lambda f: (f.start_m, f.end_m, f.code))
+
+
+def with_summary(summary: str) -> tuple[str, ...]:
+    """The codes of the rules that feed a per-profile summary (``passing_speed``, ...)."""
+    return tuple(s.code for s in SPECS if summary in s.summaries)
+
+
+def simulation_codes() -> tuple[str, ...]:
+    return tuple(s.code for s in SPECS if s.needs_simulation)
+
+
+def symbol(code: str) -> str:
+    """``>`` or ``<``: how a finding of this rule compares value and limit."""
+    spec = RULES.get(code)
+    return spec.symbol if spec else ">"
+
+
+def notes(ruleset, ctx: Context) -> list[str]:
+    """The rules' notes for one profile (allowances asked for that do not apply, ...)."""
+    out = []
+    for code, rc in ruleset.rules.items():
+        hook = RULES[code].notes
+        if hook is not None and rc.params.get("enabled", True):
+            out += hook(ctx, rc.params)
+    return out
+
+
+def longest_steep_m(ruleset, ctx: Context) -> float | None:
+    """The longest segment steep enough to have a slope-length limit at the speed."""
+    from .lookup import slope_limit
+
+    for code in with_summary("longest_steep"):
+        rc = ruleset.rules.get(code)
+        if rc is None:
+            continue
+        rows = grade.lsl_grid(ctx, rc.params)
+        steep = [s.length_m for s in ctx.geometry.segments
+                 if slope_limit(rows, 100 * s.grade, ctx.between_rows, ctx.beyond_last_row, ctx.tolerance)[0] is not None]
+        return max(steep) if steep else None
+    return None
+
+
+def speed_thresholds_kmh(ruleset, speed_kmh: float) -> dict[str, float]:
+    """The speed [km/h] below which each simulation rule reports, by code (chart lines)."""
+    return speed.thresholds_kmh(RULES, ruleset, speed_kmh)
+
+
+def describe(ruleset=None) -> list[str]:
+    """``aligncheck rules``: every rule with what it measures, its comparison and look-up; with
+    a ruleset, the ruleset's policies and each rule's values per speed."""
+    from .engine import describe_lines
+
+    return describe_lines(SPECS, ruleset)

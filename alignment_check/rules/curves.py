@@ -1,69 +1,89 @@
-"""Vertical-curve rules: radius (VC-R) and length (VC-L) against JTG D20-2017 §8.6.
+"""Vertical-curve rules: radius (VC-R), length (VC-L) and curves that do not fit (VC-OVERLAP).
 
-The radius of a parabolic curve is R = L / |Δg| (the file may give only one of the two; the
-geometry stage derives the other). Below the general value: the ``general_severity`` (a
-warning); below the limit value: the rule's ``severity`` (an error).
+The curves judged are the ones the grade line is built from (``segments.build``): where a
+file's length, radius and grade change disagree, the geometry stage says so and uses the
+length; the radius is then L/|Δg| (JTG: L = R·ω, ω the grade change). Below the general value:
+the ``general_severity`` (a warning); below the limit value: the rule's ``severity``.
 """
 
 from __future__ import annotations
 
-from ..model import Finding
-from . import SPEED_TABLE, STR, Context, rule
-from ._tables import speed_value
+from collections.abc import Iterator
+
+from . import fitted
+from .lookup import speed_value
+from .spec import MAX, MIN, SPEED_TABLE, STR, Context, Measurement, RuleSpec, Tier
 
 
-def _tiered(code, ctx, p, value, general, limit, curve, what, unit):
-    if value < limit - 1e-6:
-        sev, bound, word = p["severity"], limit, "limit"
-    elif value < general - 1e-6:
-        sev, bound, word = p["general_severity"], general, "general"
-    else:
-        return None
-    return Finding(code, sev, curve.start_m, curve.end_m, value, bound, unit, p["clause"],
-                   f"{curve.kind} curve at {ctx.k(curve.pvi_m)}: {what} {value:.1f} {unit} below the {word} value "
-                   f"{bound:g} {unit} at {ctx.speed_kmh:g} km/h")
+def _tiers(p: dict, ctx: Context, prefix: str) -> tuple[Tier, Tier]:
+    return (Tier(float(speed_value(p[f"{prefix}_limit_m"], ctx.speed_kmh)), "severity", "limit value"),
+            Tier(float(speed_value(p[f"{prefix}_general_m"], ctx.speed_kmh)), "general_severity", "general value"))
 
 
-@rule("VC-R", {"crest_general_m": SPEED_TABLE, "crest_limit_m": SPEED_TABLE, "sag_general_m": SPEED_TABLE,
-               "sag_limit_m": SPEED_TABLE, "general_severity": STR})
-def check_vc_radius(ctx: Context, p: dict) -> list[Finding]:
-    """Vertical-curve radius below the general value (warning) or the limit value (error).
-
-    Parameters: crest and sag radius, general and limit values [m] per speed.
-    Pass: a 2000 m crest at 60 km/h (general 2000 m). Fail: a 1300 m crest at 60 km/h (limit 1400 m).
-    """
-    out = []
-    bounds = {side: (float(speed_value(p[f"{side}_general_m"], ctx.speed_kmh)),
-                     float(speed_value(p[f"{side}_limit_m"], ctx.speed_kmh))) for side in ("crest", "sag")}
+def measure_vc_radius(ctx: Context, p: dict) -> Iterator[Measurement]:
+    tiers = {side: _tiers(p, ctx, side) for side in ("crest", "sag")}
     for c in ctx.geometry.curves:
-        f = _tiered("VC-R", ctx, p, c.radius_m, *bounds["crest" if c.kind == "crest" else "sag"], c, "radius", "m")
-        if f:
-            out.append(f)
-    return out
+        yield Measurement(c.start_m, c.end_m, c.radius_m, tiers[c.kind],
+                          {"kind": c.kind, "at": ctx.k(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
+                          uncertainty=fitted.curve_radius(ctx.geometry, c))
 
 
-@rule("VC-L", {"length_general_m": SPEED_TABLE, "length_limit_m": SPEED_TABLE, "general_severity": STR})
-def check_vc_length(ctx: Context, p: dict) -> list[Finding]:
-    """Vertical-curve length below the general (warning) or limit (error) value; a grade change
-    with no curve at all is a curve of length 0.
+VC_R = RuleSpec(
+    "VC-R", "curves", "Vertical-curve radius below the general value (warning) or the limit value (error)",
+    "radius of the vertical curve (L/|Δg| of the built curve)", "m", MIN, measure_vc_radius,
+    {"crest_general_m": SPEED_TABLE, "crest_limit_m": SPEED_TABLE, "sag_general_m": SPEED_TABLE,
+     "sag_limit_m": SPEED_TABLE, "general_severity": STR},
+    {"": "{kind} curve at {at}: radius {value} m below the {word} {limit} m at {speed} km/h"},
+    lookup="the speed's column, crest or sag by the grades either side", decimals=1)
 
-    Parameters: curve length, general and limit values [m] per speed.
-    Pass: a 60 m curve at 40 km/h (limit 35 m, general 90 m gives a warning). Fail: a 30 m curve.
-    """
-    out = []
-    general = float(speed_value(p["length_general_m"], ctx.speed_kmh))
-    limit = float(speed_value(p["length_limit_m"], ctx.speed_kmh))
-    with_curve = {round(c.pvi_m, 6) for c in ctx.geometry.curves}
-    for c in ctx.geometry.curves:
-        f = _tiered("VC-L", ctx, p, c.length_m, general, limit, c, "length", "m")
-        if f:
-            out.append(f)
-    segs = ctx.geometry.segments
+
+def measure_vc_length(ctx: Context, p: dict) -> Iterator[Measurement]:
+    tiers = _tiers(p, ctx, "length")
+    geometry = ctx.geometry
+    with_curve = {round(c.pvi_m, 6) for c in geometry.curves}
+    for c in geometry.curves:
+        yield Measurement(c.start_m, c.end_m, c.length_m, tiers,
+                          {"kind": c.kind, "at": ctx.k(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
+                          uncertainty=fitted.curve_length(geometry, c))
+    segs = geometry.segments
     for i in range(1, len(segs)):
         pvi = segs[i].start_m
         dg = segs[i].grade - segs[i - 1].grade
-        if round(pvi, 6) not in with_curve and abs(dg) > ctx.grade_resolution:
-            out.append(Finding("VC-L", p["severity"], pvi, pvi, 0.0, limit, "m", p["clause"],
-                               f"grade change {100 * dg:+.2f} % at {ctx.k(pvi)} has no vertical curve "
-                               f"(the minimum length is {limit:g} m at {ctx.speed_kmh:g} km/h)"))
-    return out
+        if round(pvi, 6) not in with_curve and dg != 0:
+            yield Measurement(pvi, pvi, 0.0, tiers[:1], {"change": f"{100 * dg:+.2f}", "at": ctx.k(pvi),
+                                                         "speed": f"{ctx.speed_kmh:g}"}, template="none")
+
+
+VC_L = RuleSpec(
+    "VC-L", "curves", "Vertical-curve length below the general (warning) or limit (error) value; a grade "
+    "change with no curve is a curve of length 0",
+    "length of the vertical curve (horizontal, start to end)", "m", MIN, measure_vc_length,
+    {"length_general_m": SPEED_TABLE, "length_limit_m": SPEED_TABLE, "general_severity": STR},
+    {"": "{kind} curve at {at}: length {value} m below the {word} {limit} m at {speed} km/h",
+     "none": "grade change {change} % at {at} has no vertical curve (the minimum length is {limit} m at {speed} km/h)"},
+    lookup="the speed's column", decimals=1)
+
+
+def measure_overlap(ctx: Context, p: dict) -> Iterator[Measurement]:
+    """Per tangent: the length its two curves take [m] against the tangent's length."""
+    geometry = ctx.geometry
+    at = {round(c.pvi_m, 6): c for c in geometry.curves}
+    for seg in geometry.segments:
+        before, after = at.get(round(seg.start_m, 6)), at.get(round(seg.end_m, 6))
+        if before is None and after is None:
+            continue
+        out_m = before.end_m - seg.start_m if before else 0.0
+        in_m = seg.end_m - after.start_m if after else 0.0
+        names = [f"{ctx.k(c.pvi_m)} ({c.end_m - c.start_m:.1f} m)" for c in (before, after) if c is not None]
+        yield Measurement(seg.start_m, seg.end_m, out_m + in_m, (Tier(seg.length_m),),
+                          {"what": (f"vertical curves at {' and '.join(names)} overlap on" if len(names) == 2
+                                    else f"vertical curve at {names[0]} is longer than"),
+                           "from": ctx.k(seg.start_m), "to": ctx.k(seg.end_m)})
+
+
+VC_OVERLAP = RuleSpec(
+    "VC-OVERLAP", "curves", "Vertical curves that overlap, or a curve longer than its tangent",
+    "length of tangent the curves at its two ends take", "m", MAX, measure_overlap, {},
+    {"": "{what} the tangent {from}–{to}: they take {value} m of its {limit} m "
+         "(the simulation shortens them to meet)"},
+    lookup="the tangent's own length (PVI to PVI)", decimals=1)

@@ -2,13 +2,16 @@
 
 The paper defines the IVL (10 km/h, travellers' comfort and efficiency) and the MVL (50 % of
 the operating speed, safety). Here they are judged on the simulated speed of the real vehicle
-along the real profile, in each direction of travel.
+along the real profile, in each direction of travel: the measured value is the speed lost
+below the operating speed, the limit the loss the rule allows.
 """
 
 from __future__ import annotations
 
-from ..model import Finding, SpeedTrace
-from . import FLOAT, Context, rule
+from collections.abc import Iterator
+
+from ..model import SpeedTrace
+from .spec import FLOAT, MAX, Context, Measurement, RuleSpec, Tier
 
 
 def stretches_below(trace: SpeedTrace, threshold_kmh: float) -> list[tuple[float, float, float, float]]:
@@ -41,38 +44,46 @@ def stretches_below(trace: SpeedTrace, threshold_kmh: float) -> list[tuple[float
     return out
 
 
-def _loss_findings(code: str, ctx: Context, p: dict, threshold: float, what: str) -> list[Finding]:
-    out = []
+def allowed_loss_kmh(code: str, speed_kmh: float, p: dict) -> float:
+    """The speed loss [km/h] a speed rule allows at an operating speed [km/h]."""
+    return p["ivl_kmh"] if code == "IVL" else speed_kmh * p["mvl_fraction"]
+
+
+def _losses(code: str, ctx: Context, p: dict, what: str) -> Iterator[Measurement]:
+    allowed = allowed_loss_kmh(code, ctx.speed_kmh, p)
     for t in ctx.traces:
+        # The stretches below the threshold with the tolerance: a loss that is the allowed
+        # loss at its precision is not one.
+        threshold = t.entry_speed_kmh - allowed * (1 + ctx.tolerance)
         for a, b, vmin, at in stretches_below(t, threshold):
-            lo, hi = min(a, b), max(a, b)
             stall = f"; the vehicle stalls at {ctx.k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""
-            out.append(Finding(code, p["severity"], lo, hi, t.entry_speed_kmh - vmin, t.entry_speed_kmh - threshold,
-                               "km/h", p["clause"],
-                               f"{t.vehicle} {t.direction}: speed falls to {vmin:.1f} km/h at {ctx.k(at)} "
-                               f"(loss {t.entry_speed_kmh - vmin:.1f} km/h > {what}){stall}", t.direction))
-    return out
+            yield Measurement(min(a, b), max(a, b), t.entry_speed_kmh - vmin, (Tier(allowed),),
+                              {"vehicle": t.vehicle, "direction": t.direction, "min_speed": f"{vmin:.1f}",
+                               "at": ctx.k(at), "what": what, "stall": stall}, t.direction)
 
 
-#: The speed [km/h] below which each rule reports, at an operating speed [km/h], from its parameters.
-THRESHOLDS_KMH = {"IVL": lambda speed_kmh, p: speed_kmh - p["ivl_kmh"],
-                  "MVL": lambda speed_kmh, p: speed_kmh * (1 - p["mvl_fraction"])}
+def measure_ivl(ctx: Context, p: dict) -> Iterator[Measurement]:
+    return _losses("IVL", ctx, p, f"IVL {p['ivl_kmh']:g} km/h")
 
 
-@rule("IVL", {"ivl_kmh": FLOAT}, needs_simulation=True)
-def check_ivl(ctx: Context, p: dict) -> list[Finding]:
-    """Ideal velocity loss: the simulated speed falls more than ``ivl_kmh`` [km/h] below the operating speed.
-
-    Pass: the bus at 40 km/h slows to 32 km/h on a short 9 % ramp. Fail: it slows to 29 km/h.
-    """
-    return _loss_findings("IVL", ctx, p, THRESHOLDS_KMH["IVL"](ctx.speed_kmh, p), f"IVL {p['ivl_kmh']:g} km/h")
+def measure_mvl(ctx: Context, p: dict) -> Iterator[Measurement]:
+    return _losses("MVL", ctx, p, f"MVL {100 * p['mvl_fraction']:g} % of {ctx.speed_kmh:g} km/h")
 
 
-@rule("MVL", {"mvl_fraction": FLOAT}, needs_simulation=True)
-def check_mvl(ctx: Context, p: dict) -> list[Finding]:
-    """Maximum velocity loss: the speed falls below (1 − ``mvl_fraction``) of the operating speed.
+_MESSAGE = {"": "{vehicle} {direction}: speed falls to {min_speed} km/h at {at} (loss {value} km/h > {what}){stall}"}
 
-    Pass: at 40 km/h the bus never drops below 20 km/h. Fail: it reaches 19 km/h on a long 12 % climb.
-    """
-    return _loss_findings("MVL", ctx, p, THRESHOLDS_KMH["MVL"](ctx.speed_kmh, p),
-                          f"MVL {100 * p['mvl_fraction']:g} % of {ctx.speed_kmh:g} km/h")
+IVL = RuleSpec(
+    "IVL", "speed", "Ideal velocity loss: the simulated speed falls more than ivl_kmh below the operating speed",
+    "simulated speed loss below the operating speed", "km/h", MAX, measure_ivl, {"ivl_kmh": FLOAT}, _MESSAGE,
+    lookup="one value for every speed", decimals=1, needs_simulation=True)
+
+MVL = RuleSpec(
+    "MVL", "speed", "Maximum velocity loss: the simulated speed falls below (1 − mvl_fraction) of the operating speed",
+    "simulated speed loss below the operating speed", "km/h", MAX, measure_mvl, {"mvl_fraction": FLOAT}, _MESSAGE,
+    lookup="a fraction of the operating speed", decimals=1, needs_simulation=True)
+
+
+def thresholds_kmh(specs: dict, ruleset, speed_kmh: float) -> dict[str, float]:
+    """The speed [km/h] below which each simulation rule of a ruleset reports (chart lines)."""
+    return {code: speed_kmh - allowed_loss_kmh(code, speed_kmh, rc.params)
+            for code, rc in ruleset.rules.items() if specs[code].family == "speed"}

@@ -306,7 +306,7 @@ class SpeedData(NamedTuple):
 def speed_data(fr, pr, rs, lang: str) -> SpeedData:
     """Both directions' speeds (decimated for the chart), the elevation and the IVL/MVL lines of
     a simulated profile, as the speed sheet shows them."""
-    from ..rules.speed import THRESHOLDS_KMH
+    from ..rules import speed_thresholds_kmh
 
     g = pr.geometry
     fwd = next((t for t in pr.traces if t.direction == "forward"), None)
@@ -323,8 +323,7 @@ def speed_data(fr, pr, rs, lang: str) -> SpeedData:
         [(g.pieces[-1].end_m, g.pieces[-1].elevation_at(g.pieces[-1].end_m))]
     columns += [[round(x, 2) for x, _ in elev], [round(z, 3) for _, z in elev], []]
     header += [_t("station", lang), _t("elevation", lang), ""]
-    lines = [(code, below(pr.design_speed_kmh, rs.rules[code].params))
-             for code, below in THRESHOLDS_KMH.items() if code in rs.rules]
+    lines = list(speed_thresholds_kmh(rs, pr.design_speed_kmh).items())
     for label, val in lines:
         columns += [[round(g.start_m, 2), round(g.end_m, 2)], [round(val, 3)] * 2]
         header += [f"{label} station m", f"{label} km/h"]

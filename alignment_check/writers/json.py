@@ -99,7 +99,8 @@ def header_dict(report: Report) -> dict:
         "schema_version": 1,
         "tool": {"name": "aligncheck", "version": __version__},
         "ruleset": {"name": rs.name, "title": rs.title, "source": rs.source, "path": rs.path,
-                    "policy": {"between_rows": rs.between_rows},
+                    "policy": {"between_rows": rs.between_rows, "beyond_last_row": rs.beyond_last_row,
+                               "limit_tolerance_fraction": rs.tolerance},
                     "notes": list(rs.notes)} if rs else None,
     }
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from ..numbers import apart
 from ..report import Report
+from ..rules import symbol
 
 
 def _where(fr, pr, multi: bool) -> str:
@@ -37,7 +38,7 @@ def render(report: Report, verbose: bool = False) -> list[str]:
             lines += [_issue(where, i) for i in pr.issues if verbose or i.severity != "info"]
             for f in pr.findings:
                 unit = " %" if f.unit == "%" else f" {f.unit}"
-                op = "<" if f.code in ("MIN-LEN", "VC-R", "VC-L", "DRAIN") else ">"
+                op = symbol(f.code)
                 value, limit = apart(f.value, f.limit)
                 lines.append(f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {f.severity} "
                              f"{value}{unit} {op} {limit}{unit} ({f.clause}): {f.message}")

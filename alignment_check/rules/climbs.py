@@ -1,0 +1,201 @@
+"""Climb rules: consecutive steep grades (LSL-SUM) and the average grade of long climbs (AVG).
+
+A climb is judged in the direction of travel, so each profile is read both ways. Grades,
+lengths and relief grades are compared with the ruleset's tolerance, as every limit is.
+"""
+
+from __future__ import annotations
+
+from bisect import bisect_left
+from collections.abc import Iterator
+
+from . import fitted
+from .grade import lsl_grid
+from .lookup import slope_limit, speed_value
+from .spec import FLOAT, FLOAT_LIST, MAX, SPEED_GRADE_TABLE, SPEED_TABLE, Context, Measurement, RuleSpec, Tier
+
+DIRECTIONS = (("forward", 1.0), ("reverse", -1.0))
+
+
+def climbs(segments, relief_max: float, relief_min_m: float, direction: str, tolerance: float = 0.0):
+    """Continuous climbs in one direction of travel, as lists of segment indexes.
+
+    A climb ends at a relief grade: one whose grade in the direction of travel is at most
+    ``relief_max`` [fraction] and which is at least ``relief_min_m`` long, both at the
+    ruleset's ``tolerance`` (3.0000000001 % is 3 %; 99.99999999999994 m is 100 m). A gentler
+    but too-short grade does not end it.
+    """
+    order = range(len(segments)) if direction == "forward" else range(len(segments) - 1, -1, -1)
+    sign = 1.0 if direction == "forward" else -1.0
+    g_max = relief_max * (1 + tolerance)
+    l_min = relief_min_m * (1 - tolerance)
+    out, cur = [], []
+    for i in order:
+        if sign * segments[i].grade <= g_max and segments[i].length_m >= l_min:
+            if cur:
+                out.append(cur)
+            cur = []
+        else:
+            cur.append(i)
+    if cur:
+        out.append(cur)
+    return out
+
+
+def _climb_shares(ctx: Context, rows, climb, sign):
+    """(segment, grade %, share L/Lmax, share uncertainty) of each steep grade of a climb."""
+    segs = ctx.geometry.segments
+    out = []
+    for i in climb:
+        g = 100 * sign * segs[i].grade
+        if g <= 0:
+            continue
+        limit, _ = slope_limit(rows, g, ctx.between_rows, ctx.beyond_last_row, ctx.tolerance)
+        if limit is None:
+            continue
+        u = fitted.length(ctx.geometry, i)
+        out.append((i, g, segs[i].length_m / limit if limit > 0 else float("inf"),
+                    None if u is None or limit <= 0 else u / limit))
+    return out
+
+
+def measure_lsl_sum(ctx: Context, p: dict) -> Iterator[Measurement]:
+    rows = lsl_grid(ctx, p)
+    relief_min = float(speed_value(p["relief_min_length_m"], ctx.speed_kmh))
+    segs = ctx.geometry.segments
+    for direction, sign in DIRECTIONS:
+        for climb in climbs(segs, p["relief_max_grade_percent"] / 100, relief_min, direction, ctx.tolerance):
+            shares = _climb_shares(ctx, rows, climb, sign)
+            if len(shares) < 2:  # a single grade over its own limit is LSL's
+                continue
+            total = sum(s for _, _, s, _ in shares)
+            us = [u for *_, u in shares if u is not None]
+            lo = min(segs[i].start_m for i in climb)
+            hi = max(segs[i].end_m for i in climb)
+
+            def words(shares=shares, lo=lo, hi=hi, direction=direction):
+                run, at = 0.0, shares[-1][0]
+                for i, _, s, _ in shares:
+                    run += s
+                    if run > 1:
+                        at = i
+                        break
+                return {"direction": direction, "from": ctx.k(lo), "to": ctx.k(hi),
+                        "parts": " + ".join(f"{g:.2f} %×{segs[i].length_m:.0f} m→{s:.2f}" for i, g, s, _ in shares),
+                        "at_from": ctx.k(segs[at].start_m), "at_to": ctx.k(segs[at].end_m),
+                        "speed": f"{ctx.speed_kmh:g}"}
+
+            yield Measurement(lo, hi, total, (Tier(1.0),), words, direction, sum(us) if us else None)
+
+
+LSL_SUM = RuleSpec(
+    "LSL-SUM", "climbs", "Consecutive steep grades: Σ Lᵢ/Lmax,ᵢ ≤ 1 across a continuous climb, in each direction",
+    "sum of each steep grade's length as a share of its own limit", "share", MAX, measure_lsl_sum,
+    {"max_length_m": SPEED_GRADE_TABLE, "free_grade_percent": SPEED_TABLE, "relief_max_grade_percent": FLOAT,
+     "relief_min_length_m": SPEED_TABLE},
+    {"": "{direction} climb {from}–{to}: Σ L/Lmax = {parts} = {value} > 1; passes 1 on the segment "
+         "{at_from}–{at_to} ({speed} km/h)"},
+    lookup="each steep grade's limit by LSL's look-up principle; a relief grade (at most relief_max_grade_percent "
+           "and at least relief_min_length_m long) ends the climb; reported where two or more steep grades "
+           "together pass 1", shared={"max_length_m": "LSL", "free_grade_percent": "LSL"})
+
+
+def runs(segments, min_length_m: float, tolerance: float) -> list[tuple[list[int], list[int]]]:
+    """Continuous climbs and descents: (segment indexes, counter-grade indexes) of each.
+
+    Segments of one sign make a run; a stretch of the other sign or flat that is shorter than
+    the minimum slope length (with the tolerance) between two runs of the same sign is no
+    slope by the standard's own measure: it does not end the run, and is listed with it.
+    """
+    blocks: list[tuple[int, list[int]]] = []  # (sign, indexes) of maximal one-sign stretches
+    for i, s in enumerate(segments):
+        sign = (s.grade > 0) - (s.grade < 0)
+        if blocks and blocks[-1][0] == sign:
+            blocks[-1][1].append(i)
+        else:
+            blocks.append((sign, [i]))
+    short = min_length_m * (1 - tolerance)
+    out: list[tuple[list[int], list[int]]] = []
+    k = 0
+    while k < len(blocks):
+        sign, idx = blocks[k]
+        if sign == 0:
+            k += 1
+            continue
+        members, counter = list(idx), []
+        while True:
+            j, gap = k + 1, []
+            while j < len(blocks) and blocks[j][0] != sign:
+                gap += blocks[j][1]
+                j += 1
+            if j == len(blocks) or sum(segments[i].length_m for i in gap) >= short:
+                break
+            counter += gap
+            members += gap + blocks[j][1]
+            k = j
+        out.append((members, counter))
+        k += 1
+    return out
+
+
+def _window(segs, run, w):
+    """The ``w`` m window of a run with the largest height difference: (start [m], average %)."""
+    a, b = segs[run[0]], segs[run[-1]]
+    xs = [segs[i].start_m for i in run] + [b.end_m]
+    zs = [segs[i].start_elevation_m for i in run] + [b.end_elevation_m]
+
+    def z(x):
+        j = min(max(bisect_left(xs, x), 1), len(xs) - 1)
+        x0, x1 = xs[j - 1], xs[j]
+        return zs[j - 1] + (zs[j] - zs[j - 1]) * (x - x0) / (x1 - x0)
+
+    # The largest difference over a window of a piecewise-linear line starts or ends at a vertex.
+    starts = sorted({x for x in xs if x + w <= b.end_m} | {x - w for x in xs if x - w >= a.start_m})
+    best = max(starts, key=lambda s0: abs(z(s0 + w) - z(s0)))
+    return best, 100 * abs(z(best + w) - z(best)) / w
+
+
+def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
+    road_class = ctx.options.get("road_class")
+    classes = [int(c) for c in p["road_classes"]]
+    if road_class is not None and road_class not in classes:
+        return
+    note = "" if road_class is not None else f" (road class not given; the rule is for classes {', '.join(map(str, classes))})"
+    segs = ctx.geometry.segments
+    min_len = float(speed_value(p["min_length_m"], ctx.speed_kmh))
+    e = ctx.geometry.fit_deviation_m
+    for run, counter in runs(segs, min_len, ctx.tolerance):
+        a, b = segs[run[0]], segs[run[-1]]
+        height = abs(b.end_elevation_m - a.start_elevation_m)
+        length = b.end_m - a.start_m
+        kind = "climb" if a.grade > 0 else "descent"
+        with_counter = "" if not counter else " (with counter-grades " + ", ".join(
+            f"{ctx.k(segs[i].start_m)}–{ctx.k(segs[i].end_m)} {100 * segs[i].grade:+.2f} %" for i in counter) + ")"
+        u = None if e is None else 100 * 2 * e / length
+        limit = None
+        for h, lim in zip(p["height_steps_m"], p["max_average_percent"]):
+            if height > h * (1 + ctx.tolerance):
+                limit = lim
+        if limit is not None:
+            yield Measurement(a.start_m, b.end_m, 100 * height / length, (Tier(limit),),
+                              {"kind": kind, "height": f"{height:.0f}", "length": f"{length:.0f}",
+                               "counter": with_counter, "note": note}, uncertainty=u)
+        w = p["window_m"]
+        if length > w and height > p["window_min_height_m"]:
+            start, avg = _window(segs, run, w)
+            yield Measurement(start, start + w, avg, (Tier(p["window_max_percent"]),),
+                              {"kind": kind, "window": f"{w:g}", "from": ctx.k(start), "counter": with_counter,
+                               "note": note}, uncertainty=None if e is None else 100 * 2 * e / w, template="window")
+
+
+AVG = RuleSpec(
+    "AVG", "climbs", "Average grade of a long continuous climb or descent, and of any window of it",
+    "average grade (height difference / length)", "%", MAX, measure_avg,
+    {"height_steps_m": FLOAT_LIST, "max_average_percent": FLOAT_LIST, "window_m": FLOAT, "window_max_percent": FLOAT,
+     "window_min_height_m": FLOAT, "road_classes": FLOAT_LIST, "min_length_m": SPEED_TABLE},
+    {"": "continuous {kind} of {height} m over {length} m{counter} averages {value} % > {limit} %{note}",
+     "window": "the {window} m of the {kind}{counter} from {from} average {value} % > {limit} %{note}"},
+    lookup="the height difference's step (height_steps_m → max_average_percent); the window applies to climbs "
+           "longer than window_m whose height difference exceeds window_min_height_m; a counter-grade shorter "
+           "than the minimum slope length (MIN-LEN's table) does not end a climb",
+    shared={"min_length_m": "MIN-LEN"})

@@ -1,0 +1,133 @@
+"""The engine: runs a ruleset's rules on one profile and judges what they measured.
+
+A measurement exceeds a bound only by more than the ruleset's tolerance (a fraction of the
+bound: the file's own rounding, at most 0.1 %): 49.998 m against 50 m is at the limit. A
+fitted value (``Measurement.uncertainty``) that exceeds its error bound by no more than its
+uncertainty is not an error: it is a warning "at the limit within the fit's uncertainty"
+(a warning-level bound so exceeded becomes a note, ``info``). The engine words every finding
+from the rule's template, so no message can print a value and a limit that read the same.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+
+from ..model import Finding
+from ..numbers import apart
+from .spec import MAX, Context, Measurement, RuleSpec
+
+#: One step milder, for a violation within a fitted value's uncertainty.
+_MILDER = {"error": "warning", "warning": "info", "info": "info"}
+
+
+def excess(spec: RuleSpec, value: float, bound: float) -> float:
+    """How far ``value`` lies beyond ``bound`` in the direction the rule forbids (≤ 0: within)."""
+    return value - bound if spec.comparison == MAX else bound - value
+
+
+def judge(spec: RuleSpec, p: dict, m: Measurement, ctx: Context) -> Finding | None:
+    """The finding for one measurement, or None where every bound holds (at its precision)."""
+    for tier in m.tiers:
+        over = excess(spec, m.value, tier.bound)
+        if over <= ctx.tolerance * abs(tier.bound):
+            continue
+        severity = p[tier.severity_key]
+        uncertain = m.uncertainty is not None and over <= m.uncertainty
+        if uncertain:
+            severity = _MILDER[severity]
+        return _finding(spec, p, m, tier, severity, uncertain)
+    return None
+
+
+def _finding(spec: RuleSpec, p: dict, m: Measurement, tier, severity: str, uncertain: bool) -> Finding:
+    value_s, limit_s = apart(m.value, tier.bound, spec.decimals, spec.decimals + 3)
+    params = dict(m.params() if callable(m.params) else m.params)
+    params.update(value=value_s, limit=limit_s, unit=spec.unit, word=tier.word)
+    text = spec.messages[m.template].format(**params)
+    if m.uncertainty is not None:
+        u = f"{m.uncertainty:.{spec.decimals}f}"
+        params["uncertainty"] = u
+        text += (f"; at the {tier.word} within the fit's uncertainty (±{u} {spec.unit})" if uncertain
+                 else f" (fitted value, ±{u} {spec.unit})")
+    params["template"] = f"{spec.code}:{m.template}" if m.template else spec.code
+    params["uncertain"] = uncertain
+    return Finding(spec.code, severity, m.start_m, m.end_m, m.value, tier.bound, spec.unit, p["clause"],
+                   text, m.direction, m.uncertainty, None, tuple(params.items()))
+
+
+def findings(spec: RuleSpec, p: dict, ctx: Context, measurements: Iterable[Measurement]) -> Iterator[Finding]:
+    for m in measurements:
+        f = judge(spec, p, m, ctx)
+        if f is not None:
+            yield f
+
+
+def enabled(spec: RuleSpec, p: dict, ctx: Context, speed_rules: bool) -> bool:
+    """Whether a rule runs: enabled in the ruleset (or a simulation rule asked for with
+    ``--vehicle``), and for a simulation rule only where there are traces."""
+    if not p.get("enabled", True) and not (speed_rules and spec.needs_simulation):
+        return False
+    return bool(ctx.traces) or not spec.needs_simulation
+
+
+def run(specs: dict[str, RuleSpec], ruleset, ctx: Context, codes: Iterable[str] | None = None,
+        speed_rules: bool = False) -> Iterator[Finding]:
+    """The findings of every enabled rule of ``ruleset`` (or of ``codes``), rule after rule."""
+    wanted = None if codes is None else set(codes)
+    for code, rc in ruleset.rules.items():
+        spec = specs[code]
+        if wanted is not None and code not in wanted:
+            continue
+        if enabled(spec, rc.params, ctx, speed_rules):
+            yield from findings(spec, rc.params, ctx, spec.func(ctx, rc.params))
+
+
+PRINCIPLES = (
+    "How limits are judged:",
+    "  precision    a value exceeds its limit only by more than the ruleset's limit_tolerance_fraction of the limit "
+    "(at most 0.1 %): within it the value is at the limit (the file's own rounding), never a violation",
+    "  uncertainty  a value fitted from sampled points (DXF lines, dense surveys) carries an uncertainty from the "
+    "fit's largest deviation; a violation within it is a warning 'at the limit within the fit's uncertainty (±x)', "
+    "not an error (a warning-level one becomes a note)",
+    "  look-up      a steeper grade never gets a longer allowed length, at any speed, under either policy: a grade "
+    "on a row takes it; up to the speed's free_grade_percent no limit; above it the first row; between rows the "
+    "between_rows policy (next-steeper or linear); past the last row the beyond_last_row policy (extrapolate: the "
+    "last two rows' line, never longer than the last row; last-row)",
+)
+
+
+def _value_text(value) -> str:
+    if isinstance(value, dict):
+        return ", ".join(f"{k}: {_value_text(v)}" for k, v in value.items())
+    if isinstance(value, list):
+        return "[" + ", ".join(_value_text(v) for v in value) + "]"
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def describe_lines(specs, ruleset=None) -> list[str]:
+    lines = list(PRINCIPLES)
+    if ruleset is not None:
+        lines += ["", f"ruleset {ruleset.name}: {ruleset.title}",
+                  f"  speeds {', '.join(map(str, ruleset.speeds_kmh))} km/h; between_rows {ruleset.between_rows} "
+                  f"({ruleset.between_rows_reason}); beyond_last_row {ruleset.beyond_last_row} "
+                  f"({ruleset.beyond_last_row_reason}); limit_tolerance_fraction {ruleset.tolerance:g} "
+                  f"({ruleset.tolerance_reason})"]
+    for spec in specs:
+        rc = ruleset.rules.get(spec.code) if ruleset is not None else None
+        if ruleset is not None and rc is None:
+            continue
+        lines += ["", f"{spec.code} [{spec.family}] {spec.summary}",
+                  f"  measures {spec.measures} [{spec.unit}]; must stay {'at most' if spec.comparison == MAX else 'at least'} "
+                  f"the limit" + ("; needs the simulation" if spec.needs_simulation else ""),
+                  f"  limit: {spec.lookup}",
+                  "  parameters: " + ", ".join(f"{k} ({t})" for k, t in {**spec.params, **spec.optional}.items())]
+        if rc is not None:
+            lines.append(f"  {'enabled' if rc.params.get('enabled', True) else 'disabled'}, severity "
+                         f"{rc.params['severity']}, {rc.params['clause']}")
+            speeds = {str(v) for v in ruleset.speeds_kmh}
+            for key, value in rc.params.items():
+                if isinstance(value, dict) and set(value) >= speeds:  # a speed table: this ruleset's speeds
+                    value = {k: v for k, v in value.items() if k in speeds}
+                if key not in ("severity", "clause", "enabled"):
+                    lines.append(f"    {key} = {_value_text(value)}")
+    return lines

@@ -1,0 +1,122 @@
+"""The rule contract: what a rule declares (:class:`RuleSpec`), what it sees (:class:`Context`)
+and what it returns (:class:`Measurement`).
+
+A rule measures; the engine (``rules.engine``) judges. A rule function returns one
+:class:`Measurement` per place it looks at — a segment, a curve, a climb, a stretch of a speed
+trace — with the measured value and the limit that applies there; the engine compares the two
+with the ruleset's tolerance and the value's uncertainty and, where the limit is exceeded,
+stamps code, severity and clause and words the message from the spec's template.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Iterable, NamedTuple
+
+from ..model import Geometry, SpeedTrace
+from ..stations import format_k
+
+# Parameter types a rule may declare.
+FLOAT, INT, BOOL, STR = "float", "int", "bool", "str"
+FLOAT_LIST = "float_list"
+SPEED_TABLE = "speed_table"              # {"60" = 7.8, ...}
+SPEED_GRADE_TABLE = "speed_grade_table"  # {"60" = {"5" = 955, ...}, ...}
+
+#: Keys every rule table has. ``enabled`` is optional (default true).
+COMMON_PARAMS = {"severity": STR, "clause": STR, "source": STR}
+OPTIONAL_COMMON = {"enabled": BOOL, "note": STR}
+SEVERITIES = ("error", "warning", "info")
+
+#: The comparisons a rule's limit can make: the value must stay at most (``max``) or at least
+#: (``min``) the limit.
+MAX, MIN = "max", "min"
+
+
+class Tier(NamedTuple):
+    """One bound of a measurement: the ``bound`` in the rule's unit, the key of the rule table
+    that holds its severity (``severity`` or ``general_severity``) and the word for it."""
+
+    bound: float
+    severity_key: str = "severity"
+    word: str = "limit"
+
+
+class Measurement(NamedTuple):
+    """What a rule measured at one place.
+
+    ``tiers`` are the bounds, strictest (the error bound) first. ``params`` are the values the
+    message template needs beside ``value`` and ``limit`` (a dict, or a callable returning one:
+    a rule need not word the places that pass). ``uncertainty`` [the rule's unit] is set where
+    the value was fitted from sampled points. ``template`` picks a variant of the rule's
+    message (``""``: the main one).
+    """
+
+    start_m: float
+    end_m: float
+    value: float
+    tiers: tuple[Tier, ...]
+    params: dict | Callable[[], dict]
+    direction: str | None = None
+    uncertainty: float | None = None
+    template: str = ""
+
+
+@dataclass(frozen=True)
+class Context:
+    """What a rule sees of one profile.
+
+    ``tolerance`` is the ruleset's ``limit_tolerance_fraction``: a value within that fraction
+    of its limit is at the limit (the file's own rounding). ``k`` shows a station as drawn.
+    """
+
+    geometry: Geometry
+    speed_kmh: float
+    between_rows: str
+    beyond_last_row: str
+    tolerance: float
+    traces: tuple[SpeedTrace, ...] = ()
+    options: dict = field(default_factory=dict)
+    k: Callable[[float], str] = format_k
+
+    def within(self, value: float, limit: float) -> bool:
+        """``value`` equals ``limit`` at the limit's precision (the ruleset's tolerance)."""
+        return abs(value - limit) <= self.tolerance * abs(limit)
+
+
+@dataclass(frozen=True)
+class RuleSpec:
+    """The single source of a rule's code, what it measures, its comparison and its words.
+
+    ``measures``/``unit``: the quantity and its unit; ``comparison``: ``max`` (the value must
+    stay at most the limit) or ``min`` (at least); ``decimals``: the decimals the values are
+    shown with (more where needed to tell value and limit apart); ``lookup``: how the limit
+    is found for a speed, in words (``aligncheck rules`` prints it); ``summaries``: the
+    per-profile summaries the rule feeds (``passing_speed``: the highest tabulated speed
+    without an error of this rule; ``longest_steep``: the longest slope with a length limit).
+    ``messages``: English templates (``str.format`` with the measurement's params, ``value``,
+    ``limit``, ``unit`` and ``word``), keyed by variant (``""`` the main one).
+    """
+
+    code: str
+    family: str
+    summary: str
+    measures: str
+    unit: str
+    comparison: str
+    func: Callable[[Context, dict], Iterable[Measurement]]
+    params: dict[str, str]
+    messages: dict[str, str]
+    lookup: str = ""
+    decimals: int = 2
+    optional: dict[str, str] = field(default_factory=dict)
+    needs_simulation: bool = False
+    #: parameters taken from another rule of the same ruleset when the rule's table lacks them
+    shared: dict[str, str] = field(default_factory=dict)
+    summaries: tuple[str, ...] = ()
+    #: notes for the report (allowances asked for that do not apply, ...): ``(ctx, params) -> [str]``
+    notes: Callable[[Context, dict], list[str]] | None = None
+
+    @property
+    def symbol(self) -> str:
+        """How a violation reads: ``value > limit`` for a maximum, ``value < limit`` for a minimum."""
+        return ">" if self.comparison == MAX else "<"
