@@ -42,8 +42,7 @@ def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometr
     segments = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
                      for a, b in zip(pvis, pvis[1:]))
     sides = _curve_sides(pvis, segments, issues, k)
-    curves = _curves(pvis, segments, sides)
-    _check_overlaps(pvis, sides, issues, k)
+    curves = _curves(pvis, segments, sides)  # overlapping curves: the VC-OVERLAP rule
     pieces = _pieces(pvis, segments, sides)
     deviation = None if xz is None else grade_line_deviation_m(pieces, xz[:, 0], xz[:, 1])
     return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues), deviation)
@@ -79,9 +78,22 @@ def _merge(pvis: list[PVI], tol: float, issues: list[Issue], k=format_k) -> list
     return kept
 
 
+#: Relative agreement [fraction] at which a file's curve length and R·|Δg| are the same curve
+#: (the rounding of a length written for a radius, or a circular arc R·θ written for R·ω).
+CURVE_AGREEMENT = 0.001
+
+
 def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[Issue],
                  k=format_k) -> list[tuple[float, float]]:
-    """Curve lengths before/after each PVI [m]; a radius alone gives L = R·|Δg|."""
+    """Curve lengths before/after each PVI [m], the curves the grade line is built from.
+
+    JTG's curve length is L = R·ω (ω = |Δg|). A radius alone gives that length. A length and a
+    radius together must agree with the grade change: where L and R·|Δg| (or, for a circular
+    curve, its arc R·θ) agree within :data:`CURVE_AGREEMENT` the curve is L = R·|Δg| (a circular
+    curve written with its arc, 49.998 m for R 5000 m over 1 %, is the standard's 50 m);
+    where they disagree the file's length is used (it fixes where the curve starts and ends),
+    and an issue names the curve, the values and the radius that follows.
+    """
     sides = []
     for i, p in enumerate(pvis):
         lin, lout = p.length_in_m, p.length_out_m
@@ -91,15 +103,34 @@ def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[I
                                     "ignored (no grade on its other side)", p.location, "info"))
             sides.append((0.0, 0.0))
             continue
-        dg = segs[i].grade - segs[i - 1].grade
-        if lin + lout == 0 and p.radius_m:
-            half = p.radius_m * abs(dg) / 2
-            lin = lout = half
+        if p.radius_m:
+            lin, lout = _with_radius(p, segs[i - 1].grade, segs[i].grade, issues, k)
         sides.append((lin, lout))
     return sides
 
 
+def _with_radius(p: PVI, g1: float, g2: float, issues: list[Issue], k) -> tuple[float, float]:
+    """Curve lengths either side [m] for a PVI that gives a radius (and perhaps lengths)."""
+    dg = abs(g2 - g1)
+    standard = p.radius_m * dg  # JTG: L = R·ω
+    given = p.length_in_m + p.length_out_m
+    if given == 0:
+        return standard / 2, standard / 2
+    arc = p.radius_m * abs(math.atan(g2) - math.atan(g1))
+    if any(abs(given - ref) <= CURVE_AGREEMENT * ref for ref in (standard, arc)) or p.length_in_m != p.length_out_m:
+        if p.length_in_m != p.length_out_m:  # an unsymmetric curve's radius is its sharper side's
+            return p.length_in_m, p.length_out_m
+        return standard / 2, standard / 2
+    issues.append(Issue("CURVE-INCONSISTENT", f"vertical curve at {k(p.station_m)}: length {given:.3f} m, radius "
+                        f"{p.radius_m:g} m and grade change {100 * dg:.3f} % disagree (R·|Δg| = {standard:.3f} m): "
+                        f"the length is used, so the curve checked and simulated has R = "
+                        f"{given / dg if dg else float('inf'):.1f} m", p.location or k(p.station_m), "warning"))
+    return p.length_in_m, p.length_out_m
+
+
 def _curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:
+    """The curves as built: the radius is the one the grade line has (L/|Δg| for a symmetric
+    curve; an unsymmetric curve's sharper side), whatever the file wrote beside the length."""
     out = []
     for i in range(1, len(pvis) - 1):
         lin, lout = sides[i]
@@ -110,9 +141,7 @@ def _curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:
         dg = g2 - g1
         if dg == 0:
             continue
-        if p.curve_type == "circular" and p.radius_m:
-            radius = p.radius_m
-        elif p.curve_type == "unsymmetric" and lin != lout and lin > 0 and lout > 0:
+        if lin != lout and lin > 0 and lout > 0:
             k1 = abs(dg) * lout / (lin * (lin + lout))
             k2 = abs(dg) * lin / (lout * (lin + lout))
             radius = 1.0 / max(k1, k2)
@@ -121,22 +150,6 @@ def _curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:
         out.append(VerticalCurve(p.station_m, p.elevation_m, p.station_m - lin, p.station_m + lout,
                                  g1, g2, radius, p.curve_type or "parabolic", "crest" if dg < 0 else "sag"))
     return tuple(out)
-
-
-def _check_overlaps(pvis, sides, issues, k=format_k) -> None:
-    for i in range(len(pvis) - 1):
-        a, b = pvis[i], pvis[i + 1]
-        tangent = b.station_m - a.station_m
-        need = sides[i][1] + sides[i + 1][0]
-        if need > tangent + 1e-6:
-            if sides[i][1] > 0 and sides[i + 1][0] > 0:
-                what = (f"vertical curves at {k(a.station_m)} and {k(b.station_m)} overlap "
-                        f"by {need - tangent:.3f} m")
-            else:
-                what = (f"vertical curve at {k((a if sides[i][1] else b).station_m)} is longer than its "
-                        f"tangent {k(a.station_m)}–{k(b.station_m)} ({need:.3f} m > {tangent:.3f} m)")
-            issues.append(Issue("CURVE-OVERLAP", what + "; the grade line shortens them to meet for the "
-                                "simulation", b.location or k(b.station_m), "warning"))
 
 
 def _pieces(pvis, segs, sides) -> tuple[Piece, ...]:

@@ -25,8 +25,8 @@ EXPECTED = {
     "half.dxf": ("failed", "truncated?"),
     "duplicate-agree.csv": ("ok", "PVI-DUPLICATE"),
     "absurd-grade.csv": ("ok", "GRADE-ABSURD"),
-    "overlapping-curves.xml": ("ok", "CURVE-OVERLAP"),
-    "curve-longer-than-tangent.xml": ("ok", "CURVE-OVERLAP"),
+    "overlapping-curves.xml": ("ok", "VC-OVERLAP"),
+    "curve-longer-than-tangent.xml": ("ok", "VC-OVERLAP"),
     "formula-name.xml": ("ok", ""),
 }
 
@@ -48,6 +48,7 @@ def test_each_bad_file(run_json, name):
         assert "internal error" not in f["error"]
     else:
         codes = [i["code"] for i in f["issues"]] + [i["code"] for p in f["profiles"] for i in p["issues"]]
+        codes += [x["code"] for p in f["profiles"] for x in p["findings"]]  # VC-OVERLAP is a finding
         assert not text or text in codes
         assert all(p["error"] is None for p in f["profiles"])
 

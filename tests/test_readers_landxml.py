@@ -2,6 +2,9 @@
 
 import pytest
 
+from alignment_check import rules, ruleset
+from alignment_check.rules import Context
+
 from alignment_check.errors import InputError
 from alignment_check.readers import landxml, read
 from alignment_check import segments
@@ -68,10 +71,13 @@ def test_subdivision_six_alignments_and_overlaps():
     assert [p.alignment for p in r.profiles] == ["1stave", "2ndave", "3rdave", "4thave", "loop", "mainst"]
     loop = next(p for p in r.profiles if p.alignment == "loop")
     g = segments.build(loop)
-    overlaps = [i for i in g.issues if i.code == "CURVE-OVERLAP"]
-    assert len(overlaps) == 2
-    # 478.59 ft (L=150) against 645.42 ft (L=200): 175 − 166.83 = 8.17 ft
-    assert "overlap by 2.489 m" in overlaps[0].message
+    rs = ruleset.load("jtg")
+    ctx = Context(g, 40, rs.between_rows, rs.beyond_last_row, rs.tolerance)
+    overlaps = rules.run(rs, ctx, ("VC-OVERLAP",))
+    assert len(overlaps) == 2 and overlaps[0].severity == "error"
+    # PVIs 478.59 ft (L=150) and 645.42 ft (L=200): the curves take 175 ft of a 166.83 ft tangent
+    assert overlaps[0].value == pytest.approx(175 * 0.3048, abs=1e-3)
+    assert overlaps[0].limit == pytest.approx(166.83 * 0.3048, abs=1e-3)
 
 
 def test_units_millimetre_kilometre_and_missing(write):

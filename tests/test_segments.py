@@ -53,10 +53,16 @@ def test_grade_line_is_continuous_and_meets_tangents(lin, lout):
     assert _z(pcs, 400)[0] == pytest.approx(20 - e)
 
 
-def test_overlapping_curves_reported_with_station_and_clipped():
+def test_overlapping_curves_are_an_error_finding_and_clipped_for_the_grade_line():
+    from alignment_check import rules, ruleset
+    from alignment_check.rules import Context
+
     g = segments.build(prof(PVI(0, 0), PVI(100, 5, 60, 60), PVI(180, 1, 50, 50), PVI(400, 10)))
-    (issue,) = [i for i in g.issues if i.code == "CURVE-OVERLAP"]
-    assert "K0+100.000" in issue.message and "K0+180.000" in issue.message and "30.000 m" in issue.message
+    rs = ruleset.load("jtg")
+    (f,) = rules.run(rs, Context(g, 40, rs.between_rows, rs.beyond_last_row, rs.tolerance), ("VC-OVERLAP",))
+    # 60 m + 50 m of curve on an 80 m tangent: 110 m > 80 m.
+    assert (f.code, f.severity, f.value, f.limit) == ("VC-OVERLAP", "error", 110, 80)
+    assert "K0+100.000" in f.message and "K0+180.000" in f.message and "110.0 m of its 80.0 m" in f.message
     assert all(p.end_m > p.start_m for p in g.pieces)
 
 
