@@ -97,7 +97,7 @@ LSL_SUM = RuleSpec(
          "{at_from}–{at_to} ({speed} km/h)"},
     lookup="each steep grade's limit by LSL's look-up principle; a relief grade (at most relief_max_grade_percent "
            "and at least relief_min_length_m long) ends the climb; reported where two or more steep grades "
-           "together pass 1", shared={"max_length_m": "LSL", "free_grade_percent": "LSL"})
+           "together pass 1", precision=0.01, shared={"max_length_m": "LSL", "free_grade_percent": "LSL"})
 
 
 def runs(segments, min_length_m: float, tolerance: float) -> list[tuple[list[int], list[int]]]:

@@ -34,7 +34,7 @@ VC_R = RuleSpec(
     {"crest_general_m": SPEED_TABLE, "crest_limit_m": SPEED_TABLE, "sag_general_m": SPEED_TABLE,
      "sag_limit_m": SPEED_TABLE, "general_severity": STR},
     {"": "{kind} curve at {at}: radius {value} m below the {word} {limit} m at {speed} km/h"},
-    lookup="the speed's column, crest or sag by the grades either side", decimals=1)
+    lookup="the speed's column, crest or sag by the grades either side", decimals=1, precision=1.0)
 
 
 def measure_vc_length(ctx: Context, p: dict) -> Iterator[Measurement]:
@@ -61,7 +61,7 @@ VC_L = RuleSpec(
     {"length_general_m": SPEED_TABLE, "length_limit_m": SPEED_TABLE, "general_severity": STR},
     {"": "{kind} curve at {at}: length {value} m below the {word} {limit} m at {speed} km/h",
      "none": "grade change {change} % at {at} has no vertical curve (the minimum length is {limit} m at {speed} km/h)"},
-    lookup="the speed's column", decimals=1)
+    lookup="the speed's column", decimals=1, precision=1.0)
 
 
 def measure_overlap(ctx: Context, p: dict) -> Iterator[Measurement]:
@@ -86,4 +86,4 @@ VC_OVERLAP = RuleSpec(
     "length of tangent the curves at its two ends take", "m", MAX, measure_overlap, {},
     {"": "{what} the tangent {from}–{to}: they take {value} m of its {limit} m "
          "(the simulation shortens them to meet)"},
-    lookup="the tangent's own length (PVI to PVI)", decimals=1)
+    lookup="the tangent's own length (PVI to PVI)", decimals=1, precision=0.01)

@@ -1,7 +1,9 @@
 """The engine: runs a ruleset's rules on one profile and judges what they measured.
 
-A measurement exceeds a bound only by more than the ruleset's tolerance (a fraction of the
-bound: the file's own rounding, at most 0.1 %): 49.998 m against 50 m is at the limit. A
+A measurement exceeds a bound only by more than its slack: the smaller of half the step the
+rule's limits are stated in (JTG: whole metres) and the ruleset's tolerance fraction of the
+bound (the file's own rounding; at most 0.1 %): 49.998 m against 50 m is at the limit, 1100.4 m
+against 1100 m too, 1101 m is not; 6.005 % against 6 % is at it, 6.007 % is not. A
 fitted value (``Measurement.uncertainty``) that exceeds its error bound by no more than its
 uncertainty is not an error: it is a warning "at the limit within the fit's uncertainty"
 (a warning-level bound so exceeded becomes a note, ``info``). The engine words every finding
@@ -29,7 +31,7 @@ def judge(spec: RuleSpec, p: dict, m: Measurement, ctx: Context) -> Finding | No
     """The finding for one measurement, or None where every bound holds (at its precision)."""
     for tier in m.tiers:
         over = excess(spec, m.value, tier.bound)
-        if over <= ctx.tolerance * abs(tier.bound):
+        if over <= spec.slack(tier.bound, ctx.tolerance):
             continue
         severity = p[tier.severity_key]
         uncertain = m.uncertainty is not None and over <= m.uncertainty

@@ -140,7 +140,7 @@ LSL = RuleSpec(
     lookup="the speed's rows by the look-up principle: a steeper grade never gets a longer length (a grade on a "
            "row takes it; up to free_grade_percent no limit; between rows the between_rows policy; past the "
            "last row the beyond_last_row policy)",
-    decimals=1, summaries=("passing_speed", "longest_steep"))
+    decimals=1, precision=1.0, summaries=("passing_speed", "longest_steep"))
 
 
 def measure_min_len(ctx: Context, p: dict) -> Iterator[Measurement]:
@@ -162,7 +162,7 @@ MIN_LEN = RuleSpec(
     {"min_length_m": SPEED_TABLE},
     {"": "slope {grade} % between {from} and {to} is {value} m, shorter than the minimum {limit} m at {speed} km/h"},
     lookup="the speed's column; the first and last segments end where the file ends and are checked only with "
-           "include_end_segments", decimals=1, optional={"include_end_segments": BOOL})
+           "include_end_segments", decimals=1, precision=1.0, optional={"include_end_segments": BOOL})
 
 
 def measure_drain(ctx: Context, p: dict) -> Iterator[Measurement]:

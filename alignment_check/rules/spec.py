@@ -79,7 +79,7 @@ class Context:
     k: Callable[[float], str] = format_k
 
     def within(self, value: float, limit: float) -> bool:
-        """``value`` equals ``limit`` at the limit's precision (the ruleset's tolerance)."""
+        """``value`` equals ``limit`` at the ruleset's tolerance (a fraction of the limit)."""
         return abs(value - limit) <= self.tolerance * abs(limit)
 
 
@@ -89,7 +89,9 @@ class RuleSpec:
 
     ``measures``/``unit``: the quantity and its unit; ``comparison``: ``max`` (the value must
     stay at most the limit) or ``min`` (at least); ``decimals``: the decimals the values are
-    shown with (more where needed to tell value and limit apart); ``lookup``: how the limit
+    shown with (more where needed to tell value and limit apart); ``precision``: the step the
+    limits are stated in (a value exceeds its limit only by more than the smaller of half a
+    step and the ruleset's tolerance fraction of the limit); ``lookup``: how the limit
     is found for a speed, in words (``aligncheck rules`` prints it); ``summaries``: the
     per-profile summaries the rule feeds (``passing_speed``: the highest tabulated speed
     without an error of this rule; ``longest_steep``: the longest slope with a length limit).
@@ -108,11 +110,19 @@ class RuleSpec:
     messages: dict[str, str]
     lookup: str = ""
     decimals: int = 2
+    #: the step the rule's limits are stated in (JTG: whole metres, 0.1 %): a value that lies
+    #: within half a step of its limit is at it, up to the ruleset's tolerance fraction
+    precision: float = 0.1
     optional: dict[str, str] = field(default_factory=dict)
     needs_simulation: bool = False
     #: parameters taken from another rule of the same ruleset when the rule's table lacks them
     shared: dict[str, str] = field(default_factory=dict)
     summaries: tuple[str, ...] = ()
+
+    def slack(self, bound: float, tolerance: float) -> float:
+        """How far a value may pass ``bound`` and still be at it [the rule's unit]."""
+        return min(self.precision / 2, tolerance * abs(bound))
+
     #: notes for the report (allowances asked for that do not apply, ...): ``(ctx, params) -> [str]``
     notes: Callable[[Context, dict], list[str]] | None = None
 

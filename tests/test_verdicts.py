@@ -1,0 +1,217 @@
+"""Verdicts a reviewer can trust: each defect of the verdicts issue, worked by hand.
+
+Limits are the rulesets' (JTG D20-2017 §8.2/8.3/8.6, the paper's Table 3); the expected
+findings are worked out in each test's comment.
+"""
+
+import numpy as np
+import pytest
+
+from alignment_check import rules, ruleset, segments
+from alignment_check.model import PVI, Profile
+from alignment_check.pipeline import Options, check_profile
+from alignment_check.rules import Context
+
+from conftest import landxml
+
+JTG = ruleset.load("jtg")
+SCENIC = ruleset.load("scenic")
+
+
+def geo(pvis, kind="pvi"):
+    return segments.build(Profile("t", "A", "FG", tuple(pvis), kind=kind))
+
+
+def grades(*parts, z0=1000.0):
+    """PVIs from (grade %, length m) parts, no curves."""
+    x, z, out = 0.0, z0, [PVI(0.0, z0)]
+    for g, length in parts:
+        x, z = x + length, z + g / 100 * length
+        out.append(PVI(x, z))
+    return out
+
+
+def run(g, speed, rs=JTG, codes=None, **opts):
+    return rules.run(rs, Context(g, speed, rs.between_rows, rs.beyond_last_row, rs.tolerance, (), opts), codes)
+
+
+def found(findings):
+    return [(f.code, f.severity, round(f.start_m, 3), round(f.end_m, 3)) for f in findings]
+
+
+# --- 1. the look-up principle --------------------------------------------------------------
+
+def test_grade_between_the_free_grade_and_the_first_row_gets_the_first_row():
+    # JTG 40 km/h: 3 % is "–", 4 % is 1100 m. 3.5 % × 5000 m used to pass while 4 % × 1101 m failed.
+    (f,) = run(geo(grades((3.5, 5000))), 40, codes=("LSL",))
+    assert (f.value, f.limit) == (5000, 1100) and "above the 3 % free grade: the 4 % row" in f.message
+    assert found(run(geo(grades((4.0, 1101))), 40, codes=("LSL",))) == [("LSL", "error", 0, 1101)]
+    assert run(geo(grades((4.0, 1100.4))), 40, codes=("LSL",)) == []  # 1100 m at the limit's precision (1 m)
+    # Scenic 40 km/h: 6 % is free (Figure 4), 7 % is 825 m: 6.99 % × 5000 m fails, 6 % × 5000 m passes.
+    (f,) = run(geo(grades((6.99, 5000))), 40, SCENIC, ("LSL",))
+    assert f.limit == 825
+    assert run(geo(grades((6.0, 5000))), 40, SCENIC, ("LSL",)) == []
+
+
+def test_past_the_last_row_the_limit_is_never_longer_than_the_last_row():
+    # Scenic 60 km/h: rows 6 % 720 m, 7 % 512 m; 7.5 % extrapolates to 512 − 208 × 0.5 = 408 m.
+    (f,) = run(geo(grades((7.5, 450))), 60, SCENIC, ("LSL",))
+    assert f.limit == pytest.approx(408) and "extrapolated from the 6 % and 7 % rows" in f.message
+    assert run(geo(grades((7.5, 400))), 60, SCENIC, ("LSL",)) == []
+
+
+def test_lsl_sum_counts_the_grades_the_first_row_now_limits():
+    # JTG 40 km/h: 3.5 % × 600 m (4 % row, 1100 m → 0.545) then 5 % × 500 m (900 m → 0.556): 1.10 > 1.
+    (f,) = run(geo(grades((0.5, 300), (3.5, 600), (5, 500), (0.5, 300))), 40, codes=("LSL-SUM",))
+    assert f.value == pytest.approx(600 / 1100 + 500 / 900)
+
+
+# --- 2. limits at their precision ----------------------------------------------------------
+
+def test_circular_curve_written_with_its_arc_is_the_standard_length(write):
+    # R 5000 m over a 1 % change: arc R·θ = 49.998 m, JTG's L = R·ω = 50 m = the 60 km/h limit.
+    from alignment_check.readers import read
+
+    xml = landxml('<PVI>0 100</PVI><CircCurve length="49.998" radius="5000">500 105</CircCurve>'
+                  '<PVI>1000 105</PVI>')
+    (p,) = read(write("c.xml", xml)).profiles
+    g = segments.build(p)
+    assert g.curves[0].length_m == pytest.approx(50.0)
+    assert [f for f in run(g, 60, codes=("VC-L",)) if f.severity == "error"] == []
+
+
+def test_a_value_within_the_tolerance_is_at_the_limit_and_beyond_it_reads_apart():
+    # 6.005 % at 60 km/h (max 6 %): within 0.1 % of the limit (6.006 %): no finding.
+    assert run(geo(grades((6.005, 300), (0, 300))), 60, codes=("MLS",)) == []
+    (f,) = run(geo(grades((6.007, 300), (0, 300))), 60, codes=("MLS",))
+    assert "6.01 % steeper than the maximum 6.00 %" in f.message  # never "6.00 % > 6.00 %"
+
+
+def test_no_message_reads_value_and_limit_alike():
+    # Findings just beyond the tolerance, every rule with a number.
+    cases = [(grades((6.0061, 300), (0, 300)), 60, "MLS"), (grades((5, 900.91), (0, 100)), 40, "LSL"),
+             (grades((0, 300), (2, 119.87), (0, 300)), 40, "MIN-LEN")]
+    for pvis, speed, code in cases:
+        (f,) = run(geo(pvis), speed, codes=(code,))
+        shown = dict(f.params)
+        assert shown["value"] != shown["limit"], f.message
+
+
+def _sampled(pvis, step=1.0, noise_m=0.0, seed=3):
+    g = geo(pvis)
+    x = np.arange(pvis[0].station_m, pvis[-1].station_m + 1e-9, step)
+    z = np.array([_z(g.pieces, xi) for xi in x])
+    if noise_m:
+        z = z + np.random.default_rng(seed).normal(0, noise_m, len(x))
+    return [PVI(float(a), float(b)) for a, b in zip(x, z)]
+
+
+def _z(pieces, x):
+    for p in pieces:
+        if p.start_m - 1e-9 <= x <= p.end_m + 1e-9:
+            return p.elevation_at(x)
+    return pieces[-1].elevation_at(x)
+
+
+@pytest.mark.parametrize("length_m", [50.0, 70.0])
+def test_fitted_curve_exactly_at_its_limit_is_no_error(length_m):
+    # A 60 km/h crest of exactly the limit length 50 m (or 70 m, over the limit) over a 4 % change,
+    # sampled every metre without noise: fitted, it may land a little either side of the limit,
+    # within the fit's uncertainty: never an error.
+    pvis = [PVI(0, 100), PVI(300, 106, length_m / 2, length_m / 2), PVI(600, 100)]
+    g = geo(_sampled(pvis), kind="points")
+    assert g.fit_deviation_m is not None
+    errors = [f for f in run(g, 60, codes=("VC-L",)) if f.severity == "error"]
+    assert errors == []
+
+
+def test_fitted_slope_at_its_length_limit_with_noise_is_no_error():
+    # JTG 40 km/h: 5 % × 900 m is exactly the limit; 3 mm noise: at most a warning at the limit.
+    pvis = [PVI(0, 100), PVI(300, 100, 60, 60), PVI(1200, 145, 60, 60), PVI(1500, 145)]
+    g = geo(_sampled(pvis, 1.0, 0.003), kind="points")
+    lsl = run(g, 40, codes=("LSL",))
+    assert all(f.severity != "error" for f in lsl), [f.message for f in lsl]
+    for f in lsl:
+        assert f.uncertainty is not None and "within the fit's uncertainty" in f.message
+
+
+# --- 3. the geometry checked is the geometry built -----------------------------------------
+
+def test_circular_curve_whose_length_and_radius_disagree_is_judged_as_built(write):
+    # CircCurve length 60 m, radius 5000 m on a 6 % change: R·|Δg| = 300 m ≠ 60 m. The grade line
+    # uses the 60 m (R = 60 / 0.06 = 1000 m < 1400 m, the 60 km/h crest limit): VC-R error.
+    from alignment_check.readers import read
+
+    xml = landxml('<PVI>0 100</PVI><CircCurve length="60" radius="5000">500 130</CircCurve><PVI>1000 130</PVI>')
+    (p,) = read(write("c.xml", xml)).profiles
+    g = segments.build(p)
+    (issue,) = [i for i in g.issues if i.code == "CURVE-INCONSISTENT"]
+    assert "length 60.000 m, radius 5000 m" in issue.message and "R = 1000.0 m" in issue.message
+    (f,) = [f for f in run(g, 60, codes=("VC-R",)) if f.severity == "error"]
+    assert f.value == pytest.approx(1000)
+
+
+def test_csv_radius_and_length_that_disagree_are_reported(write):
+    from alignment_check.readers import read
+
+    path = write("r.csv", "station,elevation,curve length,radius\n0,100,,\n500,115,60,5000\n1000,115,,\n")
+    (p,) = read(path).profiles
+    g = segments.build(p)
+    assert any(i.code == "CURVE-INCONSISTENT" for i in g.issues)
+    assert g.curves[0].length_m == pytest.approx(60)
+
+
+def test_overlapping_curves_are_an_error_and_fail_the_check():
+    g = geo([PVI(0, 0), PVI(100, 5, 60, 60), PVI(180, 1, 50, 50), PVI(400, 10)])
+    assert ("VC-OVERLAP", "error", 100, 180) in found(run(g, 40))
+
+
+# --- 4. climbs -----------------------------------------------------------------------------
+
+@pytest.mark.parametrize("relief", [(3.0000000001, 150), (2.0, 99.99999999999994)])
+def test_relief_grade_at_its_limits_within_float_noise_ends_the_climb(relief):
+    # JTG 30 km/h: 6 % × 400 m, relief, 5 % × 900 m. A relief at 3 % or exactly 100 m long ends
+    # the climb: no LSL-SUM (each grade passes alone: 400 < 700, 900 = 900).
+    g = geo(grades((6, 400), relief, (5, 900)))
+    assert run(g, 30, codes=("LSL-SUM",)) == []
+
+
+def test_short_counter_grade_does_not_end_a_continuous_climb():
+    # 2.5 km at 5.7 %, 120 m at −0.3 %, 2.5 km at 5.7 % (JTG AVG, MIN-LEN 40 km/h = 120 m: a
+    # counter-grade under 120 m would be no slope; at 120 m it is one). With 100 m it does not
+    # end the climb: height 285 − 0.3 = 284.7 m over 5100 m → 5.58 % > 5.5 % (200-500 m step).
+    g = geo(grades((5.7, 2500), (-0.3, 100), (5.7, 2500)))
+    avg = run(g, 40, codes=("AVG",))
+    whole = [f for f in avg if f.end_m - f.start_m > 5000]
+    assert len(whole) == 1 and whole[0].value == pytest.approx(100 * (285 - 0.3) / 5100)
+    assert "counter-grades K2+500.000–K2+600.000 -0.30 %" in whole[0].message
+    # The same road with a 150 m counter-grade (a slope by the standard's measure): two climbs of 142.5 m.
+    g2 = geo(grades((5.7, 2500), (-0.3, 150), (5.7, 2500)))
+    assert [f for f in run(g2, 40, codes=("AVG",)) if f.end_m - f.start_m > 3000 and "continuous" in f.message] == []
+
+
+# --- 5. counts -----------------------------------------------------------------------------
+
+def test_a_failed_profile_counts_as_failed_in_the_summary(run_json, run, write):
+    # A speed from the file (Civil 3D SpeedStation 55 km/h) that JTG lacks: the profile fails.
+    xml = landxml("<PVI>0 100</PVI><PVI>500 110</PVI>", extra='<Feature name="SpeedStation">'
+                  '<Property label="station" value="0"/><Property label="speed" value="55"/></Feature>')
+    path = write("s.xml", xml)
+    code, rep, _ = run_json(path, "--ruleset", "jtg")
+    assert code == 2 and rep["files"][0]["status"] == "ok"
+    assert rep["files"][0]["profiles"][0]["error"] and rep["summary"]["failed"] == 1
+    _, out, _ = run(path, "--ruleset", "jtg")
+    assert "1 failed" in out.splitlines()[-1] or "1 failed" in out
+
+
+# --- 7. allowances -------------------------------------------------------------------------
+
+def test_justified_grade_for_expressways_and_a_note_where_it_does_not_apply():
+    g = geo(grades((5.8, 400), (0, 300)))
+    assert found(run(g, 80, codes=("MLS",))) == [("MLS", "error", 0, 400)]  # 80 km/h: max 5 %
+    assert run(g, 80, codes=("MLS",), justified=True) == []                # 5 + 1 % after justification
+    rs = JTG
+    ctx = Context(g, 40, rs.between_rows, rs.beyond_last_row, rs.tolerance, (), {"justified": True})
+    assert any("does not apply at 40 km/h" in n for n in rules.notes(rs, ctx))
+    ctx = Context(g, 60, rs.between_rows, rs.beyond_last_row, rs.tolerance, (), {"reconstruction": True})
+    assert any("reconstruction allowance" in n and "60 km/h" in n for n in rules.notes(rs, ctx))
