@@ -10,7 +10,7 @@ from bisect import bisect_left
 from collections.abc import Iterator
 
 from . import fitted
-from .grade import lsl_grid
+from .grade import LSL, lsl_grid
 from .lookup import slope_limit, speed_value
 from .spec import FLOAT, FLOAT_LIST, MAX, SPEED_GRADE_TABLE, SPEED_TABLE, Context, Measurement, RuleSpec, Tier
 
@@ -54,8 +54,8 @@ def _climb_shares(ctx: Context, rows, climb, sign):
         if limit is None:
             continue
         u = fitted.length(ctx.geometry, i)
-        out.append((i, g, segs[i].length_m / limit if limit > 0 else float("inf"),
-                    None if u is None or limit <= 0 else u / limit))
+        limit = max(limit, LSL.precision)  # a limit extrapolated to 0 m counts as 1 m, the rows' precision
+        out.append((i, g, segs[i].length_m / limit, None if u is None else u / limit))
     return out
 
 
@@ -151,8 +151,12 @@ def _window(segs, run, w):
 
     # The largest difference over a window of a piecewise-linear line starts or ends at a vertex.
     starts = sorted({x for x in xs if x + w <= b.end_m} | {x - w for x in xs if x - w >= a.start_m})
-    best = max(starts, key=lambda s0: abs(z(s0 + w) - z(s0)))
-    return best, 100 * abs(z(best + w) - z(best)) / w
+    rise = [abs(z(s0 + w) - z(s0)) for s0 in starts]
+    top = max(rise)
+    # Among windows that rise alike (a constant grade: all of them) the first in stationing,
+    # so that float noise does not move the window.
+    best = next(s0 for s0, r in zip(starts, rise) if r >= top * (1 - 1e-9))
+    return best, 100 * top / w
 
 
 def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:

@@ -11,7 +11,8 @@ The look-up principle (the same for LSL and LSL-SUM, under either ``between_rows
 - Between two rows: ``next-steeper`` takes the steeper row; ``linear`` interpolates.
 - Steeper than the last row (the maximum grade may lie beyond the table, e.g. scenic
   60 km/h: rows to 7 %, MLS 7.8 %): ``beyond_last_row = "extrapolate"`` continues the line
-  through the last two rows (never longer than the last row, never below 0 m);
+  through the last two rows (never longer than the last row, never below 0 m; LSL-SUM counts
+  a length extrapolated to 0 m as 1 m, the rows' precision, so that its share stays a number);
   ``"last-row"`` keeps the last row's length.
 
 Rows must get no longer as the grade gets steeper; ``ruleset.py`` refuses a table that does.
@@ -76,6 +77,8 @@ def _beyond(rows: Grid, g: float, beyond: str) -> tuple[float, str]:
     if beyond == "last-row" or len(grades) < 2:
         return limits[-1], f"steeper than the last row: the {grades[-1]:g} % row's length"
     g0, g1, v0, v1 = grades[-2], grades[-1], limits[-2], limits[-1]
-    extrapolated = v1 + (v1 - v0) * (g - g1) / (g1 - g0)
+    # Rounded to the millimetre: a grade computed from feet or from elevations a hair off the
+    # row gets the same length (the rows themselves are whole metres).
+    extrapolated = round(v1 + (v1 - v0) * (g - g1) / (g1 - g0), 3)
     return max(0.0, min(v1, extrapolated)), (f"steeper than the last row: extrapolated from the "
                                              f"{g0:g} % and {g1:g} % rows")
