@@ -88,7 +88,7 @@ def test_slope_limit_reads_the_table_as_a_scan_does(g, policy, beyond, rs_speed)
     rs, speed = rs_speed
     p = rs.rules["LSL"].params
     rows = (p["max_length_m"][speed], p["free_grade_percent"][speed])
-    assert _lim(rs, speed, g, policy, beyond) == pytest.approx(_limit_by_scan(rows, g, policy, beyond, rs.tolerance))
+    assert _lim(rs, speed, g, policy, beyond) == pytest.approx(_limit_by_scan(rows, g, policy, beyond, rs.tolerance), abs=5e-4)  # extrapolation kept to the mm
 
 
 @given(st.floats(0, 12), st.floats(0, 3), POLICIES, BEYOND, SPEEDS)

@@ -161,3 +161,47 @@ def test_the_same_pvis_in_feet_and_in_every_format_give_the_same_findings(tmp_pa
     for name in ("m.xml", "ft.xml", "t.csv"):
         got, _ = check_file(str(d / name), case)
         assert same(got) == want, name
+
+
+# Drawn roads a fit can be asked to recover: grade changes of at least 1 %, tangents of at least
+# 50 m between the curves (the fit's own limits are the readers' tests).
+SNAP_PARTS = st.lists(st.tuples(st.integers(-20, 20).map(lambda k: k / 2), st.integers(3, 24).map(lambda k: 50.0 * k)),
+                      min_size=2, max_size=5).filter(lambda ps: all(abs(a[0] - b[0]) >= 1 for a, b in zip(ps, ps[1:])))
+SEGMENT_RULES = ("MLS", "LSL", "LSL-SUM", "MIN-LEN", "DRAIN", "VC-L", "VC-R")
+
+
+@settings(max_examples=max(5, EXAMPLES // 4), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(SNAP_PARTS, st.lists(st.sampled_from([60.0, 100.0]), min_size=5, max_size=5), st.sampled_from(CASES))
+def test_a_drawing_of_the_pvis_gives_their_findings(tmp_path_factory, parts, curves, case):
+    """The same PVIs drawn as a profile (arcs for the curves, 10× exaggerated) and fitted: every
+    finding again at the same place (within 3 m) with the same severity, except where the fitted
+    value lies within its uncertainty of the limit (then marked so, and milder)."""
+    import ezdxf
+    from dxfdraw import profile_vertices
+
+    pvis = pvis_of(parts, curves)
+    want = [f for f in check(pvis, case) if f.code in SEGMENT_RULES]
+    doc = ezdxf.new()
+    doc.modelspace().add_lwpolyline(profile_vertices(1.0, 10.0, 0.0, 0.0, 0.0, 0.0, pvis), format="xyb",
+                                    dxfattribs={"layer": "PROFILE"})
+    path = tmp_path_factory.mktemp("dxf") / "p.dxf"
+    doc.saveas(path)
+    (prof,) = readers.read(str(path), dxf_origin=(0.0, 0.0), dxf_station0=0.0, dxf_datum=0.0, dxf_hscale=1.0,
+                           dxf_vscale=10.0).profiles
+    name, speed, policy = case
+    rs = dataclasses.replace(RULESETS[name], between_rows=policy)
+    g = segments.build(prof)
+    got = [f for f in rules.run(rs, Context(g, float(speed), policy, rs.beyond_last_row, rs.tolerance))
+           if f.code in SEGMENT_RULES]
+    uncertain = lambda f: dict(f.params).get("uncertain")
+
+    def match(f, pool):
+        return [h for h in pool if h.code == f.code and abs(h.start_m - f.start_m) < 3 and abs(h.end_m - f.end_m) < 3
+                and h.direction == f.direction]
+
+    for f in want:
+        m = match(f, got)
+        assert m, (f.message, [h.message for h in got])
+        assert any(h.severity == f.severity or uncertain(h) for h in m), (f.message, [h.message for h in m])
+    for h in got:
+        assert match(h, want) or uncertain(h), h.message
