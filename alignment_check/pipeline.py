@@ -9,7 +9,7 @@ from __future__ import annotations
 import traceback
 from dataclasses import dataclass, field
 
-from . import climb, readers, segments
+from . import climb, evidence, readers, segments
 from .errors import AlignCheckError, InputError
 from .model import Issue, Profile
 from .report import FileReport, ProfileReport
@@ -121,6 +121,8 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
         issues += (Issue("SPEED-NOT-TABULATED", f"{speed:g} km/h is not in ruleset {ruleset.name!r}: only the "
                          "simulation rules (IVL, MVL) are applied", "", "info"),)
     findings = run_rules(ctx, ruleset, codes, speed_rules=options.vehicle_requested)
+    # Both lines of evidence on the table and simulation findings (the `simulated` block).
+    findings = evidence.attach(findings, traces, ruleset, speed, geometry)
     # The highest tabulated speed at which the profile has no MLS/LSL error.
     passing = None
     for s in sorted(ruleset.speeds_kmh, reverse=True):

@@ -29,6 +29,8 @@ class ProfileReport:
     min_speed_kmh: float | None = None     # lowest simulated speed, either direction; None: not simulated
     #: (errors, warnings) of a light report that left its findings behind (see :meth:`light`)
     counts: tuple[int, int] | None = None
+    #: disagreements of a light report that left its findings behind (see :meth:`light`)
+    disagreement_count: int | None = None
 
     def display(self, station_m: float) -> str:
         return shown_k(station_m, self.station_equations)
@@ -46,6 +48,14 @@ class ProfileReport:
         return sum(f.severity == "warning" for f in self.findings)
 
     @property
+    def disagreements(self) -> int:
+        """Findings whose table rule and simulated vehicle judge the stretch differently
+        (``simulated.agrees`` false; ``evidence``)."""
+        if self.disagreement_count is not None:
+            return self.disagreement_count
+        return sum(f.simulated is not None and not f.simulated.get("agrees", True) for f in self.findings)
+
+    @property
     def status(self) -> str:
         if self.error:
             return "failed"
@@ -57,7 +67,8 @@ class ProfileReport:
         JSON and the workbook rows it rendered already)."""
         if findings:
             return replace(self, geometry=None, traces=())
-        return replace(self, geometry=None, traces=(), findings=(), counts=(self.errors, self.warnings))
+        return replace(self, geometry=None, traces=(), findings=(), counts=(self.errors, self.warnings),
+                       disagreement_count=self.disagreements)
 
 
 @dataclass(frozen=True)
@@ -94,6 +105,12 @@ class Report:
         return {"files": len(self.files), "failed": sum(f.status == "failed" for f in self.files),
                 "profiles": len(profs), "errors": sum(p.errors for _, p in profs),
                 "warnings": sum(p.warnings for _, p in profs)}
+
+    def disagreements(self) -> int:
+        """Findings of every profile whose two lines of evidence disagree (the text and workbook
+        summaries show it; the JSON summary keeps the interface's keys, each finding has its own
+        ``simulated.agrees``)."""
+        return sum(p.disagreements for _, p in self.profiles)
 
     def exit_code(self) -> int:
         s = self.summary()

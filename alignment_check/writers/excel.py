@@ -18,6 +18,7 @@ import zipfile
 from typing import NamedTuple
 
 from ..report import Report
+from .. import evidence
 from . import _sheetxml, atomic_write
 
 HEAD = {
@@ -38,6 +39,8 @@ HEAD = {
     "rule": ("规则", "Rule"), "parameter": ("参数", "Parameter"), "source": ("来源", "Source"),
     "station": ("桩号 m", "Station m"), "fwd": ("正向速度 km/h", "Forward speed km/h"),
     "rev": ("反向速度 km/h", "Reverse speed km/h"), "rev_station": ("反向桩号 m", "Reverse station m"),
+    "simulated": ("模拟车辆表现", "Simulated vehicle"),
+    "disagreements": ("规范表与模拟不一致", "Table/simulation disagreements"),
 }
 SHEETS = {"summary": ("汇总", "Summary"), "findings": ("问题清单", "Findings"), "grades": ("纵坡竖曲线表", "Grades"),
           "issues": ("读入说明", "Issues"), "failed": ("失败文件", "Failed files"), "ruleset": ("规则集", "Ruleset")}
@@ -63,12 +66,12 @@ def _t(key: str, lang: str, table=HEAD) -> str:
 
 
 F_KEYS = ["file", "alignment", "profile", "start_k", "end_k", "start_m", "end_m", "code", "severity",
-          "direction", "value", "limit", "unit", "clause", "message"]
+          "direction", "value", "limit", "unit", "clause", "message", "simulated"]
 I_KEYS = ["file", "alignment", "code", "severity", "location", "message"]
 # Column widths of the sheets whose rows a batch worker renders (no values at hand to measure).
 F_WIDTHS = {"file": 30, "alignment": 16, "profile": 12, "start_k": 14, "end_k": 14, "start_m": 11, "end_m": 11,
             "code": 9, "severity": 9, "direction": 10, "value": 10, "limit": 10, "unit": 7, "clause": 24,
-            "message": 80}
+            "message": 80, "simulated": 60}
 I_WIDTHS = {"file": 30, "alignment": 16, "code": 24, "severity": 9, "location": 20, "message": 90}
 
 
@@ -79,7 +82,7 @@ def file_rows(fr, speed: tuple | None = None) -> dict[str, list]:
     (:func:`speed_data`; for the files whose details the workbook shows)."""
     findings = [[fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), round(f.start_m, 3),
                  round(f.end_m, 3), f.code, f.severity, f.direction or "", round(f.value, 3), round(f.limit, 3),
-                 f.unit, f.clause, f.message] for pr in fr.profiles for f in pr.findings]
+                 f.unit, f.clause, f.message, evidence.describe(f)] for pr in fr.profiles for f in pr.findings]
     issues = [[fr.path, "", i.code, i.severity, i.location, i.message] for i in fr.issues]
     for pr in fr.profiles:
         issues += [[fr.path, pr.alignment, i.code, i.severity, i.location, i.message] for i in pr.issues]
@@ -192,22 +195,23 @@ def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) 
         detail_names[i] = f"Speed {n}"
 
     s_keys = ["file", "alignment", "profile", "speed", "speed_source", "ruleset", "segments", "steepest", "longest",
-              "errors", "warnings", "min_speed", "passing", "status", "detail"]
+              "errors", "warnings", "min_speed", "passing", "status", "detail", "disagreements"]
     s_rows, links = [], {}
     for i, (fr, pr) in enumerate(profs):
         longest = None if pr.longest_steep_m is None else round(pr.longest_steep_m, 1)
         detail = detail_names.get(i, "" if pr.min_speed_kmh is None else f"not written (limit {detail_sheets})")
         if i in detail_names:
-            links[len(s_rows)] = (len(s_keys) - 1, f"'{detail_names[i]}'!A1")
+            links[len(s_rows)] = (s_keys.index("detail"), f"'{detail_names[i]}'!A1")
         s_rows.append([fr.path, pr.alignment, pr.profile, pr.design_speed_kmh, pr.speed_source, rs.name,
                        pr.segment_count,
                        round(pr.steepest_percent, 3) if pr.steepest_percent is not None else None, longest,
                        pr.errors, pr.warnings, round(pr.min_speed_kmh, 2) if pr.min_speed_kmh is not None else None,
-                       pr.max_passing_speed_kmh, pr.status, detail])
+                       pr.max_passing_speed_kmh, pr.status, detail,
+                       pr.disagreements if pr.min_speed_kmh is not None else None])
     for fr in report.files:
         if fr.status == "failed":
             s_rows.append([fr.path, "", "", None, "", rs.name, None, None, None, None, None, None, None, "failed",
-                           (fr.error or "")[:200]])
+                           (fr.error or "")[:200], None])
     sheet(_t("summary", lang, SHEETS), s_keys, s_rows, {"steepest": "0.000", "min_speed": "0.0"},
           {"file": 40, "detail": 16}, status_col=s_keys.index("status"), links=links)
 

@@ -48,7 +48,17 @@ def finding_dict(f: Finding, start_m: float, end_m: float, value: float, limit: 
         d["direction"] = f.direction
     d["start_display"] = k(f.start_m)
     d["end_display"] = k(f.end_m)
+    if f.uncertainty is not None:
+        d["uncertainty"] = round(f.uncertainty, 4)
+    if f.simulated is not None:
+        d["simulated"] = simulated_dict(f.simulated)
     return d
+
+
+def simulated_dict(s: dict) -> dict:
+    """The interface's optional ``simulated`` block of a finding, speeds to 3 decimals."""
+    return {"vehicle": s["vehicle"], "direction": s["direction"], "min_speed_kmh": round(s["min_speed_kmh"], 3),
+            "loss_kmh": round(s["loss_kmh"], 3), "agrees": bool(s["agrees"])}
 
 
 def profile_dict(p: ProfileReport) -> dict:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from .. import evidence
 from ..numbers import apart
 from ..report import Report
 
@@ -40,7 +41,8 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                 op = "<" if f.code in ("MIN-LEN", "VC-R", "VC-L", "DRAIN") else ">"
                 value, limit = apart(f.value, f.limit)
                 lines.append(f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {f.severity} "
-                             f"{value}{unit} {op} {limit}{unit} ({f.clause}): {f.message}")
+                             f"{value}{unit} {op} {limit}{unit} ({f.clause}): {f.message}"
+                             + (f"; {evidence.describe(f)}" if f.simulated else ""))
     lines.append(summary_line(report))
     return lines
 
@@ -50,4 +52,6 @@ def summary_line(report: Report) -> str:
     return (f"aligncheck: {s['files']} file(s), {s['profiles']} profile(s), {s['failed']} failed, "
             f"{s['errors']} error(s), {s['warnings']} warning(s)"
             + (f", {report.skipped} skipped" if report.skipped else "")
+            + (f", {report.disagreements()} disagreement(s) between table and simulation"
+               if report.disagreements() else "")
             + f" [ruleset {report.ruleset.name}, {report.ruleset.between_rows}]")

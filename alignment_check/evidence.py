@@ -1,0 +1,174 @@
+"""Both lines of evidence on a finding: what the table rule says and what the simulated vehicle did.
+
+A ruleset that runs a vehicle judges a grade twice: by its tables (MLS, LSL, LSL-SUM) and by the
+simulated speed of the vehicle (IVL, MVL). Each finding of either kind gets the interface's
+``simulated`` block, ``{"vehicle", "direction", "min_speed_kmh", "loss_kmh", "agrees"}``:
+
+* MLS, LSL, LSL-SUM (table findings): the run in the direction in which the stretch is a climb
+  (where its end is higher than its start; LSL-SUM names its direction). A level stretch takes the
+  direction with the larger loss. A descent is not where a table limit bites, and the other
+  direction may still be slow there from an earlier climb, which would credit the stretch with
+  a loss it did not cause. ``min_speed_kmh`` is the lowest simulated speed on the stretch,
+  ``loss_kmh`` the operating speed less it. ``agrees``: the vehicle falls below the IVL bound on
+  an LSL/LSL-SUM stretch, below the MVL bound on an MLS stretch (the table says the grade is too
+  long / too steep, so they agree exactly when the simulation says so too).
+* IVL, MVL (simulation findings): the finding's own run and stretch; ``agrees``: a table finding
+  (MLS, LSL or LSL-SUM for the IVL; MLS for the MVL, the paper's MLS being where the steady
+  speed reaches the MVL bound) overlaps the stretch and is a climb in the finding's direction.
+
+Other findings carry no block. Pure functions; no thresholds of their own: the IVL and MVL
+bounds come from the ruleset's IVL/MVL rules (``rules.speed.THRESHOLDS_KMH``).
+"""
+
+from __future__ import annotations
+
+from bisect import bisect_left, bisect_right
+
+from .model import Finding, Geometry, SpeedTrace
+
+TABLE_CODES = ("MLS", "LSL", "LSL-SUM")
+SPEED_CODES = ("IVL", "MVL")
+#: the simulation rule each table rule is compared with, and the table rules each simulation rule is
+BOUND_OF = {"MLS": "MVL", "LSL": "IVL", "LSL-SUM": "IVL"}
+TABLES_FOR = {"IVL": ("MLS", "LSL", "LSL-SUM"), "MVL": ("MLS",)}
+
+
+def thresholds(ruleset, speed_kmh: float) -> dict[str, float]:
+    """The speeds [km/h] below which the IVL and MVL rules of the ruleset report (enabled or not)."""
+    from .rules.speed import THRESHOLDS_KMH
+
+    out = {}
+    for code, bound in THRESHOLDS_KMH.items():
+        rc = ruleset.rules.get(code)
+        if rc is not None:
+            out[code] = bound(speed_kmh, rc.params)
+    return out
+
+
+def speed_at(trace: SpeedTrace, station_m: float) -> float:
+    """The simulated speed [km/h] at a station, linear between samples (clamped to the run)."""
+    xs, vs = trace.station_m, trace.speed_kmh
+    forward = xs[-1] >= xs[0]
+    keys = xs if forward else [-x for x in xs]
+    x = station_m if forward else -station_m
+    i = bisect_left(keys, x)
+    if i <= 0:
+        return vs[0]
+    if i >= len(xs):
+        return vs[-1]
+    x0, x1 = keys[i - 1], keys[i]
+    f = 0.0 if x1 == x0 else (x - x0) / (x1 - x0)
+    return vs[i - 1] + f * (vs[i] - vs[i - 1])
+
+
+def min_speed_on(trace: SpeedTrace, start_m: float, end_m: float) -> float:
+    """The lowest simulated speed [km/h] on [start_m, end_m]: every sample within and both ends."""
+    lo, hi = min(start_m, end_m), max(start_m, end_m)
+    inside = [v for x, v in zip(trace.station_m, trace.speed_kmh) if lo <= x <= hi]
+    return min([speed_at(trace, lo), speed_at(trace, hi), *inside])
+
+
+def elevation_at(geometry: Geometry, station_m: float) -> float:
+    """The elevation [m] of the grade line at a station (its pieces), clamped to the profile."""
+    pieces = geometry.pieces
+    starts = [p.start_m for p in pieces]
+    pc = pieces[max(0, min(bisect_right(starts, station_m) - 1, len(pieces) - 1))]
+    x = min(max(station_m, pc.start_m), pc.end_m)
+    return pc.elevation_at(x)
+
+
+def climb_direction(f: Finding, geometry: Geometry | None) -> str | None:
+    """The direction in which a table finding's stretch is a climb; None when it is level."""
+    if f.direction in ("forward", "reverse"):
+        return f.direction
+    if geometry is None or not geometry.pieces:
+        return None
+    rise = elevation_at(geometry, f.end_m) - elevation_at(geometry, f.start_m)
+    if rise > 0:
+        return "forward"
+    if rise < 0:
+        return "reverse"
+    return None
+
+
+def block(trace: SpeedTrace, start_m: float, end_m: float, agrees: bool) -> dict:
+    """The interface's ``simulated`` block for one run over one stretch."""
+    vmin = min_speed_on(trace, start_m, end_m)
+    return {"vehicle": trace.vehicle, "direction": trace.direction, "min_speed_kmh": vmin,
+            "loss_kmh": trace.entry_speed_kmh - vmin, "agrees": bool(agrees)}
+
+
+def table_evidence(f: Finding, traces: dict[str, SpeedTrace], bounds: dict[str, float],
+                   geometry: Geometry | None) -> dict | None:
+    """The block of an MLS/LSL/LSL-SUM finding: the climbing run (or the worse one when level)."""
+    bound = bounds.get(BOUND_OF[f.code])
+    if bound is None or not traces:
+        return None
+    direction = climb_direction(f, geometry)
+    if direction is None:
+        candidates = list(traces.values())
+    elif direction in traces:
+        candidates = [traces[direction]]
+    else:
+        return None  # the climbing direction was not simulated
+    trace = min(candidates, key=lambda t: min_speed_on(t, f.start_m, f.end_m))
+    return block(trace, f.start_m, f.end_m, min_speed_on(trace, f.start_m, f.end_m) < bound)
+
+
+def _overlaps(a: Finding, b: Finding) -> bool:
+    return min(a.end_m, b.end_m) - max(a.start_m, b.start_m) > 1e-6
+
+
+def speed_evidence(f: Finding, traces: dict[str, SpeedTrace], table: list[tuple[Finding, str | None]]) -> dict | None:
+    """The block of an IVL/MVL finding: its own run; agrees when a table finding of the kind
+    that stands for it overlaps the stretch, climbing in the finding's direction."""
+    trace = traces.get(f.direction or "")
+    if trace is None:
+        return None
+    flagged = any(t.code in TABLES_FOR[f.code] and _overlaps(t, f) and d in (None, f.direction)
+                  for t, d in table)
+    return block(trace, f.start_m, f.end_m, flagged)
+
+
+def attach(findings, traces, ruleset, speed_kmh: float, geometry: Geometry | None = None) -> list[Finding]:
+    """The findings with the ``simulated`` block set on the table and simulation findings
+    (``Finding.simulated``); unchanged when nothing was simulated."""
+    findings = list(findings)
+    if not traces:
+        return findings
+    runs = {t.direction: t for t in traces}
+    bounds = thresholds(ruleset, speed_kmh)
+    table = [(f, climb_direction(f, geometry)) for f in findings if f.code in TABLE_CODES]
+    out = []
+    for f in findings:
+        sim = None
+        if f.code in TABLE_CODES:
+            sim = table_evidence(f, runs, bounds, geometry)
+        elif f.code in SPEED_CODES:
+            sim = speed_evidence(f, runs, table)
+        out.append(f._replace(simulated=sim) if sim is not None else f)
+    return out
+
+
+def disagrees(f: Finding) -> bool:
+    """The finding's two lines of evidence disagree (its block says ``agrees: false``)."""
+    return f.simulated is not None and not f.simulated.get("agrees", True)
+
+
+def describe(f: Finding) -> str:
+    """The simulation's side of a finding in words, for the text line and the workbook:
+    "simulated: −6.3 km/h (jinlong-xmq6801g forward, lowest 33.7 km/h), within the IVL — the
+    table is stricter here"; "" without a block."""
+    s = f.simulated
+    if not s:
+        return ""
+    head = (f"simulated: \u2212{s['loss_kmh']:.1f} km/h ({s['vehicle']} {s['direction']}, "
+            f"lowest {s['min_speed_kmh']:.1f} km/h)")
+    if f.code in TABLE_CODES:
+        bound = BOUND_OF[f.code]
+        if s["agrees"]:
+            return f"{head}, beyond the {bound} \u2014 both agree"
+        return f"{head}, within the {bound} \u2014 the table is stricter here"
+    if s["agrees"]:
+        return f"{head}; the table flags this stretch too \u2014 both agree"
+    return f"{head}; no table limit is exceeded here \u2014 the simulation is stricter here"
