@@ -15,13 +15,13 @@ import time
 from . import __version__
 from .errors import AlignCheckError, ConfigError, UsageError
 
-SUBCOMMANDS = ("simulate", "derive", "rulesets", "vehicles", "rules")
+SUBCOMMANDS = ("simulate", "derive", "calibrate", "rulesets", "vehicles", "rules")
 
 
 def _check_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="aligncheck", description="Check the vertical alignment of road designs "
                                 "(LandXML, CSV, DXF, .zdm) against JTG D20-2017 or the scenic-road ruleset. "
-                                "Other commands: aligncheck simulate|derive|rulesets|vehicles|rules --help")
+                                "Other commands: aligncheck simulate|derive|calibrate|rulesets|vehicles|rules --help")
     p.add_argument("paths", nargs="*", metavar="PATH", help="files or folders (walked for .xml .csv .dxf .zdm)")
     p.add_argument("--ruleset", default="scenic", help="scenic, jtg or a ruleset .toml file (default scenic)")
     p.add_argument("--design-speed", type=float, metavar="KMH", help="design (JTG) or operating (scenic) speed")
@@ -103,7 +103,7 @@ def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         if argv and argv[0] in SUBCOMMANDS:
-            return {"simulate": cmd_simulate, "derive": cmd_derive, "rulesets": cmd_rulesets,
+            return {"simulate": cmd_simulate, "derive": cmd_derive, "calibrate": cmd_calibrate, "rulesets": cmd_rulesets,
                     "vehicles": cmd_vehicles, "rules": cmd_rules}[argv[0]](argv[1:])
         return cmd_check(argv)
     except SystemExit as exc:  # argparse: --help (0) or a usage error (2)
@@ -321,6 +321,77 @@ def cmd_derive(argv: list[str]) -> int:
         print(json.dumps(table, ensure_ascii=False, indent=1))
     else:
         for line in derive.render_text(table):
+            print(line)
+    return 0
+
+
+def _calibrate_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="aligncheck calibrate",
+                                description="Fit vehicle parameters to measured speed logs along a road "
+                                "(least squares of the simulated against the measured speeds)")
+    p.add_argument("--vehicle", required=True, metavar="NAME|FILE", help="the vehicle to start from")
+    p.add_argument("--profile", required=True, metavar="ROAD", help="the road the traces were driven on")
+    p.add_argument("--alignment", metavar="NAME", help="the alignment, where the road file has several")
+    p.add_argument("--trace", required=True, action="append", metavar="LOG.csv",
+                   help="station (m) and speed (km/h) columns; one run one way; repeat for several")
+    p.add_argument("--fit", required=True, metavar="PARAM[,PARAM...]", help="parameters to fit, e.g. power_kw,mass_factor")
+    p.add_argument("--out", metavar="VEHICLE.toml", help="write the fitted vehicle file")
+    p.add_argument("--name", metavar="NAME", help="the fitted vehicle's name (default: the base's + '-calibrated')")
+    p.add_argument("--max-above", type=float, default=None, metavar="KMH",
+                   help="how far a measured speed may rise above the trace's entry speed (noise; default 2)")
+    p.add_argument("--units", choices=("m", "ft", "usft"), help="length unit of a CSV road (it cannot say)")
+    p.add_argument("--format", choices=("text", "json"), default="text")
+    _dxf_options(p)
+    return p
+
+
+def _road_profile(args):
+    """The one profile of ``--profile`` (``--alignment`` picks) and its geometry."""
+    from . import readers, segments
+
+    profiles = readers.read(args.profile, **_reader_options(args)).profiles
+    if args.alignment is not None:
+        profiles = tuple(p for p in profiles if args.alignment in (p.alignment, f"{p.alignment}/{p.name}"))
+    if len(profiles) != 1:
+        names = ", ".join(f"{p.alignment}/{p.name}" for p in readers.read(args.profile, **_reader_options(args)).profiles)
+        raise UsageError(f"--profile {args.profile}: {'no' if not profiles else len(profiles)} matching profiles; "
+                         f"pick one with --alignment (the file has: {names or 'none'})")
+    return profiles[0], segments.build(profiles[0])
+
+
+def _check_toml_out(out: str | None, inputs: list[str]) -> None:
+    if not out:
+        return
+    if not out.lower().endswith(".toml"):
+        raise UsageError(f"--out {out}: a vehicle file must end in .toml")
+    for src in inputs:
+        if os.path.exists(src) and os.path.exists(out) and os.path.samefile(src, out):
+            raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
+
+
+def cmd_calibrate(argv: list[str]) -> int:
+    from . import calibrate, vehicles
+
+    args = _calibrate_parser().parse_args(argv)
+    base = vehicles.load(args.vehicle)
+    names = [n.strip() for n in args.fit.split(",") if n.strip()]
+    _check_toml_out(args.out, [args.profile, *args.trace])
+    # A bad road or trace is an InputError naming the file and the row: main() prints it, exit 2.
+    prof, geometry = _road_profile(args)
+    traces = [calibrate.read_trace(t) for t in args.trace]
+    above = calibrate.MAX_ABOVE_KMH if args.max_above is None else args.max_above
+    cal = calibrate.fit(base, geometry.pieces, traces, names, above)
+    name = args.name or f"{base.name}-calibrated"
+    cal = cal.named(name)
+    if args.out:
+        calibrate.write_vehicle(cal, vehicles.sources(args.vehicle), name, args.out,
+                                f"{args.profile} ({prof.alignment}/{prof.name})")
+        _err(f"aligncheck: vehicle written to {args.out} (use it with --vehicle {args.out})")
+    if args.format == "json":
+        import json
+        print(json.dumps(cal.as_dict(), ensure_ascii=False, indent=1))
+    else:
+        for line in calibrate.render_text(cal):
             print(line)
     return 0
 

@@ -1,0 +1,356 @@
+"""``aligncheck calibrate``: the paper's field experiment as a command.
+
+Measured speed logs along a road (the paper's photoelectric sensor output meter by meter, or a
+GPS log already stationed) are matched by the simulator of ``climb.py`` run over the same
+stretch: chosen vehicle parameters are fitted by least squares of the simulated against the
+measured speeds (Levenberg-Marquardt on finite-difference Jacobians of the simulator; numpy
+only). Each parameter gets a confidence interval from the Jacobian and the residual variance,
+and the fitted vehicle is written as a vehicle file usable with ``--vehicle``, ``simulate`` and
+``derive``.
+
+Decisions where the interface is silent:
+
+* A trace runs one way: stations strictly increasing (forward) or strictly decreasing (reverse).
+  Anything else is an error naming the row (a log with both directions is two traces).
+* The entry speed comes from the trace: the simulation starts at the trace's first station at
+  the operating speed, which the driver of the model holds and never exceeds. It is fitted with
+  the parameters, one per trace, from the median of its first readings (a single reading
+  carries the sensor's noise; fixing it there would bias every parameter). A trace whose speed
+  rises more than ``max_above_kmh`` above that is refused: the model cannot go faster than
+  its entry speed, so such a log must be cut where the bus accelerates.
+* Intervals are the usual linearised ones, ±t·σ·√diag((JᵀJ)⁻¹), σ² = RSS/(n − p): they assume
+  independent errors of one size; serially correlated sensor noise makes them too narrow.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass, replace
+from statistics import NormalDist
+
+import numpy as np
+
+from . import climb
+from .errors import InputError, UsageError
+from .model import Piece
+from .stations import parse_station
+from .vehicles import _NUMERIC, Vehicle
+
+#: parameters that may be fitted: every numeric one but the unit constants of the equations
+FITTABLE = tuple(k for k in _NUMERIC if k not in ("gravity_m_s2", "air_divisor"))
+STATION_HEADERS = ("station", "station_m", "stationing", "chainage", "桩号", "里程")
+SPEED_HEADERS = ("speed", "speed_kmh", "velocity", "v", "速度", "车速")
+#: the integrator for calibration: steps of at most 5 m and a tight tolerance, so that the
+#: simulated speeds between samples are close to straight and the finite differences of the
+#: Jacobian are not lost in the integrator's own error
+SETTINGS = climb.Settings(atol_kmh=1e-6, max_step_m=5.0)
+LEVEL = 0.95  # confidence level of the intervals
+ENTRY_READINGS = 11  # readings at the start of a trace whose median estimates its entry speed
+#: how far [km/h] a reading may rise above the entry speed before the trace is refused: room
+#: for the sensor's noise (the paper's: 0.5 % of the speed; GPS logs a few tenths of a km/h),
+#: not for a vehicle speeding up, which the model's driver never does
+MAX_ABOVE_KMH = 2.0
+
+
+@dataclass(frozen=True)
+class Trace:
+    """A measured run: stations [m] in the order driven, speeds [km/h]."""
+
+    path: str
+    station_m: np.ndarray
+    speed_kmh: np.ndarray
+
+    @property
+    def direction(self) -> str:
+        return "forward" if self.station_m[-1] > self.station_m[0] else "reverse"
+
+
+def _columns(header: list[str], path: str) -> tuple[int, int]:
+    names = [h.strip().lower() for h in header]
+
+    def find(options):
+        for i, n in enumerate(names):
+            if n in options or any(n.startswith(o + " ") or n.startswith(o + "(") for o in options):
+                return i
+        return None
+
+    si, vi = find(STATION_HEADERS), find(SPEED_HEADERS)
+    if si is None or vi is None:
+        raise InputError(path, f"a trace needs a 'station' (m) and a 'speed' (km/h) column; the header is {header!r}",
+                         "row 1")
+    return si, vi
+
+
+def read_trace(path: str) -> Trace:
+    """A trace file: a header row with ``station`` and ``speed`` columns (comma, semicolon or tab),
+    stations in metres or K notation, speeds in km/h. Errors name the file and the row."""
+    try:
+        with open(path, encoding="utf-8-sig", newline="") as fh:
+            text = fh.read()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(path, f"cannot read the trace: {exc}") from None
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    if len(lines) < 3:
+        raise InputError(path, "a trace needs a header row and at least two samples")
+    delim = max(",;\t", key=lines[0].count)
+    rows = list(csv.reader(lines, delimiter=delim))
+    si, vi = _columns(rows[0], path)
+    xs, vs = [], []
+    for n, row in enumerate(rows[1:], start=2):
+        try:
+            x = parse_station(row[si])
+            v = float(row[vi])
+        except (ValueError, IndexError):
+            raise InputError(path, f"station and speed must be numbers, not {row!r}", f"row {n}") from None
+        if not math.isfinite(v) or v <= 0:
+            raise InputError(path, f"speed {row[vi]!r} km/h must be a positive number", f"row {n}")
+        xs.append(x)
+        vs.append(v)
+    return Trace(path, np.array(xs), np.array(vs))
+
+
+def entry_estimate(t: Trace) -> float:
+    """The operating speed the trace enters at [km/h]: the median of its first readings (up to
+    ``ENTRY_READINGS``), so one noisy reading does not set it; the fit's starting value."""
+    return float(np.median(t.speed_kmh[:ENTRY_READINGS]))
+
+
+def check_trace(t: Trace, start_m: float, end_m: float, max_above_kmh: float) -> None:
+    """Refuse what the model cannot match: unsorted stations, stations off the profile, speeds
+    above the operating (entry) speed."""
+    xs, vs = t.station_m, t.speed_kmh
+    step = np.diff(xs)
+    sign = 1.0 if step[0] > 0 else -1.0
+    bad = np.nonzero(sign * step <= 0)[0]
+    if bad.size:
+        i = int(bad[0]) + 1
+        raise InputError(t.path, f"station {xs[i]:g} m does not go on {'up' if sign > 0 else 'down'} from "
+                         f"{xs[i - 1]:g} m: a trace runs one way along the road (make each direction its own trace)",
+                         f"row {i + 2}")
+    off = np.nonzero((xs < start_m - 1e-3) | (xs > end_m + 1e-3))[0]
+    if off.size:
+        i = int(off[0])
+        raise InputError(t.path, f"station {xs[i]:g} m is off the profile ({start_m:g}-{end_m:g} m)", f"row {i + 2}")
+    entry = entry_estimate(t)
+    above = np.nonzero(vs > entry + max_above_kmh)[0]
+    if above.size:
+        i = int(above[0])
+        raise InputError(t.path, f"speed {vs[i]:g} km/h is above the operating (entry) speed {entry:g} km/h by more "
+                         f"than {max_above_kmh:g} km/h: the model never exceeds its entry speed; cut the trace "
+                         "where the vehicle speeds up", f"row {i + 2}")
+
+
+def cut_pieces(pieces: tuple[Piece, ...], a: float, b: float) -> tuple[Piece, ...]:
+    """The grade line between stations a < b, as pieces (each cut piece keeps its curve)."""
+    out = []
+    for pc in pieces:
+        lo, hi = max(pc.start_m, a), min(pc.end_m, b)
+        if hi - lo > 1e-9:
+            out.append(Piece(lo, hi, pc.elevation_at(lo), pc.grade_at(lo), pc.k_per_m))
+    return tuple(out)
+
+
+def simulated(pieces: tuple[Piece, ...], v: Vehicle, entry_kmh: float, t: Trace) -> np.ndarray:
+    """The simulated speed [km/h] at the trace's stations, entering at its first station."""
+    run = climb.simulate(pieces, v, entry_kmh, t.direction, SETTINGS)
+    xs, vs = np.array(run.station_m), np.array(run.speed_kmh)
+    if t.direction == "reverse":
+        xs, vs = xs[::-1], vs[::-1]
+    # a stall ends the run: the speed after it is taken as the last simulated one (near zero)
+    return np.interp(t.station_m, xs, vs)
+
+
+@dataclass(frozen=True)
+class Problem:
+    """What the fit varies: the base vehicle, the parameter names, the traces and their pieces."""
+
+    base: Vehicle
+    names: tuple[str, ...]
+    traces: tuple[Trace, ...]
+    pieces: tuple[tuple[Piece, ...], ...]
+    start: np.ndarray  # starting values: the base's parameters, then each trace's first speed
+
+    def split(self, p: np.ndarray) -> tuple[Vehicle, np.ndarray]:
+        k = len(self.names)
+        return replace(self.base, **{n: float(x) for n, x in zip(self.names, p[:k])}), p[k:]
+
+    def residuals(self, p: np.ndarray, only: int | None = None) -> list[np.ndarray]:
+        """Simulated less measured speeds per trace (``only``: that trace, the others empty)."""
+        v, entries = self.split(p)
+        out = []
+        for i, (t, pcs) in enumerate(zip(self.traces, self.pieces)):
+            if only is not None and i != only:
+                out.append(np.zeros(0))
+                continue
+            out.append(simulated(pcs, v, float(entries[i]), t) - t.speed_kmh)
+        return out
+
+
+def _jacobian(prob: Problem, p: np.ndarray, rel: float = 1e-3) -> np.ndarray:
+    """Central differences, each parameter stepped by ``rel`` of its starting value; an entry
+    speed moves only its own trace."""
+    k = len(prob.names)
+    sizes = [len(t.speed_kmh) for t in prob.traces]
+    offsets = np.concatenate([[0], np.cumsum(sizes)])
+    J = np.zeros((offsets[-1], len(p)))
+    for j in range(len(p)):
+        h = rel * abs(prob.start[j])
+        up, down = p.copy(), p.copy()
+        up[j] += h
+        down[j] -= h
+        only = None if j < k else j - k
+        ru, rd = prob.residuals(up, only), prob.residuals(down, only)
+        for i in range(len(prob.traces)):
+            if only is None or i == only:
+                J[offsets[i]:offsets[i + 1], j] = (ru[i] - rd[i]) / (2 * h)
+    return J
+
+
+def _t_quantile(level: float, dof: int) -> float:
+    """Student's t quantile for a two-sided interval: the normal quantile with the Cornish-Fisher
+    terms in 1/dof (within 0.3 % of the exact value from 5 degrees of freedom on)."""
+    z = NormalDist().inv_cdf(0.5 + level / 2)
+    return z + (z ** 3 + z) / (4 * dof) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * dof ** 2)
+
+
+def _identifiable(prob: Problem, J: np.ndarray) -> None:
+    """Refuse a fit whose parameters the traces cannot tell apart (e.g. power_kw with eta: only
+    their product enters eq. 1), naming the combination."""
+    scaled = J * prob.start
+    _, s, vt = np.linalg.svd(scaled, full_matrices=False)
+    if s[-1] <= 1e-7 * s[0]:
+        k = len(prob.names)
+        labels = list(prob.names) + [f"entry speed of {t.path}" for t in prob.traces]
+        combo = [labels[i] for i in np.argsort(-np.abs(vt[-1]))[:3] if abs(vt[-1][i]) > 0.2]
+        hint = " (only their product enters eq. 1)" if {"power_kw", "eta"} <= set(prob.names[:k]) else ""
+        raise UsageError(f"--fit: these traces cannot tell {', '.join(combo)} apart{hint}; fit fewer parameters "
+                         "or add traces that load the vehicle differently")
+
+
+def _lm(prob: Problem, max_iter: int = 40) -> tuple[np.ndarray, np.ndarray, int]:
+    """Levenberg-Marquardt (Marquardt's diagonal scaling) from ``prob.start``: (parameters,
+    Jacobian at them, iterations). Steps that would make a parameter non-positive are refused."""
+    p = prob.start.astype(float).copy()
+    r = np.concatenate(prob.residuals(p))
+    cost = float(r @ r)
+    lam = 1e-3
+    J = _jacobian(prob, p)
+    _identifiable(prob, J)
+    for it in range(1, max_iter + 1):
+        A, g = J.T @ J, J.T @ r
+        improved = False
+        while lam < 1e12:
+            step = np.linalg.solve(A + lam * np.diag(np.diag(A)), -g)
+            cand = p + step
+            if np.all(cand > 0):
+                rc = np.concatenate(prob.residuals(cand))
+                cc = float(rc @ rc)
+                if cc < cost:
+                    improved = True
+                    break
+            lam *= 10.0
+        if not improved:
+            return p, J, it
+        small = np.all(np.abs(step) <= 1e-7 * np.abs(p)) or cost - cc <= 1e-12 * cost
+        p, r, cost = cand, rc, cc
+        lam = max(lam / 10.0, 1e-12)
+        J = _jacobian(prob, p)
+        if small:
+            return p, J, it
+    return p, J, max_iter
+
+
+@dataclass(frozen=True)
+class Calibration:
+    vehicle: Vehicle
+    fitted: dict[str, float]
+    intervals: dict[str, tuple[float, float]]
+    rms_kmh: float
+    traces: tuple[dict, ...]   # per trace: path, points, direction, entry_speed_kmh, rms_kmh
+    iterations: int
+
+    def named(self, name: str) -> "Calibration":
+        """The same fit, the vehicle renamed (the fitted file's name)."""
+        return replace(self, vehicle=replace(self.vehicle, name=name))
+
+    def as_dict(self) -> dict:
+        """The interface's ``calibrate --format json`` document."""
+        return {"vehicle": self.vehicle.params(), "fitted": dict(self.fitted),
+                "intervals": {k: list(v) for k, v in self.intervals.items()},
+                "rms_kmh": self.rms_kmh, "traces": [dict(t) for t in self.traces], "iterations": self.iterations}
+
+
+def fit(base: Vehicle, pieces: tuple[Piece, ...], traces: list[Trace], names: list[str],
+        max_above_kmh: float = MAX_ABOVE_KMH) -> Calibration:
+    """Fit ``names`` of ``base`` to the traces on the grade line ``pieces``."""
+    unknown = [n for n in names if n not in FITTABLE]
+    if unknown or not names or len(set(names)) != len(names):
+        raise UsageError(f"--fit {','.join(names)}: give distinct parameters from {', '.join(FITTABLE)}")
+    start_m, end_m = pieces[0].start_m, pieces[-1].end_m
+    cuts = []
+    for t in traces:
+        check_trace(t, start_m, end_m, max_above_kmh)
+        cuts.append(cut_pieces(pieces, float(t.station_m.min()), float(t.station_m.max())))
+    n = sum(len(t.speed_kmh) for t in traces)
+    k = len(names) + len(traces)
+    if n <= k + 1:
+        raise UsageError(f"{n} samples cannot fit {k} unknowns ({len(names)} parameters and an entry speed per trace)")
+    start = np.array([getattr(base, nm) for nm in names] + [entry_estimate(t) for t in traces])
+    prob = Problem(base, tuple(names), tuple(traces), tuple(cuts), start)
+    p, J, iterations = _lm(prob)
+    res = prob.residuals(p)
+    r = np.concatenate(res)
+    dof = n - len(p)
+    sigma2 = float(r @ r) / dof
+    cov = sigma2 * np.linalg.pinv(J.T @ J)
+    half = _t_quantile(LEVEL, dof) * np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    vehicle, entries = prob.split(p)
+    fitted = {nm: float(p[j]) for j, nm in enumerate(names)}
+    intervals = {nm: (float(p[j] - half[j]), float(p[j] + half[j])) for j, nm in enumerate(names)}
+    kk = len(names)
+    per = tuple({"path": t.path, "points": len(t.speed_kmh), "direction": t.direction,
+                 "entry_speed_kmh": float(entries[i]),
+                 "entry_interval_kmh": [float(entries[i] - half[kk + i]), float(entries[i] + half[kk + i])],
+                 "rms_kmh": float(np.sqrt(np.mean(ri ** 2)))} for i, (t, ri) in enumerate(zip(traces, res)))
+    return Calibration(vehicle, fitted, intervals, float(np.sqrt(np.mean(r ** 2))), per, iterations)
+
+
+def write_vehicle(cal: Calibration, base_sources: dict[str, str], name: str, path: str, road: str) -> None:
+    """The fitted vehicle as a vehicle file (tomli_w): the fitted parameters' sources say how they
+    were fitted, with their intervals; the others keep the base vehicle's sources."""
+    import tomli_w
+
+    from .writers import atomic_write
+
+    v = cal.vehicle
+    traces = ", ".join(t["path"] for t in cal.traces)
+    vehicle = {"name": name, "title": f"{v.title or v.name}, calibrated on {road}"}
+    vehicle.update({k: getattr(v, k) for k in _NUMERIC})
+    sources = {}
+    for k in _NUMERIC:
+        if k in cal.fitted:
+            lo, hi = cal.intervals[k]
+            sources[k] = (f"aligncheck calibrate: least squares of the simulated against the measured speeds on {road} "
+                          f"(traces {traces}); {100 * LEVEL:g} % interval {lo:.6g}-{hi:.6g}; rms {cal.rms_kmh:.3f} km/h")
+        else:
+            sources[k] = base_sources.get(k, f"from {v.name}")
+    data = tomli_w.dumps({"vehicle": vehicle, "sources": sources})
+
+    def save(tmp: str) -> None:
+        with open(tmp, "w", encoding="utf-8") as fh:
+            fh.write(data)
+
+    atomic_write(path, save)
+
+
+def render_text(cal: Calibration) -> list[str]:
+    lines = [f"{cal.vehicle.name}: fitted in {cal.iterations} iteration(s), rms {cal.rms_kmh:.3f} km/h "
+             f"({100 * LEVEL:g} % intervals)"]
+    for k, val in cal.fitted.items():
+        lo, hi = cal.intervals[k]
+        lines.append(f"  {k:20s} {val:12.6g}   [{lo:.6g}, {hi:.6g}]")
+    for t in cal.traces:
+        lines.append(f"  trace {t['path']}: {t['points']} points, {t['direction']}, entry {t['entry_speed_kmh']:.2f} km/h, "
+                     f"rms {t['rms_kmh']:.3f} km/h")
+    return lines

@@ -1,0 +1,168 @@
+"""``aligncheck calibrate``: known parameters recovered from noisy synthetic traces.
+
+The traces are made here independently of the simulator under test: scipy's solve_ivp on the
+driver of eqs. (1)-(7) (``climb.speed_slope``: full power below the operating speed, held at it
+where the power allows), piece by piece along a road with vertical curves, plus Gaussian noise
+of a known size from a seeded generator. The fit must find the true values inside its 95 %
+intervals, intervals of a sensible width, and an rms near the noise.
+"""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import tomllib
+from scipy.integrate import solve_ivp
+
+from alignment_check import calibrate, climb, segments, vehicles
+from alignment_check.errors import InputError, UsageError
+from alignment_check.model import PVI, Profile
+
+BUS = vehicles.load("jinlong-xmq6801g")
+# level 300 m, 9 % × 600 m, 2 % × 300 m, 11 % × 400 m, level 200 m; curves of 80-120 m at every PVI
+ROAD = Profile("t", "A", "FG", (PVI(0, 1000), PVI(300, 1000, 40, 40), PVI(900, 1054, 60, 60),
+                                PVI(1200, 1060, 50, 50), PVI(1600, 1104, 50, 50), PVI(1800, 1104)))
+GEO = segments.build(ROAD)
+NOISE_KMH = 0.3
+
+
+def reference_run(v, entry_kmh, stations, direction="forward"):
+    """The driver of eqs. (1)-(7) integrated by scipy along the pieces: speeds at ``stations``."""
+    sign = 1.0 if direction == "forward" else -1.0
+    lo, hi = min(stations), max(stations)
+    pieces = [pc for pc in GEO.pieces if pc.end_m > lo and pc.start_m < hi]
+    pieces = pieces if sign > 0 else pieces[::-1]
+    V, out = entry_kmh, {}
+    for pc in pieces:
+        a, b = max(pc.start_m, lo), min(pc.end_m, hi)
+        x0, x1 = (a, b) if sign > 0 else (b, a)
+
+        def rhs(s, y, pc=pc, x0=x0):
+            x = x0 + sign * s
+            return [climb.speed_slope(min(max(y[0], 1e-3), entry_kmh), sign * pc.grade_at(x), pc.elevation_at(x),
+                                      v, entry_kmh)]
+
+        sol = solve_ivp(rhs, (0.0, b - a), [V], rtol=1e-9, atol=1e-9, max_step=1.0, dense_output=True)
+        for x in stations:
+            if a - 1e-9 <= x <= b + 1e-9:
+                out[x] = min(float(sol.sol(abs(x - x0))[0]), entry_kmh)
+        V = min(float(sol.y[0][-1]), entry_kmh)
+    return np.array([out[x] for x in stations])
+
+
+def synthetic(truth, entry_kmh, stations, seed, direction="forward", name=None):
+    rng = np.random.default_rng(seed)
+    xs = np.asarray(stations, dtype=float)
+    vs = reference_run(truth, entry_kmh, list(xs), direction) + rng.normal(0.0, NOISE_KMH, xs.size)
+    return calibrate.Trace(name or f"trace-{seed}", xs, vs)
+
+
+@pytest.fixture(scope="module")
+def truth_and_traces():
+    truth = replace(BUS, power_kw=81.0, mass_factor=1.08)
+    forward = np.arange(0.0, 1800.1, 3.0)
+    traces = [synthetic(truth, 40.0, forward, 1), synthetic(truth, 30.0, forward, 2),
+              synthetic(truth, 50.0, np.arange(200.0, 1500.1, 3.0), 3),
+              synthetic(truth, 40.0, np.arange(1800.0, -0.1, -3.0), 4, "reverse")]
+    return truth, traces
+
+
+def test_recovers_power_and_mass_factor_within_their_intervals(truth_and_traces):
+    truth, traces = truth_and_traces
+    cal = calibrate.fit(BUS, GEO.pieces, traces, ["power_kw", "mass_factor"])
+    for name in ("power_kw", "mass_factor"):
+        lo, hi = cal.intervals[name]
+        assert lo < getattr(truth, name) < hi, (name, cal.fitted[name], lo, hi)
+        assert hi - lo < 0.02 * getattr(truth, name)  # narrow: 2400 samples of 0.3 km/h noise
+    assert cal.rms_kmh == pytest.approx(NOISE_KMH, rel=0.1)
+    assert [t["direction"] for t in cal.traces] == ["forward", "forward", "forward", "reverse"]
+    for t, entry in zip(cal.traces, (40.0, 30.0, 50.0, 40.0)):  # entry speeds from the traces, fitted
+        assert t["entry_interval_kmh"][0] < entry < t["entry_interval_kmh"][1]
+    assert cal.vehicle.power_kw == cal.fitted["power_kw"] and cal.vehicle.eta == BUS.eta
+
+
+def test_recovers_the_drag_from_a_fast_trace():
+    """Another parameter: C_d, from runs at 50 and 60 km/h (air resistance matters there)."""
+    truth = replace(BUS, cd=0.75)
+    xs = np.arange(0.0, 1800.1, 4.0)
+    traces = [synthetic(truth, 60.0, xs, 11), synthetic(truth, 50.0, xs, 12)]
+    cal = calibrate.fit(BUS, GEO.pieces, traces, ["cd"])
+    lo, hi = cal.intervals["cd"]
+    assert lo < 0.75 < hi and hi - lo < 0.1
+
+
+def test_power_and_efficiency_cannot_be_told_apart(truth_and_traces):
+    _, traces = truth_and_traces
+    with pytest.raises(UsageError, match="cannot tell .*apart.*product"):
+        calibrate.fit(BUS, GEO.pieces, traces[:1], ["power_kw", "eta"])
+
+
+def test_unknown_parameter_is_refused(truth_and_traces):
+    _, traces = truth_and_traces
+    with pytest.raises(UsageError, match="gravity_m_s2"):
+        calibrate.fit(BUS, GEO.pieces, traces[:1], ["gravity_m_s2"])
+
+
+def _trace_file(tmp_path, rows, name="log.csv", header="station,speed"):
+    p = tmp_path / name
+    p.write_text(header + "\n" + "\n".join(f"{x},{v}" for x, v in rows) + "\n", encoding="utf-8")
+    return str(p)
+
+
+def test_bad_traces_are_clear_input_errors(tmp_path):
+    pieces = GEO.pieces
+    unsorted = calibrate.read_trace(_trace_file(tmp_path, [(0, 40), (10, 40), (5, 39), (20, 38)]))
+    with pytest.raises(InputError, match=r"row 4.*station 5 m does not go on up from 10 m"):
+        calibrate.fit(BUS, pieces, [unsorted], ["power_kw"])
+    off = calibrate.read_trace(_trace_file(tmp_path, [(1700, 40), (1800, 40), (1900, 40), (2000, 40)]))
+    with pytest.raises(InputError, match=r"row 4.*station 1900 m is off the profile \(0-1800 m\)"):
+        calibrate.fit(BUS, pieces, [off], ["power_kw"])
+    # the entry speed: the median of the first readings (40); 43 is 3 km/h above it, past the 2 allowed
+    fast = calibrate.read_trace(_trace_file(tmp_path, [(0, 40), (10, 40.5), (20, 40), (30, 39.5), (40, 43), (50, 40)]))
+    with pytest.raises(InputError, match=r"row 6.*speed 43 km/h is above the operating \(entry\) speed 40 km/h"):
+        calibrate.fit(BUS, pieces, [fast], ["power_kw"])
+    with pytest.raises(InputError, match=r"row 3.*must be numbers"):
+        calibrate.read_trace(_trace_file(tmp_path, [(0, 40), ("x", 40), (20, 40)]))
+    with pytest.raises(InputError, match=r"row 1.*'station' \(m\) and a 'speed' \(km/h\) column"):
+        calibrate.read_trace(_trace_file(tmp_path, [(0, 40), (10, 40), (20, 40)], header="a,b"))
+
+
+def test_command_writes_a_vehicle_file_usable_with_vehicle(run, tmp_path, truth_and_traces):
+    """The CLI end to end: a road file, two trace files, the JSON document, the vehicle file read
+    back by the vehicle loader and simulated with."""
+    truth, traces = truth_and_traces
+    road = tmp_path / "road.csv"
+    road.write_text("station,elevation,curve length\n" + "\n".join(
+        f"{p.station_m},{p.elevation_m},{p.curve_length_m}" for p in ROAD.pvis) + "\n", encoding="utf-8")
+    paths = []
+    for t in traces[:2]:
+        paths.append(_trace_file(tmp_path, [(f"{x:.1f}", f"{v:.2f}") for x, v in zip(t.station_m, t.speed_kmh)],
+                                 f"{t.path}.csv"))
+    out = tmp_path / "fitted.toml"
+    code, text, err = run("calibrate", "--vehicle", "jinlong-xmq6801g", "--profile", road, "--trace", paths[0],
+                          "--trace", paths[1], "--fit", "power_kw", "--out", out, "--format", "json")
+    assert code == 0, err
+    import json
+    doc = json.loads(text)
+    assert set(doc) >= {"vehicle", "fitted", "intervals", "rms_kmh", "traces"}
+    lo, hi = doc["intervals"]["power_kw"]
+    assert lo < doc["fitted"]["power_kw"] < hi
+    assert abs(doc["fitted"]["power_kw"] - 81.0) < 2.0  # mass_factor held at 1.0 against a true 1.08
+    assert [t["points"] for t in doc["traces"]] == [len(traces[0].speed_kmh), len(traces[1].speed_kmh)]
+    fitted = vehicles.load(str(out))
+    assert fitted.name == "jinlong-xmq6801g-calibrated" and fitted.power_kw == doc["fitted"]["power_kw"]
+    assert doc["vehicle"]["power_kw"] == fitted.power_kw and doc["vehicle"]["name"] == fitted.name
+    data = tomllib.loads(out.read_text(encoding="utf-8"))
+    assert "least squares" in data["sources"]["power_kw"] and data["sources"]["eta"] == vehicles.sources(
+        "jinlong-xmq6801g")["eta"]
+    code, text, _ = run("simulate", road, "--vehicle", out, "--speed", "40")
+    assert code == 0 and "jinlong-xmq6801g-calibrated" in text
+
+
+def test_command_bad_trace_exits_2_naming_the_file(run, tmp_path):
+    road = tmp_path / "road.csv"
+    road.write_text("station,elevation\n0,100\n500,140\n", encoding="utf-8")
+    bad = _trace_file(tmp_path, [(0, 40), (600, 40), (700, 40)])
+    code, _, err = run("calibrate", "--vehicle", "jinlong-xmq6801g", "--profile", road, "--trace", bad,
+                       "--fit", "power_kw")
+    assert code == 2 and "log.csv" in err and "row 3" in err and "off the profile" in err
