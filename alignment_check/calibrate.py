@@ -228,15 +228,27 @@ def _identifiable(prob: Problem, J: np.ndarray) -> None:
                          "or add traces that load the vehicle differently")
 
 
-def _lm(prob: Problem, max_iter: int = 40) -> tuple[np.ndarray, np.ndarray, int]:
-    """Levenberg-Marquardt (Marquardt's diagonal scaling) from ``prob.start``: (parameters,
-    Jacobian at them, iterations). Steps that would make a parameter non-positive are refused."""
-    p = prob.start.astype(float).copy()
-    r = np.concatenate(prob.residuals(p))
+def fd_jacobian(fun, p: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """Central-difference Jacobian of ``fun`` (a vector of residuals) at ``p``, steps ``steps``."""
+    cols = []
+    for j, h in enumerate(steps):
+        up, down = p.copy(), p.copy()
+        up[j] += h
+        down[j] -= h
+        cols.append((fun(up) - fun(down)) / (2 * h))
+    return np.column_stack(cols)
+
+
+def levenberg_marquardt(fun, jac, start: np.ndarray, max_iter: int = 40,
+                        J0: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, int]:
+    """Least squares of ``fun`` (residual vector) by Levenberg-Marquardt with Marquardt's diagonal
+    scaling, from ``start``: (parameters, Jacobian ``jac`` at them, iterations). Steps that would
+    make a parameter non-positive are refused (every parameter here is a positive quantity)."""
+    p = start.astype(float).copy()
+    r = fun(p)
     cost = float(r @ r)
     lam = 1e-3
-    J = _jacobian(prob, p)
-    _identifiable(prob, J)
+    J = jac(p) if J0 is None else J0
     for it in range(1, max_iter + 1):
         A, g = J.T @ J, J.T @ r
         improved = False
@@ -244,7 +256,7 @@ def _lm(prob: Problem, max_iter: int = 40) -> tuple[np.ndarray, np.ndarray, int]
             step = np.linalg.solve(A + lam * np.diag(np.diag(A)), -g)
             cand = p + step
             if np.all(cand > 0):
-                rc = np.concatenate(prob.residuals(cand))
+                rc = fun(cand)
                 cc = float(rc @ rc)
                 if cc < cost:
                     improved = True
@@ -255,10 +267,17 @@ def _lm(prob: Problem, max_iter: int = 40) -> tuple[np.ndarray, np.ndarray, int]
         small = np.all(np.abs(step) <= 1e-7 * np.abs(p)) or cost - cc <= 1e-12 * cost
         p, r, cost = cand, rc, cc
         lam = max(lam / 10.0, 1e-12)
-        J = _jacobian(prob, p)
+        J = jac(p)
         if small:
             return p, J, it
     return p, J, max_iter
+
+
+def half_widths(r: np.ndarray, J: np.ndarray, level: float = LEVEL) -> np.ndarray:
+    """Half-widths of the linearised confidence intervals: t·σ·√diag((JᵀJ)⁻¹), σ² = RSS/(n − p)."""
+    dof = len(r) - J.shape[1]
+    cov = float(r @ r) / dof * np.linalg.pinv(J.T @ J)
+    return _t_quantile(level, dof) * np.sqrt(np.clip(np.diag(cov), 0.0, None))
 
 
 @dataclass(frozen=True)
@@ -298,13 +317,13 @@ def fit(base: Vehicle, pieces: tuple[Piece, ...], traces: list[Trace], names: li
         raise UsageError(f"{n} samples cannot fit {k} unknowns ({len(names)} parameters and an entry speed per trace)")
     start = np.array([getattr(base, nm) for nm in names] + [entry_estimate(t) for t in traces])
     prob = Problem(base, tuple(names), tuple(traces), tuple(cuts), start)
-    p, J, iterations = _lm(prob)
+    J0 = _jacobian(prob, start)
+    _identifiable(prob, J0)
+    p, J, iterations = levenberg_marquardt(lambda x: np.concatenate(prob.residuals(x)),
+                                           lambda x: _jacobian(prob, x), start, J0=J0)
     res = prob.residuals(p)
     r = np.concatenate(res)
-    dof = n - len(p)
-    sigma2 = float(r @ r) / dof
-    cov = sigma2 * np.linalg.pinv(J.T @ J)
-    half = _t_quantile(LEVEL, dof) * np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    half = half_widths(r, J)
     vehicle, entries = prob.split(p)
     fitted = {nm: float(p[j]) for j, nm in enumerate(names)}
     intervals = {nm: (float(p[j] - half[j]), float(p[j] + half[j])) for j, nm in enumerate(names)}

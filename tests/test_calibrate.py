@@ -166,3 +166,35 @@ def test_command_bad_trace_exits_2_naming_the_file(run, tmp_path):
     code, _, err = run("calibrate", "--vehicle", "jinlong-xmq6801g", "--profile", road, "--trace", bad,
                        "--fit", "power_kw")
     assert code == 2 and "log.csv" in err and "row 3" in err and "off the profile" in err
+
+
+def test_table3_bus_file_states_its_residuals_truly():
+    """vehicles/jinlong-xmq6801g-table3.toml (scripts/table3.py) lists a residual per Table 3 cell in
+    its header; recomputed here from eqs. (1)-(7) written out (brentq for the steady speed at sea
+    level, solve_ivp for the loss after the cell's length)."""
+    import re
+
+    from scipy.optimize import brentq
+
+    path = vehicles.available()["jinlong-xmq6801g-table3"]
+    v = vehicles.load(str(path))
+    g = v.gravity_m_s2
+
+    def excess_n(V, i, h=0.0):  # F − R [N] at V [km/h] on grade i at elevation h [m]
+        f = min(3600 * v.power_kw * v.eta / V, g * v.drive_axle_mass_kg * v.mu)
+        ch = 1 - v.xi * h
+        return f - (v.cd * ch * v.frontal_area_m2 * V * V / v.air_divisor
+                    + g * v.cr * (v.c1 + v.c2 * V) * v.mass_kg / 1000 + g * v.mass_kg * i)
+
+    cells = re.findall(r"#   (MLS|LSL) (\d+) km/h ([\d.]+) % ([\d.]+) -> ([+-][\d.]+)", path.read_text(encoding="utf-8"))
+    assert len(cells) == 17
+    for kind, speed, grade, value, stated in cells:
+        V, i = float(speed), float(grade) / 100
+        if kind == "MLS":
+            got = brentq(lambda x: excess_n(x, i), 1.0, 200.0) - V / 2
+        else:
+            # the script's climbs start at elevation 0 and rise: C_h = 1 − ξ·i·s along them
+            sol = solve_ivp(lambda s, y: [3.6 ** 2 * excess_n(y[0], i, i * s) / (v.mass_factor * v.mass_kg) / y[0]],
+                            (0.0, float(value)), [V], rtol=1e-10, atol=1e-10)
+            got = V - sol.y[0][-1] - 10.0
+        assert got == pytest.approx(float(stated), abs=0.006), (kind, speed, grade)
