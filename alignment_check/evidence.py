@@ -162,7 +162,9 @@ def describe(f: Finding) -> str:
     s = f.simulated
     if not s:
         return ""
-    head = (f"simulated: \u2212{s['loss_kmh']:.1f} km/h ({s['vehicle']} {s['direction']}, "
+    loss = f"{s['loss_kmh']:.1f}"
+    loss = "\u2212" + loss if float(loss) > 0 else "0.0"  # no "−0.0" where the speed was held
+    head = (f"simulated: {loss} km/h ({s['vehicle']} {s['direction']}, "
             f"lowest {s['min_speed_kmh']:.1f} km/h)")
     if f.code in TABLE_CODES:
         bound = BOUND_OF[f.code]

@@ -126,7 +126,11 @@ def test_text_line_and_summary_show_both(run):
     code, out, _ = run(SAMPLES / "huashan-scenic.xml", "--ruleset", "scenic")
     lsl = next(line for line in out.splitlines() if " LSL error " in line)
     assert "550.00 m > 427.00 m" in lsl
-    assert "; simulated: \u2212" in lsl and "within the IVL \u2014 the table is stricter here" in lsl
+    # the rated bus holds 40 km/h on the 8.5 % × 550 m: no loss, and no "−0.0"
+    assert "; simulated: 0.0 km/h (jinlong-xmq6801g forward, lowest 40.0 km/h), within the IVL \u2014 the table is " \
+        "stricter here" in lsl
+    mls = next(line for line in out.splitlines() if " MLS error " in line)
+    assert "; simulated: \u22126.3 km/h (jinlong-xmq6801g forward, lowest 33.7 km/h), within the MVL" in mls
     assert "2 disagreement(s) between table and simulation" in out.splitlines()[-1]
 
 
