@@ -28,6 +28,7 @@ import csv
 import math
 from dataclasses import dataclass, replace
 from statistics import NormalDist
+from typing import Any
 
 import numpy as np
 
@@ -169,11 +170,12 @@ class Problem:
     names: tuple[str, ...]
     traces: tuple[Trace, ...]
     pieces: tuple[tuple[Piece, ...], ...]
-    start: np.ndarray  # starting values: the base's parameters, then each trace's first speed
+    start: np.ndarray  # starting values: the base's parameters, then each trace's entry speed
 
     def split(self, p: np.ndarray) -> tuple[Vehicle, np.ndarray]:
         k = len(self.names)
-        return replace(self.base, **{n: float(x) for n, x in zip(self.names, p[:k])}), p[k:]
+        changes: dict[str, Any] = {n: float(x) for n, x in zip(self.names, p[:k])}
+        return replace(self.base, **changes), p[k:]
 
     def residuals(self, p: np.ndarray, only: int | None = None) -> list[np.ndarray]:
         """Simulated less measured speeds per trace (``only``: that trace, the others empty)."""

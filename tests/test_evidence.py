@@ -154,3 +154,15 @@ def test_workbook_shows_the_evidence_and_the_count(run, tmp_path):
     s = wb["Summary"]
     shead = [c.value for c in s[1]]
     assert s.cell(row=2, column=shead.index("Table/simulation disagreements") + 1).value == 2
+
+
+def test_light_reports_keep_their_disagreements(run_json):
+    """A batch worker's light report leaves its findings behind; the count of disagreements stays."""
+    from alignment_check import pipeline, vehicles
+
+    opts = pipeline.Options(vehicle=vehicles.load("jinlong-xmq6801g"))
+    fr = pipeline.check_file(str(SAMPLES / "huashan-scenic.xml"), SCENIC, opts)
+    (pr,) = fr.profiles
+    assert pr.disagreements == 2  # the LSL and MLS findings at 40 km/h (see the text test)
+    light = pr.light(findings=False)
+    assert light.findings == () and light.disagreements == 2
