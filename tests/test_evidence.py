@@ -166,3 +166,21 @@ def test_light_reports_keep_their_disagreements(run_json):
     assert pr.disagreements == 2  # the LSL and MLS findings at 40 km/h (see the text test)
     light = pr.light(findings=False)
     assert light.findings == () and light.disagreements == 2
+
+
+@pytest.mark.parametrize("grade,speed,code,loss", [(7.0, 60, "IVL", (10.0, 13.0)), (9.0, 40, "LSL", (0.0, 3.0))])
+def test_the_issues_two_roads(run_json, write, grade, speed, code, loss):
+    """The issue's measurements: 7 % × 500 m at 60 km/h passes the LSL rule (512 m) while the rated
+    bus loses 11.2 km/h (an IVL warning the table does not back); 9 % × 500 m at 40 km/h is an LSL
+    error (427 m) while the bus loses almost nothing. Either way the block says they disagree.
+    (The issue does not say how its road was built; this one, with no vertical curves, makes the
+    bus lose a little more: the bounds are the issue's words, not its decimals.)"""
+    z = 100 + grade * 5
+    path = write("road.csv", f"station,elevation\n0,100\n300,100\n800,{z}\n1100,{z}\n")
+    _, rep, _ = run_json(path, "--ruleset", "scenic", "--design-speed", speed)
+    (p,) = rep["files"][0]["profiles"]
+    found = [f for f in p["findings"] if f["code"] in ("MLS", "LSL", "IVL", "MVL")]
+    assert [f["code"] for f in found] == [code]
+    (f,) = found
+    assert f["simulated"]["agrees"] is False and f["simulated"]["direction"] == "forward"
+    assert loss[0] < f["simulated"]["loss_kmh"] < loss[1]
