@@ -132,10 +132,11 @@ def speed_evidence(f: Finding, traces: dict[str, SpeedTrace], table: list[tuple[
 
 def attach(findings, traces, ruleset, speed_kmh: float, geometry: Geometry | None = None) -> list[Finding]:
     """The findings with the ``simulated`` block set on the table and simulation findings
-    (``Finding.simulated``); unchanged when nothing was simulated."""
+    (``Finding.simulated``); unchanged when nothing was simulated or the ruleset has no table
+    for the speed (then there is nothing for the simulation to agree with)."""
     findings = list(findings)
-    if not traces:
-        return findings
+    if not traces or not ruleset.has_speed(speed_kmh):
+        return findings  # nothing simulated, or no table at this speed (`simulate` at any speed)
     runs = {t.direction: t for t in traces}
     bounds = thresholds(ruleset, speed_kmh)
     table = [(f, climb_direction(f, geometry)) for f in findings if f.code in TABLE_CODES]

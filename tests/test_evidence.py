@@ -97,6 +97,9 @@ def test_other_findings_and_unsimulated_profiles_carry_nothing():
     # the climbing direction not simulated: no block rather than the descent's run
     (h,) = attach(finding("LSL", 0.0, 500.0), traces=(REV,))
     assert h.simulated is None
+    # `simulate` at a speed the ruleset has no table for: nothing to agree with
+    (k,) = evidence.attach([finding("IVL", 300.0, 560.0, "forward")], (FWD, REV), SCENIC, 45.0, ROAD)
+    assert k.simulated is None
 
 
 def test_sample_json_carries_the_block_and_its_numbers_match_the_runs(run_json):
