@@ -130,6 +130,8 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     else:
         issues += tuple(Issue("RULE-NOTE", n, "", "info") for n in rules.notes(ruleset, ctx))
     findings = rules.run(ruleset, ctx, codes, speed_rules=options.vehicle_requested)
+    # Both lines of evidence on the table and simulation findings (the `simulated` block).
+    findings = rules.evidence.attach(findings, traces, ruleset, speed, geometry)
     return ProfileReport(prof.alignment, prof.name, speed, source, issues, geometry, tuple(findings), traces,
                          vehicle.params() if vehicle is not None and traces else None,
                          passing_speed(prof, geometry, ruleset, options, speed, findings, tabulated),

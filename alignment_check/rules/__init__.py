@@ -10,7 +10,7 @@ pipeline, the CLI, the writers and ``derive`` ask the specs (:func:`with_summary
 
 from __future__ import annotations
 
-from . import climbs, curves, engine, grade, speed
+from . import climbs, curves, engine, evidence, grade, speed
 from .spec import (BOOL, COMMON_PARAMS, FLOAT, FLOAT_LIST, INT, MAX, MIN, OPTIONAL_COMMON, SEVERITIES,
                    SPEED_GRADE_TABLE, SPEED_TABLE, STR, Context, Measurement, RuleSpec, Tier)
 

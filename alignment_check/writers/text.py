@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ..rules import evidence
 from ..numbers import apart
 from ..report import Report
 from ..rules import symbol
@@ -41,7 +42,8 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                 op = symbol(f.code)
                 value, limit = apart(f.value, f.limit)
                 lines.append(f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {f.severity} "
-                             f"{value}{unit} {op} {limit}{unit} ({f.clause}): {f.message}")
+                             f"{value}{unit} {op} {limit}{unit} ({f.clause}): {f.message}"
+                             + (f"; {evidence.describe(f)}" if f.simulated else ""))
     lines.append(summary_line(report))
     return lines
 
@@ -51,4 +53,6 @@ def summary_line(report: Report) -> str:
     return (f"aligncheck: {s['files']} file(s), {s['profiles']} profile(s), {s['failed']} failed, "
             f"{s['errors']} error(s), {s['warnings']} warning(s)"
             + (f", {report.skipped} skipped" if report.skipped else "")
+            + (f", {report.disagreements()} disagreement(s) between table and simulation"
+               if report.disagreements() else "")
             + f" [ruleset {report.ruleset.name}, {report.ruleset.between_rows}]")
