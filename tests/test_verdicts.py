@@ -215,3 +215,30 @@ def test_justified_grade_for_expressways_and_a_note_where_it_does_not_apply():
     assert any("does not apply at 40 km/h" in n for n in rules.notes(rs, ctx))
     ctx = Context(g, 60, rs.between_rows, rs.beyond_last_row, rs.tolerance, (), {"reconstruction": True})
     assert any("reconstruction allowance" in n and "60 km/h" in n for n in rules.notes(rs, ctx))
+
+
+# --- the words: every template in both languages ------------------------------------------
+
+def test_every_message_template_has_a_chinese_one_with_the_same_placeholders():
+    from string import Formatter
+
+    from alignment_check.rules.phrases import EN_PHRASES, ZH, ZH_PHRASES
+
+    names = lambda t: {f for _, f, _, _ in Formatter().parse(t) if f}
+    for spec in rules.SPECS:
+        for variant, en in spec.messages.items():
+            key = f"{spec.code}:{variant}" if variant else spec.code
+            assert key in ZH, key
+            assert names(ZH[key]) <= names(en) | {"value", "limit", "unit", "word"}, key
+    assert set(ZH_PHRASES) == set(EN_PHRASES)
+
+
+def test_findings_read_in_chinese(run):
+    from alignment_check import pipeline, vehicles
+
+    fr = pipeline.check_file(str(__import__("conftest").SAMPLES / "huashan-scenic.xml"), SCENIC,
+                             pipeline.Options(vehicle=vehicles.load("jinlong-xmq6801g")))
+    zh = [rules.message(f, "zh") for f in fr.profiles[0].findings]
+    assert "纵坡 +8.50% 的坡长 550.0 m，大于最大坡长 427.0 m（取较陡的 9% 行，40 km/h）" in zh
+    assert "纵坡 +10.50% 的坡长 350.0 m，大于最大坡长 208.0 m（陡于表中末行：由 8% 与 9% 两行外推，40 km/h）" in zh
+    assert all(not any(w in m for w in ("slope", "grade", "curve", "row")) for m in zh), zh

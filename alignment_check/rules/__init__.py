@@ -85,3 +85,17 @@ def describe(ruleset=None) -> list[str]:
     from .engine import describe_lines
 
     return describe_lines(SPECS, ruleset)
+
+
+def message(finding, lang: str = "en") -> str:
+    """A finding's message in ``lang`` (``en``: as the engine worded it; ``zh``: from the
+    Chinese templates of ``phrases``)."""
+    from .phrases import render
+
+    params = dict(finding.params)
+    key = params.get("template")
+    spec = RULES.get(finding.code)
+    if lang == "en" or not key or spec is None:
+        return finding.message
+    variant = key.split(":", 1)[1] if ":" in key else ""
+    return render(spec.messages, key, variant, params, lang)

@@ -17,10 +17,6 @@ STATUS = {"pass": {"en": "pass", "zh": "通过"}, "warning": {"en": "warning", "
           "error": {"en": "error", "zh": "错误"}, "failed": {"en": "failed", "zh": "失败"},
           "ok": {"en": "ok", "zh": "正常"}}
 
-#: zh message templates by finding code (and variant, see :func:`message`); filled by str.format
-#: with the finding's params.
-ZH: dict[str, str] = {}
-
 
 def severity(sev: str, lang: str = "en") -> str:
     return SEVERITY.get(sev, {}).get(lang, sev)
@@ -32,13 +28,6 @@ def status(st: str, lang: str = "en") -> str:
 
 def message(finding, lang: str = "en") -> str:
     """The finding's message in ``lang`` (English: as the engine rendered it)."""
-    if lang == "en" or not finding.params:
-        return finding.message
-    params = dict(finding.params)
-    template = ZH.get(params.get("template", finding.code))
-    if template is None:
-        return finding.message
-    try:
-        return template.format(**params)
-    except (KeyError, IndexError, ValueError):
-        return finding.message
+    from . import message as rule_message
+
+    return rule_message(finding, lang)

@@ -10,6 +10,7 @@ from bisect import bisect_left
 from collections.abc import Iterator
 
 from . import fitted
+from .phrases import Phrase
 from .grade import LSL, lsl_grid
 from .lookup import slope_limit, speed_value
 from .spec import FLOAT, FLOAT_LIST, MAX, SPEED_GRADE_TABLE, SPEED_TABLE, Context, Measurement, RuleSpec, Tier
@@ -80,7 +81,7 @@ def measure_lsl_sum(ctx: Context, p: dict) -> Iterator[Measurement]:
                     if run > 1:
                         at = i
                         break
-                return {"direction": direction, "from": ctx.k(lo), "to": ctx.k(hi),
+                return {"direction": Phrase(direction), "from": ctx.k(lo), "to": ctx.k(hi),
                         "parts": " + ".join(f"{g:.2f} %×{segs[i].length_m:.0f} m→{s:.2f}" for i, g, s, _ in shares),
                         "at_from": ctx.k(segs[at].start_m), "at_to": ctx.k(segs[at].end_m),
                         "speed": f"{ctx.speed_kmh:g}"}
@@ -164,7 +165,7 @@ def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
     classes = [int(c) for c in p["road_classes"]]
     if road_class is not None and road_class not in classes:
         return
-    note = "" if road_class is not None else f" (road class not given; the rule is for classes {', '.join(map(str, classes))})"
+    note = "" if road_class is not None else Phrase("no_class", (", ".join(map(str, classes)),))
     segs = ctx.geometry.segments
     min_len = float(speed_value(p["min_length_m"], ctx.speed_kmh))
     e = ctx.geometry.fit_deviation_m
@@ -172,9 +173,9 @@ def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
         a, b = segs[run[0]], segs[run[-1]]
         height = abs(b.end_elevation_m - a.start_elevation_m)
         length = b.end_m - a.start_m
-        kind = "climb" if a.grade > 0 else "descent"
-        with_counter = "" if not counter else " (with counter-grades " + ", ".join(
-            f"{ctx.k(segs[i].start_m)}–{ctx.k(segs[i].end_m)} {100 * segs[i].grade:+.2f} %" for i in counter) + ")"
+        kind = Phrase("climb" if a.grade > 0 else "descent")
+        with_counter = "" if not counter else Phrase("counter", (", ".join(
+            f"{ctx.k(segs[i].start_m)}–{ctx.k(segs[i].end_m)} {100 * segs[i].grade:+.2f} %" for i in counter),))
         u = None if e is None else 100 * 2 * e / length
         limit = None
         for h, lim in zip(p["height_steps_m"], p["max_average_percent"]):

@@ -11,20 +11,21 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from . import fitted
+from .phrases import Phrase
 from .lookup import speed_value
 from .spec import MAX, MIN, SPEED_TABLE, STR, Context, Measurement, RuleSpec, Tier
 
 
 def _tiers(p: dict, ctx: Context, prefix: str) -> tuple[Tier, Tier]:
-    return (Tier(float(speed_value(p[f"{prefix}_limit_m"], ctx.speed_kmh)), "severity", "limit value"),
-            Tier(float(speed_value(p[f"{prefix}_general_m"], ctx.speed_kmh)), "general_severity", "general value"))
+    return (Tier(float(speed_value(p[f"{prefix}_limit_m"], ctx.speed_kmh)), "severity", Phrase("limit value")),
+            Tier(float(speed_value(p[f"{prefix}_general_m"], ctx.speed_kmh)), "general_severity", Phrase("general value")))
 
 
 def measure_vc_radius(ctx: Context, p: dict) -> Iterator[Measurement]:
     tiers = {side: _tiers(p, ctx, side) for side in ("crest", "sag")}
     for c in ctx.geometry.curves:
         yield Measurement(c.start_m, c.end_m, c.radius_m, tiers[c.kind],
-                          {"kind": c.kind, "at": ctx.k(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
+                          {"kind": Phrase(c.kind), "at": ctx.k(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
                           uncertainty=fitted.curve_radius(ctx.geometry, c))
 
 
@@ -43,7 +44,7 @@ def measure_vc_length(ctx: Context, p: dict) -> Iterator[Measurement]:
     with_curve = {round(c.pvi_m, 6) for c in geometry.curves}
     for c in geometry.curves:
         yield Measurement(c.start_m, c.end_m, c.length_m, tiers,
-                          {"kind": c.kind, "at": ctx.k(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
+                          {"kind": Phrase(c.kind), "at": ctx.k(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
                           uncertainty=fitted.curve_length(geometry, c))
     segs = geometry.segments
     for i in range(1, len(segs)):
@@ -74,10 +75,9 @@ def measure_overlap(ctx: Context, p: dict) -> Iterator[Measurement]:
             continue
         out_m = before.end_m - seg.start_m if before else 0.0
         in_m = seg.end_m - after.start_m if after else 0.0
-        names = [f"{ctx.k(c.pvi_m)} ({c.end_m - c.start_m:.1f} m)" for c in (before, after) if c is not None]
+        names = [a for c in (before, after) if c is not None for a in (ctx.k(c.pvi_m), f"{c.end_m - c.start_m:.1f}")]
         yield Measurement(seg.start_m, seg.end_m, out_m + in_m, (Tier(seg.length_m),),
-                          {"what": (f"vertical curves at {' and '.join(names)} overlap on" if len(names) == 2
-                                    else f"vertical curve at {names[0]} is longer than"),
+                          {"what": Phrase("overlap" if len(names) == 4 else "too_long", tuple(names)),
                            "from": ctx.k(seg.start_m), "to": ctx.k(seg.end_m)})
 
 

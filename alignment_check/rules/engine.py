@@ -16,6 +16,7 @@ from collections.abc import Iterable, Iterator
 
 from ..model import Finding
 from ..numbers import apart
+from .phrases import render
 from .spec import MAX, Context, Measurement, RuleSpec
 
 #: One step milder, for a violation within a fitted value's uncertainty.
@@ -44,15 +45,10 @@ def judge(spec: RuleSpec, p: dict, m: Measurement, ctx: Context) -> Finding | No
 def _finding(spec: RuleSpec, p: dict, m: Measurement, tier, severity: str, uncertain: bool) -> Finding:
     value_s, limit_s = apart(m.value, tier.bound, spec.decimals, spec.decimals + 3)
     params = dict(m.params() if callable(m.params) else m.params)
-    params.update(value=value_s, limit=limit_s, unit=spec.unit, word=tier.word)
-    text = spec.messages[m.template].format(**params)
-    if m.uncertainty is not None:
-        u = f"{m.uncertainty:.{spec.decimals}f}"
-        params["uncertainty"] = u
-        text += (f"; at the {tier.word} within the fit's uncertainty (±{u} {spec.unit})" if uncertain
-                 else f" (fitted value, ±{u} {spec.unit})")
-    params["template"] = f"{spec.code}:{m.template}" if m.template else spec.code
-    params["uncertain"] = uncertain
+    params.update(value=value_s, limit=limit_s, unit=spec.unit, word=tier.word, uncertain=uncertain,
+                  uncertainty=None if m.uncertainty is None else f"{m.uncertainty:.{spec.decimals}f}")
+    params["template"] = key = f"{spec.code}:{m.template}" if m.template else spec.code
+    text = render(spec.messages, key, m.template, params, "en")
     return Finding(spec.code, severity, m.start_m, m.end_m, m.value, tier.bound, spec.unit, p["clause"],
                    text, m.direction, m.uncertainty, None, tuple(params.items()))
 

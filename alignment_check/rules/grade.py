@@ -11,6 +11,7 @@ import math
 from collections.abc import Iterator
 
 from . import fitted
+from .phrases import Phrase, Phrases
 from .lookup import grid, slope_limit, speed_value
 from .spec import BOOL, FLOAT, FLOAT_LIST, MAX, MIN, SPEED_GRADE_TABLE, SPEED_TABLE, STR, Context, Measurement, \
     RuleSpec, Tier
@@ -18,6 +19,7 @@ from .spec import BOOL, FLOAT, FLOAT_LIST, MAX, MIN, SPEED_GRADE_TABLE, SPEED_TA
 #: The allowances of JTG §8.2 an option can ask for: (option, parameter prefix, words).
 ALLOWANCES = (("reconstruction", "reconstruction", "reconstruction allowance (--reconstruction)"),
               ("justified", "justified", "justified steeper grade (--justified-grade)"))
+_ALLOWANCE_PHRASE = {"reconstruction": "allow_reconstruction", "justified": "allow_justified"}
 
 
 def _percent_u(geometry, i) -> float | None:
@@ -25,10 +27,10 @@ def _percent_u(geometry, i) -> float | None:
     return None if u is None else 100 * u
 
 
-def _allowances(ctx: Context, p: dict) -> tuple[float, str, list[str]]:
-    """The allowances [%] that apply at this speed, their words, and notes on those asked for
+def _allowances(ctx: Context, p: dict) -> tuple[float, list, list[str]]:
+    """The allowances [%] that apply at this speed, their phrases, and notes on those asked for
     that do not apply here."""
-    total, words, notes = 0.0, "", []
+    total, words, notes = 0.0, [], []
     speed = int(round(ctx.speed_kmh))
     for option, key, what in ALLOWANCES:
         if not ctx.options.get(option):
@@ -37,35 +39,36 @@ def _allowances(ctx: Context, p: dict) -> tuple[float, str, list[str]]:
         speeds = [int(s) for s in p.get(f"{key}_speeds_kmh", [])]
         if amount and speed in speeds:
             total += amount
-            words += f" + {amount:g} % {what}"
+            words.append(Phrase(_ALLOWANCE_PHRASE[option], (amount,)))
         else:
             at = f" (it applies at {', '.join(map(str, speeds))} km/h)" if speeds else " (this ruleset has none)"
             notes.append(f"the {what} does not apply at {speed} km/h{at}: not used")
     return total, words, notes
 
 
-def mls_base(ctx: Context, p: dict) -> tuple[float, str]:
+def mls_base(ctx: Context, p: dict) -> tuple[float, Phrases]:
     """The maximum grade [%] for the speed with the allowances that apply (no altitude yet)."""
     base = float(speed_value(p["max_grade_percent"], ctx.speed_kmh))
     extra, words, _ = _allowances(ctx, p)
-    return base + extra, f"{base:g} % at {ctx.speed_kmh:g} km/h{words}"
+    return base + extra, Phrases((Phrase("mls_base", (base, ctx.speed_kmh)), *words))
 
 
-def mls_limit(ctx: Context, p: dict, elevation_m: float, base: tuple[float, str] | None = None) -> tuple[float, str]:
+def mls_limit(ctx: Context, p: dict, elevation_m: float,
+              base: tuple[float, Phrases] | None = None) -> tuple[float, Phrases]:
     """The maximum grade [%] at one place: the base with the class-4 cap and the altitude reduction."""
     limit, why = base if base is not None else mls_base(ctx, p)
     if ctx.options.get("road_class") == 4 and "class4_altitude_m" in p and elevation_m > p["class4_altitude_m"]:
         if limit > p["class4_max_grade_percent"]:
             limit = p["class4_max_grade_percent"]
-            why += f", class-4 road above {p['class4_altitude_m']:g} m: at most {limit:g} %"
+            why = Phrases(why.parts + (Phrase("class4", (p["class4_altitude_m"], limit)),))
     steps = p.get("altitude_steps_m") or []
     above = [(h, r) for h, r in zip(steps, p.get("altitude_reduction_percent", [])) if elevation_m > h]
     if above:
         h, reduction = above[-1]
         floor = p["altitude_floor_percent"]
         reduced = max(limit - reduction, min(limit, floor))
-        why += (f", reduced by {reduction:g} % for altitude {elevation_m:.0f} m (> {h:g} m)"
-                + (f"; not below {floor:g} %" if reduced > limit - reduction else ""))
+        cut = (Phrase("altitude", (reduction, elevation_m, h)),)
+        why = Phrases(why.parts + cut + ((Phrase("altitude_floor", (floor,)),) if reduced > limit - reduction else ()))
         limit = reduced
     return limit, why
 

@@ -23,6 +23,8 @@ from __future__ import annotations
 from bisect import bisect_right
 from typing import NamedTuple
 
+from .phrases import Phrase
+
 BETWEEN_ROWS = ("next-steeper", "linear")
 BEYOND_LAST_ROW = ("extrapolate", "last-row")
 
@@ -47,11 +49,11 @@ def grid(rows: dict, free_percent: float) -> Grid:
 
 
 def slope_limit(rows: Grid, grade_percent: float, policy: str, beyond: str,
-                tolerance: float) -> tuple[float | None, str]:
+                tolerance: float) -> tuple[float | None, Phrase]:
     """The slope-length limit [m] for a grade [%] (its magnitude is used) at one speed.
 
     Returns ``(limit_m, how)``, ``how`` the row or rule that gave it in words, or
-    ``(None, how)`` where the grade has no length limit. ``tolerance`` is the ruleset's
+    ``(None, how)`` (``how`` a :class:`~.phrases.Phrase`) where the grade has no length limit. ``tolerance`` is the ruleset's
     fraction: a grade within it of a row's grade is on that row.
     """
     grades, limits, free = rows
@@ -59,26 +61,25 @@ def slope_limit(rows: Grid, grade_percent: float, policy: str, beyond: str,
     j = bisect_right(grades, g)  # grades[j - 1] <= g < grades[j]
     for i in (j - 1, j):
         if 0 <= i < len(grades) and abs(g - grades[i]) <= tolerance * grades[i]:
-            return limits[i], f"{grades[i]:g} % row"
+            return limits[i], Phrase("row", (grades[i],))
     if g <= free * (1 + tolerance):
-        return None, f"no length limit up to {free:g} %"
+        return None, Phrase("free", (free,))
     if j == 0:
-        return limits[0], f"above the {free:g} % free grade: the {grades[0]:g} % row"
+        return limits[0], Phrase("first_row", (free, grades[0]))
     if j == len(grades):
         return _beyond(rows, g, beyond)
     g0, g1, v0, v1 = grades[j - 1], grades[j], limits[j - 1], limits[j]
     if policy == "linear":
-        return v0 + (v1 - v0) * (g - g0) / (g1 - g0), f"linear between the {g0:g} % and {g1:g} % rows"
-    return v1, f"next-steeper row {g1:g} %"
+        return v0 + (v1 - v0) * (g - g0) / (g1 - g0), Phrase("linear", (g0, g1))
+    return v1, Phrase("next_steeper", (g1,))
 
 
-def _beyond(rows: Grid, g: float, beyond: str) -> tuple[float, str]:
+def _beyond(rows: Grid, g: float, beyond: str) -> tuple[float, Phrase]:
     grades, limits, _ = rows
     if beyond == "last-row" or len(grades) < 2:
-        return limits[-1], f"steeper than the last row: the {grades[-1]:g} % row's length"
+        return limits[-1], Phrase("last_row", (grades[-1],))
     g0, g1, v0, v1 = grades[-2], grades[-1], limits[-2], limits[-1]
     # Rounded to the millimetre: a grade computed from feet or from elevations a hair off the
     # row gets the same length (the rows themselves are whole metres).
     extrapolated = round(v1 + (v1 - v0) * (g - g1) / (g1 - g0), 3)
-    return max(0.0, min(v1, extrapolated)), (f"steeper than the last row: extrapolated from the "
-                                             f"{g0:g} % and {g1:g} % rows")
+    return max(0.0, min(v1, extrapolated)), Phrase("extrapolated", (g0, g1))

@@ -15,6 +15,7 @@ from typing import Callable, Iterable, NamedTuple
 
 from ..model import Geometry, SpeedTrace
 from ..stations import format_k
+from .phrases import Phrase
 
 # Parameter types a rule may declare.
 FLOAT, INT, BOOL, STR = "float", "int", "bool", "str"
@@ -34,11 +35,12 @@ MAX, MIN = "max", "min"
 
 class Tier(NamedTuple):
     """One bound of a measurement: the ``bound`` in the rule's unit, the key of the rule table
-    that holds its severity (``severity`` or ``general_severity``) and the word for it."""
+    that holds its severity (``severity`` or ``general_severity``) and the word for it (a
+    :class:`~.phrases.Phrase`)."""
 
     bound: float
     severity_key: str = "severity"
-    word: str = "limit"
+    word: object = Phrase("limit")
 
 
 class Measurement(NamedTuple):

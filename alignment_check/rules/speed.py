@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ..model import SpeedTrace
+from .phrases import Phrase
 from .spec import FLOAT, MAX, Context, Measurement, RuleSpec, Tier
 
 
@@ -49,25 +50,25 @@ def allowed_loss_kmh(code: str, speed_kmh: float, p: dict) -> float:
     return p["ivl_kmh"] if code == "IVL" else speed_kmh * p["mvl_fraction"]
 
 
-def _losses(spec: RuleSpec, ctx: Context, p: dict, what: str) -> Iterator[Measurement]:
+def _losses(spec: RuleSpec, ctx: Context, p: dict, what: Phrase) -> Iterator[Measurement]:
     allowed = allowed_loss_kmh(spec.code, ctx.speed_kmh, p)
     for t in ctx.traces:
         # The stretches below the threshold with the slack: a loss that is the allowed loss at
         # its precision is not one.
         threshold = t.entry_speed_kmh - allowed - spec.slack(allowed, ctx.tolerance)
         for a, b, vmin, at in stretches_below(t, threshold):
-            stall = f"; the vehicle stalls at {ctx.k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""
+            stall = Phrase("stall", (ctx.k(t.stalled_at_m),)) if t.stalled_at_m is not None else ""
             yield Measurement(min(a, b), max(a, b), t.entry_speed_kmh - vmin, (Tier(allowed),),
-                              {"vehicle": t.vehicle, "direction": t.direction, "min_speed": f"{vmin:.1f}",
+                              {"vehicle": t.vehicle, "direction": Phrase(t.direction), "min_speed": f"{vmin:.1f}",
                                "at": ctx.k(at), "what": what, "stall": stall}, t.direction)
 
 
 def measure_ivl(ctx: Context, p: dict) -> Iterator[Measurement]:
-    return _losses(IVL, ctx, p, f"IVL {p['ivl_kmh']:g} km/h")
+    return _losses(IVL, ctx, p, Phrase("ivl", (p["ivl_kmh"],)))
 
 
 def measure_mvl(ctx: Context, p: dict) -> Iterator[Measurement]:
-    return _losses(MVL, ctx, p, f"MVL {100 * p['mvl_fraction']:g} % of {ctx.speed_kmh:g} km/h")
+    return _losses(MVL, ctx, p, Phrase("mvl", (100 * p["mvl_fraction"], ctx.speed_kmh)))
 
 
 _MESSAGE = {"": "{vehicle} {direction}: speed falls to {min_speed} km/h at {at} (loss {value} km/h > {what}){stall}"}
