@@ -30,7 +30,8 @@ def climbs(segments, relief_max: float, relief_min_m: float, direction: str, tol
     sign = 1.0 if direction == "forward" else -1.0
     g_max = relief_max * (1 + tolerance)
     l_min = relief_min_m * (1 - tolerance)
-    out, cur = [], []
+    out: list[list[int]] = []
+    cur: list[int] = []
     for i in order:
         if sign * segments[i].grade <= g_max and segments[i].length_m >= l_min:
             if cur:
@@ -160,6 +161,22 @@ def _window(segs, run, w):
     return best, 100 * top / w
 
 
+def _counter_words(ctx: Context, segs, counter):
+    if not counter:
+        return ""
+    return Phrase("counter", (", ".join(f"{ctx.k(segs[i].start_m)}–{ctx.k(segs[i].end_m)} {100 * segs[i].grade:+.2f} %"
+                                        for i in counter),))
+
+
+def _avg_limit(p: dict, height_m: float, tolerance: float) -> float | None:
+    """The average grade [%] a height difference [m] allows (None: below the first step)."""
+    limit = None
+    for h, lim in zip(p["height_steps_m"], p["max_average_percent"]):
+        if height_m > h * (1 + tolerance):
+            limit = lim
+    return limit
+
+
 def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
     road_class = ctx.options.get("road_class")
     classes = [int(c) for c in p["road_classes"]]
@@ -169,28 +186,23 @@ def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
     segs = ctx.geometry.segments
     min_len = float(speed_value(p["min_length_m"], ctx.speed_kmh))
     e = ctx.geometry.fit_deviation_m
+    w = p["window_m"]
     for run, counter in runs(segs, min_len, ctx.tolerance):
         a, b = segs[run[0]], segs[run[-1]]
         height = abs(b.end_elevation_m - a.start_elevation_m)
         length = b.end_m - a.start_m
-        kind = Phrase("climb" if a.grade > 0 else "descent")
-        with_counter = "" if not counter else Phrase("counter", (", ".join(
-            f"{ctx.k(segs[i].start_m)}–{ctx.k(segs[i].end_m)} {100 * segs[i].grade:+.2f} %" for i in counter),))
-        u = None if e is None else 100 * 2 * e / length
-        limit = None
-        for h, lim in zip(p["height_steps_m"], p["max_average_percent"]):
-            if height > h * (1 + ctx.tolerance):
-                limit = lim
+        words = {"kind": Phrase("climb" if a.grade > 0 else "descent"), "counter": _counter_words(ctx, segs, counter),
+                 "note": note}
+        limit = _avg_limit(p, height, ctx.tolerance)
         if limit is not None:
             yield Measurement(a.start_m, b.end_m, 100 * height / length, (Tier(limit),),
-                              {"kind": kind, "height": f"{height:.0f}", "length": f"{length:.0f}",
-                               "counter": with_counter, "note": note}, uncertainty=u)
-        w = p["window_m"]
+                              {**words, "height": f"{height:.0f}", "length": f"{length:.0f}"},
+                              uncertainty=None if e is None else 100 * 2 * e / length)
         if length > w and height > p["window_min_height_m"]:
             start, avg = _window(segs, run, w)
             yield Measurement(start, start + w, avg, (Tier(p["window_max_percent"]),),
-                              {"kind": kind, "window": f"{w:g}", "from": ctx.k(start), "counter": with_counter,
-                               "note": note}, uncertainty=None if e is None else 100 * 2 * e / w, template="window")
+                              {**words, "window": f"{w:g}", "from": ctx.k(start)},
+                              uncertainty=None if e is None else 100 * 2 * e / w, template="window")
 
 
 AVG = RuleSpec(

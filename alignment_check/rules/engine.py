@@ -102,30 +102,39 @@ def _value_text(value) -> str:
     return f"{value:g}" if isinstance(value, float) else str(value)
 
 
+def _ruleset_lines(ruleset) -> list[str]:
+    return ["", f"ruleset {ruleset.name}: {ruleset.title}",
+            f"  speeds {', '.join(map(str, ruleset.speeds_kmh))} km/h; between_rows {ruleset.between_rows} "
+            f"({ruleset.between_rows_reason}); beyond_last_row {ruleset.beyond_last_row} "
+            f"({ruleset.beyond_last_row_reason}); limit_tolerance_fraction {ruleset.tolerance:g} "
+            f"({ruleset.tolerance_reason})"]
+
+
+def _spec_lines(spec) -> list[str]:
+    return ["", f"{spec.code} [{spec.family}] {spec.summary}",
+            f"  measures {spec.measures} [{spec.unit}]; must stay {'at most' if spec.comparison == MAX else 'at least'} "
+            f"the limit (stated to {spec.precision:g} {spec.unit})" + ("; needs the simulation" if spec.needs_simulation else ""),
+            f"  limit: {spec.lookup}",
+            "  parameters: " + ", ".join(f"{k} ({t})" for k, t in {**spec.params, **spec.optional}.items())]
+
+
+def _values_lines(rc, ruleset) -> list[str]:
+    lines = [f"  {'enabled' if rc.params.get('enabled', True) else 'disabled'}, severity "
+             f"{rc.params['severity']}, {rc.params['clause']}"]
+    speeds = {str(v) for v in ruleset.speeds_kmh}
+    for key, value in rc.params.items():
+        if isinstance(value, dict) and set(value) >= speeds:  # a speed table: this ruleset's speeds
+            value = {k: v for k, v in value.items() if k in speeds}
+        if key not in ("severity", "clause", "enabled"):
+            lines.append(f"    {key} = {_value_text(value)}")
+    return lines
+
+
 def describe_lines(specs, ruleset=None) -> list[str]:
-    lines = list(PRINCIPLES)
-    if ruleset is not None:
-        lines += ["", f"ruleset {ruleset.name}: {ruleset.title}",
-                  f"  speeds {', '.join(map(str, ruleset.speeds_kmh))} km/h; between_rows {ruleset.between_rows} "
-                  f"({ruleset.between_rows_reason}); beyond_last_row {ruleset.beyond_last_row} "
-                  f"({ruleset.beyond_last_row_reason}); limit_tolerance_fraction {ruleset.tolerance:g} "
-                  f"({ruleset.tolerance_reason})"]
+    lines = list(PRINCIPLES) + (_ruleset_lines(ruleset) if ruleset is not None else [])
     for spec in specs:
         rc = ruleset.rules.get(spec.code) if ruleset is not None else None
         if ruleset is not None and rc is None:
             continue
-        lines += ["", f"{spec.code} [{spec.family}] {spec.summary}",
-                  f"  measures {spec.measures} [{spec.unit}]; must stay {'at most' if spec.comparison == MAX else 'at least'} "
-                  f"the limit" + ("; needs the simulation" if spec.needs_simulation else ""),
-                  f"  limit: {spec.lookup}",
-                  "  parameters: " + ", ".join(f"{k} ({t})" for k, t in {**spec.params, **spec.optional}.items())]
-        if rc is not None:
-            lines.append(f"  {'enabled' if rc.params.get('enabled', True) else 'disabled'}, severity "
-                         f"{rc.params['severity']}, {rc.params['clause']}")
-            speeds = {str(v) for v in ruleset.speeds_kmh}
-            for key, value in rc.params.items():
-                if isinstance(value, dict) and set(value) >= speeds:  # a speed table: this ruleset's speeds
-                    value = {k: v for k, v in value.items() if k in speeds}
-                if key not in ("severity", "clause", "enabled"):
-                    lines.append(f"    {key} = {_value_text(value)}")
+        lines += _spec_lines(spec) + (_values_lines(rc, ruleset) if rc is not None else [])
     return lines

@@ -22,20 +22,21 @@ def grade(geometry: Geometry, i: int) -> float | None:
     return None if e is None else 2 * e / geometry.segments[i].length_m
 
 
-def _pvi_station(geometry: Geometry, i: int) -> float:
-    """Uncertainty [m] of PVI ``i``'s station (0 at the profile's ends)."""
+def _pvi_station(geometry: Geometry, e: float, i: int) -> float:
+    """Uncertainty [m] of PVI ``i``'s station (0 at the profile's ends) for a deviation ``e`` [m]."""
     segs = geometry.segments
     if i <= 0 or i >= len(segs):
         return 0.0
     dg = abs(segs[i].grade - segs[i - 1].grade)
-    return geometry.fit_deviation_m / dg if dg > 0 else 0.0
+    return e / dg if dg > 0 else 0.0
 
 
 def length(geometry: Geometry, i: int) -> float | None:
     """Uncertainty [m] of segment ``i``'s length (PVI to PVI)."""
-    if geometry.fit_deviation_m is None:
+    e = geometry.fit_deviation_m
+    if e is None:
         return None
-    return _pvi_station(geometry, i) + _pvi_station(geometry, i + 1)
+    return _pvi_station(geometry, e, i) + _pvi_station(geometry, e, i + 1)
 
 
 def curve_length(geometry: Geometry, c: VerticalCurve) -> float | None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator
+from functools import partial
 
 from . import fitted
 from .phrases import Phrase, Phrases
@@ -153,10 +154,13 @@ def measure_min_len(ctx: Context, p: dict) -> Iterator[Measurement]:
     for i, seg in enumerate(segs):
         if ends and (i == 0 or i == len(segs) - 1):
             continue
-        yield Measurement(seg.start_m, seg.end_m, seg.length_m, (Tier(limit),),
-                          lambda seg=seg: {"grade": f"{100 * seg.grade:+.2f}", "from": ctx.k(seg.start_m),
-                                           "to": ctx.k(seg.end_m), "speed": f"{ctx.speed_kmh:g}"},
+        yield Measurement(seg.start_m, seg.end_m, seg.length_m, (Tier(limit),), partial(_min_len_words, ctx, seg),
                           uncertainty=fitted.length(ctx.geometry, i))
+
+
+def _min_len_words(ctx: Context, seg) -> dict:
+    return {"grade": f"{100 * seg.grade:+.2f}", "from": ctx.k(seg.start_m), "to": ctx.k(seg.end_m),
+            "speed": f"{ctx.speed_kmh:g}"}
 
 
 MIN_LEN = RuleSpec(

@@ -15,7 +15,7 @@ from .phrases import Phrase
 from .spec import FLOAT, MAX, Context, Measurement, RuleSpec, Tier
 
 
-def stretches_below(trace: SpeedTrace, threshold_kmh: float) -> list[tuple[float, float, float, float]]:
+def stretches_below(trace: SpeedTrace, threshold_kmh: float) -> list[tuple[float, float, float, float | None]]:
     """Stretches where the speed is below a threshold: (first, last station [m], min speed, where).
 
     Crossing stations are interpolated linearly between trace samples.
@@ -60,7 +60,7 @@ def _losses(spec: RuleSpec, ctx: Context, p: dict, what: Phrase) -> Iterator[Mea
             stall = Phrase("stall", (ctx.k(t.stalled_at_m),)) if t.stalled_at_m is not None else ""
             yield Measurement(min(a, b), max(a, b), t.entry_speed_kmh - vmin, (Tier(allowed),),
                               {"vehicle": t.vehicle, "direction": Phrase(t.direction), "min_speed": f"{vmin:.1f}",
-                               "at": ctx.k(at), "what": what, "stall": stall}, t.direction)
+                               "at": ctx.k(a if at is None else at), "what": what, "stall": stall}, t.direction)
 
 
 def measure_ivl(ctx: Context, p: dict) -> Iterator[Measurement]:
