@@ -53,10 +53,11 @@ def _climb_shares(ctx: Context, rows, climb, sign):
         if g <= 0:
             continue
         limit, _ = slope_limit(rows, g, ctx.between_rows, ctx.beyond_last_row, ctx.tolerance)
-        if limit is None:
+        # No limit; or a limit extrapolated to 0 m (no length of the grade is allowed: LSL and
+        # MLS report it on its own), which has no share to add.
+        if limit is None or limit < LSL.precision:
             continue
         u = fitted.length(ctx.geometry, i)
-        limit = max(limit, LSL.precision)  # a limit extrapolated to 0 m counts as 1 m, the rows' precision
         out.append((i, g, segs[i].length_m / limit, None if u is None else u / limit))
     return out
 

@@ -11,8 +11,8 @@ The look-up principle (the same for LSL and LSL-SUM, under either ``between_rows
 - Between two rows: ``next-steeper`` takes the steeper row; ``linear`` interpolates.
 - Steeper than the last row (the maximum grade may lie beyond the table, e.g. scenic
   60 km/h: rows to 7 %, MLS 7.8 %): ``beyond_last_row = "extrapolate"`` continues the line
-  through the last two rows (never longer than the last row, never below 0 m; LSL-SUM counts
-  a length extrapolated to 0 m as 1 m, the rows' precision, so that its share stays a number);
+  through the last two rows (never longer than the last row, never below 0 m: no length of
+  such a grade is allowed, LSL reports it on its own and LSL-SUM adds no share for it);
   ``"last-row"`` keeps the last row's length.
 
 Rows must get no longer as the grade gets steeper; ``ruleset.py`` refuses a table that does.
