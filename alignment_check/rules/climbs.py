@@ -198,12 +198,12 @@ def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
         if limit is not None:
             yield Measurement(a.start_m, b.end_m, 100 * height / length, (Tier(limit),),
                               {**words, "height": f"{height:.0f}", "length": f"{length:.0f}"},
-                              uncertainty=None if e is None else 100 * 2 * e / length)
+                              uncertainty=None if e is None else 100 * fitted.SAFETY * 2 * e / length)
         if length > w and height > p["window_min_height_m"]:
             start, avg = _window(segs, run, w)
             yield Measurement(start, start + w, avg, (Tier(p["window_max_percent"]),),
                               {**words, "window": f"{w:g}", "from": ctx.k(start)},
-                              uncertainty=None if e is None else 100 * 2 * e / w, template="window")
+                              uncertainty=None if e is None else 100 * fitted.SAFETY * 2 * e / w, template="window")
 
 
 AVG = RuleSpec(

@@ -8,18 +8,25 @@ each fitted tangent can lie from the points' own line. From it, to first order:
   segment's length ±(e/|Δg₁| + e/|Δg₂|) (the profile's ends are the data's ends: exact);
 - a parabola's length L = 8E/|Δg| (E its external distance): ±8e/|Δg|; its radius ±8e/Δg².
 
-The bands are the values' uncertainty in the findings; values from PVI files have none.
+Each band is taken twice (:data:`SAFETY`): the fit may trade an error in one value against its
+neighbours (a curve's length against its tangents), so the largest deviation can be as small as
+half what the first-order relation says (measured: a parabola fitted to a drawn circular arc is
+60 m ± 0.12 m at a deviation that gives ±0.1 m). The bands are the values' uncertainty in the
+findings; values from PVI files have none.
 """
 
 from __future__ import annotations
 
 from ..model import Geometry, VerticalCurve
 
+#: The factor on the first-order bands (see above).
+SAFETY = 2.0
+
 
 def grade(geometry: Geometry, i: int) -> float | None:
     """Uncertainty of segment ``i``'s grade [fraction]."""
     e = geometry.fit_deviation_m
-    return None if e is None else 2 * e / geometry.segments[i].length_m
+    return None if e is None else SAFETY * 2 * e / geometry.segments[i].length_m
 
 
 def _pvi_station(geometry: Geometry, e: float, i: int) -> float:
@@ -36,14 +43,14 @@ def length(geometry: Geometry, i: int) -> float | None:
     e = geometry.fit_deviation_m
     if e is None:
         return None
-    return _pvi_station(geometry, e, i) + _pvi_station(geometry, e, i + 1)
+    return SAFETY * (_pvi_station(geometry, e, i) + _pvi_station(geometry, e, i + 1))
 
 
 def curve_length(geometry: Geometry, c: VerticalCurve) -> float | None:
     """Uncertainty [m] of a fitted curve's length."""
     e = geometry.fit_deviation_m
     dg = abs(c.grade_out - c.grade_in)
-    return None if e is None or dg == 0 else 8 * e / dg
+    return None if e is None or dg == 0 else SAFETY * 8 * e / dg
 
 
 def curve_radius(geometry: Geometry, c: VerticalCurve) -> float | None:
