@@ -18,10 +18,11 @@ READERS = {
     ".txt": "csvtable",
     ".zdm": "zdm",
     ".dxf": "dxf",
+    ".ifc": "ifc",
 }
 
 # Suffixes a folder walk picks up (the interface contract); .txt only when named explicitly.
-WALKED_SUFFIXES = (".xml", ".csv", ".dxf", ".zdm")
+WALKED_SUFFIXES = (".xml", ".csv", ".dxf", ".zdm", ".ifc")
 
 
 def reader_for(path: str):
