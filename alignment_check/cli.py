@@ -20,9 +20,9 @@ SUBCOMMANDS = ("simulate", "derive", "rulesets", "vehicles", "rules")
 
 def _check_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="aligncheck", description="Check the vertical alignment of road designs "
-                                "(LandXML, CSV, DXF, .zdm) against JTG D20-2017 or the scenic-road ruleset. "
+                                "(LandXML, CSV, DXF, .zdm, IFC) against JTG D20-2017 or the scenic-road ruleset. "
                                 "Other commands: aligncheck simulate|derive|rulesets|vehicles|rules --help")
-    p.add_argument("paths", nargs="*", metavar="PATH", help="files or folders (walked for .xml .csv .dxf .zdm)")
+    p.add_argument("paths", nargs="*", metavar="PATH", help="files or folders (walked for .xml .csv .dxf .zdm .ifc)")
     p.add_argument("--ruleset", default="scenic", help="scenic, jtg or a ruleset .toml file (default scenic)")
     p.add_argument("--design-speed", type=float, metavar="KMH", help="design (JTG) or operating (scenic) speed")
     p.add_argument("--vehicle", metavar="NAME|FILE", help="vehicle to simulate (default: the ruleset's, if any)")
@@ -78,21 +78,9 @@ def _reader_options(args) -> dict:
 
 def collect(paths: list[str]) -> tuple[list[str], int]:
     """Files to check, in a stable order, and how many other files a folder walk skipped."""
-    from .readers import WALKED_SUFFIXES
+    from .api import collect as api_collect
 
-    files, skipped = [], 0
-    for p in paths:
-        if os.path.isdir(p):
-            for root, dirs, names in os.walk(p):
-                dirs.sort()
-                for n in sorted(names):
-                    if n.lower().endswith(WALKED_SUFFIXES):
-                        files.append(os.path.join(root, n))
-                    else:
-                        skipped += 1
-        else:
-            files.append(p)
-    return files, skipped
+    return api_collect(paths)
 
 
 def _err(msg: str) -> None:
@@ -143,42 +131,22 @@ def _check_out(out: str | None, inputs: list[str]) -> None:
 
 
 def cmd_check(argv: list[str]) -> int:
-    from . import ruleset as rs_mod
-    from . import vehicles
-    from .batch import run_batch
-    from .pipeline import Options
+    from . import api
 
     args = _check_parser().parse_args(argv)
-    rs = rs_mod.load(args.ruleset)
-    if args.design_speed is not None and not rs.has_speed(args.design_speed):
-        raise UsageError(f"--design-speed {args.design_speed:g} km/h is not in ruleset {rs.name!r}; it has "
-                         f"{', '.join(str(s) for s in rs.speeds_kmh)} km/h (no interpolation between speeds)")
-    vehicle = None
-    if not args.no_simulation:
-        name = args.vehicle or rs.vehicle
-        vehicle = vehicles.load(name) if name else None
-    opts = Options(design_speed_kmh=args.design_speed, alignment=args.alignment, vehicle=vehicle,
-                   vehicle_requested=bool(args.vehicle), simulate=not args.no_simulation, reconstruction=args.reconstruction, road_class=args.road_class,
-                   reader_options=_reader_options(args), verbose=args.verbose)
-    if not args.paths and not args.manifest:
-        raise UsageError("give at least one PATH or --manifest FILE (aligncheck --help)")
-    files, skipped = collect(args.paths)
-    manifest_rows = None
-    if args.manifest:
-        from .batch import read_manifest
-        manifest_rows = read_manifest(args.manifest)
-        files = [m.path for m in manifest_rows] + files
-    if not files:
-        raise UsageError("no input files found" + (f" ({skipped} other files skipped)" if skipped else ""))
-    _check_out(args.out, files)
+    # The API's engine: the same preparation and batch run as alignment_check.check().
+    plan = api.prepare(args.paths, args.ruleset, args.design_speed, args.vehicle, alignment=args.alignment,
+                       simulation=not args.no_simulation, reconstruction=args.reconstruction,
+                       road_class=args.road_class, manifest=args.manifest, reader_options=_reader_options(args),
+                       verbose=args.verbose)
+    _check_out(args.out, list(plan.files))
     meanwhile = None
     if args.out:
         from .writers import excel
         meanwhile = excel.preload
-    report = run_batch(files, rs, opts, jobs=args.jobs, skipped=skipped, manifest=manifest_rows,
-                       progress=None if args.quiet else _progress,
-                       encode_json=args.format == "json", render_sheets=bool(args.out),
-                       detail_sheets=args.detail_sheets if args.out else 0, meanwhile=meanwhile, lang=args.lang)
+    report = api.run(plan, jobs=args.jobs, progress=None if args.quiet else _progress,
+                     encode_json=args.format == "json", render_sheets=bool(args.out),
+                     detail_sheets=args.detail_sheets if args.out else 0, meanwhile=meanwhile, lang=args.lang)
     return _emit(report, args)
 
 
@@ -226,10 +194,7 @@ def _emit(report, args) -> int:
 
 
 def cmd_simulate(argv: list[str]) -> int:
-    from . import ruleset as rs_mod
-    from . import vehicles
-    from .batch import run_batch
-    from .pipeline import Options
+    from . import api
     from .stations import format_k
 
     p = argparse.ArgumentParser(prog="aligncheck simulate", description="Simulate the vehicle along a profile")
@@ -248,17 +213,11 @@ def cmd_simulate(argv: list[str]) -> int:
     q.add_argument("-q", "--quiet", action="store_true")
     q.add_argument("-v", "--verbose", action="store_true")
     args = p.parse_args(argv)
-    if args.speed <= 0:
-        raise UsageError("--speed must be positive")
-    rs = rs_mod.load(args.ruleset)
-    vehicle = vehicles.load(args.vehicle)
-    dirs = ("forward", "reverse") if args.direction == "both" else (args.direction,)
-    # The speed need not be tabulated for a simulation: the rules run only if it is.
-    opts = Options(design_speed_kmh=args.speed, alignment=args.alignment, vehicle=vehicle, directions=dirs,
-                   vehicle_requested=True,
-                   reader_options=_reader_options(args), verbose=args.verbose)
+    plan = api.simulation_plan(args.path, args.vehicle, args.speed, args.direction, ruleset=args.ruleset,
+                               alignment=args.alignment, reader_options=_reader_options(args), verbose=args.verbose)
+    vehicle = plan.options.vehicle
     _check_out(args.out, [args.path])
-    report = run_batch([args.path], rs, opts, jobs=1, progress=None)
+    report = api.run(plan, jobs=1)
     if args.format == "json":
         from .writers import json as json_writer
         _print_bytes(json_writer.render(report))
@@ -288,7 +247,8 @@ def cmd_simulate(argv: list[str]) -> int:
 
 
 def cmd_derive(argv: list[str]) -> int:
-    from . import derive, vehicles
+    from . import api
+    from .derive import render_text, write_ruleset  # the module (see __init__)
 
     p = argparse.ArgumentParser(prog="aligncheck derive",
                                 description="Derive MLS and LSL per speed for a vehicle (the paper's Table 3 method)")
@@ -304,23 +264,17 @@ def cmd_derive(argv: list[str]) -> int:
         speeds = [int(s) for s in args.speeds.split(",") if s.strip()]
     except ValueError:
         raise UsageError(f"--speeds must be whole km/h separated by commas, not {args.speeds!r}") from None
-    if not speeds or any(s <= 0 for s in speeds):
-        raise UsageError("--speeds needs positive speeds")
-    vehicle = vehicles.load(args.vehicle)
-    ivl, mvl = derive.default_losses(args.ivl, args.mvl_fraction)
-    if not 0 < mvl < 1:
-        raise UsageError("--mvl-fraction must be between 0 and 1")
-    table = derive.derive(vehicle, speeds, ivl, mvl, args.altitude)
+    table = api.derive(args.vehicle, speeds, args.ivl, args.mvl_fraction, altitude_m=args.altitude)
     if args.out:
         if os.path.exists(args.out) and not args.out.lower().endswith(".toml"):
             raise UsageError(f"--out {args.out}: a ruleset file must end in .toml")
-        derive.write_ruleset(table, args.vehicle, args.out)
+        write_ruleset(table, args.vehicle, args.out)
         _err(f"aligncheck: ruleset written to {args.out} (use it with --ruleset {args.out})")
     if args.format == "json":
         import json
         print(json.dumps(table, ensure_ascii=False, indent=1))
     else:
-        for line in derive.render_text(table):
+        for line in render_text(table):
             print(line)
     return 0
 

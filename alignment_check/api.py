@@ -1,0 +1,365 @@
+"""The Python API: the command line's engine, for notebooks and scripts.
+
+``aligncheck PATH...`` is :func:`prepare` (ruleset, vehicle, options, the files a folder walk
+finds) then :func:`run` (``batch.run_batch``, the one pipeline); :func:`check` is the two with
+typed keyword options and returns a :class:`Report` whose JSON (:meth:`Report.to_json`) is the
+document ``aligncheck --format json`` prints, and whose DataFrames are read off that document.
+Nothing here prints or exits; bad values raise :class:`~alignment_check.errors.UsageError`
+(what the CLI reports with exit code 2), unknown options ``TypeError`` (they are keyword
+parameters), unreadable inputs become failed files in the report, as on the command line.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Iterable, Union
+
+from .errors import UsageError
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+_UNITS = ("m", "ft", "usft")
+_DXF_MODES = ("auto", "profile", "3d")
+_LANGS = ("en", "zh")
+_DIRECTIONS = ("forward", "reverse", "both")
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A check made ready to run: the files, the ruleset and the pipeline options."""
+
+    files: tuple[str, ...]
+    skipped: int
+    ruleset: object          # ruleset.Ruleset
+    options: object          # pipeline.Options
+    manifest: tuple | None   # batch.ManifestRow per manifest line
+
+
+def collect(paths: Iterable[PathLike]) -> tuple[list[str], int]:
+    """Files to check, in a stable order, and how many other files a folder walk skipped."""
+    from .readers import WALKED_SUFFIXES
+
+    files, skipped = [], 0
+    for p in map(os.fspath, paths):
+        if os.path.isdir(p):
+            for root, dirs, names in os.walk(p):
+                dirs.sort()
+                for n in sorted(names):
+                    if n.lower().endswith(WALKED_SUFFIXES):
+                        files.append(os.path.join(root, n))
+                    else:
+                        skipped += 1
+        else:
+            files.append(p)
+    return files, skipped
+
+
+def prepare(paths: Iterable[PathLike], ruleset: str = "scenic", design_speed_kmh: float | None = None,
+            vehicle: str | None = None, *, alignment: str | None = None, simulation: bool = True,
+            reconstruction: bool = False, road_class: int | None = None, manifest: PathLike | None = None,
+            reader_options: dict | None = None, verbose: bool = False) -> Plan:
+    """Load the ruleset and vehicle, check the speed, collect the files (what ``aligncheck``
+    does before it reads a file). ``vehicle`` None: the ruleset's (``simulation=False``: none)."""
+    from . import ruleset as rs_mod
+    from . import vehicles
+    from .pipeline import Options
+
+    rs = rs_mod.load(ruleset)
+    if design_speed_kmh is not None and not rs.has_speed(design_speed_kmh):
+        raise UsageError(f"--design-speed {design_speed_kmh:g} km/h is not in ruleset {rs.name!r}; it has "
+                         f"{', '.join(str(s) for s in rs.speeds_kmh)} km/h (no interpolation between speeds)")
+    name = (vehicle or rs.vehicle) if simulation else None
+    opts = Options(design_speed_kmh=design_speed_kmh, alignment=alignment,
+                   vehicle=vehicles.load(name) if name else None, vehicle_requested=bool(vehicle),
+                   simulate=simulation, reconstruction=reconstruction, road_class=road_class,
+                   reader_options=dict(reader_options or {}), verbose=verbose)
+    if not paths and not manifest:
+        raise UsageError("give at least one PATH or --manifest FILE (aligncheck --help)")
+    files, skipped = collect(paths)
+    rows = None
+    if manifest:
+        from .batch import read_manifest
+
+        rows = tuple(read_manifest(os.fspath(manifest)))
+        files = [m.path for m in rows] + files
+    if not files:
+        raise UsageError("no input files found" + (f" ({skipped} other files skipped)" if skipped else ""))
+    return Plan(tuple(files), skipped, rs, opts, rows)
+
+
+def run(plan: Plan, *, jobs: int = 0, progress=None, encode_json: bool = False, render_sheets: bool = False,
+        detail_sheets: int = 0, meanwhile=None, lang: str = "en"):
+    """Check the plan's files (``batch.run_batch``): the report records every writer renders."""
+    from .batch import run_batch
+
+    return run_batch(list(plan.files), plan.ruleset, plan.options, jobs=jobs, skipped=plan.skipped,
+                     manifest=list(plan.manifest) if plan.manifest is not None else None, progress=progress,
+                     encode_json=encode_json, render_sheets=render_sheets, detail_sheets=detail_sheets,
+                     meanwhile=meanwhile, lang=lang)
+
+
+# --- typed options ----------------------------------------------------------------------------
+
+
+def _typed(name: str, value, kinds: tuple, choices: tuple = ()):
+    """``value`` unchanged if it is None or of one of ``kinds`` and, where given, one of
+    ``choices``. ``float`` accepts any real number and ``int`` any integer (numpy's too), never
+    a bool; the CLI's argparse does the same for its text."""
+    if value is None:
+        return None
+    import numbers
+
+    def fits(kind) -> bool:
+        if kind is float:
+            return isinstance(value, numbers.Real) and not isinstance(value, bool)
+        if kind is int:
+            return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+        return isinstance(value, kind)
+
+    if not any(fits(k) for k in kinds):
+        names = " or ".join("path" if k is os.PathLike else ("number" if k is float else k.__name__) for k in kinds)
+        raise TypeError(f"{name} must be {names}, not {type(value).__name__}")
+    if choices and value not in choices:
+        raise UsageError(f"{name} must be one of {', '.join(map(str, choices))}, not {value!r}")
+    return value
+
+
+def _paths(paths) -> list[str]:
+    if isinstance(paths, (str, os.PathLike)):
+        return [os.fspath(paths)]
+    out = list(paths)
+    for p in out:
+        if not isinstance(p, (str, os.PathLike)):
+            raise TypeError(f"paths must be paths (str or os.PathLike), not {type(p).__name__}")
+    return [os.fspath(p) for p in out]
+
+
+def reader_options(*, units: str | None = None, dxf_layer: str | None = None, dxf_mode: str | None = None,
+                   dxf_origin: tuple[float, float] | None = None, dxf_station0: float | None = None,
+                   dxf_datum: float | None = None, dxf_hscale: float | None = None,
+                   dxf_vscale: float | None = None) -> dict:
+    """The readers' options from the API's keywords (the CLI's ``--units`` and ``--dxf-*``)."""
+    opts = {"units": _typed("units", units, (str,), _UNITS), "dxf_layer": _typed("dxf_layer", dxf_layer, (str,)),
+            "dxf_mode": _typed("dxf_mode", dxf_mode, (str,), _DXF_MODES)}
+    for key, value in (("dxf_station0", dxf_station0), ("dxf_datum", dxf_datum),
+                       ("dxf_hscale", dxf_hscale), ("dxf_vscale", dxf_vscale)):
+        opts[key] = None if value is None else float(_typed(key, value, (float,)))
+    if dxf_origin is not None:
+        try:
+            x, y = (float(_typed("dxf_origin", v, (float,))) for v in dxf_origin)
+        except (TypeError, ValueError):
+            raise TypeError(f"dxf_origin must be a pair of numbers (x, y), not {dxf_origin!r}") from None
+        opts["dxf_origin"] = (x, y)
+    return {k: v for k, v in opts.items() if v is not None}
+
+
+def check(paths, ruleset: str = "scenic", design_speed_kmh: float | None = None, vehicle: str | None = None, *,
+          alignment: str | None = None, simulation: bool = True, reconstruction: bool = False,
+          road_class: int | None = None, manifest: PathLike | None = None, units: str | None = None,
+          dxf_layer: str | None = None, dxf_mode: str | None = None, dxf_origin: tuple[float, float] | None = None,
+          dxf_station0: float | None = None, dxf_datum: float | None = None, dxf_hscale: float | None = None,
+          dxf_vscale: float | None = None, jobs: int = 1, verbose: bool = False) -> "Report":
+    """Check files or folders as ``aligncheck PATH...`` does, with its options as keywords.
+
+    ``paths``: a file, a folder (walked for .xml .csv .dxf .zdm .ifc) or a list of them;
+    ``ruleset``: ``"scenic"``, ``"jtg"`` or a TOML path; ``design_speed_kmh`` (default: the
+    file's, else the ruleset's); ``vehicle``: a name or TOML path (default: the ruleset's);
+    ``simulation=False`` is ``--no-simulation``; ``jobs`` processes (1: in this process).
+    """
+    speed = _typed("design_speed_kmh", design_speed_kmh, (float,))
+    plan = prepare(_paths(paths), os.fspath(_typed("ruleset", ruleset, (str, os.PathLike))),
+                   None if speed is None else float(speed), _fspath(_typed("vehicle", vehicle, (str, os.PathLike))),
+                   alignment=_typed("alignment", alignment, (str,)), simulation=bool(_typed("simulation", simulation, (bool,))),
+                   reconstruction=bool(_typed("reconstruction", reconstruction, (bool,))),
+                   road_class=_typed("road_class", road_class, (int,), (1, 2, 3, 4)), manifest=manifest,
+                   reader_options=reader_options(units=units, dxf_layer=dxf_layer, dxf_mode=dxf_mode,
+                                                 dxf_origin=dxf_origin, dxf_station0=dxf_station0, dxf_datum=dxf_datum,
+                                                 dxf_hscale=dxf_hscale, dxf_vscale=dxf_vscale),
+                   verbose=bool(_typed("verbose", verbose, (bool,))))
+    return _whole(plan, jobs)
+
+
+def _fspath(value):
+    return None if value is None else os.fspath(value)
+
+
+def _whole(plan: Plan, jobs: int) -> "Report":
+    """Run keeping every report whole (geometry and traces, for the workbook and the frames),
+    the JSON entries encoded by the workers as the CLI's are."""
+    jobs = _typed("jobs", jobs, (int,))
+    if jobs is not None and jobs < 0:
+        raise UsageError(f"jobs must be 0 (the CPU count) or more, not {jobs}")
+    return Report(run(plan, jobs=jobs or 0, encode_json=True, detail_sheets=len(plan.files)))
+
+
+def simulate(path: PathLike, vehicle: str, speed_kmh: float, direction: str = "both", *, ruleset: str = "scenic",
+             alignment: str | None = None, units: str | None = None, dxf_layer: str | None = None,
+             dxf_mode: str | None = None, dxf_origin: tuple[float, float] | None = None,
+             dxf_station0: float | None = None, dxf_datum: float | None = None, dxf_hscale: float | None = None,
+             dxf_vscale: float | None = None, verbose: bool = False) -> "Report":
+    """``aligncheck simulate``: run the vehicle along the file's profiles at ``speed_kmh`` (any
+    speed, tabulated or not), in one direction or both; the simulation rules (IVL, MVL) apply."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError(f"path must be a path (str or os.PathLike), not {type(path).__name__}")
+    plan = simulation_plan(path, vehicle, speed_kmh, direction, ruleset=ruleset, alignment=alignment,
+                           reader_options=reader_options(units=units, dxf_layer=dxf_layer, dxf_mode=dxf_mode,
+                                                         dxf_origin=dxf_origin, dxf_station0=dxf_station0,
+                                                         dxf_datum=dxf_datum, dxf_hscale=dxf_hscale,
+                                                         dxf_vscale=dxf_vscale),
+                           verbose=bool(_typed("verbose", verbose, (bool,))))
+    return _whole(plan, 1)
+
+
+def simulation_plan(path: PathLike, vehicle: str, speed_kmh: float, direction: str = "both", *,
+                    ruleset: str = "scenic", alignment: str | None = None, reader_options: dict | None = None,
+                    verbose: bool = False) -> Plan:
+    """What ``aligncheck simulate`` runs: the vehicle at ``speed_kmh`` as the design speed (it
+    need not be tabulated: the table rules run only if it is)."""
+    from . import ruleset as rs_mod
+    from . import vehicles
+    from .pipeline import Options
+
+    speed = _typed("speed_kmh", speed_kmh, (float,))
+    if speed is None or speed <= 0:
+        raise UsageError("--speed must be positive")
+    _typed("direction", direction, (str,), _DIRECTIONS)
+    rs = rs_mod.load(os.fspath(_typed("ruleset", ruleset, (str, os.PathLike))))
+    car = vehicles.load(os.fspath(_typed("vehicle", vehicle, (str, os.PathLike))))
+    opts = Options(design_speed_kmh=float(speed), alignment=_typed("alignment", alignment, (str,)), vehicle=car,
+                   directions=("forward", "reverse") if direction == "both" else (direction,),
+                   vehicle_requested=True, reader_options=dict(reader_options or {}), verbose=verbose)
+    return Plan((os.fspath(path),), 0, rs, opts, None)
+
+
+def derive(vehicle: str, speeds_kmh: Iterable[int] = (60, 50, 40, 30), ivl_kmh: float | None = None,
+           mvl_fraction: float | None = None, *, altitude_m: float = 0.0, out: PathLike | None = None) -> dict:
+    """``aligncheck derive``: MLS and LSL per speed for a vehicle (the paper's Table 3 method),
+    the dict ``derive --format json`` prints; ``out`` also writes it as a ruleset TOML."""
+    from . import vehicles
+    from .derive import default_losses, derive as derive_table, write_ruleset  # the module (see __init__)
+
+    speeds = [_typed("speeds_kmh", s, (int,)) for s in speeds_kmh]
+    if not speeds or any(s <= 0 for s in speeds):
+        raise UsageError("--speeds needs positive speeds")
+    ivl, mvl = default_losses(_typed("ivl_kmh", ivl_kmh, (float,)), _typed("mvl_fraction", mvl_fraction, (float,)))
+    if not 0 < mvl < 1:
+        raise UsageError("--mvl-fraction must be between 0 and 1")
+    vehicle = os.fspath(_typed("vehicle", vehicle, (str, os.PathLike)))
+    table = derive_table(vehicles.load(vehicle), speeds, ivl, mvl, float(_typed("altitude_m", altitude_m, (float,))))
+    if out is not None:
+        write_ruleset(table, vehicle, os.fspath(out))
+    return table
+
+
+# --- the report ---------------------------------------------------------------------------------
+
+
+class Report:
+    """What a check found: the JSON document, its tables as DataFrames, the workbook.
+
+    ``records`` is the report the writers render (``report.Report``)."""
+
+    def __init__(self, records):
+        self.records = records
+        self._doc = None
+
+    def to_json(self) -> str:
+        """The document ``aligncheck --format json`` prints (schema_version 1)."""
+        from .writers import json as json_writer
+
+        return json_writer.render(self.records).decode("utf-8")
+
+    def to_dict(self) -> dict:
+        """The JSON document as Python values."""
+        if self._doc is None:
+            import orjson
+
+            self._doc = orjson.loads(self.to_json())
+        return self._doc
+
+    def to_excel(self, path: PathLike, lang: str = "en", detail_sheets: int = 50) -> None:
+        """The workbook ``--out`` writes (replaced whole, never half-written)."""
+        from .writers import excel
+
+        _typed("lang", lang, (str,), _LANGS)
+        excel.write(self.records, os.fspath(path), lang=lang, detail_sheets=_typed("detail_sheets", detail_sheets, (int,)))
+
+    def summary(self) -> dict:
+        """files, failed, profiles, errors, warnings (the JSON's summary without ``skipped``)."""
+        return self.records.summary()
+
+    def exit_code(self) -> int:
+        """The CLI's exit code for this report (0, 1 or 2)."""
+        return self.records.exit_code()
+
+    def __repr__(self) -> str:
+        s = self.summary()
+        return (f"<Report: {s['files']} file(s), {s['profiles']} profile(s), {s['failed']} failed, "
+                f"{s['errors']} error(s), {s['warnings']} warning(s)>")
+
+    # The frames: one row per entry of a profile's list in the JSON, with the JSON's keys as
+    # columns (SI units: metres, km/h, grades in percent) after path, alignment and profile.
+
+    def findings_frame(self):
+        """Every finding (``code``, ``severity``, ``start_m``, ``end_m``, ``value``, ``limit``,
+        ``unit``, ``clause``, ``message``, ``direction``, ``start_display``, ``end_display``, and
+        ``uncertainty`` / ``simulated`` where a finding has them)."""
+        return self._frame("findings", extra=self._finding_extras())
+
+    def segments_frame(self):
+        """Every PVI-to-PVI grade segment (``start_m``, ``end_m``, ``grade_percent``, ...)."""
+        return self._frame("segments")
+
+    def curves_frame(self):
+        """Every vertical curve (``pvi_m``, ``start_m``, ``end_m``, ``length_m``, ``radius_m``, ``kind``, ``type``)."""
+        return self._frame("curves")
+
+    def speed_frame(self):
+        """Every simulated sample: ``vehicle`` (its name), ``direction``, ``entry_speed_kmh``,
+        ``min_speed_kmh``, ``max_drop_kmh``, ``stalled_at_m``, ``station_m``, ``speed_kmh``."""
+        rows = []
+        for where, prof in self._profiles():
+            for sim in prof["simulations"]:
+                head = {**where, "vehicle": (sim["vehicle"] or {}).get("name"),
+                        **{k: v for k, v in sim.items() if k not in ("vehicle", "station_m", "speed_kmh")}}
+                rows += [{**head, "station_m": x, "speed_kmh": v} for x, v in zip(sim["station_m"], sim["speed_kmh"])]
+        return _data_frame(rows, ["path", "alignment", "profile", "vehicle", "direction", "entry_speed_kmh",
+                                  "min_speed_kmh", "max_drop_kmh", "stalled_at_m", "station_m", "speed_kmh"])
+
+    def _profiles(self):
+        for f in self.to_dict()["files"]:
+            for p in f["profiles"]:
+                yield {"path": f["path"], "alignment": p["alignment"], "profile": p["profile"]}, p
+
+    def _frame(self, key: str, extra=None):
+        rows, columns = [], ["path", "alignment", "profile"]
+        for n, (where, prof) in enumerate(self._profiles()):
+            for k, item in enumerate(prof[key]):
+                row = {**where, **item}
+                for name, value in (extra or {}).get((n, k), {}).items():
+                    row.setdefault(name, value)  # what the JSON has, it has rounded: kept
+                columns += [c for c in row if c not in columns]
+                rows.append(row)
+        return _data_frame(rows, columns)
+
+    def _finding_extras(self) -> dict:
+        """``uncertainty`` and ``simulated`` of the findings that have them, where the JSON
+        writer does not write them yet (profile number, finding number) -> values."""
+        out = {}
+        profiles = [p for f in self.records.files for p in f.profiles]
+        for n, p in enumerate(profiles):
+            for k, finding in enumerate(p.findings):
+                values = {name: getattr(finding, name, None) for name in ("uncertainty", "simulated")}
+                values = {name: v for name, v in values.items() if v is not None}
+                if values:
+                    out[(n, k)] = values
+        return out
+
+
+def _data_frame(rows: list[dict], columns: list[str]):
+    try:
+        import pandas as pd
+    except ImportError:  # pragma: no cover - the frames extra
+        raise ImportError("the report's DataFrames need pandas: pip install 'aligncheck[frames]'") from None
+    return pd.DataFrame.from_records(rows, columns=columns)
