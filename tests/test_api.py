@@ -1,0 +1,159 @@
+"""The Python API: the CLI's JSON for the same files and options, its frames, typed options,
+docs/api.md as doctests, python -m alignment_check."""
+
+import doctest
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import alignment_check
+from alignment_check.errors import UsageError
+from conftest import CORPUS, SAMPLES
+
+ROOT = Path(__file__).parent.parent
+DXF = ["--dxf-origin", "100,50", "--dxf-station0", "0", "--dxf-datum", "1180", "--dxf-hscale", "0.0005",
+       "--dxf-vscale", "0.005", "--design-speed", "40"]
+DXF_KW = dict(dxf_origin=(100, 50), dxf_station0=0, dxf_datum=1180, dxf_hscale=0.0005, dxf_vscale=0.005,
+              design_speed_kmh=40)
+
+# (paths, CLI arguments, the same as API keywords)
+CASES = [
+    ([SAMPLES / "huashan-scenic.xml"], [], {}),
+    ([SAMPLES / "huashan-scenic.xml", SAMPLES / "scenic.zdm", SAMPLES / "scenic-pvi-gbk.csv"],
+     ["--ruleset", "jtg", "--vehicle", "jinlong-xmq6801g", "--design-speed", "40"],
+     dict(ruleset="jtg", vehicle="jinlong-xmq6801g", design_speed_kmh=40)),
+    ([SAMPLES / "huashan-profile.dxf"], DXF, DXF_KW),
+    ([CORPUS / "ifc"], ["--ruleset", "jtg", "--design-speed", "60", "--road-class", "2"],
+     dict(ruleset="jtg", design_speed_kmh=60, road_class=2)),
+    ([CORPUS / "landxml_road_sample.xml"], ["--ruleset", "jtg", "--no-simulation", "--reconstruction"],
+     dict(ruleset="jtg", simulation=False, reconstruction=True)),
+]
+
+
+def _cli(run, paths, args):
+    code, out, err = run(*paths, *args, "--format", "json", "--jobs", "1", "-q")
+    return code, out
+
+
+@pytest.mark.parametrize("paths, args, kw", CASES)
+def test_to_json_is_the_cli_document(run, paths, args, kw):
+    code, out = _cli(run, paths, args)
+    report = alignment_check.check([str(p) for p in paths], **kw)
+    assert report.to_json() + "\n" == out
+    assert report.exit_code() == code
+
+
+@pytest.mark.parametrize("paths, args, kw", CASES)
+def test_frames_hold_exactly_the_cli_json(run, paths, args, kw):
+    """Each frame, row by row, is the CLI's JSON list for that profile with path, alignment and
+    profile in front; nothing more, nothing less (a finding's absent key is a missing value)."""
+    import pandas as pd
+
+    doc = json.loads(_cli(run, paths, args)[1])
+    report = alignment_check.check([str(p) for p in paths], **kw)
+    for key, frame in (("findings", report.findings_frame()), ("segments", report.segments_frame()),
+                       ("curves", report.curves_frame())):
+        expected = [{"path": f["path"], "alignment": p["alignment"], "profile": p["profile"], **item}
+                    for f in doc["files"] for p in f["profiles"] for item in p[key]]
+        rows = [{k: v for k, v in row.items() if not (not isinstance(v, (list, dict)) and pd.isna(v))}
+                for row in frame.to_dict("records")]
+        assert rows == expected, key
+    samples = [(f["path"], p["alignment"], s["direction"], x, v) for f in doc["files"] for p in f["profiles"]
+               for s in p["simulations"] for x, v in zip(s["station_m"], s["speed_kmh"])]
+    speed = report.speed_frame()
+    assert list(speed[["path", "alignment", "direction", "station_m", "speed_kmh"]].itertuples(index=False, name=None)) == samples
+    if samples:
+        assert set(speed["vehicle"]) == {s["vehicle"]["name"] for f in doc["files"] for p in f["profiles"]
+                                         for s in p["simulations"]}
+
+
+def test_findings_frame_has_the_findings_optional_fields(monkeypatch):
+    """uncertainty and simulated (Finding's optional fields) become columns where present, even
+    before the JSON writer writes them; absent, there is no such column."""
+    report = alignment_check.check(str(SAMPLES / "huashan-scenic.xml"))
+    assert "uncertainty" not in report.findings_frame().columns
+    (fr,) = report.records.files
+    (pr,) = fr.profiles
+    first = pr.findings[0]._replace(uncertainty=0.4, simulated={"vehicle": "x", "agrees": False})
+    from dataclasses import replace
+
+    changed = alignment_check.Report(replace(report.records, files=(replace(fr, profiles=(
+        replace(pr, findings=(first,) + pr.findings[1:]),)),)))
+    frame = changed.findings_frame()
+    assert frame.loc[0, "uncertainty"] == 0.4 and frame.loc[0, "simulated"] == {"vehicle": "x", "agrees": False}
+    assert frame["uncertainty"].isna().sum() == len(frame) - 1
+
+
+def test_simulate_and_derive_mirror_their_commands(run):
+    code, out, _ = run("simulate", SAMPLES / "huashan-scenic.xml", "--vehicle", "jinlong-xmq6801g", "--speed", "35",
+                       "--format", "json")
+    assert alignment_check.simulate(str(SAMPLES / "huashan-scenic.xml"), "jinlong-xmq6801g", 35).to_json() + "\n" == out
+    code, out, _ = run("derive", "--vehicle", "jinlong-xmq6801g", "--speeds", "40,30", "--format", "json")
+    assert alignment_check.derive("jinlong-xmq6801g", [40, 30]) == json.loads(out)
+
+
+def test_folders_and_paths(tmp_path):
+    report = alignment_check.check(CORPUS / "ifc")  # a PathLike folder, walked for .ifc too
+    names = [Path(f["path"]).name for f in report.to_dict()["files"]]
+    assert "UT_Alignment_12d_7.ifc" in names and "UT_Align_1.IFC" in names
+    assert report.to_dict()["summary"]["skipped"] == 1  # SOURCES.md
+
+
+@pytest.mark.parametrize("kw, error", [
+    (dict(speed=40), TypeError),
+    (dict(design_speed_kmh="40"), TypeError),
+    (dict(design_speed_kmh=True), TypeError),
+    (dict(simulation="no"), TypeError),
+    (dict(road_class=2.5), TypeError),
+    (dict(road_class=5), UsageError),
+    (dict(units="yards"), UsageError),
+    (dict(dxf_origin=(1,)), TypeError),
+    (dict(jobs=-1), UsageError),
+    (dict(design_speed_kmh=45), UsageError),
+])
+def test_options_are_typed(kw, error):
+    with pytest.raises(error):
+        alignment_check.check(str(SAMPLES / "huashan-scenic.xml"), **kw)
+
+
+def test_numpy_numbers_are_numbers():
+    import numpy as np
+
+    report = alignment_check.check(str(SAMPLES / "huashan-scenic.xml"), design_speed_kmh=np.float64(40), jobs=np.int64(1))
+    assert report.to_dict()["files"][0]["profiles"][0]["design_speed_kmh"] == 40
+
+
+def test_to_excel(tmp_path):
+    from openpyxl import load_workbook
+
+    out = tmp_path / "r.xlsx"
+    alignment_check.check(str(SAMPLES / "huashan-scenic.xml")).to_excel(out)
+    wb = load_workbook(out, read_only=True)
+    assert {"Summary", "Findings", "Grades", "Issues"} <= set(wb.sheetnames)
+
+
+def test_pandas_only_in_the_frame_methods():
+    code = ("import sys, alignment_check as a; r = a.check('samples/huashan-scenic.xml'); r.to_json(); "
+            "assert 'pandas' not in sys.modules; r.findings_frame(); assert 'pandas' in sys.modules; "
+            "assert 'ifcopenshell' not in sys.modules")
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, env=env, timeout=120)
+
+
+def test_python_dash_m_runs_the_cli():
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    done = subprocess.run([sys.executable, "-m", "alignment_check", "samples/huashan-scenic.xml", "--format", "json",
+                           "-q"], cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 1  # error-level findings
+    assert json.loads(done.stdout)["summary"]["errors"] == 2
+
+
+def test_docs_api_examples_run(monkeypatch):
+    monkeypatch.chdir(ROOT)
+    result = doctest.testfile(str(ROOT / "docs" / "api.md"), module_relative=False,
+                              optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted >= 20 and result.failed == 0
