@@ -392,3 +392,29 @@ def test_mutated_ifc_only_raises_aligncheck_errors(tmp_path, seed, cuts):
         return
     for prof in res.profiles:
         assert all(math.isfinite(q.station_m) and math.isfinite(q.elevation_m) for q in prof.pvis)
+
+
+def _crashing_text():
+    """UT_Alignment_12d_8.ifc with two lines damaged as the fuzzer found them: together they crash
+    IfcOpenShell 0.9's parser (a segmentation fault)."""
+    lines = (IFC / "UT_Alignment_12d_8.ifc").read_text().split("\n")
+    assert lines[4] == "FILE_SCHEMA (('IFC4X3_RC2'));" and lines[46].startswith("#40 = IFCALIGNMENTVERTICALSEGMENT($, $, ")
+    lines[4] = "FILE_SCHEMA (('IFC4X3_RC2')3;"
+    lines[46] = lines[46].replace("#40 = IFCALIGNMENTVERTICALSEGMENT($", "#40")
+    return "\n".join(lines)
+
+
+def test_a_broken_file_schema_line_is_refused(write):
+    with pytest.raises(InputError, match=r"line 5: FILE_SCHEMA is not"):
+        read(write("crash.ifc", _crashing_text()))
+
+
+def test_ifcopenshell_crashing_is_an_input_error(write):
+    """Past the header check (called directly here), IfcOpenShell crashes: in the child process
+    it runs in, so the reader raises an InputError and the batch goes on."""
+    from alignment_check.readers import ifc
+
+    text = _crashing_text()
+    m = re.search(r"FILE_SCHEMA\s*\(\s*\(\s*'([^']*)'", text)
+    with pytest.raises(InputError, match="IfcOpenShell crashed reading the file"):
+        ifc._isolated(write("crash.ifc", text), text, m.group(1), m.span(1))

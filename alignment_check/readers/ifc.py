@@ -26,6 +26,9 @@ equation. RC2's ``IfcAlignmentHorizontal.StartDistAlong`` is the horizontal's st
 the vertical's own distances are kept as they are and a profile that lies off the horizontal
 is reported (one exporter measures them from the horizontal's start, another in stations).
 
+IfcOpenShell runs in a child process (forked): fuzzing found damaged files that crash its C++
+parser, and a crash must fail one file, not end the batch (:func:`_isolated`).
+
 Defects real exports carry, each repaired and reported, never silently: a vertical curve split
 into pieces that carry the whole curve's gradient change (consecutive curve segments with the
 same radius whose grade changes do not reverse are read as one curve); a curve segment whose
@@ -68,11 +71,67 @@ _SAME_RADIUS = 1e-3
 _CURVES = ("PARABOLICARC", "CIRCULARARC")
 
 
+#: IfcOpenShell parses STEP in C++; a damaged file can crash it (a segmentation fault found by
+#: fuzzing: a broken FILE_SCHEMA line with a broken instance). So it runs in a child process:
+#: a crash or a hang there is an InputError here, not the end of the batch. Seconds allowed:
+_PARSE_SECONDS = 120.0
+
+
 def read(path: str, **options) -> ReadResult:
     """Read every vertical alignment of an IFC 4.3 file."""
     path = str(path)
     text = _load(path)
     schema, header_at = _schema(text, path)
+    return _isolated(path, text, schema, header_at)
+
+
+def _isolated(path: str, text: str, schema: str, header_at: tuple[int, int]) -> ReadResult:
+    """:func:`_parse` in a child process (forked where the platform can: IfcOpenShell is imported
+    first, so the child starts at once); in this process only where it may have no children."""
+    import multiprocessing as mp
+
+    if mp.current_process().daemon:  # a multiprocessing.Pool worker: no children allowed
+        return _parse(path, text, schema, header_at)
+    import ifcopenshell  # noqa: F401  (loaded once, inherited by every forked child)
+
+    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+    receive, send = ctx.Pipe(duplex=False)
+    child = ctx.Process(target=_child, args=(send, path, text, schema, header_at), daemon=True)
+    child.start()
+    send.close()
+    try:
+        if not receive.poll(_PARSE_SECONDS):
+            raise InputError(path, f"IfcOpenShell did not finish within {_PARSE_SECONDS:g} s")
+        kind, value = receive.recv()
+    except EOFError:  # the child ended without answering: it crashed
+        child.join(5)
+        raise InputError(path, f"IfcOpenShell crashed reading the file (exit code {child.exitcode}): "
+                         "it is damaged beyond what it can parse") from None
+    finally:
+        receive.close()
+        if child.is_alive():
+            child.kill()
+        child.join(5)
+    if kind == "error":
+        raise InputError(path, value[0], value[1])
+    return value
+
+
+def _child(send, path: str, text: str, schema: str, header_at: tuple[int, int]) -> None:
+    import faulthandler
+
+    faulthandler.disable()  # a crash here is reported by the parent; no dump of this process's stack
+    try:
+        answer = ("ok", _parse(path, text, schema, header_at))
+    except InputError as exc:
+        answer = ("error", (exc.reason, exc.location))
+    except Exception as exc:  # a bug: reported as the pipeline reports a reader's bugs
+        answer = ("error", (f"internal error while reading ({type(exc).__name__}: {exc})", None))
+    send.send(answer)
+    send.close()
+
+
+def _parse(path: str, text: str, schema: str, header_at: tuple[int, int]) -> ReadResult:
     issues: list[Issue] = []
     model, raw, log = _open(text, schema, header_at, path, issues)
     try:
@@ -145,6 +204,8 @@ def _schema(text: str, path: str) -> tuple[str, tuple[int, int]]:
     m = re.search(r"FILE_SCHEMA\s*\(\s*\(\s*'([^']*)'", head, re.I)
     if not m:
         raise InputError(path, "no FILE_SCHEMA in the header", "HEADER")
+    if not re.match(r"\s*\)\s*\)\s*;", head[m.end():]):
+        raise InputError(path, "FILE_SCHEMA is not (('<name>'));", f"line {_line(text, m.start())}")
     return m.group(1).strip().upper(), m.span(1)
 
 
@@ -248,21 +309,31 @@ class _Log:
 class _RawStep:
     """The arguments of one instance as written in the file, for the attributes IfcOpenShell's
     schema does not have (RC2 and draft files). Only instances IfcOpenShell has read are looked
-    up, so the text is known to be well-formed there."""
+    up, so the text is known to be well-formed there. The instances' offsets are indexed in one
+    pass over the text, the first time one is needed (ADD2 files never need it)."""
 
     _MAX_ARGS = 1 << 20  # characters: no instance the reader looks at is longer
+    _START = re.compile(r"(?:^|;)[ \t\r\n]*#(\d+)[ \t\r\n]*=[ \t\r\n]*([A-Za-z0-9_]+)[ \t\r\n]*\(", re.M)
 
     def __init__(self, text: str):
         self.text = text
+        self._index: dict[int, re.Match] | None = None
+        self._cache: dict[int, tuple[str, list[str], int] | None] = {}
 
     def args(self, ident: int) -> tuple[str, list[str], int] | None:
         """(entity name, its top-level arguments, line) of ``#ident``, or None."""
-        m = re.search(rf"(?:^|;)\s*#{ident}\s*=\s*([A-Za-z0-9_]+)\s*\(", self.text, re.M)
-        if m is None:
-            return None
+        if ident not in self._cache:
+            if self._index is None:
+                self._index = {}
+                for m in self._START.finditer(self.text):
+                    self._index.setdefault(int(m.group(1)), m)
+            m = self._index.get(ident)
+            self._cache[ident] = None if m is None else self._split(m)
+        return self._cache[ident]
+
+    def _split(self, m: re.Match) -> tuple[str, list[str], int] | None:
         parts, depth, quote, start = [], 0, False, m.end()
-        end = min(len(self.text), m.end() + self._MAX_ARGS)
-        for i in range(m.end(), end):
+        for i in range(m.end(), min(len(self.text), m.end() + self._MAX_ARGS)):
             c = self.text[i]
             if quote:
                 quote = c != "'"  # '' inside a string: closes and reopens
@@ -273,7 +344,7 @@ class _RawStep:
             elif c == ")":
                 if depth == 0:
                     parts.append(self.text[start:i].strip())
-                    return m.group(1).upper(), parts, _line(self.text, m.start(1))
+                    return m.group(2).upper(), parts, _line(self.text, m.start(2))
                 depth -= 1
             elif c == "," and depth == 0:
                 parts.append(self.text[start:i].strip())
