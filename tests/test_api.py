@@ -15,6 +15,9 @@ from alignment_check.errors import UsageError
 from conftest import CORPUS, SAMPLES
 
 ROOT = Path(__file__).parent.parent
+# Child Pythons import the package this test imports (the installed wheel in CI, a checkout
+# under PYTHONPATH in development).
+PACKAGE_PARENT = str(Path(alignment_check.__file__).resolve().parent.parent)
 DXF = ["--dxf-origin", "100,50", "--dxf-station0", "0", "--dxf-datum", "1180", "--dxf-hscale", "0.0005",
        "--dxf-vscale", "0.005", "--design-speed", "40"]
 DXF_KW = dict(dxf_origin=(100, 50), dxf_station0=0, dxf_datum=1180, dxf_hscale=0.0005, dxf_vscale=0.005,
@@ -140,12 +143,12 @@ def test_pandas_only_in_the_frame_methods():
     code = ("import sys, alignment_check as a; r = a.check('samples/huashan-scenic.xml'); r.to_json(); "
             "assert 'pandas' not in sys.modules; r.findings_frame(); assert 'pandas' in sys.modules; "
             "assert 'ifcopenshell' not in sys.modules")
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    env = {**os.environ, "PYTHONPATH": PACKAGE_PARENT}
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, env=env, timeout=120)
 
 
 def test_python_dash_m_runs_the_cli():
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    env = {**os.environ, "PYTHONPATH": PACKAGE_PARENT}
     done = subprocess.run([sys.executable, "-m", "alignment_check", "samples/huashan-scenic.xml", "--format", "json",
                            "-q"], cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
     assert done.returncode == 1  # error-level findings
