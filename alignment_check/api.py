@@ -316,6 +316,17 @@ class Report:
         """Every vertical curve (``pvi_m``, ``start_m``, ``end_m``, ``length_m``, ``radius_m``, ``kind``, ``type``)."""
         return self._frame("curves")
 
+    def issues_frame(self):
+        """Every issue a reader or stage reported (``code``, ``severity``, ``message``,
+        ``location``); a file's own issues have no alignment and profile."""
+        rows = []
+        for f in self.to_dict()["files"]:
+            rows += [{"path": f["path"], "alignment": None, "profile": None, **i} for i in f["issues"]]
+            for p in f["profiles"]:
+                rows += [{"path": f["path"], "alignment": p["alignment"], "profile": p["profile"], **i}
+                         for i in p["issues"]]
+        return _data_frame(rows, ["path", "alignment", "profile", "code", "severity", "message", "location"])
+
     def speed_frame(self):
         """Every simulated sample: ``vehicle`` (its name), ``direction``, ``entry_speed_kmh``,
         ``min_speed_kmh``, ``max_drop_kmh``, ``stalled_at_m``, ``station_m``, ``speed_kmh``."""

@@ -65,6 +65,13 @@ def test_frames_hold_exactly_the_cli_json(run, paths, args, kw):
         rows = [{k: v for k, v in row.items() if not (not isinstance(v, (list, dict)) and pd.isna(v))}
                 for row in frame.to_dict("records")]
         assert rows == expected, key
+    issues = []  # per file: its own issues, then its profiles'
+    for f in doc["files"]:
+        issues += [{"path": f["path"], "alignment": None, "profile": None, **i} for i in f["issues"]]
+        issues += [{"path": f["path"], "alignment": p["alignment"], "profile": p["profile"], **i}
+                   for p in f["profiles"] for i in p["issues"]]
+    frame = report.issues_frame()
+    assert frame.astype(object).where(frame.notna(), None).to_dict("records") == issues
     samples = [(f["path"], p["alignment"], s["direction"], x, v) for f in doc["files"] for p in f["profiles"]
                for s in p["simulations"] for x, v in zip(s["station_m"], s["speed_kmh"])]
     speed = report.speed_frame()
