@@ -418,3 +418,15 @@ def test_ifcopenshell_crashing_is_an_input_error(write):
     m = re.search(r"FILE_SCHEMA\s*\(\s*\(\s*'([^']*)'", text)
     with pytest.raises(InputError, match="IfcOpenShell crashed reading the file"):
         ifc._isolated(write("crash.ifc", text), text, m.group(1), m.span(1))
+
+
+@pytest.mark.parametrize("name", ["UT_Alignment_12d_2.ifc", "UT_Alignment_12d_6.ifc", "UT_Alignment_12d_7.ifc",
+                                  "UT_LinearPlacement_3_geometrygym.ifc",
+                                  "UT_Georeferencing_Alignment_Tin_12d_1_Map_Coords_1.ifc"])
+def test_clean_exports_raise_no_false_alarms(name):
+    """SOURCES.md: these join up in station, height and gradient (to 1e-12). The arcs of 12d_6 are
+    true circles: worked out as parabolas they would miss the next start by 9 and 13 mm, more
+    than the 1 mm a height gap is reported at."""
+    for prof in read(IFC / name).profiles:
+        assert not {i.code for i in prof.issues} & {"IFC-HEIGHT-GAP", "IFC-STATION-GAP", "IFC-CURVE-SPLIT",
+                                                     "IFC-CURVE-GRADIENT", "IFC-GRADIENT", "IFC-APPROXIMATED"}, prof.issues
