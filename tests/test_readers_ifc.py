@@ -430,3 +430,14 @@ def test_clean_exports_raise_no_false_alarms(name):
     for prof in read(IFC / name).profiles:
         assert not {i.code for i in prof.issues} & {"IFC-HEIGHT-GAP", "IFC-STATION-GAP", "IFC-CURVE-SPLIT",
                                                      "IFC-CURVE-GRADIENT", "IFC-GRADIENT", "IFC-APPROXIMATED"}, prof.issues
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.binary(max_size=3000), head=st.booleans())
+def test_random_bytes_only_raise_aligncheck_errors(tmp_path, data, head):
+    p = tmp_path / "junk.ifc"
+    p.write_bytes((HEAD % b"IFC4X3_ADD2" if head else b"") + data + (TAIL if head else b""))
+    try:
+        read(p)
+    except AlignCheckError:
+        pass
