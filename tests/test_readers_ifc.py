@@ -441,3 +441,32 @@ def test_random_bytes_only_raise_aligncheck_errors(tmp_path, data, head):
         read(p)
     except AlignCheckError:
         pass
+
+
+def _resolved(text: str, keep: int) -> str:
+    """The text with each git conflict resolved to its first (0) or second (1) side."""
+    out, side = [], None
+    for line in text.split("\n"):
+        if line.startswith("<<<<<<< "):
+            side = 0
+        elif line == "=======" and side is not None:
+            side = 1
+        elif line.startswith(">>>>>>> "):
+            side = None
+        elif side is None or side == keep:
+            out.append(line)
+    return "\n".join(out)
+
+
+def test_both_sides_of_the_conflicted_12d_3_read_alike(write):
+    """12d_3 resolved either way: one side nests the segments (IfcRelNests) and types the radius
+    (IFCPOSITIVELENGTHMEASURE(500.)), the other lists them and writes a plain 500.: the same
+    profile, +7.413 % -> crest parabola R 500 -> -6.856 % (SOURCES.md)."""
+    text = (IFC / "UT_Alignment_12d_3.ifc").read_text()
+    sides = [read(write(f"side{k}.ifc", _resolved(text, k))).profiles for k in (0, 1)]
+    (a,), (b,) = sides
+    assert [v for p in a.pvis for v in p[:4]] == pytest.approx([v for p in b.pvis for v in p[:4]])
+    g = segments.build(a)
+    assert [round(100 * s.grade, 3) for s in g.segments] == [7.413, -6.856]
+    (curve,) = g.curves
+    assert curve.radius_m == pytest.approx(500.0, rel=1e-6) and curve.kind == "crest"
