@@ -34,5 +34,12 @@ def reader_for(path: str):
 
 
 def read(path: str, **options) -> ReadResult:
-    """Read any supported file; options a reader does not know are ignored by it."""
-    return reader_for(path).read(str(path), **options)
+    """Read any supported file; options a reader does not know are ignored by it.
+
+    Only a regular file is opened (a FIFO, a device, a socket or a folder is an InputError
+    saying what it is): the readers never block on one or read one without end."""
+    from ._common import check_regular
+
+    reader = reader_for(path)
+    check_regular(str(path))
+    return reader.read(str(path), **options)

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import os
+import stat
 
 from ..errors import InputError
 from ..model import PVI, Issue
@@ -42,6 +44,15 @@ MAX_TABLE_BYTES = 256 * 1024 * 1024
 # No road profile is longer than this; beyond it the units or the columns are wrong (and a
 # simulation over it would never end).
 MAX_PROFILE_LENGTH_M = 2_000_000.0
+# Elevations, curve lengths and radii are refused beyond these magnitudes (the elevation range
+# above only flags): a grade between two such numbers would overflow to inf or mean nothing.
+# The same 2000 km for elevations (a drawing in millimetres read as metres still passes, to be
+# flagged); 10⁹ m for a radius, 150 times the Earth's.
+MAX_ABS_ELEVATION_M = 2_000_000.0
+MAX_RADIUS_M = 1e9
+# A reader's repeated issue (duplicate PVIs, elevations out of range) is listed this many
+# times, then counted: a table of a million duplicate rows does not make a million issues.
+ISSUES_PER_CODE = 20
 
 
 def unit_factor(name: str, path: str, location: str) -> float:
@@ -64,19 +75,73 @@ def parse_number(text: str, path: str, location: str) -> float:
     return value
 
 
-def read_table_bytes(path: str) -> bytes:
-    """The bytes of a text table, refusing files too large to be one."""
-    import os
+_KINDS = ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO (named pipe)"), (stat.S_ISCHR, "a character device"),
+          (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket"))
 
+
+def _not_regular(path: str, mode: int) -> InputError:
+    kind = next((name for test, name in _KINDS if test(mode)), "not a regular file")
+    if stat.S_ISDIR(mode):
+        try:
+            os.listdir(path)
+        except OSError as exc:
+            return InputError(path, f"a folder that cannot be read ({exc.strerror or exc})")
+    return InputError(path, f"{kind}, not a regular file: not opened")
+
+
+def check_regular(path: str) -> None:
+    """Refuse anything but a regular file (after following symlinks) before it is opened.
+
+    A FIFO blocks its reader for ever, a device such as /dev/zero never ends (and says its
+    size is 0), a folder is no input: each is an :class:`InputError` saying what it is.
+    """
     try:
-        size = os.path.getsize(path)
-        if size > MAX_TABLE_BYTES:
-            raise InputError(path, f"{size / 2**20:.0f} MB: larger than any profile table "
-                             f"(limit {MAX_TABLE_BYTES // 2**20} MB)")
-        with open(path, "rb") as fh:
-            return fh.read()
+        mode = os.stat(path).st_mode
     except OSError as exc:
         raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    if not stat.S_ISREG(mode):
+        raise _not_regular(path, mode)
+
+
+def open_regular(path: str):
+    """A binary file object for a regular file, else an :class:`InputError` (nothing blocks).
+
+    Checked before opening (:func:`check_regular`) and again on the opened descriptor, opened
+    non-blocking, so a file swapped for a FIFO between the two cannot hang the reader.
+    """
+    check_regular(path)
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
+    except OSError as exc:
+        raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        raise _not_regular(path, mode)
+    return os.fdopen(fd, "rb")
+
+
+def read_bounded(path: str, limit: int, what: str) -> bytes:
+    """The bytes of a regular file, refusing it past ``limit`` bytes: the stated size is checked
+    first, and the reading itself stops at ``limit + 1`` whatever ``stat`` said (a file that
+    grows, a /proc file that says 0)."""
+    with open_regular(path) as fh:
+        try:
+            size, more = os.fstat(fh.fileno()).st_size, ""
+            if size <= limit:
+                data = fh.read(limit + 1)
+                size, more = len(data), " or more"
+        except OSError as exc:
+            raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    if size > limit:
+        raise InputError(path, f"{size / 2**20:.0f} MB{more}: larger than any {what} "
+                         f"(limit {limit // 2**20} MB)")
+    return data
+
+
+def read_table_bytes(path: str) -> bytes:
+    """The bytes of a text table, refusing files too large to be one."""
+    return read_bounded(path, MAX_TABLE_BYTES, "profile table")
 
 
 def decode_text(data: bytes, path: str) -> tuple[str, list[Issue]]:
@@ -110,8 +175,9 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
     A repeated station with the same elevation (within 1 mm) is merged, keeping the curve of
     either; with a different elevation it is an error (a vertical step cannot be driven).
     """
-    issues: list[Issue] = []
+    issues = CappedIssues()
     out: list[PVI] = []
+    _check_bounds(pvis, path, where)
     xs, zs = [p[0] for p in pvis], [p[1] for p in pvis]
     clean = bool(xs) and ELEVATION_RANGE_M[0] <= min(zs) and max(zs) <= ELEVATION_RANGE_M[1] and \
         all(b - a > 1e-3 for a, b in zip(xs, xs[1:]))
@@ -150,7 +216,52 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
             issues.append(Issue("GRADE-ABSURD", f"grade {100 * g:.1f} % between {a.station_m:.3f} and "
                                 f"{b.station_m:.3f} m is steeper than 100 %: check units and columns",
                                 b.location, "warning"))
-    return out, issues
+    return out, issues.result()
+
+
+def _check_bounds(pvis, path: str, where: str) -> None:
+    """Every elevation, curve length and radius finite and within its bound, else an
+    InputError naming the PVI (linear; one pass in C when all are in bounds)."""
+    zs = [abs(p.elevation_m) for p in pvis]
+    lengths = [p.length_in_m + p.length_out_m for p in pvis]
+    radii = [p.radius_m or 0.0 for p in pvis]
+    if (not zs or max(zs) <= MAX_ABS_ELEVATION_M) and (not lengths or max(lengths) <= MAX_PROFILE_LENGTH_M) \
+            and (not radii or max(radii) <= MAX_RADIUS_M) and math.isfinite(sum(zs) + sum(lengths) + sum(radii)):
+        return
+    for p in pvis:
+        z, length, r = p.elevation_m, p.length_in_m + p.length_out_m, p.radius_m or 0.0
+        if not (math.isfinite(z) and abs(z) <= MAX_ABS_ELEVATION_M):
+            raise InputError(path, f"elevation {z:.6g} m: beyond ±{MAX_ABS_ELEVATION_M / 1000:.0f} km, no road is "
+                             "there; check the units and columns", p.location or where)
+        if not (math.isfinite(length) and 0 <= length <= MAX_PROFILE_LENGTH_M):
+            raise InputError(path, f"vertical curve length {length:.6g} m: longer than any road", p.location or where)
+        if not (math.isfinite(r) and 0 <= r <= MAX_RADIUS_M):
+            raise InputError(path, f"vertical curve radius {r:.6g} m: beyond {MAX_RADIUS_M:.0e} m",
+                             p.location or where)
+
+
+class CappedIssues:
+    """A list of issues that keeps each code at most ``per_code`` times and counts the rest
+    (one more issue says how many, and the last of them): bounded memory and output for a
+    table of a million repeated faults."""
+
+    def __init__(self, per_code: int = ISSUES_PER_CODE):
+        self.per_code = per_code
+        self.items: list[Issue] = []
+        self.counts: dict[str, int] = {}
+        self.last: dict[str, Issue] = {}
+
+    def append(self, issue: Issue) -> None:
+        n = self.counts[issue.code] = self.counts.get(issue.code, 0) + 1
+        if n <= self.per_code:
+            self.items.append(issue)
+        else:
+            self.last[issue.code] = issue
+
+    def result(self) -> list[Issue]:
+        more = [i._replace(message=f"{self.counts[code] - self.per_code} more {code} issue(s) like the above "
+                           f"(the last: {i.message})") for code, i in self.last.items()]
+        return self.items + more
 
 
 #: A table or drawn line whose points are closer than this (median) and carry no curves is a

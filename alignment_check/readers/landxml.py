@@ -2,9 +2,10 @@
 
 The file is parsed with defusedxml (no DTD, no entities, no network) as a stream: the content
 of ``<Surfaces>`` is left out before parsing (:class:`_SkipSurfaces`), every other element
-outside an ``<Alignment>`` is dropped as soon as it ends, and inside an alignment the
-bulky parts (ground lines, plan geometry, cross sections) are dropped too, so a file whose bulk
-is TIN surfaces or CgPoints is never held whole. Namespaces are matched by local name because
+outside an ``<Alignment>`` and all text but the PVIs' is dropped as the parser reports it
+(:class:`_Keep`), and inside an alignment the bulky parts (ground lines, plan geometry, cross
+sections) are never built, so a file whose bulk is TIN surfaces, CgPoints or whitespace is
+never held whole. Namespaces are matched by local name because
 exporters use landxml.org 1.x/2.0 and the Finnish Inframodel namespace alike.
 """
 
@@ -15,11 +16,10 @@ import re
 from xml.etree.ElementTree import Element, ParseError
 
 from defusedxml import DefusedXmlException
-from defusedxml.ElementTree import iterparse
 
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation
-from ._common import clean_pvis, parse_number, unit_factor
+from ._common import CappedIssues, clean_pvis, open_regular, parse_number, unit_factor
 
 # Inside an Alignment these are never needed for the vertical check and can be huge.
 _DROP_IN_ALIGNMENT = {"CoordGeom", "CrossSects", "Superelevation", "PlanFeatures", "Cant"}
@@ -51,26 +51,6 @@ def _undeclared_non_utf8(path: str) -> bool:
         except UnicodeDecodeError:
             return True
     return False
-
-
-def _drop(parent: Element | None, elem: Element) -> None:
-    """Remove one finished element from its parent (inside an alignment: few children)."""
-    if parent is not None:
-        try:
-            parent.remove(elem)
-        except ValueError:
-            pass
-
-
-def _drop_all(parent: Element | None) -> None:
-    """Unlink every child of an element outside the alignments.
-
-    The parser runs ahead of the events, so later siblings may already be attached; unlinking
-    them is safe: the tree builder keeps the elements it is still filling, and every element
-    we use reaches us through its own end event. This keeps memory flat at O(1) per element.
-    """
-    if parent is not None:
-        del parent[:]
 
 
 # What the scan looks for: the start of a comment, CDATA section or processing instruction (a
@@ -180,50 +160,98 @@ def _tag_end(buf: bytes, at: int) -> int:
     return -1
 
 
+# Elements whose text is read (station and elevation); any other text is dropped as it comes.
+_TEXT_ELEMENTS = {"PVI", "ParaCurve", "UnsymParaCurve", "CircCurve"}
+# Text longer than this in one of them is no "station elevation" pair.
+_MAX_TEXT_CHARS = 1 << 20
+
+
+class _Keep:
+    """The parser's target: builds the ``<Alignment>`` elements (without their bulky parts) and
+    reads the units; everything else — elements outside the alignments, their text and the
+    whitespace between elements — is dropped as the parser reports it, so memory is bounded
+    by the alignments whatever lies outside them (400 MB of whitespace is never gathered).
+    Linear in the document: one call per tag and per piece of text."""
+
+    def __init__(self, path: str):
+        from xml.etree.ElementTree import TreeBuilder
+
+        self._builder_type = TreeBuilder
+        self.path = path
+        self.units: dict[str, str] = {}
+        self.alignments: list[Element] = []
+        self._names: list[str] = []             # local names of the open elements
+        self._local: dict[str, str] = {}         # tag -> local name (tags repeat)
+        self._builder = None                     # building an Alignment
+        self._alignment_depth = 0
+        self._skip_depth = 0                     # inside a dropped part of an alignment: its depth
+        self._text = 0                           # characters of the open text element so far
+
+    def start(self, tag: str, attrib: dict) -> None:
+        name = self._local.get(tag)
+        if name is None:
+            name = self._local[tag] = _local(tag)
+        if not self._names and name != "LandXML":
+            raise InputError(self.path, f"root element is <{name}>, not <LandXML>")
+        self._names.append(name)
+        self._text = 0
+        if self._skip_depth:
+            return
+        b = self._builder
+        if b is not None:
+            if name in _DROP_IN_ALIGNMENT:
+                self._skip_depth = len(self._names)
+            elif name == "ProfSurf":
+                # Keep only the fact that a ground line was there, not its points.
+                b.start(tag, {"name": attrib.get("name", "ground")})
+                self._skip_depth = len(self._names)
+            else:
+                b.start(tag, attrib)
+        elif name == "Alignment":
+            self._builder = self._builder_type()
+            self._builder.start(tag, attrib)
+            self._alignment_depth = len(self._names)
+        elif name in ("Metric", "Imperial") and len(self._names) > 1 and self._names[-2] == "Units":
+            self.units = {"system": name, **attrib}
+
+    def end(self, tag: str) -> None:
+        depth = len(self._names)
+        name = self._names.pop()
+        if self._skip_depth:
+            if depth == self._skip_depth:
+                self._skip_depth = 0
+                if name == "ProfSurf":
+                    self._builder.end(tag)
+            return
+        if self._builder is not None:
+            self._builder.end(tag)
+            if depth == self._alignment_depth:
+                self.alignments.append(self._builder.close())
+                self._builder = None
+
+    def data(self, text: str) -> None:
+        if self._builder is None or self._skip_depth or self._names[-1] not in _TEXT_ELEMENTS:
+            return
+        self._text += len(text)
+        if self._text > _MAX_TEXT_CHARS:
+            raise InputError(self.path, f"<{self._names[-1]}> holds more than {_MAX_TEXT_CHARS} characters of "
+                             "text: not a station and an elevation")
+        self._builder.data(text)
+
+    def close(self) -> None:
+        return None
+
+
 def _parse(fh, path: str):
     """Stream the document: the alignments (whole) and the units; everything else dropped."""
-    units: dict[str, str] = {}
-    raw_alignments: list[Element] = []
-    stack: list[Element] = []
-    in_alignment = 0
-    names: dict[str, str] = {}  # tag -> local name (tags repeat: compute each once)
-    for event, elem in iterparse(fh, events=("start", "end"), forbid_dtd=True,
-                                 forbid_entities=True, forbid_external=True):
-        tag = elem.tag
-        name = names.get(tag)
-        if name is None:
-            name = names[tag] = _local(tag)
-        if event == "start":
-            if not stack and name != "LandXML":
-                raise InputError(path, f"root element is <{name}>, not <LandXML>")
-            stack.append(elem)
-            if name == "Alignment":
-                in_alignment += 1
-            continue
-        stack.pop()
-        if not in_alignment:
-            # Outside the alignments nothing is kept but the units; unlink in batches
-            # (see _drop_all), so a TIN of millions of faces never accumulates.
-            if stack:
-                parent = stack[-1]
-                if name in ("Metric", "Imperial") and _local(parent.tag) == "Units":
-                    units = {"system": name, **elem.attrib}
-                if len(parent) > 32 or name in ("Metric", "Imperial"):
-                    _drop_all(parent)
-            continue
-        parent = stack[-1] if stack else None
-        if name == "Alignment":
-            in_alignment -= 1
-            raw_alignments.append(elem)
-            _drop_all(parent)
-        elif name == "ProfSurf":
-            # Keep only the fact that a ground line was there, not its points.
-            ground = elem.get("name", "ground")
-            elem.clear()
-            elem.set("name", ground)
-        elif name in _DROP_IN_ALIGNMENT:
-            _drop(parent, elem)
-    return units, raw_alignments
+    from defusedxml.ElementTree import DefusedXMLParser
+
+    keep = _Keep(path)
+    parser = DefusedXMLParser(target=keep, forbid_dtd=True, forbid_entities=True, forbid_external=True)
+    while chunk := fh.read(1 << 16):
+        parser.feed(chunk)
+    parser.close()
+    return keep.units, keep.alignments
 
 
 def read(path: str, **options) -> ReadResult:
@@ -232,7 +260,7 @@ def read(path: str, **options) -> ReadResult:
     issues: list[Issue] = []
     try:
         try:
-            with open(path, "rb") as fh:
+            with open_regular(path) as fh:
                 skipping = _SkipSurfaces(fh)
                 try:
                     units, raw_alignments = _parse(skipping, path)
@@ -281,19 +309,30 @@ def read(path: str, **options) -> ReadResult:
     if not raw_alignments:
         raise InputError(path, "no <Alignment> in the file")
     if not profiles:
-        if any(i.code == "PROFILE-ERROR" for i in issues):
-            raise InputError(path, "; ".join(f"{i.location}: {i.message}" for i in issues if i.code == "PROFILE-ERROR"))
+        errors = [f"{i.location}: {i.message}" for i in issues if i.code == "PROFILE-ERROR"]
+        if errors:
+            raise InputError(path, _listed(errors))
         grounds = [i.message for i in issues if i.code == "GROUND-ONLY"]
         if grounds:
-            raise InputError(path, "no design profile to check: " + "; ".join(grounds))
+            raise InputError(path, "no design profile to check: " + _listed(grounds))
         raise InputError(path, "no design profile (<ProfAlign>) in any alignment")
-    return ReadResult(tuple(profiles), tuple(issues))
+    capped = CappedIssues()
+    for i in issues:
+        capped.append(i)
+    return ReadResult(tuple(profiles), tuple(capped.result()))
+
+
+def _listed(messages: list[str], most: int = 10) -> str:
+    """The first ``most`` messages joined, and how many more (an error message stays a line)."""
+    more = f"; and {len(messages) - most} more" if len(messages) > most else ""
+    return "; ".join(messages[:most]) + more
 
 
 def _alignment(al: Element, index: int, path: str, f: float, fz: float, imperial: bool,
                issues: list[Issue]) -> list[Profile]:
     al_name = al.get("name") or f"Alignment {index}"
     where = f"Alignment[{al_name}]"
+    first_issue = len(issues)  # this alignment's issues come after (linear in the alignments)
     sta_start = al.get("staStart")
     start_m = parse_number(sta_start, path, where + "@staStart") * f if sta_start else None
     length = al.get("length")
@@ -341,7 +380,7 @@ def _alignment(al: Element, index: int, path: str, f: float, fz: float, imperial
         if grounds:
             issues.append(Issue("GROUND-ONLY", f"alignment {al_name!r} has only a ground line "
                                 f"({', '.join(grounds)}); ground lines are not checked", where, "info"))
-        elif not any(i.location.startswith(where) and i.code == "PROFILE-ERROR" for i in issues):
+        elif not any(i.code == "PROFILE-ERROR" for i in issues[first_issue:]):
             issues.append(Issue("NO-PROFILE", f"alignment {al_name!r} has no vertical profile", where, "info"))
     return out
 

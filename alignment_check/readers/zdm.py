@@ -7,6 +7,7 @@ not used here. Separators are spaces, tabs or commas.
 
 from __future__ import annotations
 
+import io
 import os
 import re
 
@@ -15,6 +16,8 @@ from ..model import PVI, Issue, Profile, ReadResult
 from ..stations import parse_station
 from ._common import clean_pvis, decode_text, parse_number, read_table_bytes
 
+# More PVIs than any .zdm holds (a 256 MB file of the shortest rows has fewer).
+MAX_PVIS = 100_000_000
 _MAGIC = re.compile(r"^HINTCAD[\w.]*_ZDM_SHUJU$", re.IGNORECASE)
 
 
@@ -22,18 +25,22 @@ def read(path: str, **options) -> ReadResult:
     path = str(path)
     data = read_table_bytes(path)
     text, issues = decode_text(data, path)
-    lines = text.splitlines()
-    if not lines or not _MAGIC.match(lines[0].strip()):
+    # Lines one at a time (a list of them would hold one object per line: 256 MB of blank
+    # lines would be gigabytes), and no more than the columns used split off a line.
+    lines = io.StringIO(text)
+    first = lines.readline()
+    if not first or not _MAGIC.match(first[:200].strip()):
         raise InputError(path, "first line is not HINTCAD<version>_ZDM_SHUJU", "line 1")
-    if len(lines) < 2:
-        raise InputError(path, "missing the PVI count", "line 2")
-    count_text = lines[1].replace(",", " ").split()
+    count_text = lines.readline()[:200].replace(",", " ").split()
     if not count_text:
         raise InputError(path, "missing the PVI count", "line 2")
-    count = int(parse_number(count_text[0], path, "line 2"))
+    count = parse_number(count_text[0], path, "line 2")
+    if count != int(count) or not 0 <= count <= MAX_PVIS:
+        raise InputError(path, f"PVI count {count_text[0][:20]!r} is not a whole number from 0 to {MAX_PVIS}", "line 2")
+    count = int(count)
     pvis = []
-    for n, line in enumerate(lines[2:], start=3):
-        parts = line.replace(",", " ").split()
+    for n, line in enumerate(lines, start=3):
+        parts = line.replace(",", " ").split(None, 3)
         if not parts:
             continue
         if len(parts) < 3:
