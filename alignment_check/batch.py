@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import csv
+import io
+import math
 import os
 import time
+import traceback
+from collections import deque
 from dataclasses import dataclass, replace
 
-from .errors import UsageError
+from .errors import AlignCheckError, InputError, UsageError
 from .pipeline import Options, check_file
 from .report import FileReport, Report
 from .ruleset import Ruleset
@@ -20,6 +24,9 @@ class ManifestRow:
     design_speed_kmh: float | None
     ruleset: str | None
     alignment: str | None
+    #: what is wrong with the row (it becomes a failed row; the other rows are checked)
+    error: str | None = None
+    line: int = 0
 
 
 _MANIFEST_COLUMNS = {"path": "path", "file": "path", "文件": "path", "路径": "path",
@@ -27,23 +34,63 @@ _MANIFEST_COLUMNS = {"path": "path", "file": "path", "文件": "path", "路径":
                      "设计速度": "speed", "ruleset": "ruleset", "规则集": "ruleset",
                      "alignment": "alignment", "路线": "alignment"}
 
+# A manifest is a list of files: kilobytes. Beyond these it is refused before it is read (an
+# .xlsx by the sizes its parts inflate to, as the zip directory states them: zipfile never
+# inflates a member past its stated size).
+MAX_MANIFEST_BYTES = 16 * 2**20
+MAX_MANIFEST_INFLATED_BYTES = 64 * 2**20
+
+
+def inside(path: str, folder: str) -> bool:
+    """True when ``path``, every symlink resolved, is inside ``folder`` (itself resolved)."""
+    real, base = os.path.realpath(path), os.path.realpath(folder)
+    return real == base or real.startswith(base.rstrip(os.sep) + os.sep)
+
+
+def _manifest_cells(path: str) -> list[list[str]]:
+    from .readers._common import read_bounded
+
+    try:
+        data = read_bounded(path, MAX_MANIFEST_BYTES, "manifest")
+    except InputError as exc:
+        raise UsageError(f"--manifest {path}: {exc.detail}") from None
+    if path.lower().endswith(".xlsx"):
+        return _xlsx_cells(path, data)
+    try:
+        return list(csv.reader(io.StringIO(data.decode("utf-8-sig"), newline="")))
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise UsageError(f"--manifest {path}: cannot read ({exc})") from None
+
+
+def _xlsx_cells(path: str, data: bytes) -> list[list[str]]:
+    import zipfile
+
+    try:
+        with zipfile.ZipFile(io.BytesIO(data)) as z:
+            inflated = sum(i.file_size for i in z.infolist())
+    except (zipfile.BadZipFile, OSError, ValueError) as exc:
+        raise UsageError(f"--manifest {path}: not a readable workbook ({exc})") from None
+    if inflated > MAX_MANIFEST_INFLATED_BYTES:
+        raise UsageError(f"--manifest {path}: its parts inflate to {inflated / 2**20:.0f} MB, more than a "
+                         f"manifest's {MAX_MANIFEST_INFLATED_BYTES // 2**20} MB: not read")
+    from openpyxl import load_workbook
+    try:
+        ws = load_workbook(io.BytesIO(data), read_only=True, data_only=True).active
+        return [["" if c is None else str(c) for c in r] for r in ws.iter_rows(values_only=True)]
+    except Exception as exc:
+        raise UsageError(f"--manifest {path}: cannot read the workbook ({type(exc).__name__})") from None
+
 
 def read_manifest(path: str) -> list[ManifestRow]:
-    """A CSV (or XLSX) manifest: path, design speed, ruleset, alignment; paths relative to it."""
+    """A CSV (or XLSX) manifest: path, design speed, ruleset, alignment; paths relative to it.
+
+    Every row is a check of its own (a file listed twice is checked twice, each time with its
+    row's settings). A row that is wrong — a path or ruleset file outside the manifest's folder
+    once symlinks are resolved, a speed that is no number — is a failed row naming its line;
+    the other rows are checked. Only an unreadable manifest or one without a path column is a
+    usage error."""
     base = os.path.dirname(os.path.abspath(path))
-    if path.lower().endswith(".xlsx"):
-        from openpyxl import load_workbook
-        try:
-            ws = load_workbook(path, read_only=True, data_only=True).active
-            rows = [["" if c is None else str(c) for c in r] for r in ws.iter_rows(values_only=True)]
-        except Exception as exc:
-            raise UsageError(f"--manifest {path}: cannot read the workbook ({type(exc).__name__})") from None
-    else:
-        try:
-            with open(path, newline="", encoding="utf-8-sig") as fh:
-                rows = list(csv.reader(fh))
-        except (OSError, UnicodeDecodeError) as exc:
-            raise UsageError(f"--manifest {path}: cannot read ({exc})") from None
+    rows = _manifest_cells(path)
     if not rows:
         raise UsageError(f"--manifest {path}: empty")
     cols = {}
@@ -52,27 +99,68 @@ def read_manifest(path: str) -> list[ManifestRow]:
         if key:
             cols[key] = i
     if "path" not in cols:
-        raise UsageError(f"--manifest {path}: no 'path' column in the header {rows[0]}")
+        raise UsageError(f"--manifest {path}: no 'path' column in the header {rows[0][:20]}")
     out = []
     for n, r in enumerate(rows[1:], start=2):
         def cell(k):
             i = cols.get(k)
             return r[i].strip() if i is not None and i < len(r) else ""
         p = cell("path")
-        if not p:
-            continue
-        if os.path.isabs(p) or os.path.normpath(p).startswith(".."):
-            # Manifest entries must stay inside the manifest's folder (no path tricks).
-            resolved = os.path.abspath(os.path.join(base, p))
-            if not resolved.startswith(base + os.sep):
-                raise UsageError(f"--manifest {path}: line {n}: path {p!r} leaves the manifest's folder")
-        speed = cell("speed")
-        try:
-            speed_v = float(speed) if speed else None
-        except ValueError:
-            raise UsageError(f"--manifest {path}: line {n}: design speed {speed!r} is not a number") from None
-        out.append(ManifestRow(os.path.join(base, p), speed_v, cell("ruleset") or None, cell("alignment") or None))
+        if p:
+            out.append(_manifest_row(path, base, n, p, cell("speed"), cell("ruleset"), cell("alignment")))
     return out
+
+
+def _manifest_row(manifest: str, base: str, n: int, p: str, speed: str, ruleset: str, alignment: str) -> ManifestRow:
+    full = os.path.join(base, p)
+    error = None
+    if "\0" in p or not inside(full, base):
+        # Entries must stay inside the manifest's folder: no ../, no absolute path, no symlink out.
+        error = f"path {p!r} leaves the manifest's folder (symlinks resolved)"
+    speed_v = None
+    try:
+        speed_v = float(speed) if speed else None
+        if speed_v is not None and not (math.isfinite(speed_v) and speed_v > 0):
+            raise ValueError
+    except ValueError:
+        error = error or f"design speed {speed[:40]!r} is not a positive number"
+    rs = ruleset or None
+    if rs and (rs not in ruleset_mod.bundled("rulesets") or os.path.exists(os.path.join(base, rs))):
+        # A ruleset file: relative to the manifest (not the working folder), and inside its
+        # folder like the paths. A bundled name (scenic, jtg) is the bundled ruleset.
+        rs = os.path.join(base, rs)
+        if "\0" in rs or not inside(rs, base):
+            error = error or f"ruleset {ruleset!r} leaves the manifest's folder (symlinks resolved)"
+    if error:
+        error = f"manifest {manifest}, line {n}: {error}"
+    return ManifestRow(full, speed_v, rs, alignment or None, error, n)
+
+
+def shown(text: str) -> str:
+    """A path or text as it can be shown: bytes of a file name that are not UTF-8 (held as
+    surrogate escapes) written as ``\\xNN``."""
+    try:
+        text.encode("utf-8")
+        return text
+    except UnicodeEncodeError:
+        return text.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
+
+
+def _shown_report(fr: FileReport) -> FileReport:
+    """The report of a file whose name is not UTF-8 with every string from the name escaped
+    (:func:`shown`): JSON, the workbook and a strict UTF-8 terminal take it."""
+    if shown(fr.path) is fr.path:
+        return fr  # the usual case: the name is UTF-8, and so is all that came from the file
+
+    def issues(items):
+        return tuple(i._replace(message=shown(i.message), location=shown(i.location)) for i in items)
+
+    profiles = tuple(replace(p, alignment=shown(p.alignment), profile=shown(p.profile),
+                             error=None if p.error is None else shown(p.error), issues=issues(p.issues),
+                             findings=tuple(f._replace(message=shown(f.message)) for f in p.findings))
+                     for p in fr.profiles)
+    return replace(fr, path=shown(fr.path), error=None if fr.error is None else shown(fr.error),
+                   issues=issues(fr.issues), profiles=profiles)
 
 
 _CONFIGS: dict = {}  # in a worker: configuration key -> (ruleset, options), sent once
@@ -84,31 +172,225 @@ def _init_worker(configs: dict, render: tuple[bool, bool, int, str]) -> None:
     _RENDER[:] = render
 
 
-def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport, bytes | None, dict | None]]:
-    """Check a chunk of files in a worker; each file's config is looked up, not re-sent.
+def _run_one(i: int, path: str, key: int) -> tuple[int, FileReport, bytes | None, dict | None]:
+    """Check one file in a worker; its config is looked up, not re-sent.
 
     The worker also renders what the parent will write, in parallel instead of all at the end:
-    each file's JSON entry, its workbook rows (Findings, Issues; the speed sheets of the files
-    kept whole). Only the first ``keep_whole``
-    files come back with their geometry and speed traces (the workbook's detail sheets need
-    them; the JSON has them already): the rest are light, which is most of the pickling saved.
+    the file's JSON entry, its workbook rows (Findings, Issues; the speed sheets of the files
+    kept whole). Only the first ``keep_whole`` files come back with their geometry and speed
+    traces (the workbook's detail sheets need them; the JSON has them already): the rest are
+    light, which is most of the pickling saved.
     """
     from .writers.json import file_entry
 
     encode_json, render_sheets, keep_whole, lang = _RENDER
-    if render_sheets:  # the workbook writer only where a workbook is written
-        from .writers.excel import file_rows
-    out = []
-    for i, path, key in chunk:
-        rs, opts = _CONFIGS[key]
-        fr = check_file(path, rs, opts)
+    rs, opts = _CONFIGS[key]
+    try:
+        fr = _shown_report(_named(check_file(path, rs, opts), rs))
         text = file_entry(fr) if encode_json else None
-        rows = file_rows(fr, (rs, lang) if i < keep_whole else None) if render_sheets else None
-        if i >= keep_whole:
-            # The findings only where the parent still renders them (text output).
-            fr = replace(fr, profiles=tuple(p.light(findings=not encode_json) for p in fr.profiles))
-        out.append((i, fr, text, rows))
+        if render_sheets:  # the workbook writer only where a workbook is written
+            from .writers.excel import file_rows
+            rows = file_rows(fr, (rs, lang) if i < keep_whole else None)
+        else:
+            rows = None
+    except Exception as exc:  # a bug in rendering: this file fails, the batch goes on
+        detail = traceback.format_exc() if opts.verbose else f"{type(exc).__name__}: {exc}"
+        return i, FileReport(shown(path), "failed", f"internal error ({shown(detail)})"), None, None
+    if i >= keep_whole:
+        # The findings only where the parent still renders them (text output).
+        fr = replace(fr, profiles=tuple(p.light(findings=not encode_json) for p in fr.profiles))
+    return i, fr, text, rows
+
+
+def _named(fr: FileReport, rs: Ruleset) -> FileReport:
+    """The report with the name of the ruleset it was checked with (a manifest row's own)."""
+    return replace(fr, ruleset=rs.name)
+
+
+def _die_with_parent(parent: int) -> None:
+    """In a worker: end when the parent ends, even by SIGKILL (Linux: the kernel's parent-death
+    signal; elsewhere a thread watching the parent), so that no worker is ever orphaned."""
+    import signal
+    import sys
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C: the parent ends the workers
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        PR_SET_PDEATHSIG = 1
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    else:
+        import threading
+
+        def watch():
+            while os.getppid() == parent:
+                time.sleep(0.5)
+            os._exit(1)
+        threading.Thread(target=watch, daemon=True).start()
+    if os.getppid() != parent:  # the parent went before the signal was armed
+        os._exit(1)
+
+
+def _worker(conn, parent: int, configs: dict, render: tuple) -> None:
+    """A worker process: chunks of tasks in, one result per file out, until told to stop."""
+    _die_with_parent(parent)
+    _init_worker(configs, render)
+    while True:
+        try:
+            chunk = conn.recv()
+        except (EOFError, OSError):
+            return
+        if chunk is None:
+            return
+        for task in chunk:
+            result = _run_one(*task)
+            try:
+                conn.send(result)
+            except (OSError, EOFError):
+                return  # the parent is gone
+            except Exception as exc:  # the report would not pickle: a bug, this file fails
+                conn.send((task[0], FileReport(shown(task[1]), "failed", f"internal error ({type(exc).__name__}: "
+                                               f"{exc})"), None, None))
+
+
+class _Pool:
+    """Worker processes fed chunks of files, each sending back a result per file, so that when
+    a worker dies (the OOM killer, a crash in a library) the file it was on is known: that file
+    is tried once more, alone, in a fresh worker, and the chunk's other files go back in the
+    queue. A file that kills a worker twice is a failed row saying so; the batch goes on."""
+
+    def __init__(self, workers: int, configs: dict, render: tuple, tasks: list[tuple[int, str, int]]):
+        import multiprocessing as mp
+        import sys
+
+        # fork where it is safe (Linux): the workers start in milliseconds with the modules loaded.
+        self._ctx = mp.get_context("fork" if sys.platform.startswith("linux") else None)
+        self._args = (os.getpid(), configs, render)
+        self._workers = workers
+        self._tasks = tasks
+        self.deaths: dict[int, int] = {}       # task index -> workers it killed
+        self._busy: dict[object, list] = {}     # process -> [connection, remaining tasks]
+        self._queue: deque = deque()
+
+    def _start(self, chunk: list) -> None:
+        """A fresh worker on ``chunk``."""
+        parent_end, child_end = self._ctx.Pipe()
+        proc = self._ctx.Process(target=_worker, args=(child_end, *self._args), daemon=True)
+        proc.start()
+        child_end.close()
+        self._busy[proc] = [parent_end, list(chunk)]
+        parent_end.send(chunk)
+
+    def begin(self, chunks: list[list]) -> None:
+        """Start the workers on the first chunks."""
+        self._queue = deque(chunks)
+        self._fill()
+
+    def _fill(self) -> None:
+        while self._queue and len(self._busy) < self._workers:
+            self._start(self._queue.popleft())
+
+    def results(self):
+        """Yield ``(index, FileReport, json, rows)`` as the files are done, in any order."""
+        from multiprocessing.connection import wait
+
+        while self._queue or self._busy:
+            self._fill()
+            by_conn = {c: p for p, (c, _) in self._busy.items()}
+            ready = wait(list(by_conn) + [p.sentinel for p in self._busy])
+            for proc in [by_conn[r] for r in ready if r in by_conn] + [p for p in self._busy if p.sentinel in ready]:
+                if proc in self._busy:
+                    yield from self._collect(proc, self._queue)
+
+    def _collect(self, proc, queue):
+        conn, remaining = self._busy[proc]
+        try:
+            while remaining and conn.poll():
+                result = conn.recv()
+                remaining.pop(0)
+                yield result
+        except (EOFError, OSError):
+            pass  # the worker died: see below
+        if not remaining:  # chunk done: the worker takes the next one, or stops
+            del self._busy[proc]
+            try:
+                conn.send(None)
+            except OSError:
+                pass
+            conn.close()
+            proc.join()
+            return
+        if proc.is_alive():
+            return
+        # The worker died on remaining[0]; the others in its chunk were not started.
+        del self._busy[proc]
+        conn.close()
+        proc.join()
+        culprit, rest = remaining[0], remaining[1:]
+        if rest:
+            queue.appendleft(rest)
+        i = culprit[0]
+        self.deaths[i] = self.deaths.get(i, 0) + 1
+        if self.deaths[i] < 2:
+            queue.appendleft([culprit])  # once more, alone, in a fresh worker
+            return
+        yield i, FileReport(shown(culprit[1]), "failed", f"the worker process checking it died twice "
+                            f"({_death(proc.exitcode)}); not checked"), None, None
+
+    def close(self) -> None:
+        """End every worker still running (after an interrupt or an error in the parent)."""
+        for proc, (conn, _) in list(self._busy.items()):
+            proc.kill()
+            proc.join()
+            conn.close()
+        self._busy.clear()
+
+
+def _death(exitcode: int | None) -> str:
+    import signal
+
+    if exitcode is not None and exitcode < 0:
+        try:
+            name = signal.Signals(-exitcode).name
+        except ValueError:
+            name = f"signal {-exitcode}"
+        hint = ", as the out-of-memory killer does" if -exitcode == signal.SIGKILL else ""
+        return f"killed by {name}{hint}"
+    return f"exit status {exitcode}"
+
+
+def _settings(files: list[str], ruleset: Ruleset, options: Options, manifest: list[ManifestRow] | None):
+    """Per file: (path, ruleset, options, error). The first ``len(manifest)`` files are the
+    manifest's rows, each with its own settings; a row that is wrong carries its error."""
+    rows = manifest or []
+    out = []
+    cache: dict[str, Ruleset] = {}
+    for n, f in enumerate(files):
+        m = rows[n] if n < len(rows) else None
+        rs, opts, error = ruleset, options, None
+        if m is not None:
+            error = m.error
+            try:
+                if m.ruleset and not error:
+                    rs = cache.get(m.ruleset) or ruleset_mod.load(m.ruleset)
+                    cache[m.ruleset] = rs
+            except AlignCheckError as exc:
+                error = f"manifest line {m.line}: ruleset {shown(m.ruleset)}: {exc}"
+            if m.design_speed_kmh is not None and not error:
+                if not rs.has_speed(m.design_speed_kmh):
+                    error = (f"manifest line {m.line}: design speed {m.design_speed_kmh:g} km/h is not in ruleset "
+                             f"{rs.name!r} ({', '.join(map(str, rs.speeds_kmh))} km/h)")
+                opts = replace(opts, design_speed_kmh=m.design_speed_kmh)
+            if m.alignment:
+                opts = replace(opts, alignment=m.alignment)
+        out.append((f, rs, opts, error))
     return out
+
+
+def _check_here(f: str, rs: Ruleset, opts: Options) -> FileReport:
+    """One file checked in this process (serial runs, detail re-checks)."""
+    return _shown_report(_named(check_file(f, rs, opts), rs))
 
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
@@ -119,55 +401,41 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     ``lang``). The geometry and speed traces come back
     only for the profiles the workbook details (``detail_sheets``; none for JSON or text).
     ``meanwhile``: called in the parent once the workers are running (it is idle until their
-    results come), e.g. to load the workbook writer."""
-    per_file: list[tuple[str, Ruleset, Options]] = []
-    by_path = {m.path: m for m in (manifest or [])}
-    cache: dict[str, Ruleset] = {}
-    for f in files:
-        m = by_path.get(f)
-        rs, opts = ruleset, options
-        if m is not None:
-            if m.ruleset:
-                rs = cache.get(m.ruleset) or ruleset_mod.load(m.ruleset)
-                cache[m.ruleset] = rs
-            if m.design_speed_kmh is not None:
-                if not rs.has_speed(m.design_speed_kmh):
-                    raise UsageError(f"manifest: {f}: design speed {m.design_speed_kmh:g} km/h is not in ruleset "
-                                     f"{rs.name!r} ({', '.join(map(str, rs.speeds_kmh))} km/h)")
-                opts = replace(opts, design_speed_kmh=m.design_speed_kmh)
-            if m.alignment:
-                opts = replace(opts, alignment=m.alignment)
-        per_file.append((f, rs, opts))
+    results come), e.g. to load the workbook writer. ``manifest``: the rows of the first files."""
+    settings = _settings(files, ruleset, options, manifest)
+    per_file = [(f, rs, opts) for f, rs, opts, _ in settings]
     jobs = jobs or os.cpu_count() or 1
     results: list[FileReport | None] = [None] * len(per_file)
     texts: list[bytes | None] = [None] * len(per_file)
     sheets: list[dict | None] = [None] * len(per_file)
     started = time.monotonic()
-    failed = 0
-    last = 0.0
-    parallel = not (jobs <= 1 or len(per_file) <= 1)
+    todo = []
+    for i, (f, rs, opts, error) in enumerate(settings):
+        if error:
+            results[i] = FileReport(shown(f), "failed", shown(error), ruleset=rs.name)
+        else:
+            todo.append(i)
+    counter = _Progress(progress, len(per_file), started)
+    counter.add(len(per_file) - len(todo), len(per_file) - len(todo))
+    parallel = not (jobs <= 1 or len(todo) <= 1)
     if not parallel:
         if meanwhile:
             meanwhile()
-        for i, (f, rs, opts) in enumerate(per_file):
-            results[i] = check_file(f, rs, opts)
-            failed += results[i].status == "failed"
-            if progress and len(per_file) > 1 and (time.monotonic() - last > 2 or i == len(per_file) - 1):
-                progress(i + 1, len(per_file), failed, started)
-                last = time.monotonic()
+        for i in todo:
+            results[i] = _check_here(*per_file[i])
+            counter.add(1, results[i].status == "failed")
     else:
-        from concurrent.futures import ProcessPoolExecutor, as_completed
-
         # The rulesets and options go to each worker once; tasks carry a key. Files go in
         # chunks: one inter-process round trip per chunk, not per file.
         keys: dict[tuple[int, int], int] = {}
         configs: dict[int, tuple] = {}
         tasks = []
-        for i, (f, rs, opts) in enumerate(per_file):
+        for i in todo:
+            f, rs, opts = per_file[i]
             k = keys.setdefault((id(rs), id(opts)), len(keys))
             configs[k] = (rs, opts)
             tasks.append((i, f, k))
-        workers = min(jobs, len(per_file))
+        workers = min(jobs, len(tasks))
         # Chunks of up to 16 files, shrinking towards the end (a quarter of what is left per
         # worker) so that the workers finish together instead of one waiting on the other's
         # last big chunk.
@@ -176,34 +444,16 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
             size = max(1, min(16, (len(tasks) - k) // (workers * 4)))
             chunks.append(tasks[k:k + size])
             k += size
-        done = 0
-        with ProcessPoolExecutor(max_workers=workers, initializer=_init_worker,
-                                 initargs=(configs, (encode_json, render_sheets, detail_sheets, lang))) as pool:
-            futures = {pool.submit(_run_chunk, c): c for c in chunks}
-            try:
-                if meanwhile:  # after the submits: the workers are forked and busy
-                    meanwhile()
-                for fut in as_completed(futures):
-                    chunk = futures[fut]
-                    try:
-                        pairs = fut.result()
-                    except Exception as exc:  # a crashed worker: its files fail, the batch goes on
-                        pairs = [(i, FileReport(f, "failed", f"internal error ({type(exc).__name__}: {exc})"),
-                                  None, None) for i, f, _ in chunk]
-                    for i, fr, text, rows in pairs:
-                        results[i] = fr
-                        texts[i] = text
-                        sheets[i] = rows
-                        failed += fr.status == "failed"
-                    done += len(chunk)
-                    if progress and (time.monotonic() - last > 2 or done == len(per_file)):
-                        progress(done, len(per_file), failed, started)
-                        last = time.monotonic()
-            except KeyboardInterrupt:
-                for fut in futures:
-                    fut.cancel()
-                pool.shutdown(wait=False, cancel_futures=True)
-                raise
+        pool = _Pool(workers, configs, (encode_json, render_sheets, detail_sheets, lang), tasks)
+        try:  # Ctrl-C, SIGTERM or an error here: the workers are ended, none is left behind
+            pool.begin(chunks)
+            if meanwhile:  # after the start: the workers are forked and busy
+                meanwhile()
+            for i, fr, text, rows in pool.results():
+                results[i], texts[i], sheets[i] = fr, text, rows
+                counter.add(1, fr.status == "failed")
+        finally:
+            pool.close()
     if parallel and detail_sheets:
         # The workers kept whole the first files; a detail profile further on (where files
         # before it failed or had no profile) is checked again here for its geometry and traces.
@@ -212,7 +462,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
         for k in report.detail_profiles(detail_sheets):
             i = owner[k]
             if any(p.geometry is None and p.error is None for p in results[i].profiles):
-                results[i] = check_file(*per_file[i])
+                results[i] = _check_here(*per_file[i])
     file_json = file_sheets = None
     if parallel and encode_json:
         from .writers.json import file_entry
@@ -223,3 +473,19 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
 
         file_sheets = tuple(r if r is not None else file_rows(fr) for r, fr in zip(sheets, results))
     return Report(ruleset, tuple(results), skipped, file_json=file_json, file_sheets=file_sheets)
+
+
+class _Progress:
+    """Calls ``progress(done, total, failed, started)`` at most every 2 s, and at the end."""
+
+    def __init__(self, progress, total: int, started: float):
+        self.progress, self.total, self.started = progress, total, started
+        self.done = self.failed = 0
+        self.last = 0.0
+
+    def add(self, done: int, failed: int) -> None:
+        self.done += done
+        self.failed += failed
+        if self.progress and self.total > 1 and done and (time.monotonic() - self.last > 2 or self.done == self.total):
+            self.progress(self.done, self.total, self.failed, self.started)
+            self.last = time.monotonic()

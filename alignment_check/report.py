@@ -67,6 +67,7 @@ class FileReport:
     error: str | None
     issues: tuple[Issue, ...] = ()
     profiles: tuple[ProfileReport, ...] = ()
+    ruleset: str | None = None       # the name of the ruleset it was checked with (a manifest row's own)
 
 
 @dataclass(frozen=True)

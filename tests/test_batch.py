@@ -49,10 +49,13 @@ def test_manifest_speeds_rulesets_alignments(run_json, submissions):
 
 
 def test_manifest_path_escape_refused(run, submissions):
+    """A row leaving the manifest's folder is a failed row naming its line; the others are checked."""
     m = submissions / "manifest.csv"
-    m.write_text("path\n../../etc/passwd\n")
-    code, _, err = run("--manifest", m)
-    assert code == 2 and "leaves the manifest's folder" in err
+    m.write_text("path\n../../etc/passwd\ninstitute-b/c.ZDM\n")
+    code, out, err = run("--manifest", m)
+    assert code == 2
+    assert f"etc/passwd: failed: manifest {m}, line 2: path '../../etc/passwd' leaves the manifest's folder" in out
+    assert "1 failed" in out and "c.ZDM:" in out and "root:" not in out + err
 
 
 def test_batch_workbook_links_and_detail_limit(run, submissions, tmp_path):

@@ -83,7 +83,8 @@ def profile_dict(p: ProfileReport) -> dict:
 
 
 def file_dict(f: FileReport) -> dict:
-    return {"path": f.path, "status": f.status, "error": f.error, "issues": [issue_dict(i) for i in f.issues],
+    return {"path": f.path, "status": f.status, "error": f.error, "ruleset": f.ruleset,
+            "issues": [issue_dict(i) for i in f.issues],
             "profiles": [profile_dict(p) for p in f.profiles]}
 
 
