@@ -313,6 +313,14 @@ class _Pool:
         except (EOFError, OSError):
             pass  # the worker died: see below
         if not remaining:  # chunk done: the worker takes the next one, or stops
+            if queue and proc.is_alive():
+                chunk = queue.popleft()
+                self._busy[proc][1] = list(chunk)
+                try:
+                    conn.send(chunk)
+                    return
+                except OSError:
+                    queue.appendleft(chunk)  # it died meanwhile: a fresh one takes the chunk
             del self._busy[proc]
             try:
                 conn.send(None)
@@ -360,7 +368,8 @@ def _death(exitcode: int | None) -> str:
     return f"exit status {exitcode}"
 
 
-def _settings(files: list[str], ruleset: Ruleset, options: Options, manifest: list[ManifestRow] | None):
+def _settings(files: list[str], ruleset: Ruleset, options: Options, manifest: list[ManifestRow] | None,
+              refused: dict[str, str]):
     """Per file: (path, ruleset, options, error). The first ``len(manifest)`` files are the
     manifest's rows, each with its own settings; a row that is wrong carries its error."""
     rows = manifest or []
@@ -368,9 +377,9 @@ def _settings(files: list[str], ruleset: Ruleset, options: Options, manifest: li
     cache: dict[str, Ruleset] = {}
     for n, f in enumerate(files):
         m = rows[n] if n < len(rows) else None
-        rs, opts, error = ruleset, options, None
+        rs, opts, error = ruleset, options, refused.get(f)
         if m is not None:
-            error = m.error
+            error = m.error or error
             try:
                 if m.ruleset and not error:
                     rs = cache.get(m.ruleset) or ruleset_mod.load(m.ruleset)
@@ -395,14 +404,16 @@ def _check_here(f: str, rs: Ruleset, opts: Options) -> FileReport:
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
               manifest: list[ManifestRow] | None = None, progress=None, encode_json: bool = False,
-              render_sheets: bool = False, detail_sheets: int = 0, meanwhile=None, lang: str = "en") -> Report:
+              render_sheets: bool = False, detail_sheets: int = 0, meanwhile=None, lang: str = "en",
+              refused: dict[str, str] | None = None) -> Report:
     """Check every file. Parallel workers also encode the files' JSON entries (``encode_json``)
     and render their workbook rows (``render_sheets``; the detail files' speed sheets too, in
     ``lang``). The geometry and speed traces come back
     only for the profiles the workbook details (``detail_sheets``; none for JSON or text).
     ``meanwhile``: called in the parent once the workers are running (it is idle until their
-    results come), e.g. to load the workbook writer. ``manifest``: the rows of the first files."""
-    settings = _settings(files, ruleset, options, manifest)
+    results come), e.g. to load the workbook writer. ``manifest``: the rows of the first files.
+    ``refused``: files not to open, each with the reason (a failed row)."""
+    settings = _settings(files, ruleset, options, manifest, refused or {})
     per_file = [(f, rs, opts) for f, rs, opts, _ in settings]
     jobs = jobs or os.cpu_count() or 1
     results: list[FileReport | None] = [None] * len(per_file)

@@ -17,6 +17,40 @@ from .errors import AlignCheckError, ConfigError, UsageError
 
 SUBCOMMANDS = ("simulate", "derive", "rulesets", "vehicles", "rules")
 
+# Bounds of the numbers an option may give; beyond them the option is refused (a NaN speed
+# never ends a simulation, a negative count means nothing). Sanity bounds, not limits of a
+# standard: no road's design speed is near 200 km/h (JTG D20's highest is 120), no profile is
+# longer than 2000 km (the readers' bound), no drawing scale beyond 10⁹ either way.
+MAX_SPEED_KMH = 200.0
+MAX_STATION_M = 2_000_000.0
+SCALE_RANGE = (1e-9, 1e9)
+MAX_JOBS = 1024
+
+
+def _number(low: float | None = None, high: float | None = None, *, above: float | None = None,
+            whole: bool = False):
+    """An argparse type: a finite number within [low, high] (and > ``above``), else refused."""
+    import math
+
+    def parse(text: str):
+        try:
+            value = int(text) if whole else float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a {'whole ' if whole else ''}number") from None
+        if not math.isfinite(value) or (low is not None and value < low) or (high is not None and value > high) \
+                or (above is not None and value <= above):
+            lo = f"> {above:g}" if above is not None else (f">= {low:g}" if low is not None else "")
+            hi = f"<= {high:g}" if high is not None else ""
+            raise argparse.ArgumentTypeError(f"{text!r}: must be a finite number {' and '.join(filter(None, (lo, hi)))}")
+        return value
+    parse.__name__ = "number"
+    return parse
+
+
+_SPEED = _number(high=MAX_SPEED_KMH, above=0.0)
+_STATION = _number(-MAX_STATION_M, MAX_STATION_M)
+_SCALE = _number(*SCALE_RANGE)
+
 
 def _check_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="aligncheck", description="Check the vertical alignment of road designs "
@@ -24,7 +58,7 @@ def _check_parser() -> argparse.ArgumentParser:
                                 "Other commands: aligncheck simulate|derive|rulesets|vehicles|rules --help")
     p.add_argument("paths", nargs="*", metavar="PATH", help="files or folders (walked for .xml .csv .dxf .zdm)")
     p.add_argument("--ruleset", default="scenic", help="scenic, jtg or a ruleset .toml file (default scenic)")
-    p.add_argument("--design-speed", type=float, metavar="KMH", help="design (JTG) or operating (scenic) speed")
+    p.add_argument("--design-speed", type=_SPEED, metavar="KMH", help="design (JTG) or operating (scenic) speed")
     p.add_argument("--vehicle", metavar="NAME|FILE", help="vehicle to simulate (default: the ruleset's, if any)")
     p.add_argument("--no-simulation", action="store_true", help="skip the climb simulation (IVL/MVL rules)")
     p.add_argument("--alignment", metavar="NAME", help="check only this alignment")
@@ -35,9 +69,10 @@ def _check_parser() -> argparse.ArgumentParser:
     p.add_argument("--reconstruction", action="store_true", help="apply the +1 %% reconstruction allowance (JTG)")
     p.add_argument("--road-class", type=int, choices=(1, 2, 3, 4), help="JTG road class (class-4 altitude "
                    "limit; the average-grade rule applies to classes 2-4)")
-    p.add_argument("--detail-sheets", type=int, default=50, metavar="N",
+    p.add_argument("--detail-sheets", type=_number(0, whole=True), default=50, metavar="N",
                    help="profiles with detail (grades table, speed sheet) at most (default 50)")
-    p.add_argument("--jobs", type=int, default=0, metavar="N", help="parallel processes (default: CPU count)")
+    p.add_argument("--jobs", type=_number(0, MAX_JOBS, whole=True), default=0, metavar="N",
+                   help="parallel processes (default: CPU count)")
     p.add_argument("--manifest", metavar="FILE", help="CSV with path, design speed, ruleset, alignment columns")
     _dxf_options(p)
     q = p.add_mutually_exclusive_group()
@@ -52,10 +87,10 @@ def _dxf_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--dxf-layer", metavar="NAME")
     g.add_argument("--dxf-mode", choices=("auto", "profile", "3d"), default="auto")
     g.add_argument("--dxf-origin", metavar="X,Y")
-    g.add_argument("--dxf-station0", type=float, metavar="M")
-    g.add_argument("--dxf-datum", type=float, metavar="M")
-    g.add_argument("--dxf-hscale", type=float, metavar="F")
-    g.add_argument("--dxf-vscale", type=float, metavar="F")
+    g.add_argument("--dxf-station0", type=_STATION, metavar="M")
+    g.add_argument("--dxf-datum", type=_STATION, metavar="M")
+    g.add_argument("--dxf-hscale", type=_SCALE, metavar="F")
+    g.add_argument("--dxf-vscale", type=_SCALE, metavar="F")
 
 
 def _reader_options(args) -> dict:
@@ -69,25 +104,39 @@ def _reader_options(args) -> dict:
     origin = getattr(args, "dxf_origin", None)
     if origin:
         try:
-            x, y = (float(t) for t in origin.split(","))
-        except ValueError:
-            raise UsageError(f"--dxf-origin must be X,Y, not {origin!r}") from None
+            x, y = (_STATION(t) for t in origin.split(","))
+        except (ValueError, argparse.ArgumentTypeError):
+            raise UsageError(f"--dxf-origin must be X,Y (finite, within ±{MAX_STATION_M:g}), not {origin!r}") from None
         opts["dxf_origin"] = (x, y)
     return opts
 
 
-def collect(paths: list[str]) -> tuple[list[str], int]:
-    """Files to check, in a stable order, and how many other files a folder walk skipped."""
+def collect(paths: list[str], refused: dict[str, str] | None = None) -> tuple[list[str], int]:
+    """Files to check, in a stable order, and how many other files a folder walk skipped.
+
+    ``refused`` (filled when given) maps what a walk found but must not read to the reason:
+    a sub-folder that cannot be read, a file whose real path (symlinks resolved) leaves the
+    folder given — a submission's symlink to a secret elsewhere is never opened. Both are put
+    in the list so that they become failed rows."""
+    from .batch import inside
     from .readers import WALKED_SUFFIXES
 
     files, skipped = [], 0
+    refused = {} if refused is None else refused
     for p in paths:
         if os.path.isdir(p):
-            for root, dirs, names in os.walk(p):
+            def unreadable(exc: OSError, top=p) -> None:
+                folder = exc.filename or top
+                files.append(folder)
+                refused[folder] = f"a folder that cannot be read ({exc.strerror or exc}): its files are not checked"
+            for root, dirs, names in os.walk(p, onerror=unreadable):
                 dirs.sort()
                 for n in sorted(names):
                     if n.lower().endswith(WALKED_SUFFIXES):
-                        files.append(os.path.join(root, n))
+                        f = os.path.join(root, n)
+                        files.append(f)
+                        if os.path.islink(f) and not inside(f, p):
+                            refused[f] = f"a symlink to {os.path.realpath(f)}, outside {p}: not opened"
                     else:
                         skipped += 1
         else:
@@ -96,12 +145,86 @@ def collect(paths: list[str]) -> tuple[list[str], int]:
 
 
 def _err(msg: str) -> None:
-    print(msg, file=sys.stderr)
+    """A line for people on stderr, control characters and non-UTF-8 bytes escaped."""
+    from .writers.text import safe
+
+    try:
+        print(safe(msg), file=sys.stderr, flush=True)
+    except (OSError, ValueError, AttributeError):
+        pass  # stderr closed: nowhere left to say it
+
+
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM (or SIGHUP), raised like Ctrl-C so the batch ends the same way: workers
+    ended, nothing written."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _on_signal(signum, frame) -> None:
+    raise _Terminated(signum)
+
+
+def _setup_process(argv: list[str]) -> None:
+    """Signals, output encodings and library log lines for a run of the command line."""
+    import signal
+
+    if hasattr(signal, "SIGXFSZ"):
+        # A file-size limit (ulimit -f) makes writes fail with EFBIG instead of killing us.
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    for name in ("SIGTERM", "SIGHUP"):
+        if hasattr(signal, name):
+            try:
+                signal.signal(getattr(signal, name), _on_signal)
+            except ValueError:  # not the main thread (an embedding program): leave its signals
+                pass
+    for stream in (sys.stdout, sys.stderr):
+        try:  # a terminal that cannot show a character gets an escape, never an exception
+            stream.reconfigure(errors="backslashreplace")
+        except (AttributeError, ValueError, OSError):
+            pass
+    _route_library_logs(quiet=bool({"-q", "--quiet"} & set(argv)), verbose=bool({"-v", "--verbose"} & set(argv)))
+
+
+class _LibraryLog:
+    """Library log lines (ezdxf's, openpyxl's) through -q/-v: none under -q, errors by default
+    (a reader reports what the library repaired as issues already), warnings and notes under
+    -v; each as one escaped line (their text can carry a drawing's control bytes)."""
+
+    handler = None
+
+    @classmethod
+    def install(cls, level: int | None) -> None:
+        import logging
+
+        class Handler(logging.Handler):
+            def emit(self, record):
+                try:
+                    _err(f"aligncheck: {record.name}: {record.levelname.lower()}: {record.getMessage()}")
+                except Exception:
+                    pass
+        root = logging.getLogger()
+        if cls.handler is None:
+            cls.handler = Handler()
+            root.addHandler(cls.handler)
+        cls.handler.setLevel(logging.CRITICAL + 1 if level is None else level)
+        for name in ("ezdxf", "openpyxl"):
+            logging.getLogger(name).setLevel(logging.INFO if level is None else level)
+
+
+def _route_library_logs(quiet: bool, verbose: bool) -> None:
+    import logging
+
+    _LibraryLog.install(None if quiet else (logging.INFO if verbose else logging.ERROR))
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    verbose = bool({"-v", "--verbose"} & set(argv))
     try:
+        _setup_process(argv)
         if argv and argv[0] in SUBCOMMANDS:
             return {"simulate": cmd_simulate, "derive": cmd_derive, "rulesets": cmd_rulesets,
                     "vehicles": cmd_vehicles, "rules": cmd_rules}[argv[0]](argv[1:])
@@ -117,16 +240,51 @@ def main(argv: list[str] | None = None) -> int:
     except AlignCheckError as exc:
         _err(f"aligncheck: {exc}")
         return 2
+    except _Terminated as exc:
+        _err(f"aligncheck: terminated by signal {exc.signum}; nothing written")
+        return 128 + exc.signum
     except KeyboardInterrupt:
         _err("aligncheck: interrupted; nothing written")
         return 130
+    except OSError as exc:  # reading or writing a file of ours (a ruleset, the output)
+        where = f" {exc.filename}" if exc.filename else ""
+        _err(f"aligncheck: cannot read or write{where}: {exc.strerror or exc}")
+        return 2
+    except Exception as exc:  # a bug: exit 2 (1 means an error-level finding), one line
+        import traceback
+
+        if verbose:
+            _err(traceback.format_exc().rstrip())
+        _err(f"aligncheck: internal error ({type(exc).__name__}: {str(exc)[:200]})"
+             + ("" if verbose else "; -v shows the traceback"))
+        return 2
 
 
 def entry() -> None:
-    sys.exit(main())
+    code = main()
+    try:
+        sys.stdout.flush()
+    except (OSError, ValueError, AttributeError):
+        code = code or 2
+    _quiet_exit(code)
 
 
-def _check_out(out: str | None, inputs: list[str]) -> None:
+def _quiet_exit(code: int) -> None:
+    """Exit without the interpreter's own flush of a stdout that is gone (it would print
+    "Exception ignored ..." and change the exit code)."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+    sys.exit(code)
+
+
+def _check_out(out: str | None, inputs: list[str], suffix: str = ".xlsx") -> None:
+    """Refuse an ``--out`` that cannot be written, or that names an input (a manifest too),
+    before any file is checked: a batch is never run for a report that cannot be saved."""
+    import tempfile
+
     if not out:
         return
     target = os.path.abspath(out)
@@ -135,11 +293,84 @@ def _check_out(out: str | None, inputs: list[str]) -> None:
         raise UsageError(f"--out {out}: folder {folder} does not exist")
     if os.path.isdir(target):
         raise UsageError(f"--out {out} is a folder")
-    for p in inputs:
-        if os.path.exists(p) and os.path.exists(target) and os.path.samefile(p, target):
-            raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
-    if not out.lower().endswith(".xlsx"):
-        raise UsageError(f"--out {out}: the workbook must end in .xlsx")
+    if os.path.exists(target):
+        for p in inputs:
+            try:
+                same = os.path.exists(p) and os.path.samefile(p, target)
+            except (OSError, ValueError):
+                same = False
+            if same:
+                raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
+        if not os.path.isfile(target):
+            raise UsageError(f"--out {out} exists and is not a regular file")
+    if not out.lower().endswith(suffix):
+        raise UsageError(f"--out {out}: the {'workbook' if suffix == '.xlsx' else 'file'} must end in {suffix}")
+    try:  # the report is written beside the target and renamed: that must be possible
+        fd, probe = tempfile.mkstemp(prefix=".aligncheck-probe-", dir=folder)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise UsageError(f"--out {out}: cannot write in {folder} ({exc.strerror or exc})") from None
+
+
+class _Output:
+    """stdout for the report: the first failed write (closed pipe, full disk, closed stdout)
+    is kept, not raised, so the workbook is still written; the run then ends with exit 2 and
+    one line saying so."""
+
+    def __init__(self):
+        self.error: str | None = None
+
+    def _fail(self, exc: BaseException | None) -> None:
+        if self.error is None:
+            if isinstance(exc, BrokenPipeError):
+                self.error = "stdout was closed by its reader (broken pipe): output cut short"
+            elif exc is None:
+                self.error = "stdout is closed: nothing printed"
+            else:
+                self.error = f"cannot write to stdout ({getattr(exc, 'strerror', None) or exc})"
+
+    def lines(self, lines) -> None:
+        if self.error is not None:
+            return
+        if sys.stdout is None:
+            return self._fail(None)
+        try:
+            write = sys.stdout.write
+            for line in lines:
+                write(line + "\n")
+            sys.stdout.flush()
+        except (OSError, ValueError) as exc:
+            self._fail(exc)
+
+    def data(self, data: bytes) -> None:
+        """A line of UTF-8 output (the JSON report) as it is, whatever stdout's text encoding."""
+        if self.error is not None:
+            return
+        if sys.stdout is None:
+            return self._fail(None)
+        try:
+            sys.stdout.flush()
+            out = getattr(sys.stdout, "buffer", None)
+            if out is None:
+                sys.stdout.write(data.decode("utf-8") + "\n")
+                sys.stdout.flush()
+                return
+            out.write(data + b"\n")
+            out.flush()
+        except (OSError, ValueError) as exc:
+            self._fail(exc)
+
+
+def _write_workbook(report, out: str, **kwargs) -> None:
+    """The workbook, or a one-line UsageError (full disk, file-size limit, folder gone)."""
+    from .writers import excel
+
+    try:
+        excel.write(report, out, **kwargs)
+    except OSError as exc:
+        raise UsageError(f"cannot write the workbook {out}: {exc.strerror or exc}; "
+                         "any earlier report there is left as it was") from None
 
 
 def cmd_check(argv: list[str]) -> int:
@@ -162,20 +393,22 @@ def cmd_check(argv: list[str]) -> int:
                    reader_options=_reader_options(args), verbose=args.verbose)
     if not args.paths and not args.manifest:
         raise UsageError("give at least one PATH or --manifest FILE (aligncheck --help)")
-    files, skipped = collect(args.paths)
+    refused: dict[str, str] = {}
+    files, skipped = collect(args.paths, refused)
     manifest_rows = None
     if args.manifest:
         from .batch import read_manifest
+        _check_out(args.out, [args.manifest])
         manifest_rows = read_manifest(args.manifest)
         files = [m.path for m in manifest_rows] + files
     if not files:
         raise UsageError("no input files found" + (f" ({skipped} other files skipped)" if skipped else ""))
-    _check_out(args.out, files)
+    _check_out(args.out, files + ([args.manifest] if args.manifest else []))
     meanwhile = None
     if args.out:
         from .writers import excel
         meanwhile = excel.preload
-    report = run_batch(files, rs, opts, jobs=args.jobs, skipped=skipped, manifest=manifest_rows,
+    report = run_batch(files, rs, opts, jobs=args.jobs, skipped=skipped, manifest=manifest_rows, refused=refused,
                        progress=None if args.quiet else _progress,
                        encode_json=args.format == "json", render_sheets=bool(args.out),
                        detail_sheets=args.detail_sheets if args.out else 0, meanwhile=meanwhile, lang=args.lang)
@@ -183,6 +416,13 @@ def cmd_check(argv: list[str]) -> int:
 
 
 def _progress(done: int, total: int, failed: int, started: float) -> None:
+    try:
+        _show_progress(done, total, failed, started)
+    except (OSError, ValueError, AttributeError):
+        pass  # stderr closed: the batch goes on without progress
+
+
+def _show_progress(done: int, total: int, failed: int, started: float) -> None:
     elapsed = time.monotonic() - started
     eta = elapsed / done * (total - done) if done else 0.0
     line = f"aligncheck: {done}/{total} files, {failed} failed, ETA {eta:.0f} s"
@@ -195,33 +435,24 @@ def _progress(done: int, total: int, failed: int, started: float) -> None:
         print(line, file=sys.stderr, flush=True)
 
 
-def _print_bytes(data: bytes) -> None:
-    """A line of UTF-8 output (the JSON report) as it is, whatever stdout's text encoding."""
-    sys.stdout.flush()
-    out = getattr(sys.stdout, "buffer", None)
-    if out is None:
-        print(data.decode("utf-8"))
-        return
-    out.write(data + b"\n")
-    out.flush()
-
-
 def _emit(report, args) -> int:
     from .writers import text
 
+    out = _Output()
     if args.format == "json":
         from .writers import json as json_writer
-        _print_bytes(json_writer.render(report))
+        out.data(json_writer.render(report))
         if not args.quiet:
             _err(text.summary_line(report))
     else:
-        for line in text.render(report, verbose=args.verbose):
-            print(line)
+        out.lines(text.render(report, verbose=args.verbose))
     if args.out:
-        from .writers import excel
-        excel.write(report, args.out, lang=args.lang, detail_sheets=getattr(args, "detail_sheets", 50))
+        _write_workbook(report, args.out, lang=args.lang, detail_sheets=getattr(args, "detail_sheets", 50))
         if not args.quiet:
             _err(f"aligncheck: workbook written to {args.out}")
+    if out.error:
+        _err(f"aligncheck: {out.error}")
+        return 2
     return report.exit_code()
 
 
@@ -230,12 +461,11 @@ def cmd_simulate(argv: list[str]) -> int:
     from . import vehicles
     from .batch import run_batch
     from .pipeline import Options
-    from .stations import format_k
 
     p = argparse.ArgumentParser(prog="aligncheck simulate", description="Simulate the vehicle along a profile")
     p.add_argument("path", metavar="PATH")
     p.add_argument("--vehicle", required=True, metavar="NAME|FILE")
-    p.add_argument("--speed", required=True, type=float, metavar="KMH", help="operating (entry) speed")
+    p.add_argument("--speed", required=True, type=_SPEED, metavar="KMH", help="operating (entry) speed")
     p.add_argument("--direction", choices=("forward", "reverse", "both"), default="both")
     p.add_argument("--ruleset", default="scenic", help="ruleset for the IVL/MVL findings (default scenic)")
     p.add_argument("--alignment", metavar="NAME")
@@ -248,8 +478,6 @@ def cmd_simulate(argv: list[str]) -> int:
     q.add_argument("-q", "--quiet", action="store_true")
     q.add_argument("-v", "--verbose", action="store_true")
     args = p.parse_args(argv)
-    if args.speed <= 0:
-        raise UsageError("--speed must be positive")
     rs = rs_mod.load(args.ruleset)
     vehicle = vehicles.load(args.vehicle)
     dirs = ("forward", "reverse") if args.direction == "both" else (args.direction,)
@@ -259,44 +487,57 @@ def cmd_simulate(argv: list[str]) -> int:
                    reader_options=_reader_options(args), verbose=args.verbose)
     _check_out(args.out, [args.path])
     report = run_batch([args.path], rs, opts, jobs=1, progress=None)
+    out = _Output()
     if args.format == "json":
         from .writers import json as json_writer
-        _print_bytes(json_writer.render(report))
+        out.data(json_writer.render(report))
     else:
-        for fr in report.files:
-            if fr.status == "failed":
-                print(f"{fr.path}: failed: {fr.error}")
-            for pr in fr.profiles:
-                if pr.error:
-                    print(f"{fr.path}:{pr.alignment}: failed: {pr.error}")
-                for t in pr.traces:
-                    at = t.station_m[t.speed_kmh.index(t.min_speed_kmh)]
-                    print(f"{fr.path}:{pr.alignment}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
-                          f"minimum {t.min_speed_kmh:.2f} km/h at {pr.display(at)}, largest loss {t.max_drop_kmh:.2f} km/h"
-                          + (f", stalls at {format_k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""))
-                    if args.verbose:
-                        for x, v in zip(t.station_m, t.speed_kmh):
-                            print(f"  {x:12.3f} {v:8.3f}")
-                for f in pr.findings:
-                    if f.code in ("IVL", "MVL"):
-                        print(f"{fr.path}:{pr.alignment}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
-                              f"{f.severity}: {f.message}")
+        from .writers.text import safe
+        out.lines(safe(line) for line in _simulation_lines(report, vehicle, args.verbose))
     if args.out:
-        from .writers import excel
-        excel.write(report, args.out, lang=args.lang)
+        _write_workbook(report, args.out, lang=args.lang)
+    if out.error:
+        _err(f"aligncheck: {out.error}")
+        return 2
     return 2 if report.exit_code() == 2 else 0
+
+
+def _simulation_lines(report, vehicle, verbose: bool):
+    from .stations import format_k
+
+    for fr in report.files:
+        if fr.status == "failed":
+            yield f"{fr.path}: failed: {fr.error}"
+        for pr in fr.profiles:
+            if pr.error:
+                yield f"{fr.path}:{pr.alignment}: failed: {pr.error}"
+            for t in pr.traces:
+                at = t.station_m[t.speed_kmh.index(t.min_speed_kmh)]
+                yield (f"{fr.path}:{pr.alignment}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
+                       f"minimum {t.min_speed_kmh:.2f} km/h at {pr.display(at)}, largest loss {t.max_drop_kmh:.2f} km/h"
+                       + (f", stalls at {format_k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""))
+                if verbose:
+                    for x, v in zip(t.station_m, t.speed_kmh):
+                        yield f"  {x:12.3f} {v:8.3f}"
+            for f in pr.findings:
+                if f.code in ("IVL", "MVL"):
+                    yield (f"{fr.path}:{pr.alignment}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
+                           f"{f.severity}: {f.message}")
 
 
 def cmd_derive(argv: list[str]) -> int:
     from . import derive, vehicles
+    from .readers._common import ELEVATION_RANGE_M
 
     p = argparse.ArgumentParser(prog="aligncheck derive",
                                 description="Derive MLS and LSL per speed for a vehicle (the paper's Table 3 method)")
     p.add_argument("--vehicle", required=True, metavar="NAME|FILE")
     p.add_argument("--speeds", default="60,50,40,30", metavar="60,50,40,30")
-    p.add_argument("--ivl", type=float, default=None, metavar="KMH", help="ideal velocity loss (default: scenic's)")
-    p.add_argument("--mvl-fraction", type=float, default=None, metavar="F", help="maximum velocity loss fraction (default: scenic's)")
-    p.add_argument("--altitude", type=float, default=0.0, metavar="M", help="elevation for the air density (default 0)")
+    p.add_argument("--ivl", type=_SPEED, default=None, metavar="KMH", help="ideal velocity loss (default: scenic's)")
+    p.add_argument("--mvl-fraction", type=_number(above=0.0, high=1.0), default=None, metavar="F",
+                   help="maximum velocity loss fraction (default: scenic's)")
+    p.add_argument("--altitude", type=_number(*ELEVATION_RANGE_M), default=0.0, metavar="M",
+                   help="elevation for the air density (default 0)")
     p.add_argument("--format", choices=("text", "json"), default="text")
     p.add_argument("--out", metavar="RULESET.toml", help="write a ruleset usable with --ruleset")
     args = p.parse_args(argv)
@@ -304,8 +545,8 @@ def cmd_derive(argv: list[str]) -> int:
         speeds = [int(s) for s in args.speeds.split(",") if s.strip()]
     except ValueError:
         raise UsageError(f"--speeds must be whole km/h separated by commas, not {args.speeds!r}") from None
-    if not speeds or any(s <= 0 for s in speeds):
-        raise UsageError("--speeds needs positive speeds")
+    if not speeds or any(not 0 < s <= MAX_SPEED_KMH for s in speeds):
+        raise UsageError(f"--speeds needs speeds above 0 and at most {MAX_SPEED_KMH:g} km/h")
     vehicle = vehicles.load(args.vehicle)
     ivl, mvl = derive.default_losses(args.ivl, args.mvl_fraction)
     if not 0 < mvl < 1:

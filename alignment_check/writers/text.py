@@ -2,8 +2,29 @@
 
 from __future__ import annotations
 
+import re
+
 from ..numbers import apart
 from ..report import Report
+
+# What must not reach a terminal as it is: C0 and C1 control characters (ESC starts the
+# terminal's own commands, CR and LF would break the one-line-per-finding format), DEL, the
+# bidirectional overrides that reorder what is shown, and lone surrogates (the bytes of a file
+# name that is not UTF-8).
+_UNSAFE = re.compile("[\x00-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069\ud800-\udfff]")
+
+
+def _escape(m: re.Match) -> str:
+    c = ord(m.group())
+    if 0xDC80 <= c <= 0xDCFF:  # a byte of a non-UTF-8 name (surrogateescape)
+        return f"\\x{c - 0xDC00:02x}"
+    return f"\\x{c:02x}" if c < 0x100 else f"\\u{c:04x}"
+
+
+def safe(text: str) -> str:
+    """Text as it may be printed: every character in ``_UNSAFE`` written as an escape
+    (``\\x1b``, ``\\u202e``, a non-UTF-8 name's byte as ``\\xe9``); the rest as it is."""
+    return _UNSAFE.sub(_escape, text)
 
 
 def _where(fr, pr, multi: bool) -> str:
@@ -42,7 +63,7 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                 lines.append(f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {f.severity} "
                              f"{value}{unit} {op} {limit}{unit} ({f.clause}): {f.message}")
     lines.append(summary_line(report))
-    return lines
+    return [safe(line) for line in lines]
 
 
 def summary_line(report: Report) -> str:
