@@ -41,7 +41,7 @@ def _number(low: float | None = None, high: float | None = None, *, above: float
                 or (above is not None and value <= above):
             lo = f"> {above:g}" if above is not None else (f">= {low:g}" if low is not None else "")
             hi = f"<= {high:g}" if high is not None else ""
-            raise argparse.ArgumentTypeError(f"{text!r}: must be a finite number {' and '.join(filter(None, (lo, hi)))}")
+            raise argparse.ArgumentTypeError(f"{text!r}: must be a {'whole' if whole else 'finite'} number {' and '.join(filter(None, (lo, hi)))}")
         return value
     parse.__name__ = "number"
     return parse
@@ -190,8 +190,9 @@ def _setup_process(argv: list[str]) -> None:
 
 class _LibraryLog:
     """Library log lines (ezdxf's, openpyxl's) through -q/-v: none under -q, errors by default
-    (a reader reports what the library repaired as issues already), warnings and notes under
-    -v; each as one escaped line (their text can carry a drawing's control bytes)."""
+    (a reader reports what the library repaired as issues already), warnings too under -v
+    (ezdxf's notes are dozens a drawing); each as one escaped line (their text can carry a
+    drawing's control bytes)."""
 
     handler = None
 
@@ -211,13 +212,13 @@ class _LibraryLog:
             root.addHandler(cls.handler)
         cls.handler.setLevel(logging.CRITICAL + 1 if level is None else level)
         for name in ("ezdxf", "openpyxl"):
-            logging.getLogger(name).setLevel(logging.INFO if level is None else level)
+            logging.getLogger(name).setLevel(logging.CRITICAL + 1 if level is None else level)
 
 
 def _route_library_logs(quiet: bool, verbose: bool) -> None:
     import logging
 
-    _LibraryLog.install(None if quiet else (logging.INFO if verbose else logging.ERROR))
+    _LibraryLog.install(None if quiet else (logging.WARNING if verbose else logging.ERROR))
 
 
 def main(argv: list[str] | None = None) -> int:
