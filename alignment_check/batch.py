@@ -113,27 +113,41 @@ def read_manifest(path: str) -> list[ManifestRow]:
 
 def _manifest_row(manifest: str, base: str, n: int, p: str, speed: str, ruleset: str, alignment: str) -> ManifestRow:
     full = os.path.join(base, p)
+    speed_v, speed_error = _row_speed(speed)
+    rs, rs_error = _row_ruleset(base, ruleset)
     error = None
     if "\0" in p or not inside(full, base):
         # Entries must stay inside the manifest's folder: no ../, no absolute path, no symlink out.
         error = f"path {p!r} leaves the manifest's folder (symlinks resolved)"
-    speed_v = None
-    try:
-        speed_v = float(speed) if speed else None
-        if speed_v is not None and not (math.isfinite(speed_v) and speed_v > 0):
-            raise ValueError
-    except ValueError:
-        error = error or f"design speed {speed[:40]!r} is not a positive number"
-    rs = ruleset or None
-    if rs and (rs not in ruleset_mod.bundled("rulesets") or os.path.exists(os.path.join(base, rs))):
-        # A ruleset file: relative to the manifest (not the working folder), and inside its
-        # folder like the paths. A bundled name (scenic, jtg) is the bundled ruleset.
-        rs = os.path.join(base, rs)
-        if "\0" in rs or not inside(rs, base):
-            error = error or f"ruleset {ruleset!r} leaves the manifest's folder (symlinks resolved)"
+    error = error or speed_error or rs_error
     if error:
         error = f"manifest {manifest}, line {n}: {error}"
     return ManifestRow(full, speed_v, rs, alignment or None, error, n)
+
+
+def _row_speed(speed: str) -> tuple[float | None, str | None]:
+    if not speed:
+        return None, None
+    try:
+        value = float(speed)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value > 0):
+        return None, f"design speed {speed[:40]!r} is not a positive number"
+    return value, None
+
+
+def _row_ruleset(base: str, ruleset: str) -> tuple[str | None, str | None]:
+    """A bundled name (scenic, jtg) as it is; anything else a ruleset file relative to the
+    manifest (not the working folder), which must stay inside its folder like the paths."""
+    if not ruleset:
+        return None, None
+    if ruleset in ruleset_mod.bundled("rulesets") and not os.path.exists(os.path.join(base, ruleset)):
+        return ruleset, None
+    rs = os.path.join(base, ruleset)
+    if "\0" in rs or not inside(rs, base):
+        return rs, f"ruleset {ruleset!r} leaves the manifest's folder (symlinks resolved)"
+    return rs, None
 
 
 def shown(text: str) -> str:

@@ -223,7 +223,6 @@ def _route_library_logs(quiet: bool, verbose: bool) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    verbose = bool({"-v", "--verbose"} & set(argv))
     try:
         _setup_process(argv)
         if argv and argv[0] in SUBCOMMANDS:
@@ -232,33 +231,32 @@ def main(argv: list[str] | None = None) -> int:
         return cmd_check(argv)
     except SystemExit as exc:  # argparse: --help (0) or a usage error (2)
         return int(exc.code or 0) if isinstance(exc.code, int) else 2
-    except ConfigError as exc:
-        _err(f"aligncheck: ruleset/vehicle error: {exc}")
+    except AlignCheckError as exc:  # input, ruleset/vehicle or usage: the message, exit 2
+        _err(f"aligncheck: {'ruleset/vehicle error: ' if isinstance(exc, ConfigError) else ''}{exc}")
         return 2
-    except UsageError as exc:
-        _err(f"aligncheck: {exc}")
-        return 2
-    except AlignCheckError as exc:
-        _err(f"aligncheck: {exc}")
-        return 2
-    except _Terminated as exc:
-        _err(f"aligncheck: terminated by signal {exc.signum}; nothing written")
-        return 128 + exc.signum
-    except KeyboardInterrupt:
-        _err("aligncheck: interrupted; nothing written")
-        return 130
-    except OSError as exc:  # reading or writing a file of ours (a ruleset, the output)
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM/SIGHUP (_Terminated)
+        signum = getattr(exc, "signum", None)
+        _err("aligncheck: " + (f"terminated by signal {signum}" if signum else "interrupted") + "; nothing written")
+        return 128 + signum if signum else 130
+    except Exception as exc:  # an OSError of ours (a ruleset, the output) or a bug: exit 2, one line
+        return _failure(exc, verbose=bool({"-v", "--verbose"} & set(argv)))
+
+
+def _failure(exc: Exception, verbose: bool) -> int:
+    """One line for an exception no one else handled (exit 1 means only an error-level
+    finding): an OSError names the file; anything else is an internal error, its traceback
+    shown under -v."""
+    if isinstance(exc, OSError):
         where = f" {exc.filename}" if exc.filename else ""
         _err(f"aligncheck: cannot read or write{where}: {exc.strerror or exc}")
         return 2
-    except Exception as exc:  # a bug: exit 2 (1 means an error-level finding), one line
+    if verbose:
         import traceback
 
-        if verbose:
-            _err(traceback.format_exc().rstrip())
-        _err(f"aligncheck: internal error ({type(exc).__name__}: {str(exc)[:200]})"
-             + ("" if verbose else "; -v shows the traceback"))
-        return 2
+        _err(traceback.format_exc().rstrip())
+    _err(f"aligncheck: internal error ({type(exc).__name__}: {str(exc)[:200]})"
+         + ("" if verbose else "; -v shows the traceback"))
+    return 2
 
 
 def entry() -> None:
@@ -396,15 +394,11 @@ def cmd_check(argv: list[str]) -> int:
         raise UsageError("give at least one PATH or --manifest FILE (aligncheck --help)")
     refused: dict[str, str] = {}
     files, skipped = collect(args.paths, refused)
-    manifest_rows = None
-    if args.manifest:
-        from .batch import read_manifest
-        _check_out(args.out, [args.manifest])
-        manifest_rows = read_manifest(args.manifest)
-        files = [m.path for m in manifest_rows] + files
+    manifest_rows = _manifest(args)
+    files = [m.path for m in manifest_rows or ()] + files
     if not files:
         raise UsageError("no input files found" + (f" ({skipped} other files skipped)" if skipped else ""))
-    _check_out(args.out, files + ([args.manifest] if args.manifest else []))
+    _check_out(args.out, files + [args.manifest] * bool(args.manifest))
     meanwhile = None
     if args.out:
         from .writers import excel
@@ -414,6 +408,16 @@ def cmd_check(argv: list[str]) -> int:
                        encode_json=args.format == "json", render_sheets=bool(args.out),
                        detail_sheets=args.detail_sheets if args.out else 0, meanwhile=meanwhile, lang=args.lang)
     return _emit(report, args)
+
+
+def _manifest(args):
+    """The manifest's rows (None without --manifest); an --out naming it refused first."""
+    if not args.manifest:
+        return None
+    from .batch import read_manifest
+
+    _check_out(args.out, [args.manifest])
+    return read_manifest(args.manifest)
 
 
 def _progress(done: int, total: int, failed: int, started: float) -> None:

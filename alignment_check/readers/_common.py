@@ -221,23 +221,31 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
 
 def _check_bounds(pvis, path: str, where: str) -> None:
     """Every elevation, curve length and radius finite and within its bound, else an
-    InputError naming the PVI (linear; one pass in C when all are in bounds)."""
+    InputError naming the PVI (linear; a few passes in C when all are in bounds)."""
     zs = [abs(p.elevation_m) for p in pvis]
     lengths = [p.length_in_m + p.length_out_m for p in pvis]
     radii = [p.radius_m or 0.0 for p in pvis]
-    if (not zs or max(zs) <= MAX_ABS_ELEVATION_M) and (not lengths or max(lengths) <= MAX_PROFILE_LENGTH_M) \
-            and (not radii or max(radii) <= MAX_RADIUS_M) and math.isfinite(sum(zs) + sum(lengths) + sum(radii)):
+    # max() can step over a NaN; the sum cannot (and cannot overflow once the maxima are bounded)
+    if max(zs, default=0.0) <= MAX_ABS_ELEVATION_M and max(lengths, default=0.0) <= MAX_PROFILE_LENGTH_M \
+            and max(radii, default=0.0) <= MAX_RADIUS_M and math.isfinite(sum(zs) + sum(lengths) + sum(radii)):
         return
     for p in pvis:
-        z, length, r = p.elevation_m, p.length_in_m + p.length_out_m, p.radius_m or 0.0
-        if not (math.isfinite(z) and abs(z) <= MAX_ABS_ELEVATION_M):
-            raise InputError(path, f"elevation {z:.6g} m: beyond ±{MAX_ABS_ELEVATION_M / 1000:.0f} km, no road is "
-                             "there; check the units and columns", p.location or where)
-        if not (math.isfinite(length) and 0 <= length <= MAX_PROFILE_LENGTH_M):
-            raise InputError(path, f"vertical curve length {length:.6g} m: longer than any road", p.location or where)
-        if not (math.isfinite(r) and 0 <= r <= MAX_RADIUS_M):
-            raise InputError(path, f"vertical curve radius {r:.6g} m: beyond {MAX_RADIUS_M:.0e} m",
-                             p.location or where)
+        reason = _out_of_bounds(p)
+        if reason:
+            raise InputError(path, reason, p.location or where)
+
+
+def _out_of_bounds(p: PVI) -> str | None:
+    """What is wrong with the PVI's numbers, if anything."""
+    z, length, r = p.elevation_m, p.length_in_m + p.length_out_m, p.radius_m or 0.0
+    if not (math.isfinite(z) and abs(z) <= MAX_ABS_ELEVATION_M):
+        return (f"elevation {z:.6g} m: beyond ±{MAX_ABS_ELEVATION_M / 1000:.0f} km, no road is there; check the "
+                "units and columns")
+    if not (math.isfinite(length) and 0 <= length <= MAX_PROFILE_LENGTH_M):
+        return f"vertical curve length {length:.6g} m: longer than any road"
+    if not (math.isfinite(r) and 0 <= r <= MAX_RADIUS_M):
+        return f"vertical curve radius {r:.6g} m: beyond {MAX_RADIUS_M:.0e} m"
+    return None
 
 
 class CappedIssues:
