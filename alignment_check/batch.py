@@ -160,10 +160,27 @@ def shown(text: str) -> str:
         return text.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
 
 
+def _has_surrogates(fr: FileReport) -> bool:
+    """Whether any string of the report holds a lone surrogate: the bytes of a name that is not
+    UTF-8, or of a text a library decoded with ``surrogateescape`` (one encode per file)."""
+    texts = [fr.path, fr.error or ""]
+    texts += [t for i in fr.issues for t in (i.message, i.location)]
+    for p in fr.profiles:
+        texts += [p.alignment, p.profile, p.error or ""]
+        texts += [t for i in p.issues for t in (i.message, i.location)]
+        texts += [f.message for f in p.findings]
+    try:
+        "".join(texts).encode("utf-8")
+        return False
+    except UnicodeEncodeError:
+        return True
+
+
 def _shown_report(fr: FileReport) -> FileReport:
     """The report of a file whose name is not UTF-8 with every string from the name escaped
-    (:func:`shown`): JSON, the workbook and a strict UTF-8 terminal take it."""
-    if shown(fr.path) is fr.path:
+    (:func:`shown`): JSON, the workbook and a strict UTF-8 terminal take it. (Where the file
+    itself gave such bytes, a library's ``surrogateescape``, they are escaped alike.)"""
+    if not _has_surrogates(fr):
         return fr  # the usual case: the name is UTF-8, and so is all that came from the file
 
     def issues(items):
@@ -274,7 +291,7 @@ class _Pool:
     is tried once more, alone, in a fresh worker, and the chunk's other files go back in the
     queue. A file that kills a worker twice is a failed row saying so; the batch goes on."""
 
-    def __init__(self, workers: int, configs: dict, render: tuple, tasks: list[tuple[int, str, int]]):
+    def __init__(self, workers: int, configs: dict, render: tuple):
         import multiprocessing as mp
         import sys
 
@@ -282,7 +299,6 @@ class _Pool:
         self._ctx = mp.get_context("fork" if sys.platform.startswith("linux") else None)
         self._args = (os.getpid(), configs, render)
         self._workers = workers
-        self._tasks = tasks
         self.deaths: dict[int, int] = {}       # task index -> workers it killed
         self._busy: dict[object, list] = {}     # process -> [connection, remaining tasks]
         self._queue: deque = deque()
@@ -450,36 +466,19 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
             results[i] = _check_here(*per_file[i])
             counter.add(1, results[i].status == "failed")
     else:
-        # The rulesets and options go to each worker once; tasks carry a key. Files go in
-        # chunks: one inter-process round trip per chunk, not per file.
-        keys: dict[tuple[int, int], int] = {}
-        configs: dict[int, tuple] = {}
-        tasks = []
-        for i in todo:
-            f, rs, opts = per_file[i]
-            k = keys.setdefault((id(rs), id(opts)), len(keys))
-            configs[k] = (rs, opts)
-            tasks.append((i, f, k))
-        workers = min(jobs, len(tasks))
-        # Chunks of up to 16 files, shrinking towards the end (a quarter of what is left per
-        # worker) so that the workers finish together instead of one waiting on the other's
-        # last big chunk.
-        chunks, k = [], 0
-        while k < len(tasks):
-            size = max(1, min(16, (len(tasks) - k) // (workers * 4)))
-            chunks.append(tasks[k:k + size])
-            k += size
-        pool = _Pool(workers, configs, (encode_json, render_sheets, detail_sheets, lang), tasks)
-        try:  # Ctrl-C, SIGTERM or an error here: the workers are ended, none is left behind
-            pool.begin(chunks)
-            if meanwhile:  # after the start: the workers are forked and busy
-                meanwhile()
-            for i, fr, text, rows in pool.results():
-                results[i], texts[i], sheets[i] = fr, text, rows
-                counter.add(1, fr.status == "failed")
-        finally:
-            pool.close()
-    if parallel and detail_sheets:
+        for i, fr, text, rows in _in_workers([(i, *per_file[i]) for i in todo], jobs,
+                                             (encode_json, render_sheets, detail_sheets, lang), meanwhile):
+            results[i], texts[i], sheets[i] = fr, text, rows
+            counter.add(1, fr.status == "failed")
+    if not parallel:
+        return Report(ruleset, tuple(results), skipped)
+    return _gathered(ruleset, results, texts, sheets, per_file, skipped, encode_json, render_sheets, detail_sheets)
+
+
+def _gathered(ruleset: Ruleset, results: list, texts: list, sheets: list, per_file: list, skipped: int,
+              encode_json: bool, render_sheets: bool, detail_sheets: int) -> Report:
+    """The report of a parallel run: detail files made whole, every file's JSON and rows."""
+    if detail_sheets:
         # The workers kept whole the first files; a detail profile further on (where files
         # before it failed or had no profile) is checked again here for its geometry and traces.
         report = Report(ruleset, tuple(results), skipped)
@@ -489,15 +488,45 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
             if any(p.geometry is None and p.error is None for p in results[i].profiles):
                 results[i] = _check_here(*per_file[i])
     file_json = file_sheets = None
-    if parallel and encode_json:
+    if encode_json:
         from .writers.json import file_entry
 
         file_json = tuple(t if t is not None else file_entry(fr) for t, fr in zip(texts, results))
-    if parallel and render_sheets:
+    if render_sheets:
         from .writers.excel import file_rows
 
         file_sheets = tuple(r if r is not None else file_rows(fr) for r, fr in zip(sheets, results))
     return Report(ruleset, tuple(results), skipped, file_json=file_json, file_sheets=file_sheets)
+
+
+def _in_workers(todo: list[tuple[int, str, Ruleset, Options]], jobs: int, render: tuple, meanwhile):
+    """Check ``(index, path, ruleset, options)`` in worker processes; yield each result."""
+    # The rulesets and options go to each worker once; tasks carry a key. Files go in
+    # chunks: one inter-process round trip per chunk, not per file.
+    keys: dict[tuple[int, int], int] = {}
+    configs: dict[int, tuple] = {}
+    tasks = []
+    for i, f, rs, opts in todo:
+        k = keys.setdefault((id(rs), id(opts)), len(keys))
+        configs[k] = (rs, opts)
+        tasks.append((i, f, k))
+    workers = min(jobs, len(tasks))
+    # Chunks of up to 16 files, shrinking towards the end (a quarter of what is left per
+    # worker) so that the workers finish together instead of one waiting on the other's
+    # last big chunk.
+    chunks, k = [], 0
+    while k < len(tasks):
+        size = max(1, min(16, (len(tasks) - k) // (workers * 4)))
+        chunks.append(tasks[k:k + size])
+        k += size
+    pool = _Pool(workers, configs, render)
+    try:  # Ctrl-C, SIGTERM or an error here: the workers are ended, none is left behind
+        pool.begin(chunks)
+        if meanwhile:  # after the start: the workers are forked and busy
+            meanwhile()
+        yield from pool.results()
+    finally:
+        pool.close()
 
 
 class _Progress:
