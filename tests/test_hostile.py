@@ -93,7 +93,7 @@ from alignment_check.cli import entry
 entry()
 """
 
-SLOW = """
+SLOW = """# aligncheck-test-slow-batch
 import time
 from alignment_check import batch
 real = batch.check_file
@@ -440,6 +440,22 @@ def _alive(pid: int) -> bool:
         return False
 
 
+def _end_leftover(workers: list[int]) -> list[int]:
+    """Kill the test's own workers the batch left alive (checked by their command line, so a
+    reused pid is never touched); return them."""
+    left = []
+    for pid in workers:
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as fh:
+                ours = b"aligncheck-test-slow-batch" in fh.read()
+        except OSError:
+            continue
+        if ours and _alive(pid):
+            os.kill(pid, signal.SIGKILL)
+            left.append(pid)
+    return left
+
+
 def _start_slow_batch(tmp_path: Path):
     subs = tmp_path / "subs"
     subs.mkdir()
@@ -460,18 +476,14 @@ def test_sigterm_ends_the_batch_like_ctrl_c(tmp_path):
     proc, workers = _start_slow_batch(tmp_path)
     assert len(workers) == 2
     proc.send_signal(signal.SIGTERM)
-    try:
-        proc.wait(timeout=20)
-        err = proc.stderr.read().decode()
+    try:  # bounded: an orphaned worker would hold stderr open
+        err = proc.communicate(timeout=20)[1].decode()
     finally:
         proc.kill()
+        left = _end_leftover(workers)
     assert proc.returncode == 128 + signal.SIGTERM
     assert "terminated by signal 15; nothing written" in err and "Traceback" not in err
-    assert not (tmp_path / "r.xlsx").exists()
-    deadline = time.monotonic() + 10
-    while any(map(_alive, workers)) and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert not any(map(_alive, workers))
+    assert not (tmp_path / "r.xlsx").exists() and not left
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
@@ -483,7 +495,9 @@ def test_workers_die_with_their_parent(tmp_path):
     deadline = time.monotonic() + 10
     while any(map(_alive, workers)) and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert not any(map(_alive, workers))
+    orphans = _end_leftover(workers)
+    proc.stderr.close()
+    assert not orphans
 
 
 def test_names_that_are_not_utf8_are_escaped_in_every_output(tmp_path):
@@ -578,8 +592,7 @@ def test_closed_pipe_ends_quietly_and_the_workbook_is_written(tmp_path):
     try:
         proc.stdout.read(100)  # like `| head -c 100`
         proc.stdout.close()
-        proc.wait(timeout=60)
-        err = proc.stderr.read().decode()
+        err = proc.communicate(timeout=60)[1].decode()
     finally:
         proc.kill()
     assert proc.returncode == 2
