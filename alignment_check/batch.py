@@ -10,6 +10,7 @@ import time
 import traceback
 from collections import deque
 from dataclasses import dataclass, replace
+from typing import Any
 
 from .errors import AlignCheckError, InputError, UsageError
 from .pipeline import Options, check_file
@@ -285,11 +286,17 @@ def _worker(conn, parent: int, configs: dict, render: tuple) -> None:
                                                f"{exc})"), None, None))
 
 
+# A file takes a second or less (a 61 MB LandXML a few); a worker still on one file after this
+# long is stopped and the file is a failed row: the batch never hangs on a reader that does.
+FILE_TIME_LIMIT_S = 900.0
+
+
 class _Pool:
     """Worker processes fed chunks of files, each sending back a result per file, so that when
     a worker dies (the OOM killer, a crash in a library) the file it was on is known: that file
     is tried once more, alone, in a fresh worker, and the chunk's other files go back in the
-    queue. A file that kills a worker twice is a failed row saying so; the batch goes on."""
+    queue. A file that kills a worker twice is a failed row saying so; one that keeps a worker
+    busy beyond ``FILE_TIME_LIMIT_S`` is stopped and failed. The batch goes on."""
 
     def __init__(self, workers: int, configs: dict, render: tuple):
         import multiprocessing as mp
@@ -300,7 +307,9 @@ class _Pool:
         self._args = (os.getpid(), configs, render)
         self._workers = workers
         self.deaths: dict[int, int] = {}       # task index -> workers it killed
-        self._busy: dict[object, list] = {}     # process -> [connection, remaining tasks]
+        self._busy: dict[Any, list] = {}        # process -> [connection, remaining tasks]
+        self._since: dict[Any, float] = {}      # process -> when it began its current file
+        self._stopped: set = set()              # processes killed for taking too long
         self._queue: deque = deque()
 
     def _start(self, chunk: list) -> None:
@@ -310,6 +319,7 @@ class _Pool:
         proc.start()
         child_end.close()
         self._busy[proc] = [parent_end, list(chunk)]
+        self._since[proc] = time.monotonic()
         parent_end.send(chunk)
 
     def begin(self, chunks: list[list]) -> None:
@@ -328,10 +338,21 @@ class _Pool:
         while self._queue or self._busy:
             self._fill()
             by_conn = {c: p for p, (c, _) in self._busy.items()}
-            ready = wait(list(by_conn) + [p.sentinel for p in self._busy])
-            for proc in [by_conn[r] for r in ready if r in by_conn] + [p for p in self._busy if p.sentinel in ready]:
+            due = min(self._since[p] for p in self._busy) + FILE_TIME_LIMIT_S
+            ready = wait(list(by_conn) + [p.sentinel for p in self._busy], timeout=max(0.0, due - time.monotonic()))
+            self._stop_overdue()
+            for proc in [by_conn[r] for r in ready if r in by_conn] + [p for p in self._busy if p.sentinel in ready
+                                                                      or p in self._stopped]:
                 if proc in self._busy:
                     yield from self._collect(proc, self._queue)
+
+    def _stop_overdue(self) -> None:
+        now = time.monotonic()
+        for proc in self._busy:
+            if now - self._since[proc] > FILE_TIME_LIMIT_S and proc not in self._stopped:
+                proc.kill()
+                proc.join()
+                self._stopped.add(proc)
 
     def _collect(self, proc, queue):
         conn, remaining = self._busy[proc]
@@ -339,6 +360,7 @@ class _Pool:
             while remaining and conn.poll():
                 result = conn.recv()
                 remaining.pop(0)
+                self._since[proc] = time.monotonic()
                 yield result
         except (EOFError, OSError):
             pass  # the worker died: see below
@@ -346,12 +368,13 @@ class _Pool:
             if queue and proc.is_alive():
                 chunk = queue.popleft()
                 self._busy[proc][1] = list(chunk)
+                self._since[proc] = time.monotonic()
                 try:
                     conn.send(chunk)
                     return
                 except OSError:
                     queue.appendleft(chunk)  # it died meanwhile: a fresh one takes the chunk
-            del self._busy[proc]
+            del self._busy[proc], self._since[proc]
             try:
                 conn.send(None)
             except OSError:
@@ -362,13 +385,17 @@ class _Pool:
         if proc.is_alive():
             return
         # The worker died on remaining[0]; the others in its chunk were not started.
-        del self._busy[proc]
+        del self._busy[proc], self._since[proc]
         conn.close()
         proc.join()
         culprit, rest = remaining[0], remaining[1:]
         if rest:
             queue.appendleft(rest)
         i = culprit[0]
+        if proc in self._stopped:  # not retried: it would take as long again
+            yield i, FileReport(shown(culprit[1]), "failed", f"stopped after {FILE_TIME_LIMIT_S:g} s (a file takes "
+                                "seconds at most): not checked"), None, None
+            return
         self.deaths[i] = self.deaths.get(i, 0) + 1
         if self.deaths[i] < 2:
             queue.appendleft([culprit])  # once more, alone, in a fresh worker

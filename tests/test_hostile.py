@@ -93,6 +93,20 @@ from alignment_check.cli import entry
 entry()
 """
 
+HANG = """
+import os, time
+from alignment_check import batch
+batch.FILE_TIME_LIMIT_S = 2.0
+real = batch.check_file
+def check(path, rs, opts):
+    if os.path.basename(path).startswith("hang"):
+        time.sleep(3600)  # a reader that never ends
+    return real(path, rs, opts)
+batch.check_file = check
+from alignment_check.cli import entry
+entry()
+"""
+
 SLOW = """# aligncheck-test-slow-batch
 import time
 from alignment_check import batch
@@ -416,6 +430,21 @@ def test_dead_worker_file_retried_once_and_a_killer_is_a_failed_row(tmp_path):
     assert files["kill-always.zdm"]["error"].startswith("the worker process checking it died twice "
                                                         "(killed by SIGKILL")
     assert all(errors_of(f) == GOOD_ERRORS for n, f in files.items() if n != "kill-always.zdm")
+
+
+def test_a_file_that_never_ends_is_stopped_and_failed(tmp_path):
+    """A worker still on one file after the time limit (2 s here) is stopped: that file is a
+    failed row saying so, not retried, and the batch reports the others."""
+    subs = tmp_path / "subs"
+    subs.mkdir()
+    for i in range(6):
+        shutil.copy(GOOD_ZDM, subs / f"g{i}.zdm")
+    shutil.copy(GOOD_ZDM, subs / "hang.zdm")
+    r = cli(subs, "--format", "json", "--jobs", "2", driver=HANG, timeout=60)
+    assert r.returncode == 2 and b"Traceback" not in r.stderr
+    files = {Path(f["path"]).name: f for f in json.loads(r.stdout)["files"]}
+    assert files["hang.zdm"]["error"] == "stopped after 2 s (a file takes seconds at most): not checked"
+    assert [errors_of(files[f"g{i}.zdm"]) for i in range(6)] == [GOOD_ERRORS] * 6
 
 
 def _children(pid: int) -> list[int]:
