@@ -28,6 +28,7 @@ class ManifestRow:
     #: what is wrong with the row (it becomes a failed row; the other rows are checked)
     error: str | None = None
     line: int = 0
+    manifest: str = ""  # the manifest's own path, for messages
 
 
 _MANIFEST_COLUMNS = {"path": "path", "file": "path", "文件": "path", "路径": "path",
@@ -123,7 +124,7 @@ def _manifest_row(manifest: str, base: str, n: int, p: str, speed: str, ruleset:
     error = error or speed_error or rs_error
     if error:
         error = f"manifest {manifest}, line {n}: {error}"
-    return ManifestRow(full, speed_v, rs, alignment or None, error, n)
+    return ManifestRow(full, speed_v, rs, alignment or None, error, n, manifest)
 
 
 def _row_speed(speed: str) -> tuple[float | None, str | None]:
@@ -428,30 +429,40 @@ def _death(exitcode: int | None) -> str:
 def _settings(files: list[str], ruleset: Ruleset, options: Options, manifest: list[ManifestRow] | None,
               refused: dict[str, str]):
     """Per file: (path, ruleset, options, error). The first ``len(manifest)`` files are the
-    manifest's rows, each with its own settings; a row that is wrong carries its error."""
+    manifest's rows, each with its own settings; a row that is wrong carries its error (and
+    no ruleset where its own could not be loaded)."""
     rows = manifest or []
     out = []
     cache: dict[str, Ruleset] = {}
     for n, f in enumerate(files):
-        m = rows[n] if n < len(rows) else None
-        rs, opts, error = ruleset, options, refused.get(f)
-        if m is not None:
-            error = m.error or error
-            try:
-                if m.ruleset and not error:
-                    rs = cache.get(m.ruleset) or ruleset_mod.load(m.ruleset)
-                    cache[m.ruleset] = rs
-            except AlignCheckError as exc:
-                error = f"manifest line {m.line}: ruleset {shown(m.ruleset)}: {exc}"
-            if m.design_speed_kmh is not None and not error:
-                if not rs.has_speed(m.design_speed_kmh):
-                    error = (f"manifest line {m.line}: design speed {m.design_speed_kmh:g} km/h is not in ruleset "
-                             f"{rs.name!r} ({', '.join(map(str, rs.speeds_kmh))} km/h)")
-                opts = replace(opts, design_speed_kmh=m.design_speed_kmh)
-            if m.alignment:
-                opts = replace(opts, alignment=m.alignment)
-        out.append((f, rs, opts, error))
+        if n < len(rows):
+            out.append((f, *_row_settings(rows[n], ruleset, options, cache)))
+        else:
+            out.append((f, ruleset, options, refused.get(f)))
     return out
+
+
+def _row_settings(m: ManifestRow, ruleset: Ruleset, options: Options, cache: dict):
+    """A manifest row's (ruleset, options, error)."""
+    if m.error:
+        return (None if m.ruleset else ruleset), options, m.error
+    where = f"manifest {m.manifest}, line {m.line}"
+    rs = ruleset
+    if m.ruleset:
+        try:
+            rs = cache.get(m.ruleset) or ruleset_mod.load(m.ruleset)
+        except AlignCheckError as exc:
+            return None, options, f"{where}: ruleset {shown(m.ruleset)}: {exc}"
+        cache[m.ruleset] = rs
+    opts = options
+    if m.design_speed_kmh is not None:
+        if not rs.has_speed(m.design_speed_kmh):
+            return rs, options, (f"{where}: design speed {m.design_speed_kmh:g} km/h is not in ruleset {rs.name!r} "
+                                 f"({', '.join(map(str, rs.speeds_kmh))} km/h)")
+        opts = replace(opts, design_speed_kmh=m.design_speed_kmh)
+    if m.alignment:
+        opts = replace(opts, alignment=m.alignment)
+    return rs, opts, None
 
 
 def _check_here(f: str, rs: Ruleset, opts: Options) -> FileReport:
@@ -480,7 +491,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     todo = []
     for i, (f, rs, opts, error) in enumerate(settings):
         if error:
-            results[i] = FileReport(shown(f), "failed", shown(error), ruleset=rs.name)
+            results[i] = FileReport(shown(f), "failed", shown(error), ruleset=rs.name if rs else None)
         else:
             todo.append(i)
     counter = _Progress(progress, len(per_file), started)

@@ -167,17 +167,19 @@ def _on_signal(signum, frame) -> None:
     raise _Terminated(signum)
 
 
-def _setup_process(argv: list[str]) -> None:
-    """Signals, output encodings and library log lines for a run of the command line."""
+def _setup_process(argv: list[str]) -> dict:
+    """Signals, output encodings and library log lines for a run of the command line; the
+    signal handlers it replaced are returned (:func:`main` puts them back)."""
     import signal
 
-    if hasattr(signal, "SIGXFSZ"):
-        # A file-size limit (ulimit -f) makes writes fail with EFBIG instead of killing us.
-        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-    for name in ("SIGTERM", "SIGHUP"):
+    # A file-size limit (ulimit -f) makes writes fail with EFBIG instead of killing us;
+    # SIGTERM and SIGHUP end a batch like Ctrl-C.
+    wanted = {"SIGXFSZ": signal.SIG_IGN, "SIGTERM": _on_signal, "SIGHUP": _on_signal}
+    old = {}
+    for name, handler in wanted.items():
         if hasattr(signal, name):
             try:
-                signal.signal(getattr(signal, name), _on_signal)
+                old[getattr(signal, name)] = signal.signal(getattr(signal, name), handler)
             except ValueError:  # not the main thread (an embedding program): leave its signals
                 pass
     for stream in (sys.stdout, sys.stderr):
@@ -186,6 +188,7 @@ def _setup_process(argv: list[str]) -> None:
         except (AttributeError, ValueError, OSError):
             pass
     _route_library_logs(quiet=bool({"-q", "--quiet"} & set(argv)), verbose=bool({"-v", "--verbose"} & set(argv)))
+    return old
 
 
 class _LibraryLog:
@@ -222,9 +225,12 @@ def _route_library_logs(quiet: bool, verbose: bool) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    import signal
+
     argv = list(sys.argv[1:] if argv is None else argv)
+    old_handlers: dict = {}
     try:
-        _setup_process(argv)
+        old_handlers = _setup_process(argv)
         if argv and argv[0] in SUBCOMMANDS:
             return {"simulate": cmd_simulate, "derive": cmd_derive, "rulesets": cmd_rulesets,
                     "vehicles": cmd_vehicles, "rules": cmd_rules}[argv[0]](argv[1:])
@@ -240,6 +246,9 @@ def main(argv: list[str] | None = None) -> int:
         return 128 + signum if signum else 130
     except Exception as exc:  # an OSError of ours (a ruleset, the output) or a bug: exit 2, one line
         return _failure(exc, verbose=bool({"-v", "--verbose"} & set(argv)))
+    finally:
+        for signum, handler in old_handlers.items():
+            signal.signal(signum, handler)
 
 
 def _failure(exc: Exception, verbose: bool) -> int:
