@@ -288,7 +288,7 @@ def _quiet_exit(code: int) -> None:
     sys.exit(code)
 
 
-def _check_out(out: str | None, inputs: list[str], suffix: str = ".xlsx") -> None:
+def _check_out(out: str | None, inputs: list[str]) -> None:
     """Refuse an ``--out`` that cannot be written, or that names an input (a manifest too),
     before any file is checked: a batch is never run for a report that cannot be saved."""
     import tempfile
@@ -311,8 +311,8 @@ def _check_out(out: str | None, inputs: list[str], suffix: str = ".xlsx") -> Non
                 raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
         if not os.path.isfile(target):
             raise UsageError(f"--out {out} exists and is not a regular file")
-    if not out.lower().endswith(suffix):
-        raise UsageError(f"--out {out}: the {'workbook' if suffix == '.xlsx' else 'file'} must end in {suffix}")
+    if not out.lower().endswith(".xlsx"):
+        raise UsageError(f"--out {out}: the workbook must end in .xlsx")
     try:  # the report is written beside the target and renamed: that must be possible
         fd, probe = tempfile.mkstemp(prefix=".aligncheck-probe-", dir=folder)
         os.close(fd)
