@@ -239,7 +239,7 @@ def test_unreadable_subfolder_is_a_failed_row(run_json, tmp_path, monkeypatch):
 
 # Manifests: paths and the ruleset column inside the manifest's folder, one check per row ----
 
-def test_manifest_rows_each_a_check_of_their_own(run_json, tmp_path):
+def test_manifest_rows_each_a_check_of_their_own(run, run_json, tmp_path):
     """#13 item 6 and #19: a file listed twice is checked twice, each row with its own speed
     and ruleset (resolved against the manifest's folder, not the working folder); a wrong row
     is a failed row naming its line, the other rows are checked."""
@@ -281,6 +281,10 @@ def test_manifest_rows_each_a_check_of_their_own(run_json, tmp_path):
     assert "line 6: ruleset '../outside.toml' leaves the manifest's folder" in files[4]["error"]
     assert "line 7: design speed 55 km/h is not in ruleset 'jtg'" in files[5]["error"]
     assert files[6]["error"] == "a folder, not a regular file: not opened"
+    with time_limit(30):
+        code, out, _ = run("--manifest", m, "-v")
+    assert f"{sub / 'c.zdm'}:c: checked at 60 km/h (option) under ruleset jtg," in out
+    assert f"{sub / 'c.zdm'}:c: checked at 30 km/h (option)," in out
 
 
 def test_xlsx_manifest_that_inflates_is_refused_before_reading(run, tmp_path):

@@ -51,7 +51,8 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                 lines.append(f"{where}: failed: {pr.error}")
                 continue
             if verbose:
-                lines.append(f"{where}: checked at {pr.design_speed_kmh:g} km/h ({pr.speed_source}), "
+                own = f" under ruleset {fr.ruleset}" if fr.ruleset and fr.ruleset != report.ruleset.name else ""
+                lines.append(f"{where}: checked at {pr.design_speed_kmh:g} km/h ({pr.speed_source}){own}, "
                              f"{pr.segment_count} segments, steepest {pr.steepest_percent:.2f} %, "
                              "MLS/LSL pass at up to "
                              + (f"{pr.max_passing_speed_kmh:g} km/h" if pr.max_passing_speed_kmh else "none of the tabulated speeds"))
