@@ -107,6 +107,16 @@ from alignment_check.cli import entry
 entry()
 """
 
+# Both: a file that kills its worker, one that never ends (a 2 s limit).
+KILLER_AND_HANG = KILLER.replace("batch.check_file = check", """batch.check_file = check
+batch.FILE_TIME_LIMIT_S = 2.0
+killer = check
+def check2(path, rs, opts):
+    if os.path.basename(path).startswith("hang"):
+        time.sleep(3600)
+    return killer(path, rs, opts)
+batch.check_file = check2""").replace("import os, signal, sys", "import os, signal, sys, time")
+
 SLOW = """# aligncheck-test-slow-batch
 import time
 from alignment_check import batch
@@ -744,6 +754,7 @@ def test_good_files_reported_whatever_is_mixed_in(tmp_path):
     shutil.copy(GOOD_ZDM, os.path.join(os.fsencode(subs), b"caf\xe9.zdm"))
     shutil.copy(GOOD_ZDM, subs / "esc\x1b[31m.zdm")
     shutil.copy(GOOD_ZDM, subs / "kill-always.zdm")
+    shutil.copy(GOOD_ZDM, subs / "hang.zdm")
     (subs / "empties.xml").write_text("<LandXML><Alignments>" + "<Alignment/>" * 100_000 + "</Alignments></LandXML>")
     with open(subs / "padded.xml", "w") as fh:
         fh.write("<LandXML>" + " " * (20 * 2**20) + "</LandXML>")
@@ -751,16 +762,15 @@ def test_good_files_reported_whatever_is_mixed_in(tmp_path):
     (subs / "huge.zdm").write_text(huge)
     (subs / "entity.xml").write_text('<?xml version="1.0"?><!DOCTYPE l [<!ENTITY a "aaaa">]><LandXML>&a;</LandXML>')
     (subs / "truncated.zdm").write_text("HINTCAD5.83_ZDM_SHUJU\n")
-    started = time.monotonic()
-    r = cli(subs, "--format", "json", "--jobs", "2", "--out", tmp_path / "r.xlsx", driver=KILLER, timeout=120)
-    elapsed = time.monotonic() - started
+    # Bounded by the subprocess timeout (the project times nothing in tests: the machine's
+    # speed varies; the run takes a few seconds, 2 of them the stopped file's limit).
+    r = cli(subs, "--format", "json", "--jobs", "2", "--out", tmp_path / "r.xlsx", driver=KILLER_AND_HANG, timeout=120)
     assert r.returncode == 2 and b"Traceback" not in r.stderr and b"TOPSECRET" not in r.stdout + r.stderr
     files = {Path(f["path"]).name: f for f in json.loads(r.stdout)["files"]}
     for name in good + ["caf\\xe9.zdm", "esc\x1b[31m.zdm"]:
         assert files[name]["status"] == "ok" and errors_of(files[name]) == GOOD_ERRORS, name
     assert errors_of(files["good-scenic.xml"]) == [("LSL", 400.0), ("MLS", 1250.0)]
-    hostile = ["fifo.csv", "zero.xml", "leak.csv", "kill-always.zdm", "empties.xml", "padded.xml", "huge.zdm",
+    hostile = ["fifo.csv", "zero.xml", "leak.csv", "kill-always.zdm", "hang.zdm", "empties.xml", "padded.xml", "huge.zdm",
                "entity.xml", "truncated.zdm"]
     assert all(files[n]["status"] == "failed" and files[n]["error"] for n in hostile)
     assert sorted(files) == sorted(good + ["good-scenic.xml", "caf\\xe9.zdm", "esc\x1b[31m.zdm"] + hostile)
-    assert elapsed < 120
