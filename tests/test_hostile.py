@@ -132,7 +132,8 @@ entry()
 
 # 1. Open only what can be read ---------------------------------------------------------------
 
-def test_special_files_are_failed_rows_never_opened(tmp_path):
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_special_files_are_failed_rows_never_opened(tmp_path, jobs):
     """A FIFO, /dev/zero under the suffix of every format and a socket: each a failed row saying
     what it is, at once (a FIFO hung the batch, /dev/zero was read until memory ran out); the
     good file beside them is checked. (A folder named in a manifest: see the manifest test.)"""
@@ -149,7 +150,7 @@ def test_special_files_are_failed_rows_never_opened(tmp_path):
     good = tmp_path / "good.zdm"
     shutil.copy(GOOD_ZDM, good)
     try:
-        r = cli(fifo, *zeros, sock_path, good, "--format", "json", "--jobs", "2", timeout=60, mem_mb=2048)
+        r = cli(fifo, *zeros, sock_path, good, "--format", "json", "--jobs", jobs, timeout=60, mem_mb=2048)
     finally:
         sock.close()
     assert r.returncode == 2 and b"Traceback" not in r.stderr
