@@ -34,24 +34,41 @@ class Plan:
     ruleset: object          # ruleset.Ruleset
     options: object          # pipeline.Options
     manifest: tuple | None   # batch.ManifestRow per manifest line
+    refused: tuple = ()      # (path, reason) of what a folder walk found but must not open
 
 
-def collect(paths: Iterable[PathLike]) -> tuple[list[str], int]:
-    """Files to check, in a stable order, and how many other files a folder walk skipped."""
+def collect(paths: Iterable[PathLike], refused: dict[str, str] | None = None) -> tuple[list[str], int]:
+    """Files to check, in a stable order, and how many other files a folder walk skipped.
+
+    ``refused`` (filled when given) maps what a walk found but must not read to the reason:
+    a sub-folder that cannot be read, a file whose real path (symlinks resolved) leaves the
+    folder given — a submission's symlink to a secret elsewhere is never opened. Both are put
+    in the list so that they become failed rows."""
+    from .batch import inside
     from .readers import WALKED_SUFFIXES
 
     files, skipped = [], 0
+    refused = {} if refused is None else refused
     for p in map(os.fspath, paths):
-        if os.path.isdir(p):
-            for root, dirs, names in os.walk(p):
-                dirs.sort()
-                for n in sorted(names):
-                    if n.lower().endswith(WALKED_SUFFIXES):
-                        files.append(os.path.join(root, n))
-                    else:
-                        skipped += 1
-        else:
+        if not os.path.isdir(p):
             files.append(p)
+            continue
+
+        def unreadable(exc: OSError, top=p) -> None:
+            folder = exc.filename or top
+            files.append(folder)
+            refused[folder] = f"a folder that cannot be read ({exc.strerror or exc}): its files are not checked"
+
+        for root, dirs, names in os.walk(p, onerror=unreadable):
+            dirs.sort()
+            for n in sorted(names):
+                if not n.lower().endswith(WALKED_SUFFIXES):
+                    skipped += 1
+                    continue
+                f = os.path.join(root, n)
+                files.append(f)
+                if os.path.islink(f) and not inside(f, p):
+                    refused[f] = f"a symlink to {os.path.realpath(f)}, outside {p}: not opened"
     return files, skipped
 
 
@@ -76,7 +93,8 @@ def prepare(paths: Iterable[PathLike], ruleset: str = "scenic", design_speed_kmh
                    reader_options=dict(reader_options or {}), verbose=verbose)
     if not paths and not manifest:
         raise UsageError("give at least one PATH or --manifest FILE (aligncheck --help)")
-    files, skipped = collect(paths)
+    refused: dict[str, str] = {}
+    files, skipped = collect(paths, refused)
     rows = None
     if manifest:
         from .batch import read_manifest
@@ -85,7 +103,7 @@ def prepare(paths: Iterable[PathLike], ruleset: str = "scenic", design_speed_kmh
         files = [m.path for m in rows] + files
     if not files:
         raise UsageError("no input files found" + (f" ({skipped} other files skipped)" if skipped else ""))
-    return Plan(tuple(files), skipped, rs, opts, rows)
+    return Plan(tuple(files), skipped, rs, opts, rows, tuple(refused.items()))
 
 
 def run(plan: Plan, *, jobs: int = 0, progress=None, encode_json: bool = False, render_sheets: bool = False,
@@ -95,6 +113,7 @@ def run(plan: Plan, *, jobs: int = 0, progress=None, encode_json: bool = False, 
 
     return run_batch(list(plan.files), plan.ruleset, plan.options, jobs=jobs, skipped=plan.skipped,
                      manifest=list(plan.manifest) if plan.manifest is not None else None, progress=progress,
+                     refused=dict(plan.refused),
                      encode_json=encode_json, render_sheets=render_sheets, detail_sheets=detail_sheets,
                      meanwhile=meanwhile, lang=lang)
 

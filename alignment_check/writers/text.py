@@ -2,10 +2,31 @@
 
 from __future__ import annotations
 
+import re
+
 from ..rules import evidence
 from ..numbers import apart
 from ..report import Report
 from ..rules import symbol
+
+# What must not reach a terminal as it is: C0 and C1 control characters (ESC starts the
+# terminal's own commands, CR and LF would break the one-line-per-finding format), DEL, the
+# bidirectional overrides that reorder what is shown, and lone surrogates (the bytes of a file
+# name that is not UTF-8).
+_UNSAFE = re.compile("[\x00-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069\ud800-\udfff]")
+
+
+def _escape(m: re.Match) -> str:
+    c = ord(m.group())
+    if 0xDC80 <= c <= 0xDCFF:  # a byte of a non-UTF-8 name (surrogateescape)
+        return f"\\x{c - 0xDC00:02x}"
+    return f"\\x{c:02x}" if c < 0x100 else f"\\u{c:04x}"
+
+
+def safe(text: str) -> str:
+    """Text as it may be printed: every character in ``_UNSAFE`` written as an escape
+    (``\\x1b``, ``\\u202e``, a non-UTF-8 name's byte as ``\\xe9``); the rest as it is."""
+    return _UNSAFE.sub(_escape, text)
 
 
 def _where(fr, pr, multi: bool) -> str:
@@ -32,7 +53,8 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                 lines.append(f"{where}: failed: {pr.error}")
                 continue
             if verbose:
-                lines.append(f"{where}: checked at {pr.design_speed_kmh:g} km/h ({pr.speed_source}), "
+                own = f" under ruleset {fr.ruleset}" if fr.ruleset and fr.ruleset != report.ruleset.name else ""
+                lines.append(f"{where}: checked at {pr.design_speed_kmh:g} km/h ({pr.speed_source}){own}, "
                              f"{pr.segment_count} segments, steepest {pr.steepest_percent:.2f} %, "
                              "MLS/LSL pass at up to "
                              + (f"{pr.max_passing_speed_kmh:g} km/h" if pr.max_passing_speed_kmh else "none of the tabulated speeds"))
@@ -45,7 +67,7 @@ def render(report: Report, verbose: bool = False) -> list[str]:
                              f"{value}{unit} {op} {limit}{unit} ({f.clause}): {f.message}"
                              + (f"; {evidence.describe(f)}" if f.simulated else ""))
     lines.append(summary_line(report))
-    return lines
+    return [safe(line) for line in lines]
 
 
 def summary_line(report: Report) -> str:
