@@ -461,7 +461,7 @@ def _row_settings(m: ManifestRow, ruleset: Ruleset, options: Options, cache: dic
         if not rs.has_speed(m.design_speed_kmh):
             return rs, options, (f"{where}: design speed {m.design_speed_kmh:g} km/h is not in ruleset {rs.name!r} "
                                  f"({', '.join(map(str, rs.speeds_kmh))} km/h)")
-        opts = replace(opts, design_speed_kmh=m.design_speed_kmh)
+        opts = replace(opts, design_speed_kmh=m.design_speed_kmh, speed_source="manifest")
     if m.alignment:
         opts = replace(opts, alignment=m.alignment)
     return rs, opts, None

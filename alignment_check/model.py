@@ -160,6 +160,9 @@ class Geometry:
     #: the points it was fitted to (None where the file gave PVIs). The rules derive each fitted
     #: value's uncertainty from it.
     fit_deviation_m: float | None = None
+    #: (before, after) lengths [m] of each PVI's curve as the file gives them; ``curves`` and
+    #: ``pieces`` have them shortened where curves overlap (the VC-OVERLAP rule reads these).
+    drawn_sides_m: tuple[tuple[float, float], ...] = ()
 
     @property
     def start_m(self) -> float:

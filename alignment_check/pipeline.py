@@ -32,6 +32,7 @@ class Options:
     road_class: int | None = None
     reader_options: dict = field(default_factory=dict)
     verbose: bool = False
+    speed_source: str = "option"         # where design_speed_kmh came from: "option" or "manifest"
 
 
 def check_file(path: str, ruleset: Ruleset, options: Options) -> FileReport:
@@ -74,7 +75,7 @@ def check_file(path: str, ruleset: Ruleset, options: Options) -> FileReport:
 def resolve_speed(prof: Profile, ruleset: Ruleset, options: Options) -> tuple[float, str, list[Issue]]:
     speeds = ", ".join(str(s) for s in ruleset.speeds_kmh)
     if options.design_speed_kmh is not None:
-        return float(options.design_speed_kmh), "option", []
+        return float(options.design_speed_kmh), options.speed_source, []
     if prof.design_speed_kmh is not None:
         if ruleset.has_speed(prof.design_speed_kmh):
             return float(round(prof.design_speed_kmh)), "file", []

@@ -20,11 +20,15 @@ from .stations import format_k, shown_k
 
 #: Default grade tolerance [fraction] for merging PVIs and for the dense-point fit (0.05 %).
 MERGE_TOLERANCE = 0.0005
+#: Grade change [fraction] below which a PVI of a PVI file is collinear (0.002 %: what mm
+#: elevations make of a straight grade over 100 m). Any larger change is a designer's PVI and is
+#: judged: merging 3.00 % and 3.02 % into one 3.01 % chord would hide the 3.02 % stretch's limits.
+PVI_MERGE_TOLERANCE = 0.00002
 #: Shortest stretch [m] the dense-point fit accepts as a tangent.
 MIN_TANGENT_M = 10.0
 
 
-def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometry:
+def build(profile: Profile, merge_tolerance: float | None = None) -> Geometry:
     """The geometry of a profile: merge near-collinear PVIs, derive curves, build the grade line."""
     issues: list[Issue] = []
     pvis = list(profile.pvis)
@@ -33,19 +37,22 @@ def build(profile: Profile, merge_tolerance: float = MERGE_TOLERANCE) -> Geometr
         import numpy as np
 
         xz = np.array(list(map(itemgetter(0, 1), pvis)))  # (station, elevation) of each point
-        pvis, fit_issues = fit_points(xz[:, 0].copy(), xz[:, 1].copy(), merge_tolerance)
+        pvis, fit_issues = fit_points(xz[:, 0].copy(), xz[:, 1].copy(), merge_tolerance or MERGE_TOLERANCE)
         issues += fit_issues
     def k(station_m: float) -> str:  # messages show the stations the drawings show
         return shown_k(station_m, profile.station_equations)
 
+    if merge_tolerance is None:
+        merge_tolerance = MERGE_TOLERANCE if profile.kind == "points" else PVI_MERGE_TOLERANCE
     pvis = _merge(pvis, merge_tolerance, issues, k)
     segments = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
                      for a, b in zip(pvis, pvis[1:]))
-    sides = _curve_sides(pvis, segments, issues, k)
-    curves = _curves(pvis, segments, sides)  # overlapping curves: the VC-OVERLAP rule
+    drawn = _curve_sides(pvis, segments, issues, k)
+    sides = _clip(pvis, drawn)  # overlapping curves: as the grade line has them (VC-OVERLAP: as drawn)
+    curves = _curves(pvis, segments, sides)
     pieces = _pieces(pvis, segments, sides)
     deviation = None if xz is None else grade_line_deviation_m(pieces, xz[:, 0], xz[:, 1])
-    return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues), deviation)
+    return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues), deviation, tuple(drawn))
 
 
 def grade_line_deviation_m(pieces, x, z) -> float:
@@ -78,9 +85,11 @@ def _merge(pvis: list[PVI], tol: float, issues: list[Issue], k=format_k) -> list
     return kept
 
 
-#: Relative agreement [fraction] at which a file's curve length and R·|Δg| are the same curve
-#: (the rounding of a length written for a radius, or a circular arc R·θ written for R·ω).
+#: Agreement at which a file's curve length and R·|Δg| are the same curve: 0.1 % (a circular
+#: arc R·θ written for R·ω) or half a metre (a length written to the whole metre beside its
+#: radius, as 纵坡竖曲线表 do), whichever is larger.
 CURVE_AGREEMENT = 0.001
+CURVE_AGREEMENT_M = 0.5
 
 
 def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[Issue],
@@ -113,11 +122,12 @@ def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[I
 def _radius_agrees(p: PVI, g1: float, g2: float) -> bool:
     """Whether a PVI's curve length agrees with its radius and grade change: L = R·ω, or for a
     circular curve its arc R·Δθ or horizontal extent R·Δsin θ (θ = atan g), within
-    :data:`CURVE_AGREEMENT` (all within a hair of each other for road grades)."""
+    :data:`CURVE_AGREEMENT` or :data:`CURVE_AGREEMENT_M` (all within a hair of each other for
+    road grades)."""
     given = p.length_in_m + p.length_out_m
     t1, t2 = math.atan(g1), math.atan(g2)
     refs = (p.radius_m * abs(g2 - g1), p.radius_m * abs(t2 - t1), p.radius_m * abs(math.sin(t2) - math.sin(t1)))
-    return any(abs(given - ref) <= CURVE_AGREEMENT * ref for ref in refs)
+    return any(abs(given - ref) <= max(CURVE_AGREEMENT * ref, CURVE_AGREEMENT_M) for ref in refs)
 
 
 def _with_radius(p: PVI, g1: float, g2: float, issues: list[Issue], k) -> tuple[float, float]:
@@ -164,8 +174,9 @@ def _curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:
     return tuple(out)
 
 
-def _pieces(pvis, segs, sides) -> tuple[Piece, ...]:
-    # Resolve overlaps: each tangent gives its curves at most its own length, in proportion.
+def _clip(pvis, sides) -> list[tuple[float, float]]:
+    """Curve sides as the grade line can have them: where the curves at a tangent's ends take
+    more than its length, each gives up length in proportion, so that they meet."""
     lin = [s[0] for s in sides]
     lout = [s[1] for s in sides]
     for i in range(len(pvis) - 1):
@@ -174,6 +185,13 @@ def _pieces(pvis, segs, sides) -> tuple[Piece, ...]:
         if need > t:
             lout[i] *= t / need
             lin[i + 1] *= t / need
+    return list(zip(lin, lout))
+
+
+def _pieces(pvis, segs, sides) -> tuple[Piece, ...]:
+    """The grade line from clipped curve sides (:func:`_clip`)."""
+    lin = [s[0] for s in sides]
+    lout = [s[1] for s in sides]
     pieces: list[Piece] = []
     x = pvis[0].station_m
     z = pvis[0].elevation_m

@@ -294,8 +294,8 @@ def test_manifest_rows_each_a_check_of_their_own(run, run_json, tmp_path):
     assert files[6]["error"] == "a folder, not a regular file: not opened"
     with time_limit(30):
         code, out, _ = run("--manifest", m, "-v")
-    assert f"{sub / 'c.zdm'}:c: checked at 60 km/h (option) under ruleset jtg," in out
-    assert f"{sub / 'c.zdm'}:c: checked at 30 km/h (option)," in out
+    assert f"{sub / 'c.zdm'}:c: checked at 60 km/h (manifest) under ruleset jtg," in out
+    assert f"{sub / 'c.zdm'}:c: checked at 30 km/h (manifest)," in out
 
 
 def test_xlsx_manifest_that_inflates_is_refused_before_reading(run, tmp_path):

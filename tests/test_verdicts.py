@@ -242,3 +242,74 @@ def test_findings_read_in_chinese(run):
     assert "纵坡 +8.50% 的坡长 550.0 m，大于最大坡长 427.0 m（取较陡的 9% 行，40 km/h）" in zh
     assert "纵坡 +10.50% 的坡长 350.0 m，大于最大坡长 208.0 m（陡于表中末行：由 8% 与 9% 两行外推，40 km/h）" in zh
     assert all(not any(w in m for w in ("slope", "grade", "curve", "row")) for m in zh), zh
+
+
+# --- a reviewer's second look (each case worked by hand) ----------------------------------
+
+def test_a_designers_pvi_is_never_merged_away():
+    # 3.02 % × 2000 m then 3.00 % × 2000 m (JTG 40 km/h): the 3.02 % stretch takes the 4 % row's
+    # 1100 m; merged into one 3.01 % chord it had no limit at all.
+    g = geo([PVI(0, 100), PVI(2000, 160.4), PVI(4000, 220.4)])
+    assert len(g.segments) == 2
+    assert ("LSL", "error", 0, 2000) in found(run(g, 40, codes=("LSL",)))
+    # 7.02 % at 40 km/h (max 7 %) then 7.00 %: MLS on the first.
+    g = geo([PVI(0, 100), PVI(150, 110.53), PVI(300, 121.03)])
+    assert found(run(g, 40, codes=("MLS",))) == [("MLS", "error", 0, 150)]
+
+
+def test_a_counter_grade_at_the_minimum_slope_length_does_not_end_a_long_climb():
+    # The issue's case at JTG's default 40 km/h: 120 m at -0.3 % (= the 120 m minimum) inside
+    # 2 × 2500 m at 5.7 %: one climb of 284.64 m over 5120 m, 5.56 % > 5.5 %.
+    g = geo(grades((5.7, 2500), (-0.3, 120), (5.7, 2500)))
+    whole = [f for f in run(g, 40, codes=("AVG",)) if f.end_m - f.start_m > 5000]
+    assert len(whole) == 1 and whole[0].value == pytest.approx(100 * (285 - 0.36) / 5120)
+
+
+def test_average_grade_steps_and_window_at_their_boundaries():
+    # JTG 20 km/h: a climb of exactly 200 m at 6.66 % is judged (≥ 200 m takes 5.5 %).
+    g = geo(grades((0, 200), (8, 1750), (4, 1500), (0, 200)))  # 140 + 60 = 200 m over 3250 m: 6.15 %
+    avg = [f for f in run(g, 20, codes=("AVG",)) if "continuous" in f.message]
+    assert len(avg) == 1 and avg[0].value == pytest.approx(100 * 200 / 3250) and avg[0].limit == 5.5
+    # A climb exactly 3000 m long at 6.6 % gets the 3 km window (≥ 3000 m).
+    g = geo(grades((0, 200), (6.6, 3000), (0, 200)))
+    window = [f for f in run(g, 20, codes=("AVG",)) if f.params and dict(f.params)["template"] == "AVG:window"]
+    assert len(window) == 1 and window[0].value == pytest.approx(6.6)
+
+
+def test_overlapping_curves_are_judged_as_the_grade_line_has_them():
+    # Two 40 m curves at 300 and 310 m on a 10 m tangent: the grade line shortens each side to
+    # 5 m; the built curves are sharper than the drawn ones (VC-R judges those) and VC-OVERLAP
+    # reports the drawn 40 m + ... against the 10 m.
+    g = geo([PVI(0, 100), PVI(300, 118, 20, 20), PVI(310, 118, 20, 20), PVI(600, 100.6)])
+    assert all(c.end_m - c.start_m == pytest.approx(25) for c in g.curves)  # 20 + 5 m each
+    fs = run(g, 40, codes=("VC-OVERLAP", "VC-R"))
+    (ov,) = [f for f in fs if f.code == "VC-OVERLAP"]
+    assert (ov.value, ov.limit) == (40, 10)
+    assert any(f.code == "VC-R" and f.severity == "error" for f in fs)
+
+
+def test_a_length_written_to_the_whole_metre_beside_its_radius_agrees(write):
+    # CircCurve length 60, radius 1400 on a 4.3 % change: R·|Δg| = 60.2 m, within half a metre:
+    # the designed 1400 m stands (at the 60 km/h limit: no error, the general value's warning).
+    from alignment_check.readers import read
+
+    xml = landxml('<PVI>0 100</PVI><CircCurve length="60" radius="1400">300 106.45</CircCurve><PVI>600 100</PVI>')
+    g = segments.build(read(write("c.xml", xml)).profiles[0])
+    assert not [i for i in g.issues if i.code == "CURVE-INCONSISTENT"]
+    assert g.curves[0].radius_m == 1400
+    assert [f.severity for f in run(g, 60, codes=("VC-R",))] == ["warning"]
+
+
+def test_messages_print_numbers_that_read_as_they_are_judged():
+    # 3.004 % × 2000 m at 40 km/h: judged above the 3 % free grade, so it reads 3.004 %.
+    (f,) = run(geo(grades((3.004, 2000))), 40, codes=("LSL",))
+    assert "slope +3.004 % is" in f.message
+    # LSL-SUM parts one decimal past the total: 350/500 + 331.65/1100 = 0.7000 + 0.3015 = 1.002
+    # (not "0.70 + 0.30 = 1.002").
+    (f,) = run(geo(grades((0, 100), (7, 350), (4, 331.65), (0, 300))), 40, codes=("LSL-SUM",))
+    assert "×350.0 m→0.7000 + 4.00 %×331.6 m→0.3015 = 1.002 > 1" in f.message
+
+
+def test_curves_that_meet_within_millimetres_do_not_overlap():
+    g = geo([PVI(0, 100), PVI(300, 106, 50.006, 50.006), PVI(400, 100, 50, 50), PVI(700, 106)])
+    assert run(g, 40, codes=("VC-OVERLAP",)) == []

@@ -9,6 +9,7 @@ from __future__ import annotations
 from bisect import bisect_left
 from collections.abc import Iterator
 
+from ..numbers import apart
 from . import fitted
 from .phrases import Phrase
 from .grade import LSL, lsl_grid
@@ -76,15 +77,17 @@ def measure_lsl_sum(ctx: Context, p: dict) -> Iterator[Measurement]:
             lo = min(segs[i].start_m for i in climb)
             hi = max(segs[i].end_m for i in climb)
 
-            def words(shares=shares, lo=lo, hi=hi, direction=direction):
+            def words(shares=shares, lo=lo, hi=hi, direction=direction, total=total):
                 run, at = 0.0, shares[-1][0]
+                # one decimal more than the total shows, so that the parts visibly add up to it
+                d = len(apart(total, 1.0, 2, 5)[0].split(".")[1]) + 1
                 for i, _, s, _ in shares:
                     run += s
                     if run > 1:
                         at = i
                         break
                 return {"direction": Phrase(direction), "from": ctx.k(lo), "to": ctx.k(hi),
-                        "parts": " + ".join(f"{g:.2f} %×{segs[i].length_m:.0f} m→{s:.2f}" for i, g, s, _ in shares),
+                        "parts": " + ".join(f"{g:.2f} %×{segs[i].length_m:.1f} m→{s:.{d}f}" for i, g, s, _ in shares),
                         "at_from": ctx.k(segs[at].start_m), "at_to": ctx.k(segs[at].end_m),
                         "speed": f"{ctx.speed_kmh:g}"}
 
@@ -106,9 +109,11 @@ LSL_SUM = RuleSpec(
 def runs(segments, min_length_m: float, tolerance: float) -> list[tuple[list[int], list[int]]]:
     """Continuous climbs and descents: (segment indexes, counter-grade indexes) of each.
 
-    Segments of one sign make a run; a stretch of the other sign or flat that is shorter than
-    the minimum slope length (with the tolerance) between two runs of the same sign is no
-    slope by the standard's own measure: it does not end the run, and is listed with it.
+    Segments of one sign make a run; a stretch of the other sign or flat that is no longer than
+    the minimum slope length (with the tolerance) between two runs of the same sign does not
+    end the run, and is listed with it: shorter, it is no slope by the standard's own measure;
+    at the least length the standard allows a slope, it relieves no long climb (JTG 40 km/h:
+    120 m at -0.3 % inside a 5 km climb).
     """
     blocks: list[tuple[int, list[int]]] = []  # (sign, indexes) of maximal one-sign stretches
     for i, s in enumerate(segments):
@@ -117,7 +122,7 @@ def runs(segments, min_length_m: float, tolerance: float) -> list[tuple[list[int
             blocks[-1][1].append(i)
         else:
             blocks.append((sign, [i]))
-    short = min_length_m * (1 - tolerance)
+    short = min_length_m * (1 + tolerance)
     out: list[tuple[list[int], list[int]]] = []
     k = 0
     while k < len(blocks):
@@ -131,7 +136,7 @@ def runs(segments, min_length_m: float, tolerance: float) -> list[tuple[list[int
             while j < len(blocks) and blocks[j][0] != sign:
                 gap += blocks[j][1]
                 j += 1
-            if j == len(blocks) or sum(segments[i].length_m for i in gap) >= short:
+            if j == len(blocks) or sum(segments[i].length_m for i in gap) > short:
                 break
             counter += gap
             members += gap + blocks[j][1]
@@ -170,10 +175,13 @@ def _counter_words(ctx: Context, segs, counter):
 
 
 def _avg_limit(p: dict, height_m: float, tolerance: float) -> float | None:
-    """The average grade [%] a height difference [m] allows (None: below the first step)."""
+    """The average grade [%] a height difference [m] allows (None: below the first step).
+
+    A height at a step (within the tolerance) takes the step's limit, the stricter reading of
+    "200-500 m ≤ 5.5 %; > 500 m ≤ 5 %": 200 m is judged, and 500 m gets the 5 %."""
     limit = None
     for h, lim in zip(p["height_steps_m"], p["max_average_percent"]):
-        if height_m > h * (1 + tolerance):
+        if height_m >= h * (1 - tolerance):
             limit = lim
     return limit
 
@@ -199,8 +207,8 @@ def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
             yield Measurement(a.start_m, b.end_m, 100 * height / length, (Tier(limit),),
                               {**words, "height": f"{height:.0f}", "length": f"{length:.0f}"},
                               uncertainty=None if e is None else 100 * fitted.SAFETY * 2 * e / length)
-        if length > w and height > p["window_min_height_m"]:
-            start, avg = _window(segs, run, w)
+        if length >= w * (1 - ctx.tolerance) and height > p["window_min_height_m"]:
+            start, avg = _window(segs, run, min(w, length))
             yield Measurement(start, start + w, avg, (Tier(p["window_max_percent"]),),
                               {**words, "window": f"{w:g}", "from": ctx.k(start)},
                               uncertainty=None if e is None else 100 * fitted.SAFETY * 2 * e / w, template="window")
@@ -214,6 +222,6 @@ AVG = RuleSpec(
     {"": "continuous {kind} of {height} m over {length} m{counter} averages {value} % > {limit} %{note}",
      "window": "the {window} m of the {kind}{counter} from {from} average {value} % > {limit} %{note}"},
     lookup="the height difference's step (height_steps_m → max_average_percent); the window applies to climbs "
-           "longer than window_m whose height difference exceeds window_min_height_m; a counter-grade shorter "
+           "at least window_m long whose height difference exceeds window_min_height_m; a counter-grade no longer "
            "than the minimum slope length (MIN-LEN's table) does not end a climb",
     shared={"min_length_m": "MIN-LEN"})

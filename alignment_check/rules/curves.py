@@ -66,16 +66,18 @@ VC_L = RuleSpec(
 
 
 def measure_overlap(ctx: Context, p: dict) -> Iterator[Measurement]:
-    """Per tangent: the length its two curves take [m] against the tangent's length."""
+    """Per tangent: the length its two curves take as the file draws them [m], against the
+    tangent's length."""
     geometry = ctx.geometry
-    at = {round(c.pvi_m, 6): c for c in geometry.curves}
-    for seg in geometry.segments:
-        before, after = at.get(round(seg.start_m, 6)), at.get(round(seg.end_m, 6))
-        if before is None and after is None:
+    drawn = geometry.drawn_sides_m
+    if not drawn:
+        return
+    for i, seg in enumerate(geometry.segments):
+        out_m, in_m = drawn[i][1], drawn[i + 1][0]
+        if out_m == 0 and in_m == 0:
             continue
-        out_m = before.end_m - seg.start_m if before else 0.0
-        in_m = seg.end_m - after.start_m if after else 0.0
-        names = [a for c in (before, after) if c is not None for a in (ctx.k(c.pvi_m), f"{c.end_m - c.start_m:.1f}")]
+        names = [a for j in (i, i + 1) if sum(drawn[j]) > 0
+                 for a in (ctx.k(geometry.pvis[j].station_m), f"{sum(drawn[j]):.1f}")]
         yield Measurement(seg.start_m, seg.end_m, out_m + in_m, (Tier(seg.length_m),),
                           {"what": Phrase("overlap" if len(names) == 4 else "too_long", tuple(names)),
                            "from": ctx.k(seg.start_m), "to": ctx.k(seg.end_m)})
@@ -86,4 +88,4 @@ VC_OVERLAP = RuleSpec(
     "length of tangent the curves at its two ends take", "m", MAX, measure_overlap, {},
     {"": "{what} the tangent {from}–{to}: they take {value} m of its {limit} m "
          "(the simulation shortens them to meet)"},
-    lookup="the tangent's own length (PVI to PVI)", decimals=1, precision=0.01)
+    lookup="the tangent's own length (PVI to PVI)", decimals=1, precision=1.0)

@@ -82,8 +82,9 @@ def run(specs: dict[str, RuleSpec], ruleset, ctx: Context, codes: Iterable[str] 
 
 PRINCIPLES = (
     "How limits are judged:",
-    "  precision    a value exceeds its limit only by more than the ruleset's limit_tolerance_fraction of the limit "
-    "(at most 0.1 %): within it the value is at the limit (the file's own rounding), never a violation",
+    "  precision    a value exceeds its limit only by more than the smaller of half the step the rule's limits are "
+    "stated in and the ruleset's limit_tolerance_fraction of the limit (at most 0.1 %): within it the value is at "
+    "the limit (the file's own rounding), never a violation",
     "  uncertainty  a value fitted from sampled points (DXF lines, dense surveys) carries an uncertainty from the "
     "fit's largest deviation; a violation within it is a warning 'at the limit within the fit's uncertainty (±x)', "
     "not an error (a warning-level one becomes a note)",

@@ -11,6 +11,7 @@ import math
 from collections.abc import Iterator
 from functools import partial
 
+from ..numbers import apart
 from . import fitted
 from .phrases import Phrase, Phrases
 from .lookup import grid, slope_limit, speed_value
@@ -124,6 +125,16 @@ def lsl_grid(ctx: Context, p: dict):
     return grid(speed_value(p["max_length_m"], ctx.speed_kmh), speed_value(p["free_grade_percent"], ctx.speed_kmh))
 
 
+def grade_text(grade_percent: float, near: tuple = ()) -> str:
+    """A signed grade [%] with two decimals, or as many more as it takes to read apart from
+    the grades [%] it is judged against (3.004 % is not "3.00 %" beside a 3 % free grade)."""
+    text = f"{abs(grade_percent):.2f}"
+    for other in near:
+        if isinstance(other, (int, float)) and abs(abs(grade_percent) - other) > 1e-12:
+            text = max(text, apart(abs(grade_percent), float(other))[0], key=len)
+    return ("+" if grade_percent >= 0 else "-") + text
+
+
 def measure_lsl(ctx: Context, p: dict) -> Iterator[Measurement]:
     rows = lsl_grid(ctx, p)
     geometry = ctx.geometry
@@ -132,7 +143,7 @@ def measure_lsl(ctx: Context, p: dict) -> Iterator[Measurement]:
         limit, how = slope_limit(rows, g, ctx.between_rows, ctx.beyond_last_row, ctx.tolerance)
         if limit is not None:
             yield Measurement(seg.start_m, seg.end_m, seg.length_m, (Tier(limit),),
-                              {"grade": f"{g:+.2f}", "how": how, "speed": f"{ctx.speed_kmh:g}"},
+                              {"grade": grade_text(g, how.args), "how": how, "speed": f"{ctx.speed_kmh:g}"},
                               uncertainty=fitted.length(geometry, i))
 
 
