@@ -83,3 +83,96 @@ def test_headers_by_substring_ground_column_ignored(write):
     (p,) = read(write("t.txt", text, encoding="gbk")).profiles
     assert [x.elevation_m for x in p.pvis] == [100.0, 112.0, 104.0]
     assert p.pvis[1].radius_m == 2000
+
+
+# --- issue 15, item 1: rows without the optional columns, short rows, header names ---------
+
+@pytest.mark.parametrize("first", ["0,1200", "0,1200,"])
+def test_headerless_first_row_without_curve_column_is_a_pvi(write, first):
+    """`0,1200` before `300,1218,100` is the first PVI (its station comes first), not a station
+    equation: the first grade (18 m over 300 m = 6 %) is kept."""
+    r = read(write("t.csv", f"{first}\n300,1218,100\n700,1210,80\n1000,1222\n"))
+    (p,) = r.profiles
+    assert [(x.station_m, x.elevation_m) for x in p.pvis] == [(0, 1200), (300, 1218), (700, 1210), (1000, 1222)]
+    assert not any(i.code.startswith("STATION-EQUATION") for i in r.issues)
+    assert segments.build(p).segments[0].grade == pytest.approx(0.06)
+
+
+def test_whitespace_table_with_short_rows_keeps_its_curve_column(write):
+    (p,) = read(write("t.txt", "0 100\n200 104 100\n500 98\n800 102 100\n1000 101\n")).profiles
+    assert [x.curve_length_m for x in p.pvis] == [0, 100, 0, 100, 0]
+
+
+def test_headerless_k_stations_with_short_first_row(write):
+    (p,) = read(write("t.csv", "K0+000,1200\nK0+300,1218,100\nK0+700,1210\n")).profiles
+    assert [x.station_m for x in p.pvis] == [0, 300, 700]
+    assert p.pvis[1].curve_length_m == 100
+
+
+@pytest.mark.parametrize("header", ["桩号,标高", "里程,设计标高", "Chainage,RL", "Station,Z", "Sta.,Elev."])
+def test_header_synonyms(write, header):
+    (p,) = read(write("t.csv", f"{header}\n0,10\n100,12\n250,11.5\n")).profiles
+    assert [x.elevation_m for x in p.pvis] == [10, 12, 11.5]
+
+
+def test_missing_elevation_column_is_named(write):
+    with pytest.raises(InputError, match=r"line 1: the header names no elevation column.*'桩号'"):
+        read(write("t.csv", "桩号,地面线\nK0+000,1\nK0+100,2\n"))
+
+
+def test_short_data_row_blamed_on_its_own_line(write):
+    with pytest.raises(InputError, match=r"line 3: no elevation"):
+        read(write("t.csv", "station,elevation,L\n0,1,0\n100\n200,3,0\n"))
+    with pytest.raises(InputError, match=r"line 3: no elevation"):
+        read(write("t.csv", "0,1,0\n50,2,0\n100\n200,3,0\n"))
+
+
+# --- item 2: 100-ft stations ------------------------------------------------------------------
+
+def test_hundred_foot_stations_in_a_feet_table(write):
+    path = write("t.csv", "1131+00,723.45\n1135+00,725.0\n1140+50,720.0\n")
+    r = read(path, units="ft")
+    assert [x.station_m for x in r.profiles[0].pvis] == pytest.approx([113100 * FT, 113500 * FT, 114050 * FT])
+    assert any(i.code == "STATION-NOTATION" and "100-ft" in i.message for i in r.issues)
+    # The same table in metres: K notation (1131 km + 0 m), stated.
+    r = read(path)
+    assert r.profiles[0].pvis[0].station_m == 1131000
+    assert any(i.code == "STATION-NOTATION" and "K notation" in i.message for i in r.issues)
+    # K-prefixed stations stay km+m in a feet table; a part after '+' over 100 ft is refused.
+    (p,) = read(write("k.csv", "K1+000,1\nK1+200,2\nK1+500,1.5\n"), units="ft").profiles
+    assert p.pvis[1].station_m == pytest.approx(1200 * FT)
+    with pytest.raises(InputError, match=r"line 2, column 1.*below 100"):
+        read(write("b.csv", "1131+00,1\n1131+150,2\n1133+00,3\n"), units="ft")
+
+
+# --- item 6: the IFC segment table ------------------------------------------------------------
+
+IFC_TABLE = (
+    "\ufeffEntity,PredefinedType,Start Dist Along,Horizontal Length,Start Height,Start Gradient,End Gradient,"
+    "RadiusOfCurvature\n"
+    'IfcAlignmentHorizontalSegment,LINE,"0.0","460.0",,,,\n'
+    'IfcAlignmentVerticalSegment,CONSTANTGRADIENT,"0.0","100.0","100.0","0.02","0.02",\n'
+    'IfcAlignmentVerticalSegment,PARABOLICARC,"100.0","80.0","102.0","0.02","-0.02","-2000"\n'
+    'IfcAlignmentVerticalSegment,CONSTANTGRADIENT,"180.0","220.0","102.0","-0.02","-0.02",\n'
+    'IfcAlignmentVerticalSegment,CIRCULARARC,"400.0","{L}","97.6","-0.02","0.01","2000"\n'
+    'IfcAlignmentVerticalSegment,CONSTANTGRADIENT,"{S}","100.0","{Z}","0.01","0.01",\n')
+
+
+def test_ifc_segment_table(write):
+    import math
+
+    t1, t2 = math.atan(-0.02), math.atan(0.01)
+    length = 2000 * (math.sin(t2) - math.sin(t1))  # the circle's horizontal length
+    z_end = 97.6 + 2000 * (math.cos(t1) - math.cos(t2))  # and its rise, R·(cos θ1 − cos θ2)
+    r = read(write("seg.csv", IFC_TABLE.format(L=length, S=400 + length, Z=z_end)))
+    (p,) = r.profiles
+    g = segments.build(p)
+    # Hand values: the parabola's PVI at 140 m, 102 + 0.02·40 = 102.8 m; the tangents run 2 %, −2 %, 1 %.
+    assert (g.pvis[1].station_m, g.pvis[1].elevation_m) == (pytest.approx(140.0), pytest.approx(102.8))
+    assert [s.grade for s in g.segments] == pytest.approx([0.02, -0.02, 0.01])
+    assert [c.kind for c in g.curves] == ["crest", "sag"]
+    assert g.curves[0].length_m == pytest.approx(80.0)
+    assert g.curves[1].length_m == pytest.approx(length) and g.curves[1].radius_m == 2000
+    assert g.pvis[-1].station_m == pytest.approx(500 + length)
+    codes = {i.code for i in r.issues}
+    assert {"IFC-TABLE", "IFC-OTHER-ROWS"} <= codes and "IFC-DISCONTINUITY" not in codes

@@ -1,10 +1,19 @@
-"""CSV / text PVI tables: English and Chinese headers, K-stations, sniffed delimiters, GBK.
+"""CSV / text PVI tables: English and Chinese headers, K- and 100-ft stations, sniffed delimiters, GBK.
+
+The reader runs in named stages, each small enough to read at once:
+
+decode (``_common.decode_text``) → tokenize (``_split_rows``) → locate columns (``_locate``:
+a header by its aliases, else the header-less layout) → parse rows (``_parse_rows``) →
+station equations (``_apply_equations``) → clean (``_common.clean_pvis``).
 
 Columns are found by header aliases; a table with no header is read as (station, elevation
 [, curve length]) unless its columns prove another layout (the FreeCAD Trails layout
 station, curve length, elevation, grade in %, grade out %, recognised by its grades agreeing
-with the elevations). Every assumption becomes an issue. Stations must increase; a table that
-restarts its stations is accepted only where a station-equation row explains it.
+with the elevations). The optional columns (curve length, radius) may be missing from any
+row, the first and the last included: such a row is a PVI without a curve. Every assumption
+becomes an issue. Stations must increase; a table that restarts its stations is accepted only
+where a station-equation row explains it. The IFC segment table (IFC 4.3 tooling's CSV export)
+is recognised by its header and read by ``ifctable``.
 """
 
 from __future__ import annotations
@@ -20,22 +29,34 @@ from ..model import PVI, Issue, Profile, ReadResult, StationEquation
 from ..stations import parse_station
 from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense, read_table_bytes
 
+# Header names as designers write them (compared lower-case, a unit in brackets removed).
 ALIASES = {
-    "station": ["station", "chainage", "sta", "pvi station", "pvi_station", "stationing", "kp",
-                "桩号", "变坡点桩号", "里程", "里程桩号"],
-    "elevation": ["elevation", "elev", "z", "level", "height", "pvi elevation", "pvi_elevation",
-                  "高程", "设计高程", "变坡点高程"],
-    "length": ["curve length", "curve_length", "l", "vc length", "vcl", "length", "竖曲线长度", "曲线长",
-               "竖曲线长"],
+    "station": ["station", "chainage", "sta", "sta.", "pvi station", "pvi_station", "pvi sta", "stationing", "kp",
+                "km", "pk", "progressive", "progressiva", "abscisse", "station (m)", "dist", "distance",
+                "桩号", "变坡点桩号", "里程", "里程桩号", "变坡点里程", "中桩桩号"],
+    "elevation": ["elevation", "elev", "elev.", "z", "level", "height", "rl", "reduced level", "pvi elevation",
+                  "pvi_elevation", "pvi elev", "design elevation", "design level", "höhe", "hoehe", "quota",
+                  "cota", "altitude", "cote",
+                  "高程", "设计高程", "变坡点高程", "标高", "设计标高", "变坡点标高", "路面标高", "设计高"],
+    "length": ["curve length", "curve_length", "l", "vc length", "vcl", "lvc", "vc", "length", "竖曲线长度", "曲线长",
+               "竖曲线长", "曲线长度"],
     "radius": ["radius", "r", "curve radius", "vc radius", "竖曲线半径", "半径"],
 }
 _SPACE = re.compile(r"[^\S\n]")
 _UNIT_SUFFIX = re.compile(r"\s*[\(\[（].*?[\)\]）]\s*$")
+# Words that mark a column as something else (ground, grade, remarks), never a design value.
+_OTHER = ("地面", "原地", "ground", "existing", "坡度", "grade", "备注", "remark", "坡长")
+# Substrings that identify a column when no alias matches exactly (e.g. "竖曲线半径R").
+_CONTAINS = {"station": ("桩号", "里程", "station", "chainage"),
+             "elevation": ("设计高程", "高程", "标高", "elev", "level", "height"),
+             "length": ("曲线长", "curve length"), "radius": ("半径", "radius")}
 
 
 def _norm(h: str) -> str:
     return _UNIT_SUFFIX.sub("", h.strip().strip('"').lower()).strip()
 
+
+# --- tokenize -----------------------------------------------------------------------------
 
 def _split_rows(text: str, path: str) -> tuple[list[list[str]], str]:
     text = text.replace("\r\n", "\n").replace("\r", "\n")
@@ -43,16 +64,28 @@ def _split_rows(text: str, path: str) -> tuple[list[list[str]], str]:
     sample = "\n".join(ln for ln in lines[:50] if ln.strip())
     if not sample:
         raise InputError(path, "empty table")
+    delim, name = _delimiter(sample)
+    if delim is None:
+        return _whitespace_rows(lines), "whitespace"
+    try:
+        rows = list(csv.reader(io.StringIO(text), delimiter=delim))
+    except csv.Error as exc:
+        raise InputError(path, f"not a readable {name}-separated table ({exc})") from None
+    if not _SPACE.search(text):  # no whitespace but line breaks: no cell to strip
+        return rows, name
+    return [[c.strip() for c in r] for r in rows], name
+
+
+def _delimiter(sample: str) -> tuple[str | None, str]:
+    """The delimiter of every sampled line but a few (a title, a row of one cell), or None."""
     for delim, name in ((",", "comma"), (";", "semicolon"), ("\t", "tab")):
         counts = [ln.count(delim) for ln in sample.splitlines()]
-        if counts and min(counts[-min(len(counts), 5):]) >= 1:
-            try:
-                rows = list(csv.reader(io.StringIO(text), delimiter=delim))
-            except csv.Error as exc:
-                raise InputError(path, f"not a readable {name}-separated table ({exc})") from None
-            if not _SPACE.search(text):  # no whitespace but line breaks: no cell to strip
-                return rows, name
-            return [[c.strip() for c in r] for r in rows], name
+        if counts and max(counts) and sum(c >= 1 for c in counts) >= len(counts) - max(1, len(counts) // 10):
+            return delim, name
+    return None, "whitespace"
+
+
+def _whitespace_rows(lines: list[str]) -> list[list[str]]:
     rows = []
     for ln in lines:
         cells: list[str] = []
@@ -63,7 +96,7 @@ def _split_rows(text: str, path: str) -> tuple[list[list[str]], str]:
             else:
                 cells.append(tok)
         rows.append(cells)
-    return rows, "whitespace"
+    return rows
 
 
 def _is_number(cell: str) -> bool:
@@ -74,119 +107,25 @@ def _is_number(cell: str) -> bool:
         return False
 
 
+# --- the whole read -----------------------------------------------------------------------
+
 def read(path: str, units: str | None = None, **options) -> ReadResult:
     """Read one PVI table. ``units``: ``m``, ``ft`` or ``usft`` where the file cannot say (default m)."""
     path = str(path)
     data = read_table_bytes(path)
     text, issues = decode_text(data, path)
-    rows, delim = _split_rows(text, path)
+    from . import ifctable
+
+    if ifctable.matches(text):
+        return ifctable.read_text(path, text, issues, units)
+    rows, _ = _split_rows(text, path)
     numbered = [(i + 1, r) for i, r in enumerate(rows) if any(r)]
     if not numbered:
         raise InputError(path, "empty table")
-    factor = 1.0
-    if units:
-        key = {"m": "m", "ft": "ft", "usft": "usft"}.get(units)
-        if key is None:
-            raise InputError(path, f"--units must be m, ft or usft, not {units!r}")
-        factor = UNIT_TO_M[key]
-    else:
-        issues.append(Issue("UNITS-ASSUMED", "a table cannot state its units: read as metres "
-                            "(use --units ft|usft otherwise)", "", "info"))
-
-    name = None
-    equations_raw: list[tuple[float, float, int]] = []
-    header_line, cols = _find_header(numbered)
-    if cols is not None:
-        data_rows = [(n, r) for n, r in numbered if n > header_line]
-        layout = "header"
-        for n, r in numbered:
-            if n < header_line and r and r[0] and not _is_number(r[0]):
-                name = r[0]
-    else:
-        # No header: rows before the first full data row are a name or a station equation.
-        width = max(len([c for c in r if c]) for _, r in numbered)
-        data_rows = []
-        for n, r in numbered:
-            filled = [c for c in r if c]
-            if not data_rows and len(filled) < min(width, 3):
-                if not _is_number(filled[0]):
-                    name = filled[0]
-                    issues.append(Issue("TABLE-NAME", f"row {n} read as the alignment name {name!r}", f"line {n}", "info"))
-                elif len(filled) == 2 and all(_is_number(c) for c in filled):
-                    equations_raw.append((float(filled[0]), float(filled[1]), n))
-                    issues.append(Issue("STATION-EQUATION", f"row {n} read as a station equation: back "
-                                        f"{filled[0]}, ahead {filled[1]}", f"line {n}", "info"))
-                else:
-                    raise InputError(path, f"cannot read row {n}: {','.join(r)[:60]!r}", f"line {n}")
-                continue
-            data_rows.append((n, r))
-        cols, layout = _guess_layout(data_rows, path)
-        issues.append(Issue("NO-HEADER", f"no header row: columns read as {layout}", "", "info"))
-
-    pvis_raw: list[tuple[float, float, float, float | None, int]] = []
-    i_sta, i_z = cols["station"], cols["elevation"]
-    i_len, i_rad = cols.get("length"), cols.get("radius")
-    if i_len is None and i_rad is None:
-        # The common dense table (station, elevation, plain numbers) in one pass; anything
-        # else (K-stations, blanks, bad cells) goes through the row-by-row checks below.
-        try:
-            stas = [float(r[i_sta]) for _, r in data_rows]
-            zs = [float(r[i_z]) for _, r in data_rows]
-        except (ValueError, IndexError):
-            pass
-        else:
-            if all(map(math.isfinite, stas)) and all(map(math.isfinite, zs)):
-                pvis_raw = [(sta, z, 0.0, None, n) for sta, z, (n, _) in zip(stas, zs, data_rows)]
-                data_rows = []
-    for n, r in data_rows:
-        width = len(r)
-        sta_text = r[i_sta] if i_sta < width else ""
-        z_text = r[i_z] if i_z < width else ""
-        if not sta_text and not z_text and not any(r):
-            continue
-        try:
-            sta = parse_station(sta_text)
-        except ValueError:
-            raise InputError(path, f"station {sta_text[:30]!r} is not a station", f"line {n}, column {i_sta + 1}") from None
-        z = _num(z_text, path, n, i_z, "elevation")
-        len_text = r[i_len] if i_len is not None and i_len < width else ""
-        rad_text = r[i_rad] if i_rad is not None and i_rad < width else ""
-        length = _num(len_text, path, n, i_len, "curve length") if len_text else 0.0
-        radius = _num(rad_text, path, n, i_rad, "radius") if rad_text else None
-        if length < 0:
-            raise InputError(path, f"negative curve length {length:g}", f"line {n}")
-        pvis_raw.append((sta, z, length, abs(radius) if radius else None, n))
-    if not pvis_raw:
-        raise InputError(path, "no data rows")
-
-    equations: list[StationEquation] = []
-    pvis: list[PVI] = []
-    offset = 0.0
-    eq_iter = list(equations_raw)
-    prev_display = None
-    if not eq_iter:  # no station equation: every row as it is
-        # tuple.__new__ with all seven fields: a PVI without the Python-level constructor (a
-        # dense survey has tens of thousands of rows).
-        new = tuple.__new__
-        pvis = [new(PVI, (sta * factor, z * factor, length * factor / 2, length * factor / 2,
-                          radius * factor if radius else None,
-                          "parabolic" if length else ("circular" if radius else None), f"line {n}"))
-                for sta, z, length, radius, n in pvis_raw]
-        pvis_raw = []
-    for sta, z, length, radius, n in pvis_raw:
-        if prev_display is not None and sta < prev_display - 1e-9 and eq_iter:
-            back, ahead, eq_row = eq_iter.pop(0)
-            if sta >= ahead:
-                equations.append(StationEquation((back + offset) * factor, back * factor, ahead * factor))
-                offset += back - ahead
-                issues.append(Issue("STATION-EQUATION-APPLIED", f"stations restart at row {n}: station "
-                                    f"equation of row {eq_row} applied (internal = {back:g} + (station − {ahead:g}))",
-                                    f"line {n}", "info"))
-        prev_display = sta
-        internal = (sta + offset) * factor
-        kind = "parabolic" if length else ("circular" if radius else None)
-        pvis.append(PVI(internal, z * factor, length * factor / 2, length * factor / 2,
-                        radius * factor if radius else None, kind, f"line {n}"))
+    factor, plus_unit = _units(path, units, issues)
+    name, cols, data_rows, equations_raw = _locate(path, numbered, issues)
+    pvis_raw = _parse_rows(path, data_rows, cols, plus_unit, issues)
+    pvis, equations = _apply_equations(pvis_raw, equations_raw, factor, issues)
     pvis, more = clean_pvis(pvis, path, "table")
     issues.extend(more)
     alignment = name or os.path.splitext(os.path.basename(path))[0]
@@ -198,11 +137,243 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
                                station_equations=tuple(equations)),), tuple(issues))
 
 
-def _num(text: str, path: str, line: int, col: int | None, what: str) -> float:
+def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, float]:
+    """The length unit in metres and what the part before '+' of a station counts (100 for the
+    US 100-ft stations ``1131+00`` where the table is in feet, 1000 for K notation)."""
+    if not units:
+        issues.append(Issue("UNITS-ASSUMED", "a table cannot state its units: read as metres "
+                            "(use --units ft|usft otherwise)", "", "info"))
+        return 1.0, 1000.0
+    key = {"m": "m", "ft": "ft", "usft": "usft"}.get(units)
+    if key is None:
+        raise InputError(path, f"--units must be m, ft or usft, not {units!r}")
+    return UNIT_TO_M[key], (100.0 if key != "m" else 1000.0)
+
+
+# --- locate columns -----------------------------------------------------------------------
+
+def _locate(path, numbered, issues):
+    """(name, columns, data rows, station-equation rows) of the table, header or not."""
+    header_line, cols = _find_header(numbered)
+    if cols is None:
+        _refuse_unmatched_header(path, numbered)
+        return _headerless(path, numbered, issues)
+    name = None
+    for n, r in numbered:
+        if n < header_line and r and r[0] and not _is_number(r[0]):
+            name = r[0]
+    return name, cols, [(n, r) for n, r in numbered if n > header_line], []
+
+
+def _match_columns(r: list[str]) -> dict[str, int]:
+    cols: dict[str, int] = {}
+    normed = [_norm(h) for h in r]
+    for i, key in enumerate(normed):
+        for field, names in ALIASES.items():
+            if key in names and field not in cols:
+                cols[field] = i
+    for field, parts in _CONTAINS.items():
+        if field in cols:
+            continue
+        for part in parts:
+            hit = [i for i, h in enumerate(normed) if i not in cols.values() and part in h
+                   and not any(o in h for o in _OTHER)]
+            if hit:
+                cols[field] = hit[0]
+                break
+    return cols
+
+
+def _find_header(numbered: list[tuple[int, list[str]]]) -> tuple[int, dict[str, int] | None]:
+    for n, r in numbered[:10]:
+        cols = _match_columns(r)
+        if "station" in cols and "elevation" in cols:
+            return n, cols
+    return 0, None
+
+
+def _refuse_unmatched_header(path, numbered) -> None:
+    """A row of names before the data that gives no station or no elevation column: say which
+    column is missing (never read the names as data)."""
+    for n, r in numbered[:10]:
+        filled = [c for c in r if c]
+        if any(_is_number(c) for c in filled):
+            return  # the data has begun: no header
+        if len(filled) < 2:
+            continue  # a title row
+        cols = _match_columns(r)
+        missing = [f for f in ("station", "elevation") if f not in cols]
+        found = ", ".join(f"{f} = {r[i]!r}" for f, i in cols.items()) or "none"
+        known = "; ".join(f"{f}: {', '.join(ALIASES[f][:8])}, …" for f in missing)
+        raise InputError(path, f"the header names no {' and no '.join(missing)} column (columns: "
+                         f"{', '.join(repr(c) for c in filled[:12])}; recognised: {found}; "
+                         f"names known for {known})", f"line {n}")
+
+
+def _headerless(path, numbered, issues):
+    """No header: rows before the first full data row are a name, a station equation or a PVI
+    whose optional columns are empty."""
+    width = max(len([c for c in r if c]) for _, r in numbered)
+    data_rows: list = []
+    leading: list = []  # (line, cells) of short numeric rows before the first full row
+    name = None
+    for n, r in numbered:
+        filled = [c for c in r if c]
+        if not data_rows and len(filled) < min(width, 3):
+            if not _is_number(filled[0]):
+                if name is None and not leading:
+                    name = filled[0]
+                    issues.append(Issue("TABLE-NAME", f"row {n} read as the alignment name {name!r}", f"line {n}",
+                                        "info"))
+                    continue
+                raise InputError(path, f"station {filled[0][:30]!r} is not a station", f"line {n}, column 1")
+            if len(filled) == 2 and _is_number(filled[1]):
+                leading.append((n, r))
+                continue
+            raise InputError(path, f"cannot read row {n}: {','.join(r)[:60]!r}", f"line {n}")
+        data_rows.append((n, r))
+    if not data_rows:  # only short rows: they are the data
+        data_rows, leading = leading, []
+    if not data_rows:
+        raise InputError(path, "no data rows")
+    pvi_rows, equations_raw = _leading_rows(path, leading, data_rows[0], issues)
+    data_rows = pvi_rows + data_rows
+    cols, layout = _guess_layout(data_rows, path)
+    issues.append(Issue("NO-HEADER", f"no header row: columns read as {layout}", "", "info"))
+    return name, cols, data_rows, equations_raw
+
+
+def _leading_rows(path, leading, first_full, issues):
+    """Short rows before the first full row: a PVI where its station comes before the first full
+    row's (stations increase), else a station equation (back, ahead), applied where the stations
+    restart."""
+    if not leading:
+        return [], []
     try:
-        return _finite(float(text))
-    except (ValueError, OverflowError):
-        pass
+        first_sta = parse_station(first_full[1][0])
+    except (ValueError, IndexError):
+        return leading, []  # the first full row is bad: the row-by-row checks name it
+    pvi_rows, equations_raw = [], []
+    for n, r in leading:
+        back_text, ahead_text = [c for c in r if c]
+        back = parse_station(back_text)
+        if back < first_sta - 1e-9 and not equations_raw:
+            pvi_rows.append((n, r))
+            continue
+        equations_raw.append((back, parse_station(ahead_text), n))
+        issues.append(Issue("STATION-EQUATION", f"row {n} read as a station equation: back "
+                            f"{back_text}, ahead {ahead_text} (its station is not before the first "
+                            f"data row's)", f"line {n}", "info"))
+    return pvi_rows, equations_raw
+
+
+def _guess_layout(rows: list[tuple[int, list[str]]], path: str) -> tuple[dict[str, int], str]:
+    """Headerless columns: (station, elevation[, curve length]) unless the Trails layout proves itself.
+
+    The width is the widest row's: a row without the optional columns (any row, the first and
+    the last included) must not take a column away from the others."""
+    if not rows:
+        raise InputError(path, "no data rows")
+    width = max(len([c for c in r if c]) for _, r in rows)
+    if width < 2:
+        raise InputError(path, "a PVI table needs at least station and elevation columns", f"line {rows[0][0]}")
+    if width >= 5 and _trails_grades_agree(rows, width):
+        return {"station": 0, "length": 1, "elevation": 2}, \
+            "station, curve length, elevation, grade in %, grade out % (grades agree with the elevations)"
+    cols = {"station": 0, "elevation": 1}
+    if width >= 3:
+        cols["length"] = 2
+        return cols, "station, elevation, curve length"
+    return cols, "station, elevation"
+
+
+def _trails_grades_agree(rows, width) -> bool:
+    """The FreeCAD Trails layout: grade out of each row and grade in of the next agree with the
+    elevations (on the rows of full width)."""
+    try:
+        vals = [(float(r[0]), float(r[2]), float(r[3]), float(r[4])) for _, r in rows if len(r) >= width]
+    except ValueError:
+        return False
+    agree = total = 0
+    for a, b in zip(vals, vals[1:]):
+        if b[0] <= a[0]:
+            continue
+        g = 100 * (b[1] - a[1]) / (b[0] - a[0])
+        total += 1
+        agree += abs(g - a[3]) < 0.05 and abs(g - b[2]) < 0.05
+    return bool(total) and agree >= 0.8 * total
+
+
+# --- parse rows ---------------------------------------------------------------------------
+
+def _parse_rows(path, data_rows, cols, plus_unit, issues):
+    """(station, elevation, curve length, radius, line) of each data row, in the file's unit."""
+    if cols.get("length") is None and cols.get("radius") is None:
+        fast = _plain_rows(data_rows, cols["station"], cols["elevation"])
+        if fast is not None:
+            return fast
+    out = [_row(path, n, r, cols, plus_unit) for n, r in data_rows if any(r)]
+    if not out:
+        raise InputError(path, "no data rows")
+    notation = next((_cell(r, cols["station"]) for _, r in data_rows
+                     if "+" in _cell(r, cols["station"]) or "＋" in _cell(r, cols["station"])), None)
+    if notation is not None:
+        _note_notation(notation, plus_unit, issues)
+    return out
+
+
+def _row(path, n, r, cols, plus_unit):
+    """One data row; a missing station or elevation is named by the row's own line."""
+    i_sta, i_z = cols["station"], cols["elevation"]
+    sta_text, z_text = _cell(r, i_sta), _cell(r, i_z)
+    for text, what, i in ((sta_text, "station", i_sta), (z_text, "elevation", i_z)):
+        if not text:
+            raise InputError(path, f"no {what} (column {i + 1}): the row has {len([c for c in r if c])} cell(s)",
+                             f"line {n}")
+    try:
+        sta = parse_station(sta_text, plus_unit)
+    except ValueError as exc:
+        why = str(exc) if "+" in sta_text else f"station {sta_text[:30]!r} is not a station"
+        raise InputError(path, why, f"line {n}, column {i_sta + 1}") from None
+    z = _num(z_text, path, n, i_z, "elevation")
+    i_len, i_rad = cols.get("length"), cols.get("radius")
+    len_text, rad_text = _cell(r, i_len), _cell(r, i_rad)
+    length = _num(len_text, path, n, i_len, "curve length") if len_text else 0.0
+    radius = _num(rad_text, path, n, i_rad, "radius") if rad_text else None
+    if length < 0:
+        raise InputError(path, f"negative curve length {length:g}", f"line {n}")
+    return sta, z, length, abs(radius) if radius else None, n
+
+
+def _cell(r: list[str], i: int | None) -> str:
+    return r[i] if i is not None and i < len(r) else ""
+
+
+def _plain_rows(data_rows, i_sta, i_z):
+    """The common dense table (station, elevation, plain numbers) in one pass, or None where
+    anything (K-stations, blanks, bad cells) needs the row-by-row checks."""
+    try:
+        stas = [float(r[i_sta]) for _, r in data_rows]
+        zs = [float(r[i_z]) for _, r in data_rows]
+    except (ValueError, IndexError):
+        return None
+    if not stas or not (all(map(math.isfinite, stas)) and all(map(math.isfinite, zs))):
+        return None
+    return [(sta, z, 0.0, None, n) for sta, z, (n, _) in zip(stas, zs, data_rows)]
+
+
+def _note_notation(example: str, plus_unit: float, issues: list[Issue]) -> None:
+    if plus_unit == 100.0:
+        issues.append(Issue("STATION-NOTATION", f"stations such as {example!r} read as 100-ft stations "
+                            "(the table is in feet: 1131+00 = 113 100 ft; K-prefixed stations stay km+m)", "",
+                            "info"))
+    else:
+        issues.append(Issue("STATION-NOTATION", f"stations such as {example!r} read as K notation "
+                            "(kilometres + metres: 12+345 = 12 345 m; for 100-ft stations give --units ft|usft)",
+                            "", "info"))
+
+
+def _num(text: str, path: str, line: int, col: int | None, what: str) -> float:
     try:
         value = float(text)
     except ValueError:
@@ -212,66 +383,35 @@ def _num(text: str, path: str, line: int, col: int | None, what: str) -> float:
     return value
 
 
-# Words that mark a column as something else (ground, grade, remarks), never a design value.
-_OTHER = ("地面", "原地", "ground", "existing", "坡度", "grade", "备注", "remark", "坡长")
-# Substrings that identify a column when no alias matches exactly (e.g. "竖曲线半径R").
-_CONTAINS = {"station": ("桩号", "里程", "station", "chainage"), "elevation": ("设计高程", "高程", "elev"),
-             "length": ("曲线长", "curve length"), "radius": ("半径", "radius")}
+# --- station equations --------------------------------------------------------------------
 
-
-def _finite(value: float) -> float:
-    if value - value != 0.0:  # nan or inf
-        raise OverflowError
-    return value
-
-
-def _find_header(numbered: list[tuple[int, list[str]]]) -> tuple[int, dict[str, int] | None]:
-    for n, r in numbered[:10]:
-        cols: dict[str, int] = {}
-        for i, h in enumerate(r):
-            key = _norm(h)
-            for field, names in ALIASES.items():
-                if key in names and field not in cols:
-                    cols[field] = i
-        for field, parts in _CONTAINS.items():
-            if field in cols:
-                continue
-            for part in parts:
-                hit = [i for i, h in enumerate(r) if i not in cols.values() and part in _norm(h)
-                       and not any(o in _norm(h) for o in _OTHER)]
-                if hit:
-                    cols[field] = hit[0]
-                    break
-        if "station" in cols and "elevation" in cols:
-            return n, cols
-    return 0, None
-
-
-def _guess_layout(rows: list[tuple[int, list[str]]], path: str) -> tuple[dict[str, int], str]:
-    """Headerless columns: (station, elevation[, curve length]) unless the Trails layout proves itself."""
-    if not rows:
-        raise InputError(path, "no data rows")
-    width = min(len(r) for _, r in rows)
-    if width < 2:
-        raise InputError(path, "a PVI table needs at least station and elevation columns", f"line {rows[0][0]}")
-    if width >= 5:
-        # station, curve length, elevation, grade in %, grade out %: check the grades.
-        try:
-            vals = [(float(r[0]), float(r[2]), float(r[3]), float(r[4])) for _, r in rows]
-            agree = total = 0
-            for a, b in zip(vals, vals[1:]):
-                if b[0] <= a[0]:
-                    continue
-                g = 100 * (b[1] - a[1]) / (b[0] - a[0])
-                total += 1
-                agree += abs(g - a[3]) < 0.05 and abs(g - b[2]) < 0.05
-            if total and agree >= 0.8 * total:
-                return {"station": 0, "length": 1, "elevation": 2}, \
-                    "station, curve length, elevation, grade in %, grade out % (grades agree with the elevations)"
-        except ValueError:
-            pass
-    cols = {"station": 0, "elevation": 1}
-    if width >= 3:
-        cols["length"] = 2
-        return cols, "station, elevation, curve length"
-    return cols, "station, elevation"
+def _apply_equations(pvis_raw, equations_raw, factor, issues):
+    """PVIs in metres on the internal stationing: a station-equation row applies where the
+    stations restart (internal = back + (station − ahead))."""
+    if not equations_raw:  # no station equation: every row as it is
+        # tuple.__new__ with all seven fields: a PVI without the Python-level constructor (a
+        # dense survey has tens of thousands of rows).
+        new = tuple.__new__
+        return [new(PVI, (sta * factor, z * factor, length * factor / 2, length * factor / 2,
+                          radius * factor if radius else None,
+                          "parabolic" if length else ("circular" if radius else None), f"line {n}"))
+                for sta, z, length, radius, n in pvis_raw], []
+    equations: list[StationEquation] = []
+    pvis: list[PVI] = []
+    offset = 0.0
+    eq_iter = list(equations_raw)
+    prev_display = None
+    for sta, z, length, radius, n in pvis_raw:
+        if prev_display is not None and sta < prev_display - 1e-9 and eq_iter:
+            back, ahead, eq_row = eq_iter.pop(0)
+            if sta >= ahead:
+                equations.append(StationEquation((back + offset) * factor, back * factor, ahead * factor))
+                offset += back - ahead
+                issues.append(Issue("STATION-EQUATION-APPLIED", f"stations restart at row {n}: station "
+                                    f"equation of row {eq_row} applied (internal = {back:g} + (station − {ahead:g}))",
+                                    f"line {n}", "info"))
+        prev_display = sta
+        kind = "parabolic" if length else ("circular" if radius else None)
+        pvis.append(PVI((sta + offset) * factor, z * factor, length * factor / 2, length * factor / 2,
+                        radius * factor if radius else None, kind, f"line {n}"))
+    return pvis, equations
