@@ -10,6 +10,8 @@ from alignment_check.errors import InputError
 from dxfdraw import centreline_points, draw_profile, geometry
 
 TRUTH = geometry()
+#: A profile drawn 1:1 (the scales must be stated: findings never come from drawing units).
+ONE_TO_ONE = {"dxf_hscale": 1.0, "dxf_vscale": 1.0, "dxf_origin": (0.0, 0.0), "dxf_station0": 0.0, "dxf_datum": 0.0}
 
 
 def _check_same_geometry(profile):
@@ -37,7 +39,7 @@ def test_profile_drawing_exaggerated_offset_origin(tmp_path):
     draw_profile(msp, "设计线", h=1.0, v=10.0, x0=1000.0, y0=500.0, station0=0.0, datum=1150.0)
     path = tmp_path / "p.dxf"
     doc.saveas(path)
-    r = readers.read(path, dxf_origin=(1000.0, 500.0), dxf_datum=1150.0, dxf_vscale=10.0)
+    r = readers.read(path, dxf_origin=(1000.0, 500.0), dxf_datum=1150.0, dxf_hscale=1.0, dxf_vscale=10.0)
     (p,) = r.profiles
     assert p.kind == "points"
     _check_same_geometry(p)
@@ -64,9 +66,9 @@ def test_several_candidate_layers_is_an_error_listing_them(tmp_path):
     msp.add_lwpolyline([(0, 0), (100, 6)], dxfattribs={"layer": "B"})
     path = tmp_path / "two.dxf"
     doc.saveas(path)
-    with pytest.raises(InputError, match=r"'A' \(1 entities\), 'B' \(1 entities\)"):
-        readers.read(path)
-    (p,) = readers.read(path, dxf_layer="b").profiles
+    with pytest.raises(InputError, match=r"'A' \(1 entities, 100 m\), 'B' \(1 entities, 100 m\)"):
+        readers.read(path, **ONE_TO_ONE)
+    (p,) = readers.read(path, dxf_layer="b", **ONE_TO_ONE).profiles
     assert p.pvis[-1].elevation_m == 6
 
 
@@ -77,13 +79,13 @@ def test_gap_closed_and_reported_large_gap_names_station(tmp_path):
     msp.add_line((100.2, 5.0), (300, 15), dxfattribs={"layer": "FG"})
     ok = tmp_path / "gap.dxf"
     doc.saveas(ok)
-    r = readers.read(ok)
+    r = readers.read(ok, **ONE_TO_ONE)
     assert any(i.code == "DXF-JOINED" and "0.200 m" in i.message for i in r.issues)
     msp.add_line((400, 15), (500, 20), dxfattribs={"layer": "FG"})
     bad = tmp_path / "broken.dxf"
     doc.saveas(bad)
     with pytest.raises(InputError, match="broken at station 300.000"):
-        readers.read(bad)
+        readers.read(bad, **ONE_TO_ONE)
 
 
 def test_3d_centreline_curving_in_plan(tmp_path):
@@ -177,5 +179,5 @@ def test_layer_left_after_setting_aside_ground_grid_and_frame(tmp_path):
     msp.add_lwpolyline([(0, 100), (300, 112), (700, 104)], dxfattribs={"layer": "ROAD-A"})
     path = tmp_path / "l.dxf"
     doc.saveas(path)
-    (p,) = readers.read(path).profiles
+    (p,) = readers.read(path, **ONE_TO_ONE).profiles
     assert p.alignment == "ROAD-A" and [x.elevation_m for x in p.pvis] == [100, 112, 104]
