@@ -93,3 +93,28 @@ def centreline_points(step=5.0, pvis=DESIGN):
     geo = geometry(pvis)
     n = int(round(geo.pvis[-1].station_m / step))
     return [(*plan_point(i * step), elevation(geo, i * step)) for i in range(n + 1)]
+
+
+class Deadline:
+    """Fail a test that runs longer than ``seconds`` (a hang guard for hostile files, not a speed
+    target): SIGALRM raises TimeoutError in the main thread."""
+
+    def __init__(self, seconds: float):
+        self.seconds = seconds
+
+    def __enter__(self):
+        import signal
+
+        def _expired(signum, frame):
+            raise TimeoutError(f"still running after {self.seconds} s")
+
+        self._old = signal.signal(signal.SIGALRM, _expired)
+        signal.setitimer(signal.ITIMER_REAL, self.seconds)
+        return self
+
+    def __exit__(self, *exc):
+        import signal
+
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, self._old)
+        return False

@@ -181,3 +181,214 @@ def test_layer_left_after_setting_aside_ground_grid_and_frame(tmp_path):
     doc.saveas(path)
     (p,) = readers.read(path, **ONE_TO_ONE).profiles
     assert p.alignment == "ROAD-A" and [x.elevation_m for x in p.pvis] == [100, 112, 104]
+
+
+# --- issue 19: hostile drawings (made here, bounded in time) ----------------------------------
+
+from dxfdraw import Deadline  # noqa: E402
+
+
+def test_block_inserting_itself_is_refused_naming_the_cycle(tmp_path):
+    doc = ezdxf.new()
+    a = doc.blocks.new("A")
+    a.add_line((0, 0), (1, 1), dxfattribs={"layer": "FG"})
+    for k in range(4):
+        a.add_blockref("A", (k, 0))
+    doc.modelspace().add_blockref("A", (0, 0))
+    path = tmp_path / "self.dxf"
+    doc.saveas(path)
+    with Deadline(20), pytest.raises(InputError, match=r"block 'A' inserts itself \(A → A\)"):
+        readers.read(path)
+    # through another block: A → B → A
+    doc = ezdxf.new()
+    a, b = doc.blocks.new("A"), doc.blocks.new("B")
+    a.add_blockref("B", (0, 0))
+    b.add_blockref("A", (0, 0))
+    b.add_line((0, 0), (1, 1))
+    doc.modelspace().add_blockref("A", (0, 0))
+    doc.saveas(path)
+    with Deadline(20), pytest.raises(InputError, match=r"inserts itself \(A → B → A\)"):
+        readers.read(path)
+
+
+def test_nested_inserts_that_multiply_are_refused(tmp_path):
+    """14 levels of 3 inserts each: 3¹⁴ = 4.8 million lines from a 25 kB file."""
+    doc = ezdxf.new()
+    doc.blocks.new("L0").add_line((0, 0), (1, 1), dxfattribs={"layer": "FG"})
+    for level in range(1, 15):
+        blk = doc.blocks.new(f"L{level}")
+        for k in range(3):
+            blk.add_blockref(f"L{level - 1}", (k, 0))
+    doc.modelspace().add_blockref("L14", (0, 0))
+    path = tmp_path / "multiply.dxf"
+    doc.saveas(path)
+    with Deadline(20), pytest.raises(InputError, match=r"more than 500,000 entities once its blocks are exploded"):
+        readers.read(path)
+
+
+def test_centreline_of_20000_line_pieces_is_joined_in_linear_time(tmp_path):
+    """20 000 LINE pieces of a 3D centreline, shuffled, every other one reversed, ends up to
+    0.1 m apart: one profile of the full length (the all-pairs end matching took 119 s)."""
+    import random
+
+    rng = random.Random(7)
+    n = 20000
+    pts = [(i * 1.0, 0.0, 100 + 0.02 * i) for i in range(n + 1)]
+    order = list(range(n))
+    rng.shuffle(order)
+    doc = ezdxf.new()
+    msp = doc.modelspace()
+    for k in order:
+        a, b = pts[k], pts[k + 1]
+        if k % 50 == 0:
+            a = (a[0] + 0.1, a[1], a[2])  # a gap the reader closes (reported)
+        msp.add_line(b, a) if k % 2 else msp.add_line(a, b)
+    path = tmp_path / "lines.dxf"
+    doc.saveas(path)
+    with Deadline(60):
+        r = readers.read(path)
+    (p,) = r.profiles
+    assert p.pvis[-1].station_m - p.pvis[0].station_m == pytest.approx(n, abs=1.0)
+    assert any(i.code == "DXF-JOINED" for i in r.issues)
+
+
+@pytest.mark.parametrize("entity", ["polyline3d", "line", "lwpolyline"])
+def test_nan_vertex_is_refused_naming_the_entity(tmp_path, entity):
+    nan = float("nan")
+    doc = ezdxf.new()
+    msp = doc.modelspace()
+    if entity == "polyline3d":
+        e = msp.add_polyline3d([(0, 0, 100), (10, 0, nan), (20, 0, 101), (30, 0, 102)], dxfattribs={"layer": "CL"})
+    elif entity == "line":
+        msp.add_line((0, 0, 100), (10, 0, 101), dxfattribs={"layer": "CL"})
+        e = msp.add_line((10, 0, 101), (nan, 0, 102), dxfattribs={"layer": "CL"})
+    else:
+        e = msp.add_lwpolyline([(0, 100), (nan, 101), (20, 102)], dxfattribs={"layer": "CL"})
+    path = tmp_path / "nan.dxf"
+    doc.saveas(path)
+    with pytest.raises(InputError, match=rf"{e.dxftype()} handle {e.dxf.handle}: vertex 2 .* not finite"):
+        readers.read(path, **ONE_TO_ONE)
+
+
+def test_line_of_1e300_m_is_refused(tmp_path):
+    doc = ezdxf.new()
+    e = doc.modelspace().add_line((0, 0, 100), (1e300, 0, 101), dxfattribs={"layer": "CL"})
+    path = tmp_path / "far.dxf"
+    doc.saveas(path)
+    with pytest.raises(InputError, match=rf"LINE handle {e.dxf.handle}: vertex 2 .*farther than any drawing"):
+        readers.read(path)
+    # within the coordinate bound but longer than any road (2000 km): refused too
+    doc = ezdxf.new()
+    doc.modelspace().add_line((0, 0, 100), (3e6, 0, 101), dxfattribs={"layer": "CL"})
+    doc.saveas(path)
+    with pytest.raises(InputError, match="longer than any road"):
+        readers.read(path)
+
+
+@pytest.mark.parametrize("option", ["dxf_hscale", "dxf_vscale"])
+@pytest.mark.parametrize("value", [0.0, -0.0005, float("nan"), float("inf")])
+def test_bad_scale_options_are_refused(tmp_path, option, value):
+    doc = ezdxf.new()
+    doc.modelspace().add_lwpolyline([(0, 0), (100, 5)], dxfattribs={"layer": "FG"})
+    path = tmp_path / "s.dxf"
+    doc.saveas(path)
+    opts = dict(ONE_TO_ONE, **{option: value})
+    with pytest.raises(InputError, match=rf"--{option.replace('_', '-')} .*positive finite"):
+        readers.read(path, **opts)
+
+
+def test_verbose_audit_repairs_are_counts_by_kind(tmp_path, run):
+    doc = ezdxf.new()
+    msp = doc.modelspace()
+    for i in range(300):
+        msp.add_line((i, 0), (i + 1, 0.05), dxfattribs={"layer": "FG"})
+    good = tmp_path / "aud.dxf"
+    doc.saveas(good)
+    bad = tmp_path / "bad.dxf"
+    bad.write_text(good.read_text().replace("\n  8\nFG\n", "\n  8\nF<G\n"))  # 300 invalid layer names
+    code, out, err = run(bad, "-v", "--dxf-hscale", "1", "--dxf-vscale", "1", "--dxf-origin", "0,0",
+                         "--dxf-station0", "0", "--dxf-datum", "0")
+    audit = [ln for ln in (out + err).splitlines() if "DXF-AUDIT" in ln]
+    assert len(audit) == 1 and "300 × invalid layer name" in audit[0], audit[:3]
+
+
+# --- issue 15, item 3: profile drawings without scales -----------------------------------------
+
+def test_profile_drawing_without_scales_or_labels_is_refused_naming_the_options(tmp_path):
+    doc = ezdxf.new()
+    draw_profile(doc.modelspace(), "FG", h=0.5, v=5.0)
+    path = tmp_path / "bare.dxf"
+    doc.saveas(path)
+    with pytest.raises(InputError, match=r"no --dxf-hscale given and no station labels.*--dxf-origin"):
+        readers.read(path)
+    with pytest.raises(InputError, match=r"no --dxf-vscale given and no elevation labels.*--dxf-datum"):
+        readers.read(path, dxf_hscale=0.5)
+
+
+def test_sample_drawing_scales_read_from_its_labels():
+    """samples/huashan-profile.dxf carries K0+000 … K2+800 under the x axis and 1180 … 1330
+    beside the y axis: without any option it reads as it does with the options the sample
+    script states (1:2000 / 1:200 in mm, x = 100 mm at K0+000, y = 50 mm at 1180 m)."""
+    from conftest import SAMPLES
+
+    r = readers.read(SAMPLES / "huashan-profile.dxf")
+    derived = [i.message for i in r.issues if i.code == "DXF-SCALE-DERIVED"]
+    assert len(derived) == 2 and "--dxf-hscale 0.0005" in derived[0] and "--dxf-vscale 0.005" in derived[1]
+    g = segments.build(r.profiles[0])
+    assert [100 * s.grade for s in g.segments] == pytest.approx([6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0], abs=0.05)
+    assert g.pvis[0].elevation_m == pytest.approx(1200.0, abs=0.05)
+    # Leaving out only --dxf-vscale: the vertical scale comes from the labels (10.5 % stays 10.5 %).
+    r = readers.read(SAMPLES / "huashan-profile.dxf", dxf_hscale=0.0005, dxf_origin=(100.0, 50.0), dxf_station0=0.0)
+    assert max(abs(s.grade) for s in segments.build(r.profiles[0]).segments) == pytest.approx(0.105, abs=0.0005)
+
+
+# --- issue 15, item 5: layers -----------------------------------------------------------------
+
+def test_layer_ranked_by_content_among_boxes_and_symbol_blocks(tmp_path):
+    """One layer holds a 2.8 km centreline varying in z, the others small closed boxes and symbol
+    blocks (also varying in z): no 'several layers' error."""
+    doc = ezdxf.new()
+    msp = doc.modelspace()
+    msp.add_polyline3d(centreline_points(5.0), dxfattribs={"layer": "L-0001"})
+    sym = doc.blocks.new("MARK")
+    sym.add_polyline3d([(0, 0, 0), (1, 0, 1), (1, 1, 0), (0, 0, 0)], dxfattribs={"layer": "L-0003"})
+    for k in range(40):
+        msp.add_lwpolyline([(k * 50, 5), (k * 50 + 2, 5), (k * 50 + 2, 7), (k * 50, 7)], close=True,
+                           dxfattribs={"layer": "L-0002"})
+        msp.add_blockref("MARK", (k * 60, 10, 1200))
+    path = tmp_path / "rank.dxf"
+    doc.saveas(path)
+    r = readers.read(path)
+    (p,) = r.profiles
+    assert p.alignment.startswith("L-0001")
+    assert any(i.code == "DXF-LAYER-RANKED" for i in r.issues)
+    _check_same_geometry(p)
+
+
+@pytest.mark.parametrize("name", ["Achse", "asse_principale", "tracciato", "axe", "中心线", "路线", "线路中线", "纵断面"])
+def test_design_line_names_in_several_languages(tmp_path, name):
+    doc = ezdxf.new()
+    msp = doc.modelspace()
+    msp.add_lwpolyline([(0, 0), (100, 5), (300, 15)], dxfattribs={"layer": "Gelände"})
+    msp.add_lwpolyline([(0, 1), (100, 6), (300, 10)], dxfattribs={"layer": name})
+    msp.add_lwpolyline([(0, 2), (100, 7), (300, 12)], dxfattribs={"layer": "layer7"})
+    path = tmp_path / "names.dxf"
+    doc.saveas(path)
+    (p,) = readers.read(path, **ONE_TO_ONE).profiles
+    assert p.alignment == name
+
+
+def test_two_layers_joined_as_one_centreline(tmp_path):
+    """Two halves of a centreline on two layers, one inside a block: --dxf-layer A,B reads one."""
+    pts = centreline_points(5.0)
+    doc = ezdxf.new()
+    doc.modelspace().add_polyline3d(pts[:301], dxfattribs={"layer": "CL-A"})
+    blk = doc.blocks.new("HALF")
+    blk.add_polyline3d(pts[300:], dxfattribs={"layer": "CL-B"})
+    doc.modelspace().add_blockref("HALF", (0, 0, 0))
+    path = tmp_path / "halves.dxf"
+    doc.saveas(path)
+    r = readers.read(path, dxf_layer="cl-a, CL-B")
+    (p,) = r.profiles
+    assert any(i.code == "DXF-LAYERS-JOINED" for i in r.issues)
+    _check_same_geometry(p)

@@ -92,12 +92,7 @@ def read(path: str, dxf_mode: str = "auto", dxf_layer: str | None = None, dxf_or
     pieces = [d.points for d in drawn if len(d.points) >= 2]
     if not pieces:
         raise InputError(path, f"layer {layer!r} has no drawable line", f"layer {layer}")
-    zs = [pt[2] for p in pieces for pt in p]
-    mode = dxf_mode or "auto"
-    if mode == "auto":
-        mode = "3d" if (max(zs) - min(zs)) > 1e-9 else "profile"
-        issues.append(Issue("DXF-MODE", f"read as a {'3D centreline' if mode == '3d' else 'profile drawing'} "
-                            f"(layer {layer!r}, {len(drawn)} entities)", f"layer {layer}", "info"))
+    mode = _mode(path, dxf_mode, layer, pieces, len(drawn), issues)
     if mode == "profile":
         axes = _axes(path, texts, unit, dxf_origin, dxf_station0, dxf_datum, dxf_hscale, dxf_vscale, issues)
         profiles = [_profile_drawing(path, layer, pieces, axes, issues)]
@@ -106,9 +101,20 @@ def read(path: str, dxf_mode: str = "auto", dxf_layer: str | None = None, dxf_or
             if val not in (None, 1.0):
                 issues.append(Issue("DXF-OPTION-IGNORED", f"{name} applies to profile drawings only", "", "info"))
         profiles = _centrelines(path, layer, pieces, dxf_station0 or 0.0, issues)
-    else:
-        raise InputError(path, f"dxf mode must be auto, profile or 3d, not {mode!r}")
     return ReadResult(tuple(profiles), tuple(issues))
+
+
+def _mode(path, dxf_mode, layer, pieces, n_entities, issues) -> str:
+    """``profile`` or ``3d``: as asked, or ``3d`` where the chosen lines vary in z."""
+    mode = dxf_mode or "auto"
+    if mode == "auto":
+        zs = [pt[2] for p in pieces for pt in p]
+        mode = "3d" if (max(zs) - min(zs)) > 1e-9 else "profile"
+        issues.append(Issue("DXF-MODE", f"read as a {'3D centreline' if mode == '3d' else 'profile drawing'} "
+                            f"(layer {layer!r}, {n_entities} entities)", f"layer {layer}", "info"))
+    if mode not in ("profile", "3d"):
+        raise InputError(path, f"dxf mode must be auto, profile or 3d, not {mode!r}")
+    return mode
 
 
 def _check_options(path, origin, station0, datum, hscale, vscale) -> None:
@@ -311,13 +317,7 @@ def _points(e, unit: float) -> list[tuple[float, float, float]]:
         s, t = e.dxf.start, e.dxf.end
         return [(s.x * unit, s.y * unit, s.z * unit), (t.x * unit, t.y * unit, t.z * unit)]
     if kind == "POLYLINE" and (e.is_3d_polyline or not any(v.dxf.hasattr("bulge") and v.dxf.bulge for v in e.vertices)):
-        pts = [v.dxf.location for v in e.vertices]
-        if e.is_closed and pts:
-            pts.append(pts[0])
-        if not e.is_3d_polyline:
-            elev = e.dxf.elevation.z if e.dxf.hasattr("elevation") else 0.0
-            return [(p.x * unit, p.y * unit, elev * unit) for p in pts]
-        return [(p.x * unit, p.y * unit, p.z * unit) for p in pts]
+        return _polyline_vertices(e, unit)
     if kind == "LWPOLYLINE":
         raw = list(e.get_points("xyb"))
         if any(not all(map(math.isfinite, v)) for v in raw):  # ezdxf's path would drop or fail on it
@@ -328,6 +328,17 @@ def _points(e, unit: float) -> list[tuple[float, float, float]]:
         return []
     pts = list(p.flattening(distance=1e-4 / unit if unit < 1 else 1e-4, segments=64))
     return [(v.x * unit, v.y * unit, v.z * unit) for v in pts]
+
+
+def _polyline_vertices(e, unit: float) -> list[tuple[float, float, float]]:
+    """A POLYLINE without bulges: its vertices as they are (z from the entity for a 2D one)."""
+    pts = [v.dxf.location for v in e.vertices]
+    if e.is_closed and pts:
+        pts.append(pts[0])
+    if not e.is_3d_polyline:
+        elev = e.dxf.elevation.z if e.dxf.hasattr("elevation") else 0.0
+        return [(p.x * unit, p.y * unit, elev * unit) for p in pts]
+    return [(p.x * unit, p.y * unit, p.z * unit) for p in pts]
 
 
 def _dedupe(pts):
@@ -342,18 +353,7 @@ def _dedupe(pts):
 
 def _choose_layers(path: str, by_layer: dict, wanted: str | None, issues: list[Issue]) -> list[str]:
     if wanted is not None:
-        out = []
-        for part in [w.strip() for w in wanted.split(",") if w.strip()]:
-            hit = [n for n in by_layer if n.casefold() == part.casefold()]
-            if not hit:
-                raise InputError(path, f"no line entities on layer {part!r}; layers with lines: {_listing(by_layer)}")
-            out += [h for h in hit if h not in out]
-        if not out:
-            raise InputError(path, f"--dxf-layer {wanted!r} names no layer")
-        if len(out) > 1:
-            issues.append(Issue("DXF-LAYERS-JOINED", f"the pieces of layers {', '.join(map(repr, out))} read as one "
-                                "line", "", "info"))
-        return out
+        return _named_layers(path, by_layer, wanted, issues)
     if len(by_layer) == 1:
         return [next(iter(by_layer))]
     marked = [n for n in by_layer if _DESIGN.search(n) and not _NOT_DESIGN.search(n)]
@@ -373,6 +373,22 @@ def _choose_layers(path: str, by_layer: dict, wanted: str | None, issues: list[I
                      "choose one with --dxf-layer (A,B joins several)")
 
 
+def _named_layers(path: str, by_layer: dict, wanted: str, issues: list[Issue]) -> list[str]:
+    """The layers ``--dxf-layer A,B`` names (case-insensitive), their pieces read as one line."""
+    out: list[str] = []
+    for part in [w.strip() for w in wanted.split(",") if w.strip()]:
+        hit = [n for n in by_layer if n.casefold() == part.casefold()]
+        if not hit:
+            raise InputError(path, f"no line entities on layer {part!r}; layers with lines: {_listing(by_layer)}")
+        out += [h for h in hit if h not in out]
+    if not out:
+        raise InputError(path, f"--dxf-layer {wanted!r} names no layer")
+    if len(out) > 1:
+        issues.append(Issue("DXF-LAYERS-JOINED", f"the pieces of layers {', '.join(map(repr, out))} read as one "
+                            "line", "", "info"))
+    return out
+
+
 #: The best layer's line length must exceed every other's this many times to be chosen unasked.
 RANK_MARGIN = 5.0
 
@@ -381,18 +397,23 @@ def _line_length(d: Drawn) -> float:
     return sum(math.dist(a[:2], b[:2]) for a, b in zip(d.points, d.points[1:]))
 
 
+def _varies_in_z(drawn: list[Drawn]) -> bool:
+    return any(max(p[2] for p in d.points) - min(p[2] for p in d.points) > 1e-6 for d in drawn if len(d.points) >= 2)
+
+
+def _open_line(drawn: list[Drawn]) -> tuple[float, int]:
+    """Length [m] and vertex count of what can be a design line: open lines, not small symbols
+    inserted from blocks (closed shapes and block symbols are markers, not the line)."""
+    lines = [d for d in drawn if not d.closed and not (d.in_block and len(d.points) <= 5)]
+    return sum(_line_length(d) for d in lines), sum(len(d.points) for d in lines)
+
+
 def _rank(names: list[str], by_layer: dict):
     """(layer, why) where one layer's open lines are at least RANK_MARGIN times as long as any
-    other's, counting only what a design line can be: open lines outside symbol blocks (small
-    closed shapes and block symbols are markers, not the line), and, in a 3D drawing, only
-    lines that vary in z; None when no layer stands out."""
-    varies = {n: any(max(p[2] for p in d.points) - min(p[2] for p in d.points) > 1e-6
-                     for d in by_layer[n] if len(d.points) >= 2) for n in names}
+    other's (in a 3D drawing only layers varying in z compete); None when none stands out."""
+    varies = {n: _varies_in_z(by_layer[n]) for n in names}
     pool = [n for n in names if varies[n]] or names
-    score = {}
-    for n in pool:
-        lines = [d for d in by_layer[n] if not d.closed and not (d.in_block and len(d.points) <= 5)]
-        score[n] = (sum(_line_length(d) for d in lines), sum(len(d.points) for d in lines))
+    score = {n: _open_line(by_layer[n]) for n in pool}
     order = sorted(pool, key=lambda n: -score[n][0])
     best = order[0]
     second = score[order[1]][0] if len(order) > 1 else 0.0
@@ -433,15 +454,7 @@ def _axis(path, what, texts, k, scale, origin, offset, unit, issues) -> Axis:
     fitted = _label_axis(texts, what)
     scale_opt, offset_opt = _OPTIONS[what]
     if scale is not None:
-        if fitted is not None and abs(fitted[0].scale - scale) > 0.01 * scale:
-            issues.append(Issue("DXF-SCALE-DISAGREES", f"{scale_opt} {scale:g} differs from the {what} labels' "
-                                f"{fitted[0].scale:g}; the option is used", "", "warning"))
-        if origin is None or offset is None:
-            issues.append(Issue("DXF-ORIGIN-ASSUMED", f"{what} axis: {'--dxf-origin ' if origin is None else ''}"
-                                f"{'' if offset is not None else offset_opt} not given: "
-                                f"{'x' if k == 0 else 'y'} = {(origin or (0.0, 0.0))[k]:g} is {what} "
-                                f"{offset or 0.0:g} m", "", "info"))
-        return Axis(offset or 0.0, (origin or (0.0, 0.0))[k] * unit, scale)
+        return _option_axis(what, k, fitted, scale, origin, offset, unit, issues)
     if fitted is None:
         raise InputError(path, f"profile drawing without a {what} scale: no {scale_opt} given and no {what} labels "
                          f"({'K0+100, …' if k == 0 else '1180, 1190, …'}) to read it from; give {scale_opt}, "
@@ -455,6 +468,20 @@ def _axis(path, what, texts, k, scale, origin, offset, unit, issues) -> Axis:
                         f"{'x' if k == 0 else 'y'} = 0 is {what} {axis.offset:.3f} m, largest label misfit "
                         f"{misfit:.3f} m", "", "info"))
     return axis
+
+
+def _option_axis(what, k, fitted, scale, origin, offset, unit, issues) -> Axis:
+    """An axis from the options; what was not given (origin, station0, datum) is 0, stated."""
+    scale_opt, offset_opt = _OPTIONS[what]
+    if fitted is not None and abs(fitted[0].scale - scale) > 0.01 * scale:
+        issues.append(Issue("DXF-SCALE-DISAGREES", f"{scale_opt} {scale:g} differs from the {what} labels' "
+                            f"{fitted[0].scale:g}; the option is used", "", "warning"))
+    if origin is None or offset is None:
+        issues.append(Issue("DXF-ORIGIN-ASSUMED", f"{what} axis: {'--dxf-origin ' if origin is None else ''}"
+                            f"{'' if offset is not None else offset_opt} not given: "
+                            f"{'x' if k == 0 else 'y'} = {(origin or (0.0, 0.0))[k]:g} is {what} "
+                            f"{offset or 0.0:g} m", "", "info"))
+    return Axis(offset or 0.0, (origin or (0.0, 0.0))[k] * unit, scale)
 
 
 def _label_values(texts, what):
