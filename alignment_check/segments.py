@@ -205,25 +205,23 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     4. Adjacent tangents whose grades differ by less than ``tol`` are one tangent.
     5. Each PVI is the intersection of adjacent tangent lines; the curve length is the
        least-squares fit of a symmetric parabola to the points between them.
+    6. The grade line is built from the PVIs as ``build`` builds it, and its largest vertical
+       distance from the points measured as ``build`` measures ``fit_deviation_m``. Where it
+       misses by more than 2·eps, the fit refines: at the ends, the longest straight stretch
+       ending there becomes a tangent (a short end tangent beyond a curve near the end has too
+       few points for step 3: a 12 m tangent sampled every 5 m); elsewhere, the best of the
+       straight runs of three or more points in the gap around the worst miss (a small grade
+       change, a short tangent between curves). A refinement is kept only where it brings the
+       grade line closer to the points. The FITTED issue states the true deviation.
     """
     import numpy as np  # only the dense-point fit needs numpy (start-up time)
 
-    n = len(x)
     issues: list[Issue] = []
-    if n < 3:
+    if len(x) < 3:
         return [PVI(float(a), float(b)) for a, b in zip(x, z)], issues
-    spacing = np.diff(x)
-    median = _median(np, spacing)
-    if spacing.max() > 3 * median:
-        # Drawn lines mix long straight spans (two vertices) with finely sampled arcs: resample
-        # uniformly, so that tangents carry points the line fit can count.
-        step = min(max(median, 0.5), 5.0)
-        xr = np.arange(x[0], x[-1], step)
-        xr = np.append(xr, x[-1]) if x[-1] - xr[-1] > 1e-9 else xr
-        z = np.interp(xr, x, z)
-        x = xr
-        n = len(x)
-        issues.append(Issue("RESAMPLED", f"unevenly spaced points resampled every {step:.2f} m before fitting", "", "info"))
+    x0, z0 = x, z  # the points as given: the deviation is measured on them, as build does
+    x, z = _resampled(np, x, z, issues)
+    n = len(x)
     d2 = z[2:] - 2 * z[1:-1] + z[:-2]
     sigma = 1.4826 * _median(np, np.abs(d2 - _median(np, d2))) / math.sqrt(6.0)
     eps = max(4.0 * sigma, 0.002)
@@ -233,53 +231,196 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
         issues.append(Issue("FIT-NO-TANGENT", "no straight stretch found in the points: kept as a polyline",
                             "", "warning"))
         return [PVI(float(x[i]), float(z[i])) for i in [r[0] for r in runs] + [n - 1]], issues
-    # Coarse to fine: start from the long tangents; where the tangents-and-curve model of a gap
-    # misses its points by more than 2·eps, a tangent is missing there: add the longest
-    # candidate inside the gap and look again.
+    fit = _Fit(np, x, z, eps, tol, candidates)
+    # Coarse to fine: start from the long tangents (the gaps filled as step 3 says).
     long_m = max(6 * min_tangent_m, 60.0)
     chosen = [c for c in candidates if x[c[1]] - x[c[0]] >= long_m] or [max(candidates, key=lambda c: x[c[1]] - x[c[0]])]
-    memo: dict = {}
-    candidates.sort()
-    starts = [c[0] for c in candidates]
+    pvis, merged, miss, refined = _refine(np, fit, chosen, x0, z0, runs)
+    worst = int(np.argmax(miss))
+    deviation = float(miss[worst])
+    issues.append(Issue("FITTED", f"{n} points fitted as {len(merged)} tangents and {len(pvis) - 2} vertical "
+                        f"curves (line tolerance {1000 * eps:.1f} mm; the fitted grade line is within "
+                        f"{1000 * deviation:.1f} mm of the points"
+                        + (f" after {refined} refinement(s)" if refined else "") + ")", "", "info"))
+    if deviation > 2 * eps:
+        issues.append(Issue("FIT-DEVIATION", f"the fitted grade line misses the points by up to {1000 * deviation:.1f} mm "
+                            f"(more than twice the line tolerance) near station {float(x0[worst]):.1f} m: values "
+                            "fitted there are uncertain", "", "warning"))
+    return pvis, issues
 
+
+#: Refinement rounds at most (each adds one tangent where the grade line misses the points).
+MAX_REFINEMENTS = 12
+#: A refinement is kept where it brings the largest miss below this fraction of what it was.
+REFINE_GAIN = 0.8
+
+
+def _resampled(np, x, z, issues):
+    """Drawn lines mix long straight spans (two vertices) with finely sampled arcs: resampled
+    uniformly, so that tangents carry points the line fit can count."""
+    spacing = np.diff(x)
+    median = _median(np, spacing)
+    if spacing.max() <= 3 * median:
+        return x, z
+    step = min(max(median, 0.5), 5.0)
+    xr = np.arange(x[0], x[-1], step)
+    xr = np.append(xr, x[-1]) if x[-1] - xr[-1] > 1e-9 else xr
+    issues.append(Issue("RESAMPLED", f"unevenly spaced points resampled every {step:.2f} m before fitting", "", "info"))
+    return xr, np.interp(xr, x, z)
+
+
+def _refine(np, fit, chosen, x0, z0, runs):
+    """(PVIs, merged tangent runs, misses [m], refinements made): the fit of ``chosen``, refined
+    while the grade line misses a point by more than 2·eps (step 6 of ``fit_points``)."""
+    chosen, pvis, merged = fit.solve(chosen)
+    miss = _misses(np, pvis, x0, z0, fit.tol)
+    refined = 0
+    for _ in range(MAX_REFINEMENTS):
+        worst = int(np.argmax(miss))
+        if miss[worst] <= 2 * fit.eps:
+            break
+        extra = fit.refinement(chosen, merged, float(x0[worst]), runs)
+        if extra is None:
+            break
+        chosen2, pvis2, merged2 = fit.solve(chosen + [extra])
+        miss2 = _misses(np, pvis2, x0, z0, fit.tol)
+        # Kept where the worst point comes clearly closer and no point goes farther than the
+        # worst was (the other end of the profile may miss as much, to be refined next).
+        if miss2[worst] > REFINE_GAIN * miss[worst] or miss2.max() > miss[worst]:
+            break
+        chosen, pvis, merged, miss = chosen2, pvis2, merged2, miss2
+        refined += 1
+    return pvis, merged, miss, refined
+
+
+def _misses(np, pvis, x, z, tol):
+    """The vertical distances [m] of the points (x, z) from the grade line ``build`` makes from
+    ``pvis`` (its own merge, curve sides and pieces; their largest is ``fit_deviation_m``)."""
+    kept = _merge(list(pvis), tol, [])
+    segs = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
+                 for a, b in zip(kept, kept[1:]))
+    pieces = _pieces(kept, segs, _curve_sides(kept, segs, []))
+    return np.abs(z - _grade_line(np, pieces, x))
+
+
+def _grade_line(np, pieces, x):
+    """Elevations of the grade line at stations x (as ``grade_line_deviation_m`` evaluates it)."""
+    starts = np.array([p.start_m for p in pieces])
+    j = np.clip(np.searchsorted(starts, x, side="right") - 1, 0, len(pieces) - 1)
+    d = x - starts[j]
+    z0 = np.array([p.z0_m for p in pieces])[j]
+    g0 = np.array([p.g0 for p in pieces])[j]
+    k = np.array([p.k_per_m for p in pieces])[j]
+    return z0 + g0 * d + 0.5 * k * d * d
+
+
+class _Fit:
+    """The state of one dense-point fit: the points, the tolerance, the tangent candidates and
+    the caches of lines and gap residuals (a run meets many neighbours)."""
+
+    def __init__(self, np, x, z, eps, tol, candidates):
+        self.np, self.x, self.z, self.eps, self.tol = np, x, z, eps, tol
+        self.candidates = sorted(candidates)
+        self.starts = [c[0] for c in self.candidates]
+        self.memo: dict = {}
+        self.line_memo: dict = {}
+
+    def line(self, i0, i1):
+        """The least-squares line of points i0..i1 (cached)."""
+        ln = self.line_memo.get((i0, i1))
+        if ln is None:
+            ln = self.line_memo[(i0, i1)] = _line(self.x, self.z, i0, i1)
+        return ln
+
+    @staticmethod
     def key(a, b):
         return (a[0], a[1], b[0], b[1])
 
-    line_memo: dict = {}
-
-    def line(i0, i1):
-        """The least-squares line of points i0..i1 (cached: a run meets many neighbours)."""
-        ln = line_memo.get((i0, i1))
-        if ln is None:
-            ln = line_memo[(i0, i1)] = _line(x, z, i0, i1)
-        return ln
-
-    def gaps(pairs):
+    def gaps(self, pairs):
         """Worst misses [m] of the tangents-and-curve model between tangent runs (a, b), for
         every pair not yet known, in one pass (cached)."""
-        todo = list({key(a, b): (a, b) for a, b in pairs if key(a, b) not in memo}.items())
-        for k, value in zip([k for k, _ in todo], _gap_residuals(x, z, [ab for _, ab in todo], line)):
-            memo[k] = value
+        todo = list({self.key(a, b): (a, b) for a, b in pairs if self.key(a, b) not in self.memo}.items())
+        for k, value in zip([k for k, _ in todo], _gap_residuals(self.x, self.z, [ab for _, ab in todo], self.line)):
+            self.memo[k] = value
 
-    while True:
-        chosen.sort()
-        chosen_set = set(chosen)
-        merged, merged_lines = _merge_tangents(chosen, tol, line)
-        open_gaps = []
-        for k in range(len(merged) - 1):
-            a, b = merged[k], merged[k + 1]
-            lo_k = bisect.bisect_left(starts, a[1])
-            inside = [c for c in candidates[lo_k:bisect.bisect_right(starts, b[0])] if c[1] <= b[0] and c not in chosen_set]
-            if inside:
-                open_gaps.append((a, b, inside))
-        gaps([(a, b) for a, b, _ in open_gaps])
-        missing = [(a, b, inside) for a, b, inside in open_gaps if memo[key(a, b)] > 2 * eps]
-        gaps([pair for a, b, inside in missing for c in inside for pair in ((a, c), (c, b))])
-        for a, b, inside in missing:
-            # the candidate that best explains the gap: the smaller worst residual either side
-            chosen.append(tuple(min(inside, key=lambda c: max(memo[key(a, c)], memo[key(c, b)]))))
-        if not missing:
-            break
+    def inside(self, a, b, chosen_set, pool=None):
+        """The candidates between tangent runs a and b, not chosen."""
+        if pool is None:
+            lo_k = bisect.bisect_left(self.starts, a[1])
+            pool = self.candidates[lo_k:bisect.bisect_right(self.starts, b[0])]
+        return [c for c in pool if c[0] >= a[1] and c[1] <= b[0] and tuple(c) not in chosen_set]
+
+    def fill_gaps(self, chosen):
+        """Where the model of a gap misses its points by more than 2·eps, add the candidate
+        inside that best explains it (the smaller worst residual either side); until none."""
+        while True:
+            chosen.sort()
+            chosen_set = set(map(tuple, chosen))
+            merged, merged_lines = _merge_tangents(chosen, self.tol, self.line)
+            open_gaps = [(a, b, ins) for a, b in zip(merged, merged[1:]) if (ins := self.inside(a, b, chosen_set))]
+            self.gaps([(a, b) for a, b, _ in open_gaps])
+            missing = [(a, b, ins) for a, b, ins in open_gaps if self.memo[self.key(a, b)] > 2 * self.eps]
+            self.gaps([pair for a, b, ins in missing for c in ins for pair in ((a, c), (c, b))])
+            for a, b, ins in missing:
+                chosen.append(tuple(min(ins, key=lambda c: max(self.memo[self.key(a, c)], self.memo[self.key(c, b)]))))
+            if not missing:
+                return chosen, merged, merged_lines
+
+    def solve(self, chosen):
+        """(chosen runs, PVIs, merged tangent runs) of a set of tangent runs."""
+        chosen, merged, merged_lines = self.fill_gaps(list(chosen))
+        return chosen, _assemble(self.np, self.x, self.z, merged, merged_lines), merged
+
+    def refinement(self, chosen, merged, worst_x, runs):
+        """One more tangent run where the grade line misses the points most (at ``worst_x``), or
+        None: the straight stretch ending at a profile end, or the best straight run of three
+        points or more in the gap between the merged tangents around the worst point."""
+        x = self.x
+        chosen_set = set(map(tuple, chosen))
+        if worst_x < x[merged[0][0]] or worst_x > x[merged[-1][1]]:
+            end = _end_run(self.np, x, self.z, self.eps, first=worst_x < x[merged[0][0]])
+            return end if end not in chosen_set else None
+        for a, b in zip(merged, merged[1:]):
+            if x[a[1]] <= worst_x <= x[b[0]]:
+                return self.split(a, b, chosen_set, runs)
+        return None  # the worst point is on a tangent: nothing to add there
+
+    def split(self, a, b, chosen_set, runs):
+        """The straight run that best explains the gap between tangent runs a and b, or None."""
+        # Straight runs of any length (five points, bowing less than 0.75·eps): a chord of a
+        # curve with fewer points cannot be told from a short tangent.
+        pool = [r for r in runs if a[1] <= r[0] and r[1] <= b[0]]
+        short = [r for r in _straight_runs(self.x, self.z, pool, self.eps, 0.0) if r is not None]
+        ins = self.inside(a, b, chosen_set, pool=short)
+        if not ins:
+            return None
+        self.gaps([pair for c in ins for pair in ((a, c), (c, b))])
+        best = min(ins, key=lambda c: max(self.memo[self.key(a, c)], self.memo[self.key(c, b)]))
+        # Kept only where it explains the gap (its model within 2·eps either side): a drawn
+        # curve that is no parabola is not split into two curves and a false tangent.
+        if max(self.memo[self.key(a, best)], self.memo[self.key(best, b)]) > 2 * self.eps:
+            return None
+        return tuple(best)
+
+
+def _end_run(np, x, z, eps, first: bool):
+    """The longest stretch at one end of the profile that a line fits within eps, as (i0, i1).
+    Two points are enough here (a 12 m end tangent sampled every 20 m): the refinement is kept
+    only where it brings the grade line closer to the points."""
+    n = len(x)
+    m = min(n, 4096)
+    if first:
+        r = _runs(x[:m], z[:m], eps)[0]
+        return (r[0], r[1])
+    xs, zs = x[n - m:][::-1].copy(), z[n - m:][::-1].copy()
+    r = _runs(xs, zs, eps)[0]
+    return (n - 1 - r[1], n - 1 - r[0])
+
+
+def _assemble(np, x, z, merged, merged_lines) -> list[PVI]:
+    """The PVIs of merged tangent runs: their lines' intersections with the least-squares curves,
+    refined once (each tangent refitted on the points between the curves either side of it: a
+    run reaches a little way into a curve and tilts the line)."""
     def solve(lines, before=None):
         """Each PVI (the tangents' intersection) with its curve length, all curves in one pass."""
         joints = []
@@ -292,29 +433,26 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
         return [(s, zp, float(length)) for (s, zp, *_), length in zip(joints, lengths)]
 
     joints = solve(merged_lines)
-    # Refine once: refit each tangent on the points between the curves found either side of
-    # it (a run reaches a little way into a curve and tilts the line), then solve again.
     lines = []
     for k in range(len(merged)):
         lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
         hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
         i0, i1 = int(np.searchsorted(x, lo, side="left")), int(np.searchsorted(x, hi, side="right")) - 1
-        lines.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= 5 else merged_lines[k])
-    merged_lines = lines
-    joints = solve(merged_lines, joints)
-    pvis = [PVI(float(x[0]), _at(merged_lines[0], x[0]))]
+        # Five points refit a tangent; an end tangent (a refinement) may have only three.
+        enough = 5 if 0 < k < len(merged) - 1 else 3
+        lines.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= enough else merged_lines[k])
+    joints = solve(lines, joints)
+    pvis = [PVI(float(x[0]), _at(lines[0], x[0]))]
     for k, (s, zp, length) in enumerate(joints):
         pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
                         f"fitted PVI {k + 1}"))
-    pvis.append(PVI(float(x[-1]), _at(merged_lines[-1], x[-1])))
+    pvis.append(PVI(float(x[-1]), _at(lines[-1], x[-1])))
     # Keep the PVIs strictly increasing even when two fitted PVIs land close together.
     clean = [pvis[0]]
     for p in pvis[1:]:
         if p.station_m > clean[-1].station_m + 1e-3:
             clean.append(p)
-    issues.append(Issue("FITTED", f"{n} points fitted as {len(merged)} tangents and {len(clean) - 2} vertical "
-                        f"curves (line tolerance {1000 * eps:.1f} mm)", "", "info"))
-    return clean, issues
+    return clean
 
 
 def _padded(np, n_points: int, starts, counts):

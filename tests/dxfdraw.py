@@ -90,9 +90,13 @@ def plan_point(s):
 
 
 def centreline_points(step=5.0, pvis=DESIGN):
+    """Points every ``step`` metres of plan length, and the end point (where the step does not
+    divide the length)."""
     geo = geometry(pvis)
-    n = int(round(geo.pvis[-1].station_m / step))
-    return [(*plan_point(i * step), elevation(geo, i * step)) for i in range(n + 1)]
+    end = geo.pvis[-1].station_m
+    n = int(math.floor(end / step + 1e-9))
+    stations = [i * step for i in range(n + 1)] + ([end] if end - n * step > 1e-6 else [])
+    return [(*plan_point(s), elevation(geo, s)) for s in stations]
 
 
 class Deadline:

@@ -392,3 +392,38 @@ def test_two_layers_joined_as_one_centreline(tmp_path):
     (p,) = r.profiles
     assert any(i.code == "DXF-LAYERS-JOINED" for i in r.issues)
     _check_same_geometry(p)
+
+
+def test_railway_centreline_on_two_layers_keeps_its_30m_crest_and_12m_end_tangent(tmp_path):
+    """No real railway DXF is in the corpus (SOURCES.md: none with a clear licence), so the case
+    is built: a 3D centreline a vertex every 5 m, its first half on one layer in model space, the
+    second inside a block on another, symbol blocks around; the last PVI has a 30 m crest with a
+    12 m end tangent beyond it (the fit lost both and ended 189 mm off the line, stating 2 mm)."""
+    from alignment_check.model import PVI
+
+    design = [PVI(0, 50), PVI(600, 56, 150, 150), PVI(1100, 51, 100, 100), PVI(1500, 55, 15, 15), PVI(1527, 54.865)]
+    pts = centreline_points(5.0, design)
+    doc = ezdxf.new()
+    doc.header["$INSUNITS"] = 6
+    msp = doc.modelspace()
+    msp.add_polyline3d(pts[:151], dxfattribs={"layer": "线路中线-1"})
+    blk = doc.blocks.new("SECOND")
+    blk.add_polyline3d(pts[150:], dxfattribs={"layer": "线路中线-2"})
+    msp.add_blockref("SECOND", (0, 0, 0))
+    sign = doc.blocks.new("KM-POST")
+    sign.add_lwpolyline([(0, 0), (1, 0), (1, 1), (0, 1)], close=True, dxfattribs={"layer": "SIGNS"})
+    for k in range(8):
+        msp.add_blockref("KM-POST", (k * 200.0, 5.0, 60.0))
+    path = tmp_path / "rail2.dxf"
+    doc.saveas(path)
+    r = readers.read(path, dxf_layer="线路中线-1,线路中线-2")
+    (p,) = r.profiles
+    g = segments.build(p)
+    truth = geometry(design)
+    assert len(g.pvis) == len(design), [(round(q.station_m, 1), round(q.curve_length_m, 1)) for q in g.pvis]
+    for got, want in zip(g.segments, truth.segments):
+        assert 100 * got.grade == pytest.approx(100 * want.grade, abs=0.05)
+    assert [c.kind for c in g.curves] == ["crest", "sag", "crest"]
+    assert g.curves[-1].length_m == pytest.approx(30.0, abs=2.0)
+    assert g.end_m == pytest.approx(1527.0, abs=0.01)
+    assert g.fit_deviation_m < 0.004

@@ -160,3 +160,58 @@ def test_dense_fit_does_not_import_numpy_ma():
             "print('numpy.ma' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "False"
+
+
+# --- issue 15, item 4: the fit's deviation is the true one, and the fit refines -----------------
+
+def _fitted(design, step, noise=0.0):
+    x, z = _sample(design, step, noise)
+    if x[-1] < design[-1].station_m - 1e-9:  # the end point too
+        x = np.append(x, design[-1].station_m)
+        z = np.append(z, _z(segments.build(prof(*design)).pieces, design[-1].station_m)[0])
+    return x, z, segments.build(prof(*tuple(PVI(float(a), float(b)) for a, b in zip(x, z)), kind="points"))
+
+
+def _stated_mm(g):
+    import re
+
+    (msg,) = [i.message for i in g.issues if i.code == "FITTED"]
+    return float(re.search(r"within ([\d.]+) mm", msg).group(1))
+
+
+@pytest.mark.parametrize("step", [2.0, 5.0, 10.0])
+def test_short_end_tangents_and_curves_near_both_ends_survive(step):
+    """A 30 m sag and a 30 m crest 27 m from the ends, with 12 m end tangents beyond them
+    (grades −0.5, 1, −1, 1, −0.5 %): the end tangents and their curves are kept, the fitted grade
+    line lies on the points (it ended 189 mm off them, stating 2 mm), and FITTED states the
+    deviation build measures."""
+    design = [PVI(0, 100), PVI(27, 99.865, 15, 15), PVI(600, 105.595, 150, 150), PVI(1100, 100.595, 100, 100),
+              PVI(1500, 104.595, 15, 15), PVI(1527, 104.46)]
+    x, z, g = _fitted(design, step)
+    truth = segments.build(prof(*design))
+    assert len(g.pvis) == len(design), [(round(p.station_m, 1), round(p.curve_length_m, 1)) for p in g.pvis]
+    for got, want in zip(g.segments, truth.segments):
+        assert 100 * got.grade == pytest.approx(100 * want.grade, abs=0.05)
+    for got, want in zip(g.curves, truth.curves):
+        assert got.length_m == pytest.approx(want.length_m, abs=3.0) and got.kind == want.kind
+    assert g.fit_deviation_m < 0.005
+    assert _stated_mm(g) == pytest.approx(1000 * g.fit_deviation_m, abs=0.051)
+
+
+def test_fit_states_its_true_deviation_where_it_cannot_reach_the_points():
+    """A grade line with a vertical step in it (no tangents-and-curves model reaches it): the fit
+    states how far it is off, as build measures it, and warns."""
+    x = np.arange(0.0, 1000.0, 5.0)
+    z = 100 + 0.02 * x + np.where(x > 500, 0.3, 0.0)
+    g = segments.build(prof(*tuple(PVI(float(a), float(b)) for a, b in zip(x, z)), kind="points"))
+    assert g.fit_deviation_m > 0.05
+    assert _stated_mm(g) == pytest.approx(1000 * g.fit_deviation_m, abs=0.051)
+    assert any(i.code == "FIT-DEVIATION" for i in g.issues)
+
+
+def test_small_grade_change_survives_the_fit():
+    """0.2 % between two 600 m tangents with a 60 m curve (a bow of 1.5 cm): two tangents."""
+    design = [PVI(0, 100), PVI(600, 106, 30, 30), PVI(1200, 113.2)]
+    _, _, g = _fitted(design, 5.0)
+    assert [round(100 * s.grade, 2) for s in g.segments] == [1.0, 1.2]
+    assert g.fit_deviation_m < 0.002
