@@ -249,6 +249,9 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     return pvis, issues
 
 
+#: Rounds of refitting the tangents on the points between the curves found (a tangent refitted
+#: on points reaching into a curve tilts; each round moves the curve ends closer to the truth).
+REFITS = 4
 #: Refinement rounds at most (each adds one tangent where the grade line misses the points).
 MAX_REFINEMENTS = 12
 #: A refinement is kept where it brings the largest miss below this fraction of what it was.
@@ -273,24 +276,103 @@ def _refine(np, fit, chosen, x0, z0, runs):
     """(PVIs, merged tangent runs, misses [m], refinements made): the fit of ``chosen``, refined
     while the grade line misses a point by more than 2·eps (step 6 of ``fit_points``)."""
     chosen, pvis, merged = fit.solve(chosen)
+    pvis = _polish(np, pvis, x0, z0, fit.eps)
     miss = _misses(np, pvis, x0, z0, fit.tol)
     refined = 0
     for _ in range(MAX_REFINEMENTS):
         worst = int(np.argmax(miss))
         if miss[worst] <= 2 * fit.eps:
             break
-        extra = fit.refinement(chosen, merged, float(x0[worst]), runs)
-        if extra is None:
-            break
-        chosen2, pvis2, merged2 = fit.solve(chosen + [extra])
-        miss2 = _misses(np, pvis2, x0, z0, fit.tol)
-        # Kept where the worst point comes clearly closer and no point goes farther than the
-        # worst was (the other end of the profile may miss as much, to be refined next).
-        if miss2[worst] > REFINE_GAIN * miss[worst] or miss2.max() > miss[worst]:
-            break
-        chosen, pvis, merged, miss = chosen2, pvis2, merged2, miss2
-        refined += 1
+        for extra in fit.refinements(chosen, merged, float(x0[worst]), runs):
+            chosen2, pvis2, merged2 = fit.solve(chosen + [extra])
+            pvis2 = _polish(np, pvis2, x0, z0, fit.eps)
+            miss2 = _misses(np, pvis2, x0, z0, fit.tol)
+            # Kept where the worst point comes clearly closer and no point goes farther than
+            # the worst was (the other end of the profile may miss as much, refined next).
+            if miss2[worst] <= REFINE_GAIN * miss[worst] and miss2.max() <= miss[worst]:
+                chosen, pvis, merged, miss = chosen2, pvis2, merged2, miss2
+                refined += 1
+                break
+        else:
+            break  # nothing brings the grade line closer
     return pvis, merged, miss, refined
+
+
+#: The joint polish (``_polish``) runs on fits of at most this many PVIs, on at most this many
+#: of the points (evenly chosen): its Jacobian has a column per parameter and a row per point.
+POLISH_MAX_PVIS = 60
+POLISH_POINTS = 4000
+
+
+def _polish(np, pvis, x, z, eps, iterations: int = 8):
+    """The PVIs (stations, elevations, curve lengths; the end elevations) adjusted together by
+    damped Gauss-Newton on the least-squares misses of the grade line, where it misses a point
+    by more than 2·eps. The fit finds each tangent from a run of points and each curve length
+    given those lines; a run reaching into a flat curve tilts its line, and that error no
+    curve length undoes (a 276 m curve missed by 5 mm). Steps that would reorder the PVIs or
+    not lower the squared misses are refused, and the result is kept only where it brings
+    every (chosen) point within 2·eps."""
+    if len(pvis) < 3 or len(pvis) > POLISH_MAX_PVIS:
+        return pvis
+    every = max(1, -(-len(x) // POLISH_POINTS))  # (np.unique would import numpy.ma: 15 ms)
+    idx = np.append(np.arange(0, len(x) - 1, every), len(x) - 1)
+    xs, zs = x[idx], z[idx]
+
+    def misses(p):
+        pv = _from_params(p, pvis)
+        if pv is None:
+            return None
+        segs = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
+                     for a, b in zip(pv, pv[1:]))
+        return zs - _grade_line(np, _pieces(pv, segs, _curve_sides(pv, segs, [])), xs)
+
+    p = np.array([pvis[0].elevation_m] + [v for q in pvis[1:-1] for v in (q.station_m, q.elevation_m,
+                                                                           q.curve_length_m)] + [pvis[-1].elevation_m])
+    r = misses(p)
+    if r is None or np.abs(r).max() <= 2 * eps:
+        return pvis
+    for _ in range(iterations):
+        step = np.linalg.lstsq(_jacobian(np, misses, p, r), -r, rcond=None)[0]
+        for damp in (1.0, 0.5, 0.25, 0.125):
+            r2 = misses(p + damp * step)
+            if r2 is not None and float(r2 @ r2) < float(r @ r):
+                p, r = p + damp * step, r2
+                break
+        else:
+            break  # no step lowers the misses: as good as it gets
+        if np.abs(r).max() <= eps / 2:
+            break
+    # Kept only where the polished grade line lies on the points (within 2·eps): a drawn curve
+    # that is no parabola would otherwise tilt the tangents around it to spread its misses.
+    return _from_params(p, pvis) if np.abs(r).max() <= 2 * eps else pvis
+
+
+def _jacobian(np, misses, p, r):
+    """Forward differences of the misses in each parameter (a column of zeros where a step would
+    reorder the PVIs)."""
+    jac = np.empty((len(r), len(p)))
+    for j in range(len(p)):
+        h = 1e-6 * max(1.0, abs(p[j]))
+        q = p.copy()
+        q[j] += h
+        rq = misses(q)
+        jac[:, j] = 0.0 if rq is None else (rq - r) / h
+    return jac
+
+
+def _from_params(p, pvis):
+    """PVIs from the polish's parameters, or None where the stations would not increase (or a
+    curve length turn negative)."""
+    out = [pvis[0]._replace(elevation_m=float(p[0]))]
+    for k, q in enumerate(pvis[1:-1]):
+        s, zp, length = (float(v) for v in p[1 + 3 * k:4 + 3 * k])
+        if length < 0 or s <= out[-1].station_m + 1e-3:
+            return None
+        out.append(q._replace(station_m=s, elevation_m=zp, length_in_m=length / 2, length_out_m=length / 2))
+    if pvis[-1].station_m <= out[-1].station_m + 1e-3:
+        return None
+    out.append(pvis[-1]._replace(elevation_m=float(p[-1])))
+    return out
 
 
 def _misses(np, pvis, x, z, tol):
@@ -354,8 +436,8 @@ class _Fit:
         """Where the model of a gap misses its points by more than 2·eps, add the candidate
         inside that best explains it (the smaller worst residual either side); until none."""
         while True:
-            chosen.sort()
-            chosen_set = set(map(tuple, chosen))
+            chosen = sorted(set(map(tuple, chosen)))
+            chosen_set = set(chosen)
             merged, merged_lines = _merge_tangents(chosen, self.tol, self.line)
             open_gaps = [(a, b, ins) for a, b in zip(merged, merged[1:]) if (ins := self.inside(a, b, chosen_set))]
             self.gaps([(a, b) for a, b, _ in open_gaps])
@@ -363,27 +445,50 @@ class _Fit:
             self.gaps([pair for a, b, ins in missing for c in ins for pair in ((a, c), (c, b))])
             for a, b, ins in missing:
                 chosen.append(tuple(min(ins, key=lambda c: max(self.memo[self.key(a, c)], self.memo[self.key(c, b)]))))
-            if not missing:
+            ends = self.end_candidates(merged, merged_lines, chosen_set)
+            chosen += ends
+            if not missing and not ends:
                 return chosen, merged, merged_lines
+
+    def end_candidates(self, merged, merged_lines, chosen_set):
+        """The candidate nearest each end of the profile where the first (last) tangent, extended
+        to that end, misses the points beyond it by more than 2·eps: a profile's ends are gaps
+        too (a curve may run from the last long tangent almost to the end)."""
+        x, z, out = self.x, self.z, []
+        for first in (True, False):
+            run, (g, c, xm) = (merged[0], merged_lines[0]) if first else (merged[-1], merged_lines[-1])
+            sl = slice(0, run[0] + 1) if first else slice(run[1], len(x))
+            if len(x[sl]) < 2 or float(self.np.abs(z[sl] - c - g * (x[sl] - xm)).max()) <= 2 * self.eps:
+                continue
+            pool = [t for t in self.candidates if (t[1] <= run[0] if first else t[0] >= run[1])
+                    and tuple(t) not in chosen_set]
+            if pool:
+                out.append(tuple(pool[0] if first else pool[-1]))
+        return out
 
     def solve(self, chosen):
         """(chosen runs, PVIs, merged tangent runs) of a set of tangent runs."""
         chosen, merged, merged_lines = self.fill_gaps(list(chosen))
         return chosen, _assemble(self.np, self.x, self.z, merged, merged_lines), merged
 
-    def refinement(self, chosen, merged, worst_x, runs):
-        """One more tangent run where the grade line misses the points most (at ``worst_x``), or
-        None: the straight stretch ending at a profile end, or the best straight run of three
-        points or more in the gap between the merged tangents around the worst point."""
+    def refinements(self, chosen, merged, worst_x, runs):
+        """Tangent runs to try where the grade line misses the points most (at ``worst_x``):
+        the straight run that best explains the gap around the worst point, then the longest
+        straight stretch ending at each end of the profile, the nearer end first (a single
+        tangent fitted over a whole profile misses most at an end far from its problem)."""
         x = self.x
         chosen_set = set(map(tuple, chosen))
-        if worst_x < x[merged[0][0]] or worst_x > x[merged[-1][1]]:
-            end = _end_run(self.np, x, self.z, self.eps, first=worst_x < x[merged[0][0]])
-            return end if end not in chosen_set else None
+        out = []
         for a, b in zip(merged, merged[1:]):
             if x[a[1]] <= worst_x <= x[b[0]]:
-                return self.split(a, b, chosen_set, runs)
-        return None  # the worst point is on a tangent: nothing to add there
+                best = self.split(a, b, chosen_set, runs)
+                out += [best] if best is not None else []
+        ends = sorted((True, False), key=lambda first: abs(worst_x - (x[0] if first else x[-1])))
+        for first in ends:
+            end = _end_run(self.np, x, self.z, self.eps, first=first)
+            if end not in chosen_set and end not in out:
+                out.append(end)
+        return out
 
     def split(self, a, b, chosen_set, runs):
         """The straight run that best explains the gap between tangent runs a and b, or None."""
@@ -433,15 +538,20 @@ def _assemble(np, x, z, merged, merged_lines) -> list[PVI]:
         return [(s, zp, float(length)) for (s, zp, *_), length in zip(joints, lengths)]
 
     joints = solve(merged_lines)
-    lines = []
-    for k in range(len(merged)):
-        lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
-        hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
-        i0, i1 = int(np.searchsorted(x, lo, side="left")), int(np.searchsorted(x, hi, side="right")) - 1
-        # Five points refit a tangent; an end tangent (a refinement) may have only three.
-        enough = 5 if 0 < k < len(merged) - 1 else 3
-        lines.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= enough else merged_lines[k])
-    joints = solve(lines, joints)
+    lines = merged_lines
+    for _ in range(REFITS):
+        refit = []
+        for k in range(len(merged)):
+            lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
+            hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
+            i0, i1 = int(np.searchsorted(x, lo, side="left")), int(np.searchsorted(x, hi, side="right")) - 1
+            # Five points refit a tangent; an end tangent (a refinement) may have only three.
+            enough = 5 if 0 < k < len(merged) - 1 else 3
+            refit.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= enough else lines[k])
+        if refit == lines:
+            break  # the curves' ends no longer move: converged
+        lines = refit
+        joints = solve(lines, joints)
     pvis = [PVI(float(x[0]), _at(lines[0], x[0]))]
     for k, (s, zp, length) in enumerate(joints):
         pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
@@ -734,6 +844,11 @@ def _fit_block(np, x, z, joints):
     fine = np.linspace(lo, hi, 65, axis=1)
     f = sse(fine)
     j = np.argmin(f, axis=1)
-    best = fine[rows, j]
+    # Once more between the best one's neighbours: a refinement's window (0.7 to 1.3 times a
+    # 400 m curve) leaves 4 m between lengths, 4.5 mm of height on a 2.4 % curve.
+    finest = np.linspace(fine[rows, np.maximum(j - 1, 0)], fine[rows, np.minimum(j + 1, 64)], 65, axis=1)
+    f = sse(finest)
+    j = np.argmin(f, axis=1)
+    best = finest[rows, j]
     none = sse(np.full((len(joints), 1), 1e-9))[:, 0]
     return np.where(ok & (f[rows, j] < none) & (best > 1e-6), best, 0.0)
