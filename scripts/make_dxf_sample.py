@@ -6,6 +6,8 @@ vertical curves).
 Read it back with:
   aligncheck samples/huashan-profile.dxf --dxf-origin 100,50 --dxf-station0 0 --dxf-datum 1180 \
       --dxf-hscale 0.0005 --dxf-vscale 0.005 --design-speed 40
+or without the scale options (the reader takes them from the station and elevation labels):
+  aligncheck samples/huashan-profile.dxf --design-speed 40
 """
 
 import math

@@ -176,3 +176,49 @@ def test_ifc_segment_table(write):
     assert g.pvis[-1].station_m == pytest.approx(500 + length)
     codes = {i.code for i in r.issues}
     assert {"IFC-TABLE", "IFC-OTHER-ROWS"} <= codes and "IFC-DISCONTINUITY" not in codes
+
+
+def test_ifc_segment_table_gradient_in_percent_is_refused(write):
+    text = ("Entity,PredefinedType,Start Dist Along,Horizontal Length,Start Height,Start Gradient,End Gradient,"
+            "RadiusOfCurvature\nIfcAlignmentVerticalSegment,CONSTANTGRADIENT,0,100,100,4.3,4.3,\n")
+    with pytest.raises(InputError, match=r"line 2: start gradient 4.3: IFC gradients are ratios"):
+        read(write("pct.csv", text))
+
+
+def _ifc_segment_table(ifc_path) -> str:
+    """The IfcAlignmentVerticalSegment attributes of a real IFC 4.3 file as the segment table
+    tooling exports (quoted numbers, a BOM): the STEP lines split at their commas."""
+    import re
+
+    text = ifc_path.read_text()
+    rows = ["\ufeffEntity,PredefinedType,Start Dist Along,Horizontal Length,Start Height,Start Gradient,"
+            "End Gradient,RadiusOfCurvature"]
+    for args in re.findall(r"IFCALIGNMENTVERTICALSEGMENT\((.*)\);", text):
+        _, _, start, length, height, g1, g2, radius, kind = [a.strip() for a in args.split(",")]
+        radius = "" if radius == "$" else radius
+        rows.append(f'IfcAlignmentVerticalSegment,{kind.strip(".")},"{start}","{length}","{height}","{g1}","{g2}",'
+                    f'"{radius}"')
+    return "\n".join(rows) + "\n"
+
+
+def test_ifc_segment_table_of_a_real_export_with_circular_arcs(write):
+    """UT_Alignment_12d_6 (12d Model): +7.413 % → crest arc R 75 → −15.536 % → sag arc R 110 →
+    +6.250 %, exact circles (its SOURCES entry: the heights join up to 1e-13 m)."""
+    r = read(write("12d_6.csv", _ifc_segment_table(CORPUS / "UT_Alignment_12d_6.ifc")))
+    g = segments.build(r.profiles[0])
+    assert [round(100 * s.grade, 3) for s in g.segments] == [7.413, -15.536, 6.250]
+    assert [(c.kind, c.radius_m) for c in g.curves] == [("crest", 75.0), ("sag", 110.0)]
+    assert [round(c.length_m, 3) for c in g.curves] == [17.058, 23.749]  # the rows' horizontal lengths
+    assert g.end_m == pytest.approx(115.021463996223 + 68.6921813102967)
+    assert not any(i.code == "IFC-DISCONTINUITY" for i in r.issues)
+
+
+def test_ifc_segment_table_reports_the_exports_height_gaps(write):
+    """UT_Superelevation_1 (TcpMDT): both parabolic arcs end at their start gradient (its
+    SOURCES entry), so the heights jump at the next rows. By hand: row #69 ends at
+    366.918825 + 0.0784810·129.488 = 377.0812 m and #70 starts at 367.6615 m, 9.420 m lower;
+    #71 ends at 347.605634 − 0.0670103·47.922 = 344.3943 m and #72 starts at 348.8107 m, 4.416 m
+    higher. Reported, and the grade breaks become PVIs."""
+    r = read(write("super.csv", _ifc_segment_table(CORPUS / "UT_Superelevation_1.IFC")))
+    gaps = [i.message for i in r.issues if i.code == "IFC-DISCONTINUITY"]
+    assert len(gaps) == 2 and "-9.420 m up" in gaps[0] and "+4.416 m up" in gaps[1]

@@ -427,3 +427,16 @@ def test_railway_centreline_on_two_layers_keeps_its_30m_crest_and_12m_end_tangen
     assert g.curves[-1].length_m == pytest.approx(30.0, abs=2.0)
     assert g.end_m == pytest.approx(1527.0, abs=0.01)
     assert g.fit_deviation_m < 0.004
+
+
+def test_fifo_or_device_named_dxf_is_refused_unopened(tmp_path):
+    import os
+
+    fifo = tmp_path / "x.dxf"
+    os.mkfifo(fifo)
+    with Deadline(10), pytest.raises(InputError, match="not a regular file"):
+        readers.read(fifo)
+    dev = tmp_path / "zero.dxf"
+    os.symlink("/dev/zero", dev)
+    with Deadline(10), pytest.raises(InputError, match="not a regular file"):
+        readers.read(dev)

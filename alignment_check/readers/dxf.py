@@ -136,10 +136,16 @@ def _load(path: str):
     import ezdxf
     from ezdxf import recover
 
+    import stat
+
     try:
-        size = os.path.getsize(path)
+        st = os.stat(path)
     except OSError as exc:
         raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    if not stat.S_ISREG(st.st_mode):
+        # A FIFO would block the reader and a device (/dev/zero) reports size 0 and never ends.
+        raise InputError(path, "not a regular file (a device, FIFO, socket or folder): not read")
+    size = st.st_size
     if size > MAX_DXF_BYTES:
         # ezdxf holds a drawing in memory (several times its size): refuse what cannot be a
         # profile drawing rather than exhaust the machine.

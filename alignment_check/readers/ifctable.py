@@ -130,6 +130,10 @@ def _segment(path, n, r, cols, factor):
     radius = _number(path, n, r, cols, "radius", required=False)
     if length <= 0:
         raise InputError(path, f"horizontal length {length:g} m: must be positive", f"line {n}")
+    for name, g in (("start gradient", g1), ("end gradient", g2)):
+        if g is not None and abs(g) > 1.0:
+            raise InputError(path, f"{name} {g:g}: IFC gradients are ratios (0.05 = 5 %); above 1 it is "
+                             "no road (a percentage?)", f"line {n}")
     if kind in ("CONSTANTGRADIENT", "LINE"):
         g2 = g1
     elif g2 is None:
