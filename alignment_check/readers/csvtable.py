@@ -80,7 +80,7 @@ def _delimiter(sample: str) -> tuple[str | None, str]:
     """The delimiter of every sampled line but a few (a title, a row of one cell), or None."""
     for delim, name in ((",", "comma"), (";", "semicolon"), ("\t", "tab")):
         counts = [ln.count(delim) for ln in sample.splitlines()]
-        if counts and max(counts) and sum(c >= 1 for c in counts) >= len(counts) - max(1, len(counts) // 10):
+        if any(counts) and sum(c >= 1 for c in counts) >= len(counts) - max(1, len(counts) // 10):
             return delim, name
     return None, "whitespace"
 

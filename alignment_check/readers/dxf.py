@@ -482,10 +482,10 @@ def _option_axis(what, k, fitted, scale, origin, offset, unit, issues) -> Axis:
     if fitted is not None and abs(fitted[0].scale - scale) > 0.01 * scale:
         issues.append(Issue("DXF-SCALE-DISAGREES", f"{scale_opt} {scale:g} differs from the {what} labels' "
                             f"{fitted[0].scale:g}; the option is used", "", "warning"))
-    if origin is None or offset is None:
-        issues.append(Issue("DXF-ORIGIN-ASSUMED", f"{what} axis: {'--dxf-origin ' if origin is None else ''}"
-                            f"{'' if offset is not None else offset_opt} not given: "
-                            f"{'x' if k == 0 else 'y'} = {(origin or (0.0, 0.0))[k]:g} is {what} "
+    missing = [name for name, value in (("--dxf-origin", origin), (offset_opt, offset)) if value is None]
+    if missing:
+        issues.append(Issue("DXF-ORIGIN-ASSUMED", f"{what} axis: {' and '.join(missing)} not given: "
+                            f"{'x' if k == 0 else 'y'} = {(origin or (0.0, 0.0))[k]:g} read as {what} "
                             f"{offset or 0.0:g} m", "", "info"))
     return Axis(offset or 0.0, (origin or (0.0, 0.0))[k] * unit, scale)
 
@@ -547,19 +547,26 @@ def _label_axis(texts, what):
 
 
 def _consensus(labels, tol):
-    best: list = []
-    pairs = [(a, b) for i, a in enumerate(labels[:60]) for b in labels[i + 1:60]]
-    for a, b in pairs:
-        if abs(b[1] - a[1]) < 1e-9 or abs(b[0] - a[0]) < tol:
-            continue
-        slope = (b[0] - a[0]) / (b[1] - a[1])
-        if slope <= 0:
-            continue
-        agree = [p for p in labels if abs(p[0] - (a[0] + slope * (p[1] - a[1]))) <= tol]
-        if len(agree) > len(best):
-            best = agree
-    positions = {round(p[1], 9) for p in best}
-    return best if len(best) >= 3 and len(positions) >= 3 else None
+    """The labels on the line through the pair of labels (of the first 60) that most labels
+    agree with, all pairs at once (a pairs × labels array), or None under three."""
+    import numpy as np
+
+    v = np.array([p[0] for p in labels])
+    c = np.array([p[1] for p in labels])
+    i, j = np.triu_indices(min(len(labels), 60), 1)
+    dc, dv = c[j] - c[i], v[j] - v[i]
+    keep = (np.abs(dc) > 1e-9) & (np.abs(dv) >= tol)
+    i, j, dc, dv = i[keep], j[keep], dc[keep], dv[keep]
+    slope = dv / dc
+    rising = slope > 0
+    if not rising.any():
+        return None
+    i, slope = i[rising], slope[rising]
+    agree = np.abs(v[None, :] - (v[i][:, None] + slope[:, None] * (c[None, :] - c[i][:, None]))) <= tol
+    best = agree[int(np.argmax(agree.sum(axis=1)))]
+    chosen = [p for p, ok in zip(labels, best.tolist()) if ok]
+    positions = {round(p[1], 9) for p in chosen}
+    return chosen if len(chosen) >= 3 and len(positions) >= 3 else None
 
 
 # --- profile drawings: the line -----------------------------------------------------------

@@ -177,5 +177,6 @@ def _pvis(path, segments, issues) -> list[PVI]:
         pvis.append(PVI(s, zp, s - start, end[0] - s, radius if circ else None,
                         "circular" if circ else ("parabolic" if abs(2 * s - start - end[0]) < 1e-6 else "unsymmetric"),
                         f"line {n}"))
-    pvis.append(PVI(end[0], end[1], location=f"line {segments[-1][7]}"))
+    kind, start, length, height, g1, g2, _, n = segments[-1]
+    pvis.append(PVI(start + length, _end_height(kind, length, height, g1, g2), location=f"line {n}"))
     return pvis
