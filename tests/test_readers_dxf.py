@@ -440,3 +440,20 @@ def test_fifo_or_device_named_dxf_is_refused_unopened(tmp_path):
     os.symlink("/dev/zero", dev)
     with Deadline(10), pytest.raises(InputError, match="not a regular file"):
         readers.read(dev)
+
+
+def test_huge_bulged_polyline_and_arc_are_refused_without_flattening(tmp_path):
+    """A bulge on a 10¹² m chord, an arc of radius 10¹⁵: flattened at 0.1 mm they would be
+    millions of points; refused naming the entity, at once."""
+    doc = ezdxf.new()
+    msp = doc.modelspace()
+    e = msp.add_lwpolyline([(0, 0, 1.0), (1e12, 0, 0)], format="xyb", dxfattribs={"layer": "FG"})
+    path = tmp_path / "huge.dxf"
+    doc.saveas(path)
+    with Deadline(20), pytest.raises(InputError, match=rf"LWPOLYLINE handle {e.dxf.handle}: vertex 2"):
+        readers.read(path, **ONE_TO_ONE)
+    doc = ezdxf.new()
+    e = doc.modelspace().add_arc((0, 0), 1e15, 0, 90, dxfattribs={"layer": "FG"})
+    doc.saveas(path)
+    with Deadline(20), pytest.raises(InputError, match=rf"ARC handle {e.dxf.handle}: vertex"):
+        readers.read(path, **ONE_TO_ONE)

@@ -324,16 +324,38 @@ def _points(e, unit: float) -> list[tuple[float, float, float]]:
         return [(s.x * unit, s.y * unit, s.z * unit), (t.x * unit, t.y * unit, t.z * unit)]
     if kind == "POLYLINE" and (e.is_3d_polyline or not any(v.dxf.hasattr("bulge") and v.dxf.bulge for v in e.vertices)):
         return _polyline_vertices(e, unit)
-    if kind == "LWPOLYLINE":
-        raw = list(e.get_points("xyb"))
-        if any(not all(map(math.isfinite, v)) for v in raw):  # ezdxf's path would drop or fail on it
-            return [(x * unit, y * unit, 0.0) for x, y, _ in raw]
+    raw = _defining_points(e)
+    if any(not all(math.isfinite(c) and abs(c) * unit <= MAX_COORD_M for c in v) for v in raw):
+        # A NaN drops out of ezdxf's path (or fails it) and a huge arc flattens into millions of
+        # points: the defining points as they are, for _check_points to refuse.
+        return [(x * unit, y * unit, 0.0) for x, y in raw]
     try:
         p = ezpath.make_path(e)
     except Exception:
         return []
-    pts = list(p.flattening(distance=1e-4 / unit if unit < 1 else 1e-4, segments=64))
+    pts = list(p.flattening(distance=_flattening_distance(raw, unit), segments=64))
     return [(v.x * unit, v.y * unit, v.z * unit) for v in pts]
+
+
+def _flattening_distance(raw, unit: float) -> float:
+    """The largest distance [drawing units] of a flattened curve from the true one: 0.1 mm, or
+    1e-7 of the entity's size where that is more (a curve of 10⁸ m at 0.1 mm: 10⁶ points)."""
+    extent = max((max(c) - min(c) for c in zip(*raw)), default=0.0) if raw else 0.0
+    return max(1e-4 / unit if unit < 1 else 1e-4, 1e-7 * extent)
+
+
+def _defining_points(e) -> list[tuple[float, float]]:
+    """The points that define an ARC or a bulged polyline (an arc's centre widened by its radius
+    both ways), in drawing units."""
+    try:
+        if e.dxftype() == "ARC":
+            c, r = e.dxf.center, e.dxf.radius
+            return [(c.x - r, c.y - r), (c.x + r, c.y + r)]
+        if e.dxftype() == "LWPOLYLINE":
+            return [(x, y) for x, y, _ in e.get_points("xyb")]
+        return [(v.dxf.location.x, v.dxf.location.y) for v in e.vertices]
+    except Exception:
+        return []
 
 
 def _polyline_vertices(e, unit: float) -> list[tuple[float, float, float]]:
