@@ -222,3 +222,10 @@ def test_ifc_segment_table_reports_the_exports_height_gaps(write):
     r = read(write("super.csv", _ifc_segment_table(CORPUS / "UT_Superelevation_1.IFC")))
     gaps = [i.message for i in r.issues if i.code == "IFC-DISCONTINUITY"]
     assert len(gaps) == 2 and "-9.420 m up" in gaps[0] and "+4.416 m up" in gaps[1]
+
+
+def test_title_row_of_two_names_is_not_taken_for_a_header(write):
+    r = read(write("t.csv", "IL 72,Main road,,\n0,100,0\n300,106,80\n600,103,0\n"))
+    assert r.profiles[0].alignment == "IL 72" and len(r.profiles[0].pvis) == 3
+    with pytest.raises(InputError, match=r"line 1: the header names no station and no elevation column"):
+        read(write("u.csv", "a,b,c\n0,100,0\n300,106,80\n600,103,0\n"))

@@ -140,27 +140,29 @@ def _samples(truth, step):
 
 
 @PROPERTY
-@given(design=designs(), step=st.sampled_from([2.0, 5.0]))
-def test_labelled_profile_drawing_round_trip(tmp_path, design, step):
+@given(design=designs(), step=st.sampled_from([2.0, 5.0]), feet=st.booleans())
+def test_labelled_profile_drawing_round_trip(tmp_path, design, step, feet):
     """Drawn in millimetres at 1:1000 / 1:100, the grade line a polyline through the design's
     points, with station labels every 100 m under it and elevation labels every 2 m beside it;
-    read without any scale option."""
-    truth = _truth(design)
+    or, in feet, drawn in feet at 1:1 / 10:1 with 100-ft station labels (11+00) every 100 ft and
+    elevations in feet; read without any scale option."""
+    f = FT if feet else 1.0
+    truth = _truth(design)  # in the drawing's units (ft or m) for the drawing...
     pts = _samples(truth, step)
     s0, z_lo = truth.pvis[0].station_m, min(p.elevation_m for p in truth.pvis)
     datum = 2 * math.floor(z_lo / 2) - 4
-    x0, y0, h, v = 50.0, 30.0, 1.0, 10.0  # mm of paper per metre of road
+    x0, y0, h, v = (5.0, 3.0, 1.0, 10.0) if feet else (50.0, 30.0, 1.0, 10.0)  # paper per unit of road
 
     def to(s, e):
         return x0 + (s - s0) * h, y0 + (e - datum) * v
 
     doc = ezdxf.new()
-    doc.header["$INSUNITS"] = 4
+    doc.header["$INSUNITS"] = 2 if feet else 4
     msp = doc.modelspace()
     msp.add_lwpolyline([to(s, e) for s, e in pts], dxfattribs={"layer": "设计线"})
     first = int(math.ceil(s0 / 100)) * 100
     for s in range(first, int(truth.pvis[-1].station_m) + 1, 100):
-        msp.add_text(_station_text(s, "K"), height=2.5, dxfattribs={"layer": "TEXT"}).set_placement(
+        msp.add_text(_station_text(s, "100ft" if feet else "K"), height=2.5, dxfattribs={"layer": "TEXT"}).set_placement(
             (to(s, datum)[0], y0 - 8))
     z_hi = max(p.elevation_m for p in truth.pvis)
     for e in range(datum, int(z_hi) + 4, 2):
@@ -170,7 +172,7 @@ def test_labelled_profile_drawing_round_trip(tmp_path, design, step):
     r = readers.read(path)
     assert sum(i.code == "DXF-SCALE-DERIVED" for i in r.issues) == 2
     (p,) = r.profiles
-    _same_fitted(p, truth)
+    _same_fitted(p, _truth(design, f))  # ...and in metres for the comparison
 
 
 @PROPERTY

@@ -194,44 +194,47 @@ def _find_header(numbered: list[tuple[int, list[str]]]) -> tuple[int, dict[str, 
 
 def _refuse_unmatched_header(path, numbered) -> None:
     """A row of names before the data that gives no station or no elevation column: say which
-    column is missing (never read the names as data)."""
+    column is missing (never read the names as data). A row of names is a header where it
+    names one of the columns or has as many cells as the first data row (else a title)."""
+    data_width = next((len(_filled(r)) for _, r in numbered if any(_is_number(c) for c in _filled(r))), 0)
     for n, r in numbered[:10]:
-        filled = [c for c in r if c]
+        filled = _filled(r)
         if any(_is_number(c) for c in filled):
             return  # the data has begun: no header
-        if len(filled) < 2:
-            continue  # a title row
         cols = _match_columns(r)
-        missing = [f for f in ("station", "elevation") if f not in cols]
-        found = ", ".join(f"{f} = {r[i]!r}" for f, i in cols.items()) or "none"
-        known = "; ".join(f"{f}: {', '.join(ALIASES[f][:8])}, …" for f in missing)
-        raise InputError(path, f"the header names no {' and no '.join(missing)} column (columns: "
-                         f"{', '.join(repr(c) for c in filled[:12])}; recognised: {found}; "
-                         f"names known for {known})", f"line {n}")
+        if len(filled) >= 2 and (cols or len(filled) == data_width):
+            raise _missing_columns(path, n, filled, r, cols)
+
+
+def _filled(r: list[str]) -> list[str]:
+    return [c for c in r if c]
+
+
+def _missing_columns(path, n, filled, r, cols) -> InputError:
+    missing = [f for f in ("station", "elevation") if f not in cols]
+    found = ", ".join(f"{f} = {r[i]!r}" for f, i in cols.items()) or "none"
+    known = "; ".join(f"{f}: {', '.join(ALIASES[f][:8])}, …" for f in missing)
+    return InputError(path, f"the header names no {' and no '.join(missing)} column (columns: "
+                      f"{', '.join(repr(c) for c in filled[:12])}; recognised: {found}; "
+                      f"names known for {known})", f"line {n}")
 
 
 def _headerless(path, numbered, issues):
     """No header: rows before the first full data row are a name, a station equation or a PVI
     whose optional columns are empty."""
-    width = max(len([c for c in r if c]) for _, r in numbered)
+    width = max(len(_filled(r)) for _, r in numbered)
     data_rows: list = []
     leading: list = []  # (line, cells) of short numeric rows before the first full row
     name = None
     for n, r in numbered:
-        filled = [c for c in r if c]
-        if not data_rows and len(filled) < min(width, 3):
-            if not _is_number(filled[0]):
-                if name is None and not leading:
-                    name = filled[0]
-                    issues.append(Issue("TABLE-NAME", f"row {n} read as the alignment name {name!r}", f"line {n}",
-                                        "info"))
-                    continue
-                raise InputError(path, f"station {filled[0][:30]!r} is not a station", f"line {n}, column 1")
-            if len(filled) == 2 and _is_number(filled[1]):
-                leading.append((n, r))
-                continue
-            raise InputError(path, f"cannot read row {n}: {','.join(r)[:60]!r}", f"line {n}")
-        data_rows.append((n, r))
+        filled = _filled(r)
+        if data_rows or len(filled) >= min(width, 3):
+            data_rows.append((n, r))
+        elif not _is_number(filled[0]) and name is None and not leading:
+            name = filled[0]
+            issues.append(Issue("TABLE-NAME", f"row {n} read as the alignment name {name!r}", f"line {n}", "info"))
+        else:
+            leading.append(_short_row(path, n, r, filled))
     if not data_rows:  # only short rows: they are the data
         data_rows, leading = leading, []
     if not data_rows:
@@ -241,6 +244,15 @@ def _headerless(path, numbered, issues):
     cols, layout = _guess_layout(data_rows, path)
     issues.append(Issue("NO-HEADER", f"no header row: columns read as {layout}", "", "info"))
     return name, cols, data_rows, equations_raw
+
+
+def _short_row(path, n, r, filled):
+    """A short row before the data: two numbers (a PVI or a station equation), else an error."""
+    if not _is_number(filled[0]):
+        raise InputError(path, f"station {filled[0][:30]!r} is not a station", f"line {n}, column 1")
+    if len(filled) == 2 and _is_number(filled[1]):
+        return n, r
+    raise InputError(path, f"cannot read row {n}: {','.join(r)[:60]!r}", f"line {n}")
 
 
 def _leading_rows(path, leading, first_full, issues):

@@ -470,16 +470,19 @@ class Axis(NamedTuple):
 
 def _axes(path, texts, unit, origin, station0, datum, hscale, vscale, issues) -> tuple[Axis, Axis]:
     """The station axis and the elevation axis: each from its options or the drawing's labels."""
-    x_axis = _axis(path, "station", texts, 0, hscale, origin, station0, unit, issues)
-    y_axis = _axis(path, "elevation", texts, 1, vscale, origin, datum, unit, issues)
+    # Labels are in the drawing's length unit where it is a foot (stations as 100-ft stations,
+    # 11+00 = 1100 ft), in metres otherwise (K notation).
+    label_m = unit if unit in (INSUNITS_M[2], INSUNITS_M[21]) else 1.0
+    x_axis = _axis(path, "station", texts, 0, hscale, origin, station0, unit, issues, label_m)
+    y_axis = _axis(path, "elevation", texts, 1, vscale, origin, datum, unit, issues, label_m)
     return x_axis, y_axis
 
 
 _OPTIONS = {"station": ("--dxf-hscale", "--dxf-station0"), "elevation": ("--dxf-vscale", "--dxf-datum")}
 
 
-def _axis(path, what, texts, k, scale, origin, offset, unit, issues) -> Axis:
-    fitted = _label_axis(texts, what)
+def _axis(path, what, texts, k, scale, origin, offset, unit, issues, label_m=1.0) -> Axis:
+    fitted = _label_axis(texts, what, label_m)
     scale_opt, offset_opt = _OPTIONS[what]
     if scale is not None:
         return _option_axis(what, k, fitted, scale, origin, offset, unit, issues)
@@ -494,7 +497,8 @@ def _axis(path, what, texts, k, scale, origin, offset, unit, issues) -> Axis:
     issues.append(Issue("DXF-SCALE-DERIVED", f"{what} axis read from {n} labels ({lo} … {hi}): 1 drawing unit = "
                         f"{unit / axis.scale:.6g} m ({scale_opt} {axis.scale:.6g}), "
                         f"{'x' if k == 0 else 'y'} = 0 is {what} {axis.offset:.3f} m, largest label misfit "
-                        f"{misfit:.3f} m", "", "info"))
+                        f"{misfit:.3f} m" + (" (labels in feet, stations as 100-ft stations)" if label_m != 1.0 else ""),
+                        "", "info"))
     return axis
 
 
@@ -512,9 +516,10 @@ def _option_axis(what, k, fitted, scale, origin, offset, unit, issues) -> Axis:
     return Axis(offset or 0.0, (origin or (0.0, 0.0))[k] * unit, scale)
 
 
-def _label_values(texts, what):
-    """(value, coordinate [m], text) of the labels of one axis: K-stations along x, plain
-    numbers in the elevation range along y."""
+def _label_values(texts, what, label_m=1.0):
+    """(value [m], coordinate [m], text) of the labels of one axis: stations (K notation, or
+    100-ft stations where the labels are in feet: ``label_m`` ≠ 1) along x, plain numbers in
+    the elevation range along y."""
     out = []
     for text, x, y in texts:
         t = text.replace(" ", "")
@@ -522,12 +527,12 @@ def _label_values(texts, what):
             if "+" not in t and "＋" not in t:
                 continue
             try:
-                out.append((parse_station(t), x, text))
+                out.append((parse_station(t, 1000.0 if label_m == 1.0 else 100.0) * label_m, x, text))
             except ValueError:
                 continue
         else:
             try:
-                value = float(t)
+                value = float(t) * label_m
             except ValueError:
                 continue
             if math.isfinite(value) and ELEVATION_RANGE_M[0] <= value <= ELEVATION_RANGE_M[1]:
@@ -539,7 +544,7 @@ def _label_values(texts, what):
 MAX_LABELS = 400
 
 
-def _label_axis(texts, what):
+def _label_axis(texts, what, label_m=1.0):
     """(Axis, labels used, first, last, largest misfit [m]) from the labels of one axis, or None.
 
     Robust before least squares: the line through a pair of labels that most other labels
@@ -547,7 +552,7 @@ def _label_axis(texts, what):
     happens to be a number or a station is left out); the inliers' least-squares line of value
     against position gives the scale and the origin. At least three labels must agree, on
     distinct positions, with values rising along the axis."""
-    labels = _label_values(texts, what)[:MAX_LABELS]
+    labels = _label_values(texts, what, label_m)[:MAX_LABELS]
     values = sorted({v for v, _, _ in labels})
     if len(values) < 3:
         return None
