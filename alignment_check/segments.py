@@ -438,7 +438,7 @@ class _Fit:
         while True:
             chosen = sorted(set(map(tuple, chosen)))
             chosen_set = set(chosen)
-            merged, merged_lines = _merge_tangents(chosen, self.tol, self.line)
+            merged, merged_lines = _merge_tangents(chosen, self.tol, self.line, self.x, 2 * self.eps)
             open_gaps = [(a, b, ins) for a, b in zip(merged, merged[1:]) if (ins := self.inside(a, b, chosen_set))]
             self.gaps([(a, b) for a, b, _ in open_gaps])
             missing = [(a, b, ins) for a, b, ins in open_gaps if self.memo[self.key(a, b)] > 2 * self.eps]
@@ -623,14 +623,20 @@ def _straight_runs(x, z, runs, eps, min_tangent_m, block: int = 256):
     return out
 
 
-def _merge_tangents(chosen, tol, line):
+def _merge_tangents(chosen, tol, line, x=None, gap_m=math.inf):
     """Adjacent tangent runs whose grades differ by less than ``tol`` joined, with their lines
-    (``line(i0, i1)``: the least-squares line of points i0..i1)."""
+    (``line(i0, i1)``: the least-squares line of points i0..i1) — where the two lines also meet:
+    two level tangents 1.5 m apart in height (a dip between them) are two tangents, not one
+    (their lines differ by more than ``gap_m`` halfway between the runs)."""
     merged = [list(chosen[0])]
     lines = [line(*chosen[0])]
     for t in chosen[1:]:
         ln = line(*t)
-        if abs(ln[0] - lines[-1][0]) < tol:
+        meet = True
+        if x is not None:
+            mid = 0.5 * (x[merged[-1][1]] + x[t[0]])
+            meet = abs(_at(ln, mid) - _at(lines[-1], mid)) <= gap_m
+        if abs(ln[0] - lines[-1][0]) < tol and meet:
             merged[-1] = [merged[-1][0], t[1]]
             lines[-1] = line(merged[-1][0], merged[-1][1])
         else:

@@ -215,3 +215,13 @@ def test_small_grade_change_survives_the_fit():
     _, _, g = _fitted(design, 5.0)
     assert [round(100 * s.grade, 2) for s in g.segments] == [1.0, 1.2]
     assert g.fit_deviation_m < 0.002
+
+
+def test_two_level_tangents_at_different_heights_stay_two():
+    """Level, then −1 %, then level 1.5 m lower: the two level tangents have the same grade but
+    do not meet; merging them made one line 330 mm off the points (a case the round trip found)."""
+    design = [PVI(0, 200), PVI(150, 200, 41, 41), PVI(300, 198.5, 25, 25), PVI(450, 198.5)]
+    _, _, g = _fitted(design, 2.0)
+    assert [round(p.station_m, 1) for p in g.pvis] == [0, 150, 300, 450]
+    assert [round(c.length_m, 1) for c in g.curves] == [82.0, 50.0]
+    assert g.fit_deviation_m < 0.001
