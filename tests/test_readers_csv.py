@@ -229,3 +229,11 @@ def test_title_row_of_two_names_is_not_taken_for_a_header(write):
     assert r.profiles[0].alignment == "IL 72" and len(r.profiles[0].pvis) == 3
     with pytest.raises(InputError, match=r"line 1: the header names no station and no elevation column"):
         read(write("u.csv", "a,b,c\n0,100,0\n300,106,80\n600,103,0\n"))
+
+
+def test_header_of_a_million_columns_is_refused_at_once(write):
+    from dxfdraw import Deadline
+
+    path = write("wide.csv", ",".join(f"c{i}" for i in range(10**6)) + "\n0,1\n100,2\n")
+    with Deadline(20), pytest.raises(InputError, match=r"line 1: 1,000,000 cells: no PVI table is this wide"):
+        read(path)

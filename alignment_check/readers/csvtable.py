@@ -43,6 +43,8 @@ ALIASES = {
     "radius": ["radius", "r", "curve radius", "vc radius", "竖曲线半径", "半径"],
 }
 _SPACE = re.compile(r"[^\S\n]")
+#: Columns a PVI table may have (a wide survey export has a few dozen).
+MAX_COLUMNS = 256
 _UNIT_SUFFIX = re.compile(r"\s*[\(\[（].*?[\)\]）]\s*$")
 # Words that mark a column as something else (ground, grade, remarks), never a design value.
 _OTHER = ("地面", "原地", "ground", "existing", "坡度", "grade", "备注", "remark", "坡长")
@@ -122,6 +124,11 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
     numbered = [(i + 1, r) for i, r in enumerate(rows) if any(r)]
     if not numbered:
         raise InputError(path, "empty table")
+    wide = next(((n, len(r)) for n, r in numbered if len(r) > MAX_COLUMNS), None)
+    if wide is not None:
+        # Refused before any per-cell work (10⁷ header cells took 97 s to match against names).
+        raise InputError(path, f"{wide[1]:,} cells: no PVI table is this wide (at most {MAX_COLUMNS} columns)",
+                         f"line {wide[0]}")
     factor, plus_unit = _units(path, units, issues)
     name, cols, data_rows, equations_raw = _locate(path, numbered, issues)
     pvis_raw = _parse_rows(path, data_rows, cols, plus_unit, issues)
