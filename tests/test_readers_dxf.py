@@ -457,3 +457,14 @@ def test_huge_bulged_polyline_and_arc_are_refused_without_flattening(tmp_path):
     doc.saveas(path)
     with Deadline(20), pytest.raises(InputError, match=rf"ARC handle {e.dxf.handle}: vertex"):
         readers.read(path, **ONE_TO_ONE)
+
+
+def test_elevations_off_the_planet_from_a_tiny_vscale_are_refused(tmp_path):
+    doc = ezdxf.new()
+    doc.modelspace().add_lwpolyline([(0, 0), (100, 5), (300, 15)], dxfattribs={"layer": "FG"})
+    path = tmp_path / "v.dxf"
+    doc.saveas(path)
+    with pytest.raises(InputError, match=r"elevations 0 to 1.5e\+301 m: no road is there"):
+        readers.read(path, **dict(ONE_TO_ONE, dxf_vscale=1e-300))
+    r = readers.read(path, **dict(ONE_TO_ONE, dxf_datum=-2000.0))
+    assert any(i.code == "ELEVATION-RANGE" for i in r.issues)

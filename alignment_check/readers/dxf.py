@@ -63,6 +63,10 @@ MAX_DEPTH = 16
 #: No drawing coordinate is farther from the origin than this [m] (national grid coordinates
 #: are below 10⁷ m); beyond it a number is garbage (1e300), refused like other formats refuse it.
 MAX_COORD_M = 1e8
+#: Elevations [m] beyond which a drawn line is refused (a datum-shifted drawing is flagged
+#: outside −500…9000 m, as the tables are; beyond 10⁵ m the scales or units are wrong, and a
+#: grade of "inf %" would follow).
+MAX_ELEVATION_M = 1e5
 
 
 class Drawn(NamedTuple):
@@ -653,6 +657,13 @@ def _as_profile(path, layer, name, pts, issues, sampled: bool = False) -> Profil
     if abs(pts[0][0]) > MAX_PROFILE_LENGTH_M or pts[-1][0] - pts[0][0] > MAX_PROFILE_LENGTH_M:
         raise InputError(path, f"stations {pts[0][0]:.6g} to {pts[-1][0]:.6g} m: longer than any road "
                          f"({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the scales and units", f"layer {layer}")
+    z_lo, z_hi = min(p[1] for p in pts), max(p[1] for p in pts)
+    if not (-MAX_ELEVATION_M <= z_lo and z_hi <= MAX_ELEVATION_M):
+        raise InputError(path, f"elevations {z_lo:.6g} to {z_hi:.6g} m: no road is there; check the scales, the "
+                         "datum and the units", f"layer {layer}")
+    if not (ELEVATION_RANGE_M[0] <= z_lo and z_hi <= ELEVATION_RANGE_M[1]):
+        issues.append(Issue("ELEVATION-RANGE", f"elevations {z_lo:.3f} to {z_hi:.3f} m reach outside "
+                            f"{ELEVATION_RANGE_M[0]:g}..{ELEVATION_RANGE_M[1]:g} m", f"layer {layer}"))
     pvis = tuple(PVI(float(s), float(z), location=f"layer {layer}, vertex {i + 1}") for i, (s, z) in enumerate(pts))
     return Profile(source=path, alignment=layer if name == "design" else f"{layer} {name}", name=name, pvis=pvis,
                    kind="points" if (sampled and len(pvis) > 3) or looks_dense(pvis) else "pvi")
