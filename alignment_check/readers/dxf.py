@@ -650,10 +650,9 @@ def _chain(path, layer, chains, issues):
     return pts
 
 
-def _as_profile(path, layer, name, pts, issues, sampled: bool = False) -> Profile:
-    pts = [p for i, p in enumerate(pts) if i == 0 or p[0] > pts[i - 1][0] + 1e-6]
-    if len(pts) < 2:
-        raise InputError(path, f"the line on layer {layer!r} has fewer than two distinct stations", f"layer {layer}")
+def _check_extent(path, layer, pts, issues) -> None:
+    """Stations within 2000 km, elevations within 10⁵ m (refused: the scales or units are
+    wrong) and flagged outside −500…9000 m."""
     if abs(pts[0][0]) > MAX_PROFILE_LENGTH_M or pts[-1][0] - pts[0][0] > MAX_PROFILE_LENGTH_M:
         raise InputError(path, f"stations {pts[0][0]:.6g} to {pts[-1][0]:.6g} m: longer than any road "
                          f"({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the scales and units", f"layer {layer}")
@@ -664,6 +663,13 @@ def _as_profile(path, layer, name, pts, issues, sampled: bool = False) -> Profil
     if not (ELEVATION_RANGE_M[0] <= z_lo and z_hi <= ELEVATION_RANGE_M[1]):
         issues.append(Issue("ELEVATION-RANGE", f"elevations {z_lo:.3f} to {z_hi:.3f} m reach outside "
                             f"{ELEVATION_RANGE_M[0]:g}..{ELEVATION_RANGE_M[1]:g} m", f"layer {layer}"))
+
+
+def _as_profile(path, layer, name, pts, issues, sampled: bool = False) -> Profile:
+    pts = [p for i, p in enumerate(pts) if i == 0 or p[0] > pts[i - 1][0] + 1e-6]
+    if len(pts) < 2:
+        raise InputError(path, f"the line on layer {layer!r} has fewer than two distinct stations", f"layer {layer}")
+    _check_extent(path, layer, pts, issues)
     pvis = tuple(PVI(float(s), float(z), location=f"layer {layer}, vertex {i + 1}") for i, (s, z) in enumerate(pts))
     return Profile(source=path, alignment=layer if name == "design" else f"{layer} {name}", name=name, pvis=pvis,
                    kind="points" if (sampled and len(pvis) > 3) or looks_dense(pvis) else "pvi")
