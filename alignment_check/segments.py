@@ -251,7 +251,7 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
 
 #: Rounds of refitting the tangents on the points between the curves found (a tangent refitted
 #: on points reaching into a curve tilts; each round moves the curve ends closer to the truth).
-REFITS = 4
+REFITS = 3
 #: Refinement rounds at most (each adds one tangent where the grade line misses the points).
 MAX_REFINEMENTS = 12
 #: A refinement is kept where it brings the largest miss below this fraction of what it was.
@@ -548,10 +548,10 @@ def _assemble(np, x, z, merged, merged_lines) -> list[PVI]:
             # Five points refit a tangent; an end tangent (a refinement) may have only three.
             enough = 5 if 0 < k < len(merged) - 1 else 3
             refit.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= enough else lines[k])
-        if refit == lines:
-            break  # the curves' ends no longer move: converged
-        lines = refit
+        lines, before = refit, joints
         joints = solve(lines, joints)
+        if max((max(abs(a[0] - b[0]), abs(a[2] - b[2])) for a, b in zip(joints, before)), default=0.0) < 0.01:
+            break  # the PVIs and the curve lengths no longer move (by 1 cm): converged
     pvis = [PVI(float(x[0]), _at(lines[0], x[0]))]
     for k, (s, zp, length) in enumerate(joints):
         pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
