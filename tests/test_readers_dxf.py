@@ -468,3 +468,25 @@ def test_elevations_off_the_planet_from_a_tiny_vscale_are_refused(tmp_path):
         readers.read(path, **dict(ONE_TO_ONE, dxf_vscale=1e-300))
     r = readers.read(path, **dict(ONE_TO_ONE, dxf_datum=-2000.0))
     assert any(i.code == "ELEVATION-RANGE" for i in r.issues)
+
+
+def test_station_labels_as_block_attributes(tmp_path):
+    """Station ticks drawn as a block whose attribute holds the station (K0+100 …), elevation
+    labels as MTEXT: the scales are read from them."""
+    doc = ezdxf.new()
+    doc.header["$INSUNITS"] = 6
+    msp = doc.modelspace()
+    draw_profile(msp, "FG", h=1.0, v=10.0, x0=0.0, y0=0.0, station0=0.0, datum=1190.0)
+    tick = doc.blocks.new("TICK")
+    tick.add_line((0, 0), (0, -5))
+    tick.add_attdef("STA", (0, -8), dxfattribs={"height": 2.5})
+    for s in range(0, 2801, 200):
+        ref = msp.add_blockref("TICK", (s, -10))
+        ref.add_auto_attribs({"STA": f"K{s // 1000}+{s % 1000:03d}"})
+    for z in range(1190, 1331, 20):
+        msp.add_mtext(str(z), dxfattribs={"char_height": 2.5, "insert": (-30, (z - 1190) * 10.0)})
+    path = tmp_path / "attrib.dxf"
+    doc.saveas(path)
+    r = readers.read(path)
+    assert sum(i.code == "DXF-SCALE-DERIVED" for i in r.issues) == 2
+    _check_same_geometry(r.profiles[0])

@@ -251,6 +251,8 @@ def _exploded_size(path: str, doc, container, chain: tuple = (), memo: dict | No
 def _explode(container, depth=0):
     for e in container:
         if e.dxftype() == "INSERT":
+            # A station tick is often a block with the station as an attribute (ATTRIB).
+            yield from ((a, True) for a in getattr(e, "attribs", ()))
             try:
                 yield from ((v, True) for v, _ in _explode(e.virtual_entities(), depth + 1))
             except InputError:
@@ -277,7 +279,7 @@ def _collect(path: str, doc, unit: float):
             pts = _points(e, unit)
             _check_points(path, pts, where)
             by_layer.setdefault(e.dxf.layer, []).append(Drawn(pts, _is_closed(e), in_block, where))
-        elif kind in ("TEXT", "MTEXT"):
+        elif kind in ("TEXT", "MTEXT", "ATTRIB"):
             label = _text(e, unit)
             if label is not None:
                 texts.append(label)
