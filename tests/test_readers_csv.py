@@ -237,3 +237,15 @@ def test_header_of_a_million_columns_is_refused_at_once(write):
     path = write("wide.csv", ",".join(f"c{i}" for i in range(10**6)) + "\n0,1\n100,2\n")
     with Deadline(20), pytest.raises(InputError, match=r"line 1: 1,000,000 cells: no PVI table is this wide"):
         read(path)
+
+
+def test_station_equation_row_in_100ft_notation(write):
+    """A feet table: the equation row `1477+51.22,1+80` (back 147 751.22 ft, ahead 180 ft) before
+    the data, applied where the stations restart (internal = back + (station − ahead))."""
+    text = "1477+51.22,1+80\n1470+00,700,0\n1475+00,701,200\n1477+51.22,702,0\n4+00,703,0\n10+00,705,0\n"
+    r = read(write("eq.csv", text), units="ft")
+    (p,) = r.profiles
+    assert p.pvis[3].station_m == pytest.approx((147751.22 + 400 - 180) * FT)
+    assert any(i.code == "STATION-EQUATION-APPLIED" for i in r.issues)
+    with pytest.raises(InputError, match=r"line 1: .*below 100"):
+        read(write("bad.csv", "1477+51.22,1+180\n1470+00,700,0\n1475+00,701,200\n"), units="ft")

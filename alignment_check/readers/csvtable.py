@@ -130,7 +130,7 @@ def read(path: str, units: str | None = None, **options) -> ReadResult:
         raise InputError(path, f"{wide[1]:,} cells: no PVI table is this wide (at most {MAX_COLUMNS} columns)",
                          f"line {wide[0]}")
     factor, plus_unit = _units(path, units, issues)
-    name, cols, data_rows, equations_raw = _locate(path, numbered, issues)
+    name, cols, data_rows, equations_raw = _locate(path, numbered, issues, plus_unit)
     pvis_raw = _parse_rows(path, data_rows, cols, plus_unit, issues)
     pvis, equations = _apply_equations(pvis_raw, equations_raw, factor, issues)
     pvis, more = clean_pvis(pvis, path, "table")
@@ -159,12 +159,12 @@ def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, fl
 
 # --- locate columns -----------------------------------------------------------------------
 
-def _locate(path, numbered, issues):
+def _locate(path, numbered, issues, plus_unit=1000.0):
     """(name, columns, data rows, station-equation rows) of the table, header or not."""
     header_line, cols = _find_header(numbered)
     if cols is None:
         _refuse_unmatched_header(path, numbered)
-        return _headerless(path, numbered, issues)
+        return _headerless(path, numbered, issues, plus_unit)
     name = None
     for n, r in numbered:
         if n < header_line and r and r[0] and not _is_number(r[0]):
@@ -226,7 +226,7 @@ def _missing_columns(path, n, filled, r, cols) -> InputError:
                       f"names known for {known})", f"line {n}")
 
 
-def _headerless(path, numbered, issues):
+def _headerless(path, numbered, issues, plus_unit=1000.0):
     """No header: rows before the first full data row are a name, a station equation or a PVI
     whose optional columns are empty."""
     width = max(len(_filled(r)) for _, r in numbered)
@@ -246,7 +246,7 @@ def _headerless(path, numbered, issues):
         data_rows, leading = leading, []
     if not data_rows:
         raise InputError(path, "no data rows")
-    pvi_rows, equations_raw = _leading_rows(path, leading, data_rows[0], issues)
+    pvi_rows, equations_raw = _leading_rows(path, leading, data_rows[0], issues, plus_unit)
     data_rows = pvi_rows + data_rows
     cols, layout = _guess_layout(data_rows, path)
     issues.append(Issue("NO-HEADER", f"no header row: columns read as {layout}", "", "info"))
@@ -262,24 +262,27 @@ def _short_row(path, n, r, filled):
     raise InputError(path, f"cannot read row {n}: {','.join(r)[:60]!r}", f"line {n}")
 
 
-def _leading_rows(path, leading, first_full, issues):
+def _leading_rows(path, leading, first_full, issues, plus_unit=1000.0):
     """Short rows before the first full row: a PVI where its station comes before the first full
     row's (stations increase), else a station equation (back, ahead), applied where the stations
     restart."""
     if not leading:
         return [], []
     try:
-        first_sta = parse_station(first_full[1][0])
+        first_sta = parse_station(first_full[1][0], plus_unit)
     except (ValueError, IndexError):
         return leading, []  # the first full row is bad: the row-by-row checks name it
     pvi_rows, equations_raw = [], []
     for n, r in leading:
         back_text, ahead_text = [c for c in r if c]
-        back = parse_station(back_text)
+        try:
+            back, ahead = parse_station(back_text, plus_unit), parse_station(ahead_text, plus_unit)
+        except ValueError as exc:
+            raise InputError(path, str(exc), f"line {n}") from None
         if back < first_sta - 1e-9 and not equations_raw:
             pvi_rows.append((n, r))
             continue
-        equations_raw.append((back, parse_station(ahead_text), n))
+        equations_raw.append((back, ahead, n))
         issues.append(Issue("STATION-EQUATION", f"row {n} read as a station equation: back "
                             f"{back_text}, ahead {ahead_text} (its station is not before the first "
                             f"data row's)", f"line {n}", "info"))
