@@ -490,3 +490,14 @@ def test_station_labels_as_block_attributes(tmp_path):
     r = readers.read(path)
     assert sum(i.code == "DXF-SCALE-DERIVED" for i in r.issues) == 2
     _check_same_geometry(r.profiles[0])
+
+
+def test_layer_whose_name_has_a_comma_is_taken_whole(tmp_path):
+    doc = ezdxf.new()
+    msp = doc.modelspace()
+    msp.add_lwpolyline([(0, 0), (100, 5)], dxfattribs={"layer": "ROAD,FG"})
+    msp.add_lwpolyline([(0, 0), (100, 6)], dxfattribs={"layer": "FG"})
+    path = tmp_path / "comma.dxf"
+    doc.saveas(path)
+    (p,) = readers.read(path, dxf_layer="road,fg", **ONE_TO_ONE).profiles
+    assert p.pvis[-1].elevation_m == 5

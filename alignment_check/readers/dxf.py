@@ -410,7 +410,9 @@ def _choose_layers(path: str, by_layer: dict, wanted: str | None, issues: list[I
 def _named_layers(path: str, by_layer: dict, wanted: str, issues: list[Issue]) -> list[str]:
     """The layers ``--dxf-layer A,B`` names (case-insensitive), their pieces read as one line."""
     out: list[str] = []
-    for part in [w.strip() for w in wanted.split(",") if w.strip()]:
+    whole = [n for n in by_layer if n.casefold() == wanted.strip().casefold()]
+    parts = [wanted.strip()] if whole else [w.strip() for w in wanted.split(",") if w.strip()]
+    for part in parts:  # a layer whose own name has a comma is taken whole
         hit = [n for n in by_layer if n.casefold() == part.casefold()]
         if not hit:
             raise InputError(path, f"no line entities on layer {part!r}; layers with lines: {_listing(by_layer)}")
