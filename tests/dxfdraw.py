@@ -90,6 +90,35 @@ def plan_point(s):
 
 
 def centreline_points(step=5.0, pvis=DESIGN):
+    """Points every ``step`` metres of plan length, and the end point (where the step does not
+    divide the length)."""
     geo = geometry(pvis)
-    n = int(round(geo.pvis[-1].station_m / step))
-    return [(*plan_point(i * step), elevation(geo, i * step)) for i in range(n + 1)]
+    end = geo.pvis[-1].station_m
+    n = int(math.floor(end / step + 1e-9))
+    stations = [i * step for i in range(n + 1)] + ([end] if end - n * step > 1e-6 else [])
+    return [(*plan_point(s), elevation(geo, s)) for s in stations]
+
+
+class Deadline:
+    """Fail a test that runs longer than ``seconds`` (a hang guard for hostile files, not a speed
+    target): SIGALRM raises TimeoutError in the main thread."""
+
+    def __init__(self, seconds: float):
+        self.seconds = seconds
+
+    def __enter__(self):
+        import signal
+
+        def _expired(signum, frame):
+            raise TimeoutError(f"still running after {self.seconds} s")
+
+        self._old = signal.signal(signal.SIGALRM, _expired)
+        signal.setitimer(signal.ITIMER_REAL, self.seconds)
+        return self
+
+    def __exit__(self, *exc):
+        import signal
+
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, self._old)
+        return False
