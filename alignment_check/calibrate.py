@@ -1,7 +1,7 @@
 """``aligncheck calibrate``: the paper's field experiment as a command.
 
 Measured speed logs along a road (the paper's photoelectric sensor output meter by meter, or a
-GPS log already stationed) are matched by the simulator of ``climb.py`` run over the same
+GPS log already stationed) are matched by the simulator of ``climb`` run over the same
 stretch: chosen vehicle parameters are fitted by least squares of the simulated against the
 measured speeds (Levenberg-Marquardt on finite-difference Jacobians of the simulator; numpy
 only). Each parameter gets a confidence interval from the Jacobian and the residual variance,

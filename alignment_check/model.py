@@ -213,3 +213,39 @@ class SpeedTrace:
     @property
     def max_drop_kmh(self) -> float:
         return self.entry_speed_kmh - self.min_speed_kmh
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """Parameters of eqs. (1)-(7) of the climb model (``vehicles/*.toml``, each with its source).
+
+    Units in the names; ``eta``, ``cd``, ``cr``, ``mu`` dimensionless.
+    """
+
+    name: str
+    mass_kg: float               # M, total mass (eqs. 3, 4, 6)
+    power_kw: float              # P_e, output power held on a climb (eq. 1)
+    eta: float                   # η_T, transmission efficiency (eq. 1)
+    cd: float                    # C_d, air resistance coefficient (eq. 2)
+    frontal_area_m2: float       # A (eq. 2)
+    cr: float                    # C_r, rolling factor of the surface (eq. 3)
+    c1: float                    # rolling coefficient, constant part (eq. 3)
+    c2: float                    # rolling coefficient per km/h (eq. 3)
+    mu: float                    # μ, tyre-road adhesion (eq. 1)
+    drive_axle_mass_kg: float    # M_ta, mass on the driven axle (eq. 1)
+    mass_factor: float           # δ, rotating-mass factor (1.0 reproduces the paper, eq. 6)
+    xi: float                    # ξ, altitude coefficient of air density [1/m] (eq. 2)
+    gravity_m_s2: float          # g as the paper writes it (eqs. 1, 3, 4)
+    air_divisor: float           # 21.15 of eq. (2): V in km/h, force in N
+    title: str = ""
+    path: str = ""
+
+    def params(self) -> dict[str, str | float]:
+        """Every parameter the simulation uses, with the interface's key names."""
+        return {k: getattr(self, k) for k in VEHICLE_PARAMS}
+
+
+#: The vehicle's numeric parameters (every one needs a source in its file).
+VEHICLE_NUMERIC: tuple[str, ...] = tuple(f for f in Vehicle.__dataclass_fields__ if f not in ("name", "title", "path"))
+#: What :meth:`Vehicle.params` gives (the interface's ``vehicle`` block).
+VEHICLE_PARAMS: tuple[str, ...] = ("name", *VEHICLE_NUMERIC)

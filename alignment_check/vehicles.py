@@ -6,42 +6,14 @@ reading a report can see where each number of the simulation came from.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
 from pathlib import Path
 
 from .errors import ConfigError
+from .model import VEHICLE_NUMERIC, Vehicle
 from .ruleset import bundled, read_toml, resolve
 
 
-@dataclass(frozen=True)
-class Vehicle:
-    """Parameters of eqs. (1)-(7). Units in the names; ``eta``, ``cd``, ``cr``, ``mu`` dimensionless."""
-
-    name: str
-    mass_kg: float               # M, total mass (eqs. 3, 4, 6)
-    power_kw: float              # P_e, output power held on a climb (eq. 1)
-    eta: float                   # η_T, transmission efficiency (eq. 1)
-    cd: float                    # C_d, air resistance coefficient (eq. 2)
-    frontal_area_m2: float       # A (eq. 2)
-    cr: float                    # C_r, rolling factor of the surface (eq. 3)
-    c1: float                    # rolling coefficient, constant part (eq. 3)
-    c2: float                    # rolling coefficient per km/h (eq. 3)
-    mu: float                    # μ, tyre-road adhesion (eq. 1)
-    drive_axle_mass_kg: float    # M_ta, mass on the driven axle (eq. 1)
-    mass_factor: float           # δ, rotating-mass factor (1.0 reproduces the paper, eq. 6)
-    xi: float                    # ξ, altitude coefficient of air density [1/m] (eq. 2)
-    gravity_m_s2: float          # g as the paper writes it (eqs. 1, 3, 4)
-    air_divisor: float           # 21.15 of eq. (2): V in km/h, force in N
-    title: str = ""
-    path: str = ""
-
-    def params(self) -> dict:
-        """Every parameter the simulation uses, with the interface's key names."""
-        return {k: getattr(self, k) for k in _PARAMS}
-
-
-_NUMERIC = [f.name for f in fields(Vehicle) if f.name not in ("name", "title", "path")]
-_PARAMS = ("name", *_NUMERIC)
+_NUMERIC = list(VEHICLE_NUMERIC)
 _POSITIVE = {"mass_kg", "power_kw", "eta", "frontal_area_m2", "drive_axle_mass_kg", "mass_factor",
              "gravity_m_s2", "air_divisor"}
 

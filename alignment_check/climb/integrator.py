@@ -1,0 +1,291 @@
+"""The climb along a profile: the paper's driver (eq. 7) integrated in distance, as an explicit
+state machine.
+
+States (one function each, returning the next state):
+
+* ``PIECE``: onto the next grade-line piece (a run of pieces held at the operating speed from
+  end to end is passed over in one go); ``DONE`` after the last.
+* ``HOLD``: at the operating speed, held (less power, or brakes downhill) for as long as full
+  power suffices: the end is a root (``encoding.hold_end``), no integration.
+* ``FULL``: full power, integrated with an embedded Bogacki-Shampine 3(2) scheme whose error is
+  controlled (``Settings.atol_kmh``), until the speed is back at the operating speed (``HOLD``;
+  the crossing is located within the step), the piece ends (``PIECE``) or the speed falls
+  below ``Settings.stall_kmh`` (``STALLED``, final).
+
+Departure from the paper: eq. (7) is explicit Euler in time; here the motion is integrated in
+distance, piece by piece, so that a grade change or a vertical curve is met exactly where it
+is, and the driver's switches (holding, reaching the speed again) are events rather than
+stepped over, so the steps see a smooth right-hand side. Where the speed turns within a step
+(the bottom of a dip) a sample is put there, so the lowest speed is not missed. Convergence and
+agreement with an independent reference are tested (``tests/test_climb.py``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable, NamedTuple
+
+from ..model import Piece, SpeedTrace, Vehicle
+from .encoding import Coefficients, PieceTerms, coefficients, hold_end, hold_force_n, piece_rhs, piece_terms
+
+PIECE, HOLD, FULL, STALLED, DONE = "piece", "hold", "full power", "stalled", "done"
+
+# Bogacki-Shampine 3(2) (Bogacki & Shampine 1989): stages at 0, 1/2, 3/4 and 1 of the step,
+# the 3rd-order solution, and the weights of its difference from the embedded 2nd-order one.
+# The last stage is the next step's first (FSAL). Third order is enough: steps are capped at
+# ``max_step_m`` for the trace's sake, and at that length a 5th-order step was far more
+# accurate than asked, at twice the evaluations.
+_B3 = (2 / 9, 1 / 3, 4 / 9)
+_E3 = (2 / 9 - 7 / 24, 1 / 3 - 1 / 4, 4 / 9 - 1 / 3, -1 / 8)
+_EPS_M = 1e-9    # a station within this of a piece's end is at it [m]
+_EPS_KMH = 1e-9  # a speed within this below the target is at it [km/h]
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Integrator settings: absolute speed tolerance per step [km/h], largest step [m] (the
+    trace's resolution), the speed [km/h] taken as a stall."""
+
+    atol_kmh: float = 1e-3
+    max_step_m: float = 50.0
+    stall_kmh: float = 1.0
+
+
+class _Road(NamedTuple):
+    """What stays fixed during one run: the pieces in the order travelled, their lengths, the
+    vehicle's coefficients and, per piece, where holding would end when entered at the target."""
+
+    order: tuple[Piece, ...]
+    lengths: tuple[float, ...]
+    terms: tuple[PieceTerms, ...]
+    entered: tuple[float, ...]
+    sign: float
+    coeffs: Coefficients
+    target_kmh: float
+    force: tuple[float, float]
+    settings: Settings
+
+
+@dataclass(slots=True)
+class _Run:
+    """The state of one run: the trace so far, the speed, the step size the error control asks
+    for, and where on the current piece (``j - 1``) the vehicle is."""
+
+    stations: list[float]
+    speeds: list[float]
+    V: float
+    h: float = 1.0
+    j: int = 0
+    s: float = 0.0
+    length: float = 0.0
+    x0: float = 0.0
+    x1: float = 0.0
+    d0: float = 0.0
+    k1: float | None = None
+    rhs: Callable[[float, float], float] | None = field(default=None, repr=False)
+
+
+def simulate(pieces: tuple[Piece, ...], v: Vehicle, speed_kmh: float, direction: str = "forward",
+             settings: Settings = Settings()) -> SpeedTrace:
+    """Speed along the profile in one direction, entering at the operating speed.
+
+    ``pieces`` is the grade line (``segments.build``); reverse travel runs from the last
+    station to the first, where every grade changes sign. The trace has a sample at every step,
+    where the speed turns within a step (its lowest point in a dip), and at both ends of every
+    stretch held at the operating speed (the speed is constant between).
+    """
+    road = _road(pieces, v, float(speed_kmh), direction, settings)
+    first = road.order[0]
+    run = _Run([first.start_m if road.sign > 0 else first.end_m], [road.target_kmh], road.target_kmh)
+    state = PIECE
+    while state is not DONE and state is not STALLED:
+        state = _STATES[state](road, run)
+    return SpeedTrace(v.name, direction, road.target_kmh, tuple(run.stations), tuple(run.speeds),
+                      stalled_at_m=run.stations[-1] if state is STALLED else None)
+
+
+def _road(pieces: tuple[Piece, ...], v: Vehicle, target: float, direction: str, settings: Settings) -> _Road:
+    if direction not in ("forward", "reverse"):
+        raise ValueError(direction)
+    sign = 1.0 if direction == "forward" else -1.0
+    order = pieces if sign > 0 else tuple(reversed(pieces))
+    c = coefficients(v)
+    force = hold_force_n(c, target)
+    lengths = tuple(pc.end_m - pc.start_m for pc in order)
+    terms = tuple(piece_terms(c, pc.g0, pc.k_per_m, pc.z0_m, sign) for pc in order)
+    entered = tuple(hold_end(t, force, 0.0 if sign > 0 else length, 0.0, length) for t, length in zip(terms, lengths))
+    return _Road(order, lengths, terms, entered, sign, c, target, force, settings)
+
+
+def _next_piece(road: _Road, run: _Run) -> str:
+    """``PIECE``: onto the next piece, past every piece held from end to end if at the target."""
+    n = len(road.order)
+    if run.j >= n:
+        return DONE
+    at_target = run.V >= road.target_kmh - _EPS_KMH
+    if at_target and road.entered[run.j] >= road.lengths[run.j]:
+        while run.j < n and road.entered[run.j] >= road.lengths[run.j]:
+            run.j += 1
+        run.V = road.target_kmh
+        last = road.order[run.j - 1]
+        _held_sample(run.stations, run.speeds, last.end_m if road.sign > 0 else last.start_m, run.V)
+        return PIECE
+    pc = road.order[run.j]
+    run.length = road.lengths[run.j]
+    run.j += 1
+    run.x0, run.x1 = (pc.start_m, pc.end_m) if road.sign > 0 else (pc.end_m, pc.start_m)
+    run.d0 = run.x0 - pc.start_m
+    run.s, run.k1, run.rhs = 0.0, None, None
+    return HOLD if at_target else FULL
+
+
+def _hold(road: _Road, run: _Run) -> str:
+    """``HOLD``: at the target until full power no longer suffices (``FULL``) or the piece ends."""
+    if run.s >= run.length - _EPS_M:
+        return PIECE
+    run.V = road.target_kmh
+    i = run.j - 1
+    u = road.entered[i] if run.s == 0.0 else hold_end(road.terms[i], road.force, run.d0, run.s, run.length)
+    if u <= run.s + _EPS_M:
+        return FULL
+    run.s = u
+    _held_sample(run.stations, run.speeds, run.x1 if u >= run.length - _EPS_M else run.x0 + road.sign * u, run.V)
+    run.k1 = None
+    return HOLD
+
+
+def _full_power(road: _Road, run: _Run) -> str:
+    """``FULL``: Bogacki-Shampine steps at full power until the target is reached again
+    (``HOLD``), the piece ends (``PIECE``) or the vehicle stalls (``STALLED``).
+
+    The step is cut to end on the piece's end; ``h`` keeps the size the error control asked
+    for, so the next piece does not start from the cut step. Stages written out, locals only:
+    this is the hot loop of a batch."""
+    if run.rhs is None:
+        run.rhs = piece_rhs(road.coeffs, road.terms[run.j - 1], road.target_kmh, run.d0, hold=False)
+    rhs, s, V, h, k1, length = run.rhs, run.s, run.V, run.h, run.k1, run.length
+    target, atol, hmax, stall = road.target_kmh, road.settings.atol_kmh, road.settings.max_step_m, road.settings.stall_kmh
+    stations, speeds, x0, sign = run.stations, run.speeds, run.x0, road.sign
+    b1, b2, b3 = _B3
+    e1, e2, e3, e4 = _E3
+    while s < length - _EPS_M:
+        if k1 is None:
+            k1 = rhs(s, V)
+        h = h_asked = min(h, hmax)
+        h = min(h, length - s)
+        k2 = rhs(s + 0.5 * h, V + 0.5 * h * k1)
+        k3 = rhs(s + 0.75 * h, V + 0.75 * h * k2)
+        V_next = V + h * (b1 * k1 + b2 * k2 + b3 * k3)
+        k4 = rhs(s + h, V_next)
+        err = abs(h * (e1 * k1 + e2 * k2 + e3 * k3 + e4 * k4))
+        accepted = err <= atol or h < 1e-6
+        if accepted:
+            if V_next >= target and V < target - _EPS_KMH:
+                theta = _crossing(V, V_next, k1, k4, h, target)
+                if theta < 0.999 and theta * h > 1e-3:
+                    # Back up to the operating speed within the step (the full-power solution
+                    # would go on above it): the step is redone to end about where it is
+                    # reached, then the interpolant places the point within that short step.
+                    h *= theta * (1.0 + 1e-6)
+                    continue
+                s, V, k1 = s + theta * h, target, None
+            else:
+                if (k1 < 0.0) != (k4 < 0.0):
+                    _turn_sample(road, run, s, V, V_next, k1, k4, h)
+                s += h
+                V, k1 = (V_next, k4) if V_next < target else (target, None)
+            stations.append(x0 + sign * s)
+            speeds.append(V)
+            if V < stall:
+                return STALLED
+        h = _next_step(h, h_asked, err, atol)
+        if accepted and V >= target - _EPS_KMH:
+            run.s, run.V, run.h, run.k1 = s, V, h, k1
+            return HOLD
+    run.s, run.V, run.h, run.k1 = s, V, h, k1
+    return PIECE
+
+
+def _next_step(h: float, h_asked: float, err: float, atol: float) -> float:
+    """The next step size [m] from this step's error estimate (3rd order: the cube root), within
+    a factor 0.2-5 of this one; after a step cut short by the piece's end and accepted, at least
+    the size asked for before the cut."""
+    fac = 0.9 * (atol / err) ** (1.0 / 3.0) if err > 0 else 5.0
+    grown = h * (5.0 if fac > 5.0 else (0.2 if fac < 0.2 else fac))
+    return max(grown, h_asked) if h < h_asked and err <= atol else grown
+
+
+def _turn_sample(road: _Road, run: _Run, s: float, V: float, V_next: float, k0: float, k1: float, h: float) -> None:
+    """Where the speed turns within an accepted step (the bottom of a dip on a crest curve, say),
+    a sample there: else the trace, the rules and the lowest speed would see only the step's
+    ends, up to tenths of a km/h off. Called where the end slopes differ in sign."""
+    theta, v_turn = _extremum(V, V_next, k0, k1, h)
+    if 1e-6 < theta < 1.0 - 1e-6:
+        run.stations.append(run.x0 + road.sign * (s + theta * h))
+        run.speeds.append(min(v_turn, road.target_kmh))
+
+
+_STATES: dict[str, Callable[[_Road, _Run], str]] = {PIECE: _next_piece, HOLD: _hold, FULL: _full_power}
+
+
+def _held_sample(stations: list[float], speeds: list[float], x: float, V: float) -> None:
+    """The trace's sample at ``x``, held at V since the last: one sample at each end of a held
+    stretch (the speed is constant between), so a held sample replaces a held one before it."""
+    if len(speeds) > 1 and speeds[-1] == V and speeds[-2] == V:
+        stations[-1] = x
+    else:
+        stations.append(x)
+        speeds.append(V)
+
+
+def _hermite(v0: float, v1: float, k0: float, k1: float, h: float) -> tuple[float, float, float]:
+    """The cubic Hermite interpolant of a step (end speeds ``v0``, ``v1``, slopes ``k0``, ``k1``
+    per m, length ``h`` [m]) as p(t) = v0 + c1·t + c2·t² + c3·t³, t the fraction of the step:
+    returns (c1, c2, c3). Its error within the step is of 4th order, below the step's own."""
+    return h * k0, 3.0 * (v1 - v0) - h * (2.0 * k0 + k1), 2.0 * (v0 - v1) + h * (k0 + k1)
+
+
+def _crossing(v0: float, v1: float, k0: float, k1: float, h: float, target_kmh: float) -> float:
+    """Where in a step [fraction] the speed rises through ``target_kmh``: the root of the step's
+    Hermite interpolant (:func:`_hermite`).
+
+    Newton's method from the straight-line guess, kept inside the bracket [0, 1] (where the
+    interpolant is below, then at or above the target) by bisecting when a Newton step would
+    leave it; to 1e-12 of the step. Over one step the interpolant is nearly straight, so two or
+    three iterations do."""
+    c1, c2, c3 = _hermite(v0, v1, k0, k1, h)
+    lo, hi = 0.0, 1.0
+    t = (target_kmh - v0) / (v1 - v0) if v1 > v0 else 0.5
+    for _ in range(60):
+        f = v0 + t * (c1 + t * (c2 + t * c3)) - target_kmh
+        if f < 0.0:
+            lo = t
+        else:
+            hi = t
+        slope = c1 + t * (2.0 * c2 + 3.0 * t * c3)
+        nxt = t - f / slope if slope > 0.0 else -1.0
+        if not lo <= nxt <= hi:
+            nxt = 0.5 * (lo + hi)
+        done = abs(nxt - t) < 1e-12
+        t = nxt
+        if done:
+            break
+    return t
+
+
+def _extremum(v0: float, v1: float, k0: float, k1: float, h: float) -> tuple[float, float]:
+    """The lowest (or highest) speed within a step whose end slopes ``k0``, ``k1`` differ in
+    sign: (fraction of the step, speed [km/h]), where the Hermite interpolant's slope is 0."""
+    c1, c2, c3 = _hermite(v0, v1, k0, k1, h)
+    # p'(t) = c1 + 2·c2·t + 3·c3·t², one root in (0, 1) since p'(0) and p'(1) differ in sign
+    a, b = 3.0 * c3, 2.0 * c2
+    if abs(a) < 1e-12 * (abs(b) + abs(c1)):
+        t = -c1 / b
+    else:
+        disc = math.sqrt(max(b * b - 4.0 * a * c1, 0.0))
+        q = -0.5 * (b + math.copysign(disc, b))
+        roots = [r for r in ((q / a, c1 / q) if q != 0.0 else (-b / (2.0 * a),)) if 0.0 <= r <= 1.0]
+        t = roots[0] if roots else (0.0 if abs(k0) < abs(k1) else 1.0)
+    t = min(max(t, 0.0), 1.0)
+    return t, v0 + t * (c1 + t * (c2 + t * c3))
