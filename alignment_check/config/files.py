@@ -1,0 +1,121 @@
+"""The bundled data files and TOML in and out.
+
+``rulesets/*.toml`` and ``vehicles/*.toml`` are top-level folders of the source checkout; the
+wheel maps them into ``alignment_check/_data/`` (hatchling ``force-include``, pyproject.toml).
+:func:`data_dir` finds them through :mod:`importlib.resources` in an installed package and falls
+back to the checkout. TOML is read with :mod:`tomllib` and written with ``tomli_w``.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import tomllib
+from importlib import resources
+from importlib.resources.abc import Traversable
+from pathlib import Path
+from typing import Any, Callable
+
+from ..errors import ConfigError
+
+KINDS = ("rulesets", "vehicles")
+
+
+def data_dir(kind: str) -> Traversable:
+    """The bundled ``rulesets``/``vehicles`` folder: inside the installed package, or the source
+    checkout's top-level folder."""
+    if kind not in KINDS:
+        raise ValueError(kind)
+    packaged = resources.files("alignment_check") / "_data" / kind
+    if packaged.is_dir():
+        return packaged
+    checkout = Path(__file__).resolve().parents[2] / kind
+    if checkout.is_dir():
+        return checkout
+    raise ConfigError(f"bundled {kind} folder not found (looked in {packaged} and {checkout})")
+
+
+def bundled(kind: str) -> dict[str, Traversable]:
+    """The bundled files of a kind by name (the file name without ``.toml``), sorted."""
+    found = [p for p in data_dir(kind).iterdir() if p.name.endswith(".toml") and p.is_file()]
+    return {p.name[:-len(".toml")]: p for p in sorted(found, key=lambda p: p.name)}
+
+
+def resolve(name_or_path: str, kind: str) -> Traversable:
+    """A ``.toml`` path (or any existing path) as given, else the bundled file of that name."""
+    p = Path(name_or_path)
+    if p.suffix.lower() == ".toml" or p.exists():
+        if not p.is_file():
+            raise ConfigError(f"{kind[:-1]} file {name_or_path} not found")
+        return p
+    found = bundled(kind)
+    if name_or_path not in found:
+        raise ConfigError(f"unknown {kind[:-1]} {name_or_path!r}; bundled: {', '.join(found)} "
+                          "(or give the path of a .toml file)")
+    return found[name_or_path]
+
+
+def read_toml(path: Traversable | str, tables: tuple[str, ...] = ()) -> dict[str, Any]:
+    """A TOML file's data; with ``tables``, any other top-level key is an error.
+
+    Every failure is a :class:`ConfigError` naming the file: not TOML, not UTF-8, unreadable,
+    or nested so deeply that the parser runs out of stack (tomllib recurses per level)."""
+    if isinstance(path, str):
+        path = Path(path)
+    try:
+        data = tomllib.loads(path.read_bytes().decode("utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{path}: not valid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{path}: not valid TOML: not UTF-8 text (byte {exc.start})") from None
+    except RecursionError:
+        raise ConfigError(f"{path}: not valid TOML: arrays or tables nested too deeply") from None
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    unknown = set(data) - set(tables) if tables else set()
+    if unknown:
+        raise ConfigError(f"{path}: unknown top-level key(s) {sorted(unknown)} (allowed: {', '.join(tables)})")
+    return data
+
+
+def toml_text(data: dict[str, Any], comment: str = "") -> str:
+    """``data`` as TOML (``tomli_w``: every string escaped, so any name round-trips), after
+    ``comment`` as ``#`` lines."""
+    import tomli_w
+
+    head = "".join(f"# {line}".rstrip() + "\n" for line in comment.splitlines())
+    return head + ("\n" if head else "") + tomli_w.dumps(data)
+
+
+def write_toml(path: str, data: dict[str, Any], comment: str = "") -> None:
+    """Write :func:`toml_text` to ``path`` atomically (:func:`atomic_write`)."""
+    text = toml_text(data, comment)
+
+    def save(tmp: str) -> None:
+        with open(tmp, "w", encoding="utf-8") as fh:
+            fh.write(text)
+
+    atomic_write(path, save)
+
+
+def atomic_write(path: str, save: Callable[[str], None]) -> None:
+    """Write through a temporary file beside ``path``, then rename it over the target.
+
+    ``save`` writes the temporary file; on any failure (or Ctrl-C) it is removed and the old
+    target, if any, is left whole.
+    """
+    directory = os.path.dirname(os.path.abspath(path))
+    suffix = os.path.splitext(path)[1]
+    fd, tmp = tempfile.mkstemp(prefix=".aligncheck-", suffix=suffix, dir=directory)
+    os.close(fd)
+    try:
+        save(tmp)
+        # mkstemp makes the file private (0600); a report gets the usual mode (umask).
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise

@@ -1,0 +1,48 @@
+"""Vehicle files: TOML in ``vehicles/``, loaded by name or path, validated strictly.
+
+Every parameter must come with its source (or stated assumption) in ``[sources]``: anyone
+reading a report can see where each number of the simulation came from.
+"""
+
+from __future__ import annotations
+
+from importlib.resources.abc import Traversable
+
+from ..errors import ConfigError
+from ..model import VEHICLE_NUMERIC, Vehicle
+from .files import bundled, read_toml, resolve
+from .schema import Table, check
+
+#: Parameters that must be above zero (a mass, a power, a divisor); the others may be 0
+#: (no rolling term, no altitude effect) but not negative.
+POSITIVE = frozenset({"mass_kg", "power_kw", "eta", "frontal_area_m2", "drive_axle_mass_kg", "mass_factor",
+                      "gravity_m_s2", "air_divisor"})
+
+VEHICLE = Table("[vehicle]", {"name": "str", **{k: "positive" if k in POSITIVE else "non_negative"
+                                                for k in VEHICLE_NUMERIC}}, {"title": "str"})
+SOURCES = Table("[sources]", {k: "text" for k in VEHICLE_NUMERIC})
+
+
+def load(name_or_path: str) -> Vehicle:
+    """The vehicle of a bundled name or a ``.toml`` path."""
+    path = resolve(name_or_path, "vehicles")
+    data = read_toml(path, ("vehicle", "sources"))
+    where = str(path)
+    if "vehicle" not in data:
+        raise ConfigError(f"{where}: missing [vehicle] table")
+    if "sources" not in data:
+        raise ConfigError(f"{where}: missing [sources] table (every parameter needs its source)")
+    v = data["vehicle"]
+    check(where, VEHICLE, v)
+    check(where, SOURCES, data["sources"])
+    return Vehicle(name=v["name"], **{k: float(v[k]) for k in VEHICLE_NUMERIC}, title=v.get("title", ""), path=where)
+
+
+def sources(name_or_path: str) -> dict[str, str]:
+    """The ``[sources]`` table of a vehicle file."""
+    return dict(read_toml(resolve(name_or_path, "vehicles")).get("sources", {}))
+
+
+def available() -> dict[str, Traversable]:
+    """The bundled vehicle files by name."""
+    return bundled("vehicles")
