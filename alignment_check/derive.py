@@ -1,104 +1,142 @@
-"""``aligncheck derive``: the paper's Table 3 method for any vehicle, as a table or a ruleset."""
+"""``aligncheck derive``: the paper's Table 3 method for any vehicle, as a table or a ruleset.
+
+The table holds the values the ruleset file gets, rounded as the file states them: the MLS
+floored to 0.01 % and every LSL floored to whole metres (conservative: a limit never above what
+the vehicle does), so the printed table (text or JSON) and the file agree to the digit. Per
+speed, ``free_grade_percent`` is the steepest grade with no length limit: the grade one percent
+below the first limited row (a grade up to it never costs the vehicle the IVL; the look-up
+principle of ``rules.lookup``).
+"""
 
 from __future__ import annotations
 
 import math
 
 from . import climb
-from . import ruleset as ruleset_mod
-from .vehicles import Vehicle
-from .writers import atomic_write
+from .config import write_toml
+from .errors import UsageError
+from .model import Vehicle
+
+#: The steepest grade [%] examined past the MLS for a first limited row (see :func:`row`).
+_STEEPEST_PERCENT = 100
 
 
 def default_losses(ivl_kmh: float | None, mvl_fraction: float | None) -> tuple[float, float]:
     """IVL and MVL: the options, or the scenic ruleset's values (paper Table 2)."""
     if ivl_kmh is None or mvl_fraction is None:
+        from . import ruleset as ruleset_mod
+
         rs = ruleset_mod.load("scenic")
         ivl_kmh = rs.rules["IVL"].params["ivl_kmh"] if ivl_kmh is None else ivl_kmh
         mvl_fraction = rs.rules["MVL"].params["mvl_fraction"] if mvl_fraction is None else mvl_fraction
     return float(ivl_kmh), float(mvl_fraction)
 
 
+def floor_to(value: float, step: float) -> float:
+    """``value`` floored to a multiple of ``step`` (a hair below a multiple counts as on it:
+    14.41 computed as 14.409999999 is 14.41)."""
+    return math.floor(value / step + 1e-9) * step
+
+
+def row(speed_kmh: int, vehicle: Vehicle, ivl_kmh: float, mvl_fraction: float, elevation_m: float = 0.0) -> dict:
+    """One derived row as the ruleset states it: MLS [%] floored to 0.01 %, LSL [m] floored to
+    whole metres per whole-percent grade from 3 % to the MLS (``None``: no limit), and the free
+    grade [%].
+
+    Where no grade up to the MLS costs the IVL, the grades past the MLS are examined up to the
+    first that does: the slope-length look-up needs one limited row per speed (a grade above
+    the free grade takes the first row), and that row is what the vehicle does there.
+    """
+    raw = climb.derive_row(float(speed_kmh), vehicle, ivl_kmh, mvl_fraction, elevation_m)
+    if raw["mls_percent"] <= 0.0:
+        raise UsageError(f"{vehicle.name} cannot hold {speed_kmh * (1 - mvl_fraction):g} km/h (the MVL bound at "
+                         f"{speed_kmh} km/h) even on a level road: no maximum grade to derive")
+    lsl: dict[str, float | None] = {g: (None if d is None else floor_to(d, 1.0)) for g, d in raw["lsl_m"].items()}
+    grade = max((int(g) for g in lsl), default=int(math.floor(raw["mls_percent"])))
+    while all(d is None for d in lsl.values()) and grade < _STEEPEST_PERCENT:
+        grade += 1
+        d = climb.distance_to_lose_m(float(speed_kmh), ivl_kmh, grade / 100.0, vehicle, elevation_m)
+        lsl[str(grade)] = None if d is None else floor_to(d, 1.0)
+    limited = [int(g) for g, d in lsl.items() if d is not None]
+    if not limited:
+        raise UsageError(f"{vehicle.name} never loses {ivl_kmh:g} km/h from {speed_kmh} km/h on any grade up to "
+                         f"{_STEEPEST_PERCENT} %: give an --ivl below the speed")
+    return {"speed_kmh": speed_kmh, "mls_percent": round(floor_to(raw["mls_percent"], 0.01), 2),
+            "free_grade_percent": min(limited) - 1, "lsl_m": lsl}
+
+
 def derive(vehicle: Vehicle, speeds: list[int], ivl_kmh: float, mvl_fraction: float,
            elevation_m: float = 0.0) -> dict:
-    rows = []
-    for s in speeds:
-        r = climb.derive_row(float(s), vehicle, ivl_kmh, mvl_fraction, elevation_m)
-        rows.append({"speed_kmh": s, "mls_percent": round(r["mls_percent"], 3),
-                     "lsl_m": {g: (None if d is None else round(d, 1)) for g, d in r["lsl_m"].items()}})
+    """The derived table (``aligncheck derive --format json`` prints it)."""
     return {"vehicle": vehicle.params(), "ivl_kmh": ivl_kmh, "mvl_fraction": mvl_fraction,
-            "elevation_m": elevation_m, "rows": rows}
+            "elevation_m": elevation_m, "rows": [row(s, vehicle, ivl_kmh, mvl_fraction, elevation_m) for s in speeds]}
 
 
 def render_text(table: dict) -> list[str]:
+    """The table as text: exactly the values the ruleset file gets."""
     grades = sorted({int(g) for r in table["rows"] for g in r["lsl_m"]})
-    head = f"{'speed km/h':>10} {'MLS %':>7} " + " ".join(f"{str(g) + ' %':>7}" for g in grades)
+    head = f"{'speed km/h':>10} {'MLS %':>7} {'free %':>7} " + " ".join(f"{str(g) + ' %':>7}" for g in grades)
     lines = [f"{table['vehicle']['name']}: IVL {table['ivl_kmh']:g} km/h, MVL {100 * table['mvl_fraction']:g} %, "
              f"elevation {table['elevation_m']:g} m; LSL in metres ('-' no limit, blank above the MLS)", head]
     for r in table["rows"]:
         cells = []
         for g in grades:
-            if str(g) not in r["lsl_m"]:
-                cells.append(f"{'':>7}")
-            else:
-                d = r["lsl_m"][str(g)]
-                cells.append(f"{'-' if d is None else f'{d:.0f}':>7}")
-        lines.append(f"{r['speed_kmh']:>10} {r['mls_percent']:>7.2f} " + " ".join(cells))
+            d = r["lsl_m"].get(str(g), "")
+            cells.append(f"{'' if d == '' else '-' if d is None else f'{d:.0f}':>7}")
+        lines.append(f"{r['speed_kmh']:>10} {r['mls_percent']:>7.2f} {r['free_grade_percent']:>7} " + " ".join(cells))
     return lines
 
 
-def write_ruleset(table: dict, vehicle_ref: str, path: str) -> None:
-    """A ruleset file: MLS floored to 0.01 % and LSL floored to whole metres (conservative);
-    everything else from JTG through ``extends``. Speeds JTG lacks use its next higher column."""
-    jtg = ruleset_mod.load("jtg")
+def ruleset_data(table: dict, vehicle_ref: str, jtg_speeds_kmh: tuple[int, ...]) -> dict:
+    """The derived ruleset as TOML data: MLS, LSL (with the free grades), IVL and MVL from the
+    table; everything else from JTG through ``extends``. Speeds JTG lacks use its next higher
+    (stricter) column."""
+    v = table["vehicle"]
     speeds = [r["speed_kmh"] for r in table["rows"]]
+    head: dict = {
+        "name": f"derived-{v['name']}", "extends": "jtg",
+        "title": f"Derived MLS/LSL for {v['name']} + JTG D20-2017 for the rest",
+        "source": "aligncheck derive, the scenic-road paper's Table 3 method (eqs. 1-7) with the vehicle above",
+        "speeds_kmh": speeds, "default_speed_kmh": speeds[len(speeds) // 2],
+        "default_speed_reason": "the middle of the derived speeds"}
     column = {}
     for s in speeds:
-        if s not in jtg.speeds_kmh:
-            higher = [j for j in jtg.speeds_kmh if j > s]
-            column[str(s)] = min(higher) if higher else max(jtg.speeds_kmh)
-    v = table["vehicle"]
-    q = '"'
-    lines = [
-        f"# Derived by `aligncheck derive` for {v['name']} (IVL {table['ivl_kmh']:g} km/h, MVL "
-        f"{100 * table['mvl_fraction']:g} %, elevation {table['elevation_m']:g} m).",
-        "# MLS: grade whose equilibrium speed (eq. 5) is V·(1 − MVL); LSL: distance at which the vehicle",
-        "# entering at V on a constant grade has lost the IVL (eqs. 6-7). Vehicle parameters:",
-        *[f"#   {k} = {val}" for k, val in v.items()],
-        "", "[ruleset]", f'name = "derived-{v["name"]}"', 'extends = "jtg"',
-        f'title = "Derived MLS/LSL for {v["name"]} + JTG D20-2017 for the rest"',
-        'source = "aligncheck derive, the scenic-road paper\'s Table 3 method (eqs. 1-7) with the vehicle above"',
-        f"speeds_kmh = [{', '.join(map(str, speeds))}]",
-        f"default_speed_kmh = {speeds[len(speeds) // 2]}",
-        'default_speed_reason = "the middle of the derived speeds"',
-    ]
+        if s not in jtg_speeds_kmh:
+            higher = [j for j in jtg_speeds_kmh if j > s]
+            column[str(s)] = min(higher) if higher else max(jtg_speeds_kmh)
     if column:
-        lines.append("inherited_speed_column = { " + ", ".join(f'{q}{k}{q} = {val}' for k, val in column.items()) + " }")
-        lines.append('speed_column_reason = "speeds JTG D20-2017 lacks use its next higher (stricter) column"')
-    lines.append(f"vehicle = {_toml_str(vehicle_ref)}")
-    mls = ", ".join(f'"{r["speed_kmh"]}" = {math.floor(r["mls_percent"] * 100) / 100:g}' for r in table["rows"])
-    lines += ["", "[rules.MLS]", 'clause = "derived (paper Table 3 method, MLS)"',
-              'source = "aligncheck derive: equilibrium speed of eq. (5) equals the MVL bound; floored to 0.01 %"',
-              f"max_grade_percent = {{ {mls} }}", "reconstruction_speeds_kmh = []",
-              "", "[rules.LSL]", 'clause = "derived (paper Table 3 method, LSL)"',
-              'source = "aligncheck derive: distance to lose the IVL on a constant grade; floored to whole metres"',
-              "[rules.LSL.max_length_m]"]
-    for r in table["rows"]:
-        cells = {g: d for g, d in r["lsl_m"].items() if d is not None}
-        if not cells:
-            # No grade up to the MLS costs the IVL: a row beyond the MLS keeps the table valid.
-            cells = {str(int(math.floor(r["mls_percent"])) + 1): 0.0}
-        lines.append(f'"{r["speed_kmh"]}" = {{ ' + ", ".join(f'"{g}" = {math.floor(d)}' for g, d in cells.items()) + " }")
-    lines += ["", "[rules.IVL]", 'severity = "warning"', 'clause = "derived (IVL)"',
-              'source = "aligncheck derive --ivl"', f"ivl_kmh = {table['ivl_kmh']:g}",
-              "", "[rules.MVL]", 'severity = "error"', 'clause = "derived (MVL)"',
-              'source = "aligncheck derive --mvl-fraction"', f"mvl_fraction = {table['mvl_fraction']:g}", ""]
-    def save(tmp: str) -> None:
-        with open(tmp, "w", encoding="utf-8") as fh:
-            fh.write("\n".join(lines))
-
-    atomic_write(path, save)
+        head["inherited_speed_column"] = column
+        head["speed_column_reason"] = "speeds JTG D20-2017 lacks use its next higher (stricter) column"
+    head["vehicle"] = vehicle_ref
+    by_speed = {str(r["speed_kmh"]): r for r in table["rows"]}
+    lsl = {
+        "clause": "derived (paper Table 3 method, LSL)",
+        "source": "aligncheck derive: distance to lose the IVL on a constant grade; floored to whole metres; "
+                  "free grade one percent below the first limited row",
+        "max_length_m": {s: {g: int(d) for g, d in r["lsl_m"].items() if d is not None} for s, r in by_speed.items()},
+        "free_grade_percent": {s: r["free_grade_percent"] for s, r in by_speed.items()}}
+    return {"ruleset": head, "rules": {
+        "MLS": {"clause": "derived (paper Table 3 method, MLS)",
+                "source": "aligncheck derive: equilibrium speed of eq. (5) equals the MVL bound; floored to 0.01 %",
+                "max_grade_percent": {s: r["mls_percent"] for s, r in by_speed.items()},
+                "reconstruction_speeds_kmh": []},
+        "LSL": lsl,
+        "IVL": {"severity": "warning", "clause": "derived (IVL)", "source": "aligncheck derive --ivl",
+                "ivl_kmh": table["ivl_kmh"]},
+        "MVL": {"severity": "error", "clause": "derived (MVL)", "source": "aligncheck derive --mvl-fraction",
+                "mvl_fraction": table["mvl_fraction"]}}}
 
 
-def _toml_str(s: str) -> str:
-    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+def write_ruleset(table: dict, vehicle_ref: str, path: str) -> None:
+    """The derived ruleset file (tomli_w: any vehicle name round-trips), with the method and the
+    vehicle's parameters as a comment."""
+    from . import ruleset as ruleset_mod
+
+    jtg = ruleset_mod.load("jtg")
+    comment = "\n".join([
+        f"Derived by `aligncheck derive` for the vehicle below (IVL {table['ivl_kmh']:g} km/h, MVL "
+        f"{100 * table['mvl_fraction']:g} %, elevation {table['elevation_m']:g} m).",
+        "MLS: grade whose equilibrium speed (eq. 5) is V·(1 − MVL); LSL: distance at which the vehicle",
+        "entering at V on a constant grade has lost the IVL (eqs. 6-7). Vehicle parameters:",
+        *[f"  {k} = {val!r}" for k, val in table["vehicle"].items()]])
+    write_toml(path, ruleset_data(table, vehicle_ref, jtg.speeds_kmh), comment)

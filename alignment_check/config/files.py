@@ -9,6 +9,7 @@ back to the checkout. TOML is read with :mod:`tomllib` and written with ``tomli_
 from __future__ import annotations
 
 import os
+import re
 import tempfile
 import tomllib
 from importlib import resources
@@ -19,6 +20,8 @@ from typing import Any, Callable
 from ..errors import ConfigError
 
 KINDS = ("rulesets", "vehicles")
+#: What TOML allows in no comment: the control characters but tab (TOML 1.0, "Comment").
+_COMMENT_CONTROL = re.compile("[\x00-\x08\x0a-\x1f\x7f]")
 
 
 def data_dir(kind: str) -> Traversable:
@@ -80,10 +83,12 @@ def read_toml(path: Traversable | str, tables: tuple[str, ...] = ()) -> dict[str
 
 def toml_text(data: dict[str, Any], comment: str = "") -> str:
     """``data`` as TOML (``tomli_w``: every string escaped, so any name round-trips), after
-    ``comment`` as ``#`` lines."""
+    ``comment`` as ``#`` lines (control characters, which TOML forbids in a comment, written
+    as ``\\xNN``)."""
     import tomli_w
 
-    head = "".join(f"# {line}".rstrip() + "\n" for line in comment.splitlines())
+    lines = (_COMMENT_CONTROL.sub(lambda m: f"\\x{ord(m.group()):02x}", line) for line in comment.splitlines())
+    head = "".join(f"# {line}".rstrip() + "\n" for line in lines)
     return head + ("\n" if head else "") + tomli_w.dumps(data)
 
 

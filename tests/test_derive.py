@@ -1,0 +1,130 @@
+"""``aligncheck derive``: the file it writes is a ruleset ``--ruleset`` loads for any vehicle
+name, complete against the ruleset schema (free grades), and the table it prints is exactly
+the file's values."""
+
+import math
+import tomllib
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from alignment_check import climb, config, derive, ruleset, vehicles
+from alignment_check.errors import UsageError
+
+from conftest import SAMPLES
+
+ROOT = Path(__file__).resolve().parents[1]
+BUS = vehicles.load("jinlong-xmq6801g")
+
+
+def _parse_text(text):
+    """The printed table: {speed: (mls, free, {grade: metres or None})}; blank cells skipped."""
+    lines = [ln for ln in text.splitlines() if ln.strip()]
+    head = lines[1].split()
+    grades = [head[i] for i in range(6, len(head), 2)]  # "speed km/h MLS % free % 3 % 4 % ..."
+    width = 8
+    rows = {}
+    for ln in lines[2:]:
+        speed, mls, free = ln[:10].strip(), ln[11:18].strip(), ln[19:26].strip()
+        cells = {}
+        for i, g in enumerate(grades):
+            cell = ln[27 + i * width:27 + i * width + 7].strip()
+            if cell:
+                cells[g] = None if cell == "-" else int(cell)
+        rows[speed] = (mls, int(free), cells)
+    return rows
+
+
+def test_derive_out_loads_and_prints_the_files_values(run, run_json, tmp_path):
+    out = tmp_path / "derived.toml"
+    code, text, err = run("derive", "--vehicle", "jinlong-xmq6801g", "--speeds", "60,50,40,30", "--out", out)
+    assert code == 0 and str(out) in err
+    data = tomllib.loads(out.read_text(encoding="utf-8"))
+    mls = data["rules"]["MLS"]["max_grade_percent"]
+    lsl = data["rules"]["LSL"]["max_length_m"]
+    free = data["rules"]["LSL"]["free_grade_percent"]
+    printed = _parse_text(text)
+    assert set(printed) == set(mls) == set(lsl) == set(free) == {"60", "50", "40", "30"}
+    for speed, (mls_s, free_p, cells) in printed.items():
+        assert mls_s == f"{mls[speed]:.2f}" and math.floor(mls[speed] * 100 + 1e-6) == round(mls[speed] * 100)
+        assert free_p == free[speed]
+        assert {g: d for g, d in cells.items() if d is not None} == lsl[speed]
+        assert all(int(g) <= free_p for g, d in cells.items() if d is None)
+    # JSON prints the same values
+    code, rep, _ = run_json("derive", "--vehicle", "jinlong-xmq6801g", "--speeds", "60,50,40,30")
+    for r in rep["rows"]:
+        s = str(r["speed_kmh"])
+        assert r["mls_percent"] == mls[s] and r["free_grade_percent"] == free[s]
+        assert {g: d for g, d in r["lsl_m"].items() if d is not None} == lsl[s]
+    # and the file is a ruleset: the sample checks under it, with its own limits
+    code, rep, _ = run_json(SAMPLES / "huashan-scenic.xml", "--ruleset", out, "--design-speed", "40")
+    assert code in (0, 1)
+    assert rep["ruleset"]["name"] == "derived-jinlong-xmq6801g"
+    assert rep["files"][0]["profiles"][0]["error"] is None
+    rs = ruleset.load(str(out))
+    assert rs.beyond_last_row == "extrapolate" and rs.tolerance == 0.001  # inherited from jtg
+    assert rs.rules["LSL"].params["free_grade_percent"] == free
+
+
+@pytest.mark.parametrize("speed", [60, 50, 40, 30])
+def test_free_grade_is_where_the_equilibrium_speed_is_the_ivl_bound(speed):
+    """Independent of the LSL integration: a grade never costs the IVL exactly when its
+    equilibrium speed (eq. 5) stays at or above V − IVL; the free grade is the steepest whole
+    percent below that grade, and the rows above it are limited."""
+    r = derive.row(speed, BUS, 10.0, 0.5)
+    bound_percent = 100 * climb.grade_for_equilibrium(speed - 10.0, BUS)
+    assert r["free_grade_percent"] == max(math.floor(bound_percent - 1e-9), 2)
+    assert all((d is None) == (int(g) <= r["free_grade_percent"]) for g, d in r["lsl_m"].items())
+    raw = climb.derive_row(speed, BUS, 10.0, 0.5)
+    assert r["mls_percent"] == pytest.approx(math.floor(100 * raw["mls_percent"]) / 100, abs=1e-12)
+    assert all(d == math.floor(raw["lsl_m"][g]) for g, d in r["lsl_m"].items() if d is not None)
+
+
+def test_a_row_with_no_limited_grade_up_to_the_mls_gets_the_first_limited_grade_past_it(tmp_path):
+    # At 15 km/h the MVL bound (7.5 km/h) lies above V − IVL (5 km/h): no grade up to the MLS
+    # costs the IVL, so the first that does lies past the MLS.
+    r = derive.row(15, BUS, 10.0, 0.5)
+    limited = [int(g) for g, d in r["lsl_m"].items() if d is not None]
+    assert limited == [max(int(g) for g in r["lsl_m"])] and limited[0] > r["mls_percent"]
+    assert r["free_grade_percent"] == limited[0] - 1
+    out = tmp_path / "slow.toml"
+    derive.write_ruleset(derive.derive(BUS, [15], 10.0, 0.5), "jinlong-xmq6801g", str(out))
+    assert ruleset.load(str(out)).rules["LSL"].params["max_length_m"]["15"] == {
+        str(limited[0]): int(r["lsl_m"][str(limited[0])])}
+
+
+def test_impossible_derivations_are_usage_errors():
+    with pytest.raises(UsageError, match="never loses"):
+        derive.row(8, BUS, 10.0, 0.5)
+    weak = vehicles.Vehicle(**{**BUS.params(), "power_kw": 0.5})
+    with pytest.raises(UsageError, match="even on a level road"):
+        derive.row(60, weak, 10.0, 0.5)
+
+
+_TABLE = derive.derive(BUS, [60, 50, 40, 30], 10.0, 0.5)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.text(min_size=1, max_size=40))
+def test_any_vehicle_name_gives_a_ruleset_that_loads(tmp_path, name):
+    table = {**_TABLE, "vehicle": {**_TABLE["vehicle"], "name": name}}
+    out = tmp_path / "named.toml"
+    derive.write_ruleset(table, name, str(out))
+    rs = ruleset.load(str(out))
+    assert rs.name == f"derived-{name}" and rs.vehicle == name
+    assert rs.rules["MLS"].params["max_grade_percent"] == {str(r["speed_kmh"]): r["mls_percent"] for r in table["rows"]}
+
+
+def test_a_quoted_unicode_multiline_vehicle_name_end_to_end(run, run_json, tmp_path):
+    data = tomllib.loads((ROOT / "vehicles" / "jinlong-xmq6801g.toml").read_text(encoding="utf-8"))
+    data["vehicle"]["name"] = 'bus "A"\n华山 \\ 1'
+    veh = tmp_path / "bus.toml"
+    veh.write_text(config.toml_text(data), encoding="utf-8")
+    out = tmp_path / "derived.toml"
+    code, _, _ = run("derive", "--vehicle", veh, "--speeds", "60,40", "--out", out)
+    assert code == 0
+    code, rep, _ = run_json(SAMPLES / "huashan-scenic.xml", "--ruleset", out, "--design-speed", "40")
+    assert code in (0, 1) and rep["ruleset"]["name"] == 'derived-bus "A"\n华山 \\ 1'
+    sims = rep["files"][0]["profiles"][0]["simulations"]
+    assert sims and sims[0]["vehicle"]["name"] == 'bus "A"\n华山 \\ 1'
