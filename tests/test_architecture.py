@@ -1,0 +1,131 @@
+"""The import rules of the package (DEVELOPERS.md, issue #14), read from the source with ``ast``
+(every import statement, at module level or inside a function, counts):
+
+- values (``model``, ``units``, ``errors``) import nothing of the package;
+- ``stations`` and ``numbers`` are value-level helpers (station notation, number formatting):
+  they import only values, and whatever may import values may import them;
+- ``config`` imports only values;
+- readers, geometry (``segments``, ``geometry``), ``fit``, ``climb`` and ``rules`` import only
+  values, the value-level helpers, config and their own package (geometry may import fit);
+- only the CLI imports a concrete writer (``writers.text``, ``writers.json``, ...; the
+  ``writers`` package itself only re-exports ``atomic_write``), besides the writers themselves;
+- writers import no reader, pipeline, batch, climb or CLI.
+
+A violation in a file another branch is changing is listed in :data:`KNOWN` with its reason:
+each such case is a strict xfail (:func:`test_known_violation_still_there`), so the test says
+when it has been fixed and the entry is to go; any other violation fails.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "alignment_check"
+
+VALUES = {"model", "units", "errors"}
+HELPERS = {"stations", "numbers"}
+STAGES = {"readers", "segments", "geometry", "fit", "climb", "rules"}
+NOT_FOR_WRITERS = {"readers", "pipeline", "batch", "climb", "cli"}
+
+#: (module, imported module): why it is still so. Remove an entry when its xfail passes.
+KNOWN: dict[tuple[str, str], str] = {
+    ("batch", "writers.json"): "batch.py renders each file's JSON entry in the workers; issue #14 moves this "
+                               "behind the writers' render protocol (reliability branch owns batch.py)",
+    ("batch", "writers.excel"): "batch.py renders each file's workbook rows in the workers; issue #14 moves this "
+                                "behind the writers' render protocol (reliability branch owns batch.py)",
+}
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(PACKAGE).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def _is_module(name: str) -> bool:
+    p = PACKAGE.joinpath(*name.split(".")) if name else PACKAGE
+    return p.with_suffix(".py").is_file() or (p / "__init__.py").is_file()
+
+
+def _imports(path: Path) -> set[str]:
+    """The package's modules ``path`` imports (``""``: the package root)."""
+    name = _module_name(path)
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), str(path))):
+        if isinstance(node, ast.Import):
+            found |= {a.name.removeprefix("alignment_check").lstrip(".") for a in node.names
+                      if a.name == "alignment_check" or a.name.startswith("alignment_check.")}
+        elif isinstance(node, ast.ImportFrom):
+            if node.level == 0:
+                if node.module != "alignment_check" and not (node.module or "").startswith("alignment_check."):
+                    continue
+                base = node.module.removeprefix("alignment_check").lstrip(".")
+            else:
+                up = package.split(".") if package else []
+                up = up[:len(up) - (node.level - 1)] if node.level > 1 else up
+                base = ".".join(up + ([node.module] if node.module else []))
+            for alias in node.names:
+                sub = f"{base}.{alias.name}" if base else alias.name
+                found.add(sub if _is_module(sub) else base)
+    found.discard(name)
+    return found
+
+
+MODULES = {_module_name(p): p for p in sorted(PACKAGE.rglob("*.py")) if "__pycache__" not in p.parts}
+GRAPH = {m: _imports(p) for m, p in MODULES.items()}
+
+
+def _top(name: str) -> str:
+    return name.split(".")[0]
+
+
+def violations(module: str, imported: set[str]) -> list[tuple[str, str]]:
+    """(imported module, the rule it breaks) for one module."""
+    top, out = _top(module), []
+    for imp in sorted(imported):
+        t = _top(imp)
+        if module in VALUES:
+            out.append((imp, "values import nothing of the package"))
+        elif module in HELPERS and imp not in VALUES:
+            out.append((imp, "value-level helpers import only values"))
+        elif top == "config" and imp not in VALUES and t != "config":
+            out.append((imp, "config imports only values"))
+        elif top in STAGES and not (imp in VALUES or imp in HELPERS or t in ("config", top)
+                                    or (top in ("segments", "geometry") and t == "fit")):
+            out.append((imp, f"{top} imports only values, the value-level helpers and config"))
+        if imp.startswith("writers.") and module != "cli" and top != "writers":
+            out.append((imp, "only the CLI imports a concrete writer"))
+        if top == "writers" and t in NOT_FOR_WRITERS:
+            out.append((imp, "writers import no reader, pipeline, batch, climb or CLI"))
+    return out
+
+
+def test_the_graph_is_read():
+    """The rules are not vacuous: imports of every form are found."""
+    assert {"writers.text", "writers.json", "writers.excel"} <= GRAPH["cli"]  # function-level imports
+    assert {"climb", "readers", "segments", "rules"} <= GRAPH["pipeline"]     # from . import a, b
+    assert {"model", "errors"} <= GRAPH["readers.csvtable"]                   # from ..model import X
+    assert "climb.integrator" in GRAPH["climb"] and "config.files" in GRAPH["config.vehicle"]
+    assert not GRAPH["model"] and not GRAPH["errors"]
+    assert violations("readers.x", {"rules"}) and violations("pipeline", {"writers.json"})
+    assert violations("writers.text", {"pipeline"}) and violations("model", {"errors"})
+    assert not violations("climb.table3", {"model", "climb.equations"})
+
+
+@pytest.mark.parametrize("module", sorted(MODULES))
+def test_imports_follow_the_rules(module):
+    bad = [(imp, why) for imp, why in violations(module, GRAPH[module]) if (module, imp) not in KNOWN]
+    assert not bad, f"{MODULES[module].relative_to(PACKAGE.parent)} imports: {bad}"
+
+
+@pytest.mark.parametrize("module,imported", [
+    pytest.param(m, i, marks=pytest.mark.xfail(strict=True, reason=why)) for (m, i), why in KNOWN.items()])
+def test_known_violation_still_there(module, imported):
+    """Each known violation, as a strict xfail: it passes (and so fails the suite) once the
+    violation is gone, and its entry in KNOWN is to be removed."""
+    assert not any(imp == imported for imp, _ in violations(module, GRAPH[module]))
