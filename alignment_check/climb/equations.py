@@ -245,7 +245,7 @@ def equilibrium_speed_kmh(grade: float, v: Vehicle, elevation_m: float = 0.0, po
     float
         The equilibrium speed; 0.0 when even the adhesion limit cannot overcome the grade. [km/h]
     """
-    def f(speed):
+    def f(speed: float) -> float:
         return driving_force_n(speed, v, power_kw) - resistance_n(speed, grade, elevation_m, v)  # Eq. (5)
 
     lo, hi = 1e-9, upper_kmh
