@@ -89,7 +89,8 @@ def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[I
 
     JTG's curve length is L = R·ω (ω = |Δg|). A radius alone gives that length. A length and a
     radius together must agree with the grade change: where L and R·|Δg| (or, for a circular
-    curve, its arc R·θ) agree within :data:`CURVE_AGREEMENT` the curve is L = R·|Δg| (a circular
+    curve, its arc R·Δθ or horizontal extent R·Δsin θ) agree within :data:`CURVE_AGREEMENT` the
+    curve is L = R·|Δg| (a circular
     curve written with its arc, 49.998 m for R 5000 m over 1 %, is the standard's 50 m);
     where they disagree the file's length is used (it fixes where the curve starts and ends),
     and an issue names the curve, the values and the radius that follows.
@@ -109,6 +110,16 @@ def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[I
     return sides
 
 
+def _radius_agrees(p: PVI, g1: float, g2: float) -> bool:
+    """Whether a PVI's curve length agrees with its radius and grade change: L = R·ω, or for a
+    circular curve its arc R·Δθ or horizontal extent R·Δsin θ (θ = atan g), within
+    :data:`CURVE_AGREEMENT` (all within a hair of each other for road grades)."""
+    given = p.length_in_m + p.length_out_m
+    t1, t2 = math.atan(g1), math.atan(g2)
+    refs = (p.radius_m * abs(g2 - g1), p.radius_m * abs(t2 - t1), p.radius_m * abs(math.sin(t2) - math.sin(t1)))
+    return any(abs(given - ref) <= CURVE_AGREEMENT * ref for ref in refs)
+
+
 def _with_radius(p: PVI, g1: float, g2: float, issues: list[Issue], k) -> tuple[float, float]:
     """Curve lengths either side [m] for a PVI that gives a radius (and perhaps lengths)."""
     dg = abs(g2 - g1)
@@ -116,9 +127,8 @@ def _with_radius(p: PVI, g1: float, g2: float, issues: list[Issue], k) -> tuple[
     given = p.length_in_m + p.length_out_m
     if given == 0:
         return standard / 2, standard / 2
-    arc = p.radius_m * abs(math.atan(g2) - math.atan(g1))
-    if any(abs(given - ref) <= CURVE_AGREEMENT * ref for ref in (standard, arc)) or p.length_in_m != p.length_out_m:
-        if p.length_in_m != p.length_out_m:  # an unsymmetric curve's radius is its sharper side's
+    if _radius_agrees(p, g1, g2):
+        if p.length_in_m != p.length_out_m:  # a circle's tangents meet off its middle: as drawn
             return p.length_in_m, p.length_out_m
         return standard / 2, standard / 2
     issues.append(Issue("CURVE-INCONSISTENT", f"vertical curve at {k(p.station_m)}: length {given:.3f} m, radius "
@@ -141,7 +151,9 @@ def _curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:
         dg = g2 - g1
         if dg == 0:
             continue
-        if lin != lout and lin > 0 and lout > 0:
+        if p.radius_m and p.curve_type == "circular" and _radius_agrees(p, g1, g2):
+            radius = p.radius_m  # the circle as designed (its length agrees; the grade line follows it)
+        elif lin != lout and lin > 0 and lout > 0:
             k1 = abs(dg) * lout / (lin * (lin + lout))
             k2 = abs(dg) * lin / (lout * (lin + lout))
             radius = 1.0 / max(k1, k2)

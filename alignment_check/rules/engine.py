@@ -16,6 +16,7 @@ from collections.abc import Iterable, Iterator
 
 from ..model import Finding
 from ..numbers import apart
+from .phrases import render
 from .spec import MAX, Context, Measurement, RuleSpec
 
 #: One step milder, for a violation within a fitted value's uncertainty.
@@ -44,15 +45,10 @@ def judge(spec: RuleSpec, p: dict, m: Measurement, ctx: Context) -> Finding | No
 def _finding(spec: RuleSpec, p: dict, m: Measurement, tier, severity: str, uncertain: bool) -> Finding:
     value_s, limit_s = apart(m.value, tier.bound, spec.decimals, spec.decimals + 3)
     params = dict(m.params() if callable(m.params) else m.params)
-    params.update(value=value_s, limit=limit_s, unit=spec.unit, word=tier.word)
-    text = spec.messages[m.template].format(**params)
-    if m.uncertainty is not None:
-        u = f"{m.uncertainty:.{spec.decimals}f}"
-        params["uncertainty"] = u
-        text += (f"; at the {tier.word} within the fit's uncertainty (±{u} {spec.unit})" if uncertain
-                 else f" (fitted value, ±{u} {spec.unit})")
-    params["template"] = f"{spec.code}:{m.template}" if m.template else spec.code
-    params["uncertain"] = uncertain
+    params.update(value=value_s, limit=limit_s, unit=spec.unit, word=tier.word, uncertain=uncertain,
+                  uncertainty=None if m.uncertainty is None else f"{m.uncertainty:.{spec.decimals}f}")
+    params["template"] = key = f"{spec.code}:{m.template}" if m.template else spec.code
+    text = render(spec.messages, key, m.template, params, "en")
     return Finding(spec.code, severity, m.start_m, m.end_m, m.value, tier.bound, spec.unit, p["clause"],
                    text, m.direction, m.uncertainty, None, tuple(params.items()))
 
@@ -106,30 +102,39 @@ def _value_text(value) -> str:
     return f"{value:g}" if isinstance(value, float) else str(value)
 
 
+def _ruleset_lines(ruleset) -> list[str]:
+    return ["", f"ruleset {ruleset.name}: {ruleset.title}",
+            f"  speeds {', '.join(map(str, ruleset.speeds_kmh))} km/h; between_rows {ruleset.between_rows} "
+            f"({ruleset.between_rows_reason}); beyond_last_row {ruleset.beyond_last_row} "
+            f"({ruleset.beyond_last_row_reason}); limit_tolerance_fraction {ruleset.tolerance:g} "
+            f"({ruleset.tolerance_reason})"]
+
+
+def _spec_lines(spec) -> list[str]:
+    return ["", f"{spec.code} [{spec.family}] {spec.summary}",
+            f"  measures {spec.measures} [{spec.unit}]; must stay {'at most' if spec.comparison == MAX else 'at least'} "
+            f"the limit (stated to {spec.precision:g} {spec.unit})" + ("; needs the simulation" if spec.needs_simulation else ""),
+            f"  limit: {spec.lookup}",
+            "  parameters: " + ", ".join(f"{k} ({t})" for k, t in {**spec.params, **spec.optional}.items())]
+
+
+def _values_lines(rc, ruleset) -> list[str]:
+    lines = [f"  {'enabled' if rc.params.get('enabled', True) else 'disabled'}, severity "
+             f"{rc.params['severity']}, {rc.params['clause']}"]
+    speeds = {str(v) for v in ruleset.speeds_kmh}
+    for key, value in rc.params.items():
+        if isinstance(value, dict) and set(value) >= speeds:  # a speed table: this ruleset's speeds
+            value = {k: v for k, v in value.items() if k in speeds}
+        if key not in ("severity", "clause", "enabled"):
+            lines.append(f"    {key} = {_value_text(value)}")
+    return lines
+
+
 def describe_lines(specs, ruleset=None) -> list[str]:
-    lines = list(PRINCIPLES)
-    if ruleset is not None:
-        lines += ["", f"ruleset {ruleset.name}: {ruleset.title}",
-                  f"  speeds {', '.join(map(str, ruleset.speeds_kmh))} km/h; between_rows {ruleset.between_rows} "
-                  f"({ruleset.between_rows_reason}); beyond_last_row {ruleset.beyond_last_row} "
-                  f"({ruleset.beyond_last_row_reason}); limit_tolerance_fraction {ruleset.tolerance:g} "
-                  f"({ruleset.tolerance_reason})"]
+    lines = list(PRINCIPLES) + (_ruleset_lines(ruleset) if ruleset is not None else [])
     for spec in specs:
         rc = ruleset.rules.get(spec.code) if ruleset is not None else None
         if ruleset is not None and rc is None:
             continue
-        lines += ["", f"{spec.code} [{spec.family}] {spec.summary}",
-                  f"  measures {spec.measures} [{spec.unit}]; must stay {'at most' if spec.comparison == MAX else 'at least'} "
-                  f"the limit" + ("; needs the simulation" if spec.needs_simulation else ""),
-                  f"  limit: {spec.lookup}",
-                  "  parameters: " + ", ".join(f"{k} ({t})" for k, t in {**spec.params, **spec.optional}.items())]
-        if rc is not None:
-            lines.append(f"  {'enabled' if rc.params.get('enabled', True) else 'disabled'}, severity "
-                         f"{rc.params['severity']}, {rc.params['clause']}")
-            speeds = {str(v) for v in ruleset.speeds_kmh}
-            for key, value in rc.params.items():
-                if isinstance(value, dict) and set(value) >= speeds:  # a speed table: this ruleset's speeds
-                    value = {k: v for k, v in value.items() if k in speeds}
-                if key not in ("severity", "clause", "enabled"):
-                    lines.append(f"    {key} = {_value_text(value)}")
+        lines += _spec_lines(spec) + (_values_lines(rc, ruleset) if rc is not None else [])
     return lines
