@@ -9,6 +9,8 @@
   values, the value-level helpers, config and their own package (geometry may import fit);
 - only the CLI imports a concrete writer (``writers.text``, ``writers.json``, ...; the
   ``writers`` package itself only re-exports ``atomic_write``), besides the writers themselves;
+  the front ends count as the CLI: ``cli``, ``api`` (the Python API, the CLI's engine: its
+  ``Report.to_json``/``to_excel`` render) and ``__main__``;
 - writers import no reader, pipeline, batch, climb or CLI.
 
 A violation in a file another branch is changing is listed in :data:`KNOWN` with its reason:
@@ -29,6 +31,7 @@ VALUES = {"model", "units", "errors"}
 HELPERS = {"stations", "numbers"}
 STAGES = {"readers", "segments", "geometry", "fit", "climb", "rules"}
 NOT_FOR_WRITERS = {"readers", "pipeline", "batch", "climb", "cli"}
+FRONT_ENDS = {"cli", "api", "__main__"}
 
 #: (module, imported module): why it is still so. Remove an entry when its xfail passes.
 KNOWN: dict[tuple[str, str], str] = {
@@ -98,7 +101,7 @@ def violations(module: str, imported: set[str]) -> list[tuple[str, str]]:
         elif top in STAGES and not (imp in VALUES or imp in HELPERS or t in ("config", top)
                                     or (top in ("segments", "geometry") and t == "fit")):
             out.append((imp, f"{top} imports only values, the value-level helpers and config"))
-        if imp.startswith("writers.") and module != "cli" and top != "writers":
+        if imp.startswith("writers.") and module not in FRONT_ENDS and top != "writers":
             out.append((imp, "only the CLI imports a concrete writer"))
         if top == "writers" and t in NOT_FOR_WRITERS:
             out.append((imp, "writers import no reader, pipeline, batch, climb or CLI"))

@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from alignment_check import climb, config, derive, ruleset, vehicles
+from alignment_check import climb, config, ruleset, vehicles
+from alignment_check.derive import derive, row, write_ruleset  # the module (alignment_check.derive is the API's)
 from alignment_check.errors import UsageError
 
 from conftest import SAMPLES
@@ -72,7 +73,7 @@ def test_free_grade_is_where_the_equilibrium_speed_is_the_ivl_bound(speed):
     """Independent of the LSL integration: a grade never costs the IVL exactly when its
     equilibrium speed (eq. 5) stays at or above V − IVL; the free grade is the steepest whole
     percent below that grade, and the rows above it are limited."""
-    r = derive.row(speed, BUS, 10.0, 0.5)
+    r = row(speed, BUS, 10.0, 0.5)
     bound_percent = 100 * climb.grade_for_equilibrium(speed - 10.0, BUS)
     assert r["free_grade_percent"] == max(math.floor(bound_percent - 1e-9), 2)
     assert all((d is None) == (int(g) <= r["free_grade_percent"]) for g, d in r["lsl_m"].items())
@@ -84,25 +85,25 @@ def test_free_grade_is_where_the_equilibrium_speed_is_the_ivl_bound(speed):
 def test_a_row_with_no_limited_grade_up_to_the_mls_gets_the_first_limited_grade_past_it(tmp_path):
     # At 15 km/h the MVL bound (7.5 km/h) lies above V − IVL (5 km/h): no grade up to the MLS
     # costs the IVL, so the first that does lies past the MLS.
-    r = derive.row(15, BUS, 10.0, 0.5)
+    r = row(15, BUS, 10.0, 0.5)
     limited = [int(g) for g, d in r["lsl_m"].items() if d is not None]
     assert limited == [max(int(g) for g in r["lsl_m"])] and limited[0] > r["mls_percent"]
     assert r["free_grade_percent"] == limited[0] - 1
     out = tmp_path / "slow.toml"
-    derive.write_ruleset(derive.derive(BUS, [15], 10.0, 0.5), "jinlong-xmq6801g", str(out))
+    write_ruleset(derive(BUS, [15], 10.0, 0.5), "jinlong-xmq6801g", str(out))
     assert ruleset.load(str(out)).rules["LSL"].params["max_length_m"]["15"] == {
         str(limited[0]): int(r["lsl_m"][str(limited[0])])}
 
 
 def test_impossible_derivations_are_usage_errors():
     with pytest.raises(UsageError, match="never loses"):
-        derive.row(8, BUS, 10.0, 0.5)
+        row(8, BUS, 10.0, 0.5)
     weak = vehicles.Vehicle(**{**BUS.params(), "power_kw": 0.5})
     with pytest.raises(UsageError, match="even on a level road"):
-        derive.row(60, weak, 10.0, 0.5)
+        row(60, weak, 10.0, 0.5)
 
 
-_TABLE = derive.derive(BUS, [60, 50, 40, 30], 10.0, 0.5)
+_TABLE = derive(BUS, [60, 50, 40, 30], 10.0, 0.5)
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -110,7 +111,7 @@ _TABLE = derive.derive(BUS, [60, 50, 40, 30], 10.0, 0.5)
 def test_any_vehicle_name_gives_a_ruleset_that_loads(tmp_path, name):
     table = {**_TABLE, "vehicle": {**_TABLE["vehicle"], "name": name}}
     out = tmp_path / "named.toml"
-    derive.write_ruleset(table, name, str(out))
+    write_ruleset(table, name, str(out))
     rs = ruleset.load(str(out))
     assert rs.name == f"derived-{name}" and rs.vehicle == name
     assert rs.rules["MLS"].params["max_grade_percent"] == {str(r["speed_kmh"]): r["mls_percent"] for r in table["rows"]}
