@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from collections.abc import Sequence
 from typing import Callable, NamedTuple
 
 from ..model import Piece, Vehicle
@@ -70,11 +71,16 @@ class PieceTerms(NamedTuple):
 
 
 def piece_terms(c: Coefficients, g0: float, k: float, z0: float, sign: float) -> PieceTerms:
-    # tuple.__new__: a named tuple's own __new__ is a Python function, 3x slower (once per piece and run)
-    return _new_terms(PieceTerms, (c.air_term, c.xi, z0, g0, k, c.roll0_n, c.roll1, c.grade_term_n * sign, sign))
+    """One piece's :class:`PieceTerms` (grade ``g0`` and elevation ``z0`` at its start, ``k`` per m)."""
+    return PieceTerms(c.air_term, c.xi, z0, g0, k, c.roll0_n, c.roll1, c.grade_term_n * sign, sign)
 
 
-_new_terms = tuple.__new__
+def road_terms(c: Coefficients, pieces: Sequence[Piece], sign: float) -> list[PieceTerms]:
+    """:func:`piece_terms` of every piece (once per run: built as plain tuples, a named tuple's
+    own ``__new__`` being a Python function three times slower)."""
+    new = tuple.__new__
+    air, xi, r0, r1, gs = c.air_term, c.xi, c.roll0_n, c.roll1, c.grade_term_n * sign
+    return [new(PieceTerms, (air, xi, pc.z0_m, pc.g0, pc.k_per_m, r0, r1, gs, sign)) for pc in pieces]
 
 
 def hold_force_n(c: Coefficients, target_kmh: float) -> tuple[float, float]:
@@ -112,26 +118,23 @@ def piece_rhs(c: Coefficients, t: PieceTerms, target_kmh: float, d0: float,
     return rhs
 
 
-def hold_quadratic(t: PieceTerms, force: tuple[float, float], d0: float) -> tuple[float, float, float]:
-    """The acceleration (times δ·M) at the target speed as a(u) = P + Q·u + R·u², u the
-    distance travelled from d0: :class:`PieceTerms` with V fixed (``force``: :func:`hold_force_n`)."""
-    f, air = force
-    # a(d) = f − air·(1 − ξ·(z0 + g0·d + k·d²/2)) − gs·(g0 + k·d), d = d0 + sign·u (eqs. 1-4, 6)
-    A = f - air * (1.0 - t.xi * t.z0) - t.gs * t.g0
-    B = air * t.xi * t.g0 - t.gs * t.k
-    C = 0.5 * air * t.xi * t.k
-    return A + B * d0 + C * d0 * d0, t.sign * (B + 2.0 * C * d0), C
-
-
 def hold_end(t: PieceTerms, force: tuple[float, float], d0: float, s: float, length: float) -> float:
     """How far along the piece [m travelled] the driver holds the target speed from ``s``.
 
     Holding lasts while full power at the target speed is at least the resistance (the
-    acceleration at V = target is then ≥ 0 and ``speed_slope`` returns 0): the root of
-    :func:`hold_quadratic` where it turns negative; ``s`` when it is negative already, or
-    ``length`` when holding lasts to the piece's end.
+    acceleration at V = target is then ≥ 0 and ``speed_slope`` returns 0). That acceleration
+    (times δ·M) is :class:`PieceTerms` with V fixed (``force``: :func:`hold_force_n`), a
+    quadratic in the distance travelled u: a(u) = P + Q·u + R·u². Returns the root where it
+    turns negative, ``s`` when it is negative already, or ``length`` when holding lasts to the
+    piece's end.
     """
-    P, Q, R = hold_quadratic(t, force, d0)
+    f, air = force
+    _, xi, z0, g0, k, _, _, gs, sign = t  # (unpacked at once: a field read each is 3x slower)
+    # a(d) = f − air·(1 − ξ·(z0 + g0·d + k·d²/2)) − gs·(g0 + k·d), d = d0 + sign·u (eqs. 1-4, 6)
+    A = f - air * (1.0 - xi * z0) - gs * g0
+    B = air * xi * g0 - gs * k
+    C = 0.5 * air * xi * k
+    P, Q, R = A + B * d0 + C * d0 * d0, sign * (B + 2.0 * C * d0), C
     if P + s * (Q + R * s) < 0.0:
         return s
     # The common case first: a ≥ 0 at the end and, for a convex a, at its lowest point.

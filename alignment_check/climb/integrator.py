@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 from typing import Callable, NamedTuple
 
 from ..model import Piece, SpeedTrace, Vehicle
-from .encoding import Coefficients, PieceTerms, coefficients, hold_end, hold_force_n, piece_rhs, piece_terms
+from .encoding import Coefficients, PieceTerms, coefficients, hold_end, hold_force_n, piece_rhs, road_terms
 
 PIECE, HOLD, FULL, STALLED, DONE = "piece", "hold", "full power", "stalled", "done"
 
@@ -57,9 +57,9 @@ class _Road(NamedTuple):
     vehicle's coefficients and, per piece, where holding would end when entered at the target."""
 
     order: tuple[Piece, ...]
-    lengths: tuple[float, ...]
-    terms: tuple[PieceTerms, ...]
-    entered: tuple[float, ...]
+    lengths: list[float]
+    terms: list[PieceTerms]
+    entered: list[float]
     sign: float
     coeffs: Coefficients
     target_kmh: float
@@ -112,30 +112,30 @@ def _road(pieces: tuple[Piece, ...], v: Vehicle, target: float, direction: str, 
     order = pieces if sign > 0 else tuple(reversed(pieces))
     c = coefficients(v)
     force = hold_force_n(c, target)
-    lengths = tuple(pc.end_m - pc.start_m for pc in order)
-    terms = tuple(piece_terms(c, pc.g0, pc.k_per_m, pc.z0_m, sign) for pc in order)
-    entered = tuple(hold_end(t, force, 0.0 if sign > 0 else length, 0.0, length) for t, length in zip(terms, lengths))
+    lengths = [pc.end_m - pc.start_m for pc in order]
+    terms = road_terms(c, order, sign)
+    forward = sign > 0
+    entered = [hold_end(t, force, 0.0 if forward else length, 0.0, length) for t, length in zip(terms, lengths)]
     return _Road(order, lengths, terms, entered, sign, c, target, force, settings)
 
 
 def _next_piece(road: _Road, run: _Run) -> str:
     """``PIECE``: onto the next piece, past every piece held from end to end if at the target."""
-    n = len(road.order)
-    if run.j >= n:
+    j, n = run.j, len(road.order)
+    if j >= n:
         return DONE
     at_target = run.V >= road.target_kmh - _EPS_KMH
-    if at_target and road.entered[run.j] >= road.lengths[run.j]:
-        while run.j < n and road.entered[run.j] >= road.lengths[run.j]:
-            run.j += 1
-        run.V = road.target_kmh
-        last = road.order[run.j - 1]
+    entered, lengths = road.entered, road.lengths
+    if at_target and entered[j] >= lengths[j]:
+        while j < n and entered[j] >= lengths[j]:
+            j += 1
+        run.j, run.V = j, road.target_kmh
+        last = road.order[j - 1]
         _held_sample(run.stations, run.speeds, last.end_m if road.sign > 0 else last.start_m, run.V)
         return PIECE
-    pc = road.order[run.j]
-    run.length = road.lengths[run.j]
-    run.j += 1
-    run.x0, run.x1 = (pc.start_m, pc.end_m) if road.sign > 0 else (pc.end_m, pc.start_m)
-    run.d0 = run.x0 - pc.start_m
+    pc = road.order[j]
+    x0, x1 = (pc.start_m, pc.end_m) if road.sign > 0 else (pc.end_m, pc.start_m)
+    run.j, run.length, run.x0, run.x1, run.d0 = j + 1, lengths[j], x0, x1, x0 - pc.start_m
     run.s, run.k1, run.rhs = 0.0, None, None
     return HOLD if at_target else FULL
 
