@@ -36,7 +36,8 @@ from . import climb
 from .errors import InputError, UsageError
 from .model import Piece
 from .stations import parse_station
-from .vehicles import _NUMERIC, Vehicle
+from .model import VEHICLE_NUMERIC as _NUMERIC
+from .model import Vehicle
 
 #: parameters that may be fitted: every numeric one but the unit constants of the equations
 FITTABLE = tuple(k for k in _NUMERIC if k not in ("gravity_m_s2", "air_divisor"))
@@ -338,11 +339,10 @@ def fit(base: Vehicle, pieces: tuple[Piece, ...], traces: list[Trace], names: li
 
 
 def write_vehicle(cal: Calibration, base_sources: dict[str, str], name: str, path: str, road: str) -> None:
-    """The fitted vehicle as a vehicle file (tomli_w): the fitted parameters' sources say how they
-    were fitted, with their intervals; the others keep the base vehicle's sources."""
-    import tomli_w
-
-    from .writers import atomic_write
+    """The fitted vehicle as a vehicle file (``config.write_toml``): the fitted parameters'
+    sources say how they were fitted, with their intervals; the others keep the base
+    vehicle's sources."""
+    from .config import write_toml
 
     v = cal.vehicle
     traces = ", ".join(t["path"] for t in cal.traces)
@@ -356,13 +356,7 @@ def write_vehicle(cal: Calibration, base_sources: dict[str, str], name: str, pat
                           f"(traces {traces}); {100 * LEVEL:g} % interval {lo:.6g}-{hi:.6g}; rms {cal.rms_kmh:.3f} km/h")
         else:
             sources[k] = base_sources.get(k, f"from {v.name}")
-    data = tomli_w.dumps({"vehicle": vehicle, "sources": sources})
-
-    def save(tmp: str) -> None:
-        with open(tmp, "w", encoding="utf-8") as fh:
-            fh.write(data)
-
-    atomic_write(path, save)
+    write_toml(path, {"vehicle": vehicle, "sources": sources})
 
 
 def render_text(cal: Calibration) -> list[str]:
