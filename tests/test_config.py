@@ -15,10 +15,13 @@ from alignment_check.errors import ConfigError
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def test_bundled_files_found_in_the_checkout():
-    assert list(config.bundled("rulesets")) == ["jtg", "scenic"]
-    assert "jinlong-xmq6801g" in config.bundled("vehicles")
-    assert Path(str(config.data_dir("vehicles"))) == ROOT / "vehicles"
+def test_bundled_files_are_the_checkouts():
+    """Found in the checkout, or in the installed wheel (CI), with the same contents."""
+    for kind in ("rulesets", "vehicles"):
+        found = config.bundled(kind)
+        assert sorted(found) == sorted(p.stem for p in (ROOT / kind).glob("*.toml"))
+        for name, p in found.items():
+            assert p.read_bytes() == (ROOT / kind / f"{name}.toml").read_bytes()
     assert config.resolve("jtg", "rulesets").read_bytes() == (ROOT / "rulesets" / "jtg.toml").read_bytes()
 
 
