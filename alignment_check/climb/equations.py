@@ -46,6 +46,11 @@ def tractive_force_n(speed_kmh: float, power_kw: float, eta: float) -> float:
     -------
     float
         Tractive force F_t. [N]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (1).
     """
     return 3600.0 * power_kw * eta / speed_kmh  # Eq. (1)
 
@@ -68,6 +73,11 @@ def max_traction_n(drive_axle_mass_kg: float, mu: float, gravity_m_s2: float) ->
     -------
     float
         The largest force the driven wheels can transmit. [N]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (1).
     """
     return gravity_m_s2 * drive_axle_mass_kg * mu  # Eq. (1)
 
@@ -90,6 +100,11 @@ def driving_force_n(speed_kmh: float, v: Vehicle, power_kw: float | None = None)
     -------
     float
         Driving force. [N]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (1).
     """
     p = v.power_kw if power_kw is None else power_kw
     return min(tractive_force_n(speed_kmh, p, v.eta), max_traction_n(v.drive_axle_mass_kg, v.mu, v.gravity_m_s2))
@@ -111,6 +126,11 @@ def altitude_factor(elevation_m: float, xi: float) -> float:
     -------
     float
         C_h. [-]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (2).
     """
     return 1.0 - xi * elevation_m  # Eq. (2)
 
@@ -137,6 +157,11 @@ def air_resistance_n(speed_kmh: float, cd: float, frontal_area_m2: float, ch: fl
     -------
     float
         R_a. [N]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (2).
     """
     return cd * ch * frontal_area_m2 * speed_kmh * speed_kmh / air_divisor  # Eq. (2)
 
@@ -166,6 +191,11 @@ def rolling_resistance_n(speed_kmh: float, mass_kg: float, cr: float, c1: float,
     -------
     float
         R_r. [N]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (3).
     """
     return gravity_m_s2 * cr * (c1 + c2 * speed_kmh) * mass_kg / 1000.0  # Eq. (3)
 
@@ -188,6 +218,11 @@ def grade_resistance_n(mass_kg: float, grade: float, gravity_m_s2: float) -> flo
     -------
     float
         R_g. [N]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (4).
     """
     return gravity_m_s2 * mass_kg * grade  # Eq. (4)
 
@@ -212,6 +247,11 @@ def resistance_n(speed_kmh: float, grade: float, elevation_m: float, v: Vehicle)
     -------
     float
         R. [N]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eqs. (2)-(4).
     """
     ch = altitude_factor(elevation_m, v.xi)
     return (air_resistance_n(speed_kmh, v.cd, v.frontal_area_m2, ch, v.air_divisor)
@@ -244,6 +284,11 @@ def equilibrium_speed_kmh(grade: float, v: Vehicle, elevation_m: float = 0.0, po
     -------
     float
         The equilibrium speed; 0.0 when even the adhesion limit cannot overcome the grade. [km/h]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (5).
     """
     def f(speed: float) -> float:
         return driving_force_n(speed, v, power_kw) - resistance_n(speed, grade, elevation_m, v)  # Eq. (5)
@@ -282,6 +327,11 @@ def grade_for_equilibrium(speed_kmh: float, v: Vehicle, elevation_m: float = 0.0
     -------
     float
         Grade i. [fraction]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (5).
     """
     ch = altitude_factor(elevation_m, v.xi)
     rest = (air_resistance_n(speed_kmh, v.cd, v.frontal_area_m2, ch, v.air_divisor)
@@ -309,6 +359,11 @@ def acceleration_m_s2(force_n: float, resistance: float, mass_kg: float, mass_fa
     -------
     float
         a. [m/s²]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (6).
     """
     return (force_n - resistance) / (mass_factor * mass_kg)  # Eq. (6)
 
@@ -339,6 +394,11 @@ def speed_slope(speed_kmh: float, grade: float, elevation_m: float, v: Vehicle, 
     -------
     float
         dV/ds. [km/h per m]
+
+    References
+    ----------
+    .. [1] "Experimental-Numerical Study of Indexation of Scenic Road Vertical Alignment in
+       China", Journal of Advanced Transportation, section 3, eq. (7).
     """
     a = acceleration_m_s2(driving_force_n(speed_kmh, v), resistance_n(speed_kmh, grade, elevation_m, v),
                           v.mass_kg, v.mass_factor)
