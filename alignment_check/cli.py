@@ -17,6 +17,40 @@ from .errors import AlignCheckError, ConfigError, UsageError
 
 SUBCOMMANDS = ("simulate", "derive", "calibrate", "rulesets", "vehicles", "rules")
 
+# Bounds of the numbers an option may give; beyond them the option is refused (a NaN speed
+# never ends a simulation, a negative count means nothing). Sanity bounds, not limits of a
+# standard: no road's design speed is near 200 km/h (JTG D20's highest is 120), no profile is
+# longer than 2000 km (the readers' bound), no drawing scale beyond 10⁹ either way.
+MAX_SPEED_KMH = 200.0
+MAX_STATION_M = 2_000_000.0
+SCALE_RANGE = (1e-9, 1e9)
+MAX_JOBS = 1024
+
+
+def _number(low: float | None = None, high: float | None = None, *, above: float | None = None,
+            whole: bool = False):
+    """An argparse type: a finite number within [low, high] (and > ``above``), else refused."""
+    import math
+
+    def parse(text: str):
+        try:
+            value = int(text) if whole else float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a {'whole ' if whole else ''}number") from None
+        if not math.isfinite(value) or (low is not None and value < low) or (high is not None and value > high) \
+                or (above is not None and value <= above):
+            lo = f"> {above:g}" if above is not None else (f">= {low:g}" if low is not None else "")
+            hi = f"<= {high:g}" if high is not None else ""
+            raise argparse.ArgumentTypeError(f"{text!r}: must be a {'whole' if whole else 'finite'} number {' and '.join(filter(None, (lo, hi)))}")
+        return value
+    parse.__name__ = "number"
+    return parse
+
+
+_SPEED = _number(high=MAX_SPEED_KMH, above=0.0)
+_STATION = _number(-MAX_STATION_M, MAX_STATION_M)
+_SCALE = _number(*SCALE_RANGE)
+
 
 def _check_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="aligncheck", description="Check the vertical alignment of road designs "
@@ -24,7 +58,7 @@ def _check_parser() -> argparse.ArgumentParser:
                                 "Other commands: aligncheck simulate|derive|calibrate|rulesets|vehicles|rules --help")
     p.add_argument("paths", nargs="*", metavar="PATH", help="files or folders (walked for .xml .csv .dxf .zdm .ifc)")
     p.add_argument("--ruleset", default="scenic", help="scenic, jtg or a ruleset .toml file (default scenic)")
-    p.add_argument("--design-speed", type=float, metavar="KMH", help="design (JTG) or operating (scenic) speed")
+    p.add_argument("--design-speed", type=_SPEED, metavar="KMH", help="design (JTG) or operating (scenic) speed")
     p.add_argument("--vehicle", metavar="NAME|FILE", help="vehicle to simulate (default: the ruleset's, if any)")
     p.add_argument("--no-simulation", action="store_true", help="skip the climb simulation (IVL/MVL rules)")
     p.add_argument("--alignment", metavar="NAME", help="check only this alignment")
@@ -38,9 +72,10 @@ def _check_parser() -> argparse.ArgumentParser:
                    "120/100/80 km/h after technical-economic justification")
     p.add_argument("--road-class", type=int, choices=(1, 2, 3, 4), help="JTG road class (class-4 altitude "
                    "limit; the average-grade rule applies to classes 2-4)")
-    p.add_argument("--detail-sheets", type=int, default=50, metavar="N",
+    p.add_argument("--detail-sheets", type=_number(0, whole=True), default=50, metavar="N",
                    help="profiles with detail (grades table, speed sheet) at most (default 50)")
-    p.add_argument("--jobs", type=int, default=0, metavar="N", help="parallel processes (default: CPU count)")
+    p.add_argument("--jobs", type=_number(0, MAX_JOBS, whole=True), default=0, metavar="N",
+                   help="parallel processes (default: CPU count)")
     p.add_argument("--manifest", metavar="FILE", help="CSV with path, design speed, ruleset, alignment columns")
     _dxf_options(p)
     q = p.add_mutually_exclusive_group()
@@ -55,10 +90,10 @@ def _dxf_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--dxf-layer", metavar="NAME")
     g.add_argument("--dxf-mode", choices=("auto", "profile", "3d"), default="auto")
     g.add_argument("--dxf-origin", metavar="X,Y")
-    g.add_argument("--dxf-station0", type=float, metavar="M")
-    g.add_argument("--dxf-datum", type=float, metavar="M")
-    g.add_argument("--dxf-hscale", type=float, metavar="F")
-    g.add_argument("--dxf-vscale", type=float, metavar="F")
+    g.add_argument("--dxf-station0", type=_STATION, metavar="M")
+    g.add_argument("--dxf-datum", type=_STATION, metavar="M")
+    g.add_argument("--dxf-hscale", type=_SCALE, metavar="F")
+    g.add_argument("--dxf-vscale", type=_SCALE, metavar="F")
 
 
 def _reader_options(args) -> dict:
@@ -72,52 +107,170 @@ def _reader_options(args) -> dict:
     origin = getattr(args, "dxf_origin", None)
     if origin:
         try:
-            x, y = (float(t) for t in origin.split(","))
-        except ValueError:
-            raise UsageError(f"--dxf-origin must be X,Y, not {origin!r}") from None
+            x, y = (_STATION(t) for t in origin.split(","))
+        except (ValueError, argparse.ArgumentTypeError):
+            raise UsageError(f"--dxf-origin must be X,Y (finite, within ±{MAX_STATION_M:g}), not {origin!r}") from None
         opts["dxf_origin"] = (x, y)
     return opts
 
 
-def collect(paths: list[str]) -> tuple[list[str], int]:
-    """Files to check, in a stable order, and how many other files a folder walk skipped."""
+def collect(paths: list[str], refused: dict[str, str] | None = None) -> tuple[list[str], int]:
+    """Files to check, in a stable order, and how many other files a folder walk skipped
+    (``api.collect``: unreadable folders and symlinks out of the folder go to ``refused``)."""
     from .api import collect as api_collect
 
-    return api_collect(paths)
+    return api_collect(paths, refused)
 
 
 def _err(msg: str) -> None:
-    print(msg, file=sys.stderr)
+    """A line for people on stderr, control characters and non-UTF-8 bytes escaped."""
+    from .writers.text import safe
+
+    try:
+        print(safe(msg), file=sys.stderr, flush=True)
+    except (OSError, ValueError, AttributeError):
+        pass  # stderr closed: nowhere left to say it
+
+
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM (or SIGHUP), raised like Ctrl-C so the batch ends the same way: workers
+    ended, nothing written."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _on_signal(signum, frame) -> None:
+    raise _Terminated(signum)
+
+
+def _setup_process(argv: list[str]) -> dict:
+    """Signals, output encodings and library log lines for a run of the command line; the
+    signal handlers it replaced are returned (:func:`main` puts them back)."""
+    import signal
+
+    # A file-size limit (ulimit -f) makes writes fail with EFBIG instead of killing us;
+    # SIGTERM and SIGHUP end a batch like Ctrl-C.
+    wanted = {"SIGXFSZ": signal.SIG_IGN, "SIGTERM": _on_signal, "SIGHUP": _on_signal}
+    old = {}
+    for name, handler in wanted.items():
+        if hasattr(signal, name):
+            try:
+                old[getattr(signal, name)] = signal.signal(getattr(signal, name), handler)
+            except ValueError:  # not the main thread (an embedding program): leave its signals
+                pass
+    for stream in (sys.stdout, sys.stderr):
+        try:  # a terminal that cannot show a character gets an escape, never an exception
+            stream.reconfigure(errors="backslashreplace")
+        except (AttributeError, ValueError, OSError):
+            pass
+    _route_library_logs(quiet=bool({"-q", "--quiet"} & set(argv)), verbose=bool({"-v", "--verbose"} & set(argv)))
+    return old
+
+
+class _LibraryLog:
+    """Library log lines (ezdxf's, openpyxl's) through -q/-v: none under -q, errors by default
+    (a reader reports what the library repaired as issues already), warnings too under -v
+    (ezdxf's notes are dozens a drawing); each as one escaped line (their text can carry a
+    drawing's control bytes)."""
+
+    handler = None
+
+    @classmethod
+    def install(cls, level: int | None) -> None:
+        import logging
+
+        class Handler(logging.Handler):
+            def emit(self, record):
+                try:
+                    _err(f"aligncheck: {record.name}: {record.levelname.lower()}: {record.getMessage()}")
+                except Exception:
+                    pass
+        root = logging.getLogger()
+        if cls.handler is None:
+            cls.handler = Handler()
+            root.addHandler(cls.handler)
+        cls.handler.setLevel(logging.CRITICAL + 1 if level is None else level)
+        for name in ("ezdxf", "openpyxl"):
+            logging.getLogger(name).setLevel(logging.CRITICAL + 1 if level is None else level)
+
+
+def _route_library_logs(quiet: bool, verbose: bool) -> None:
+    import logging
+
+    _LibraryLog.install(None if quiet else (logging.WARNING if verbose else logging.ERROR))
 
 
 def main(argv: list[str] | None = None) -> int:
+    import signal
+
     argv = list(sys.argv[1:] if argv is None else argv)
+    old_handlers: dict = {}
     try:
+        old_handlers = _setup_process(argv)
         if argv and argv[0] in SUBCOMMANDS:
             return {"simulate": cmd_simulate, "derive": cmd_derive, "calibrate": cmd_calibrate, "rulesets": cmd_rulesets,
                     "vehicles": cmd_vehicles, "rules": cmd_rules}[argv[0]](argv[1:])
         return cmd_check(argv)
     except SystemExit as exc:  # argparse: --help (0) or a usage error (2)
         return int(exc.code or 0) if isinstance(exc.code, int) else 2
-    except ConfigError as exc:
-        _err(f"aligncheck: ruleset/vehicle error: {exc}")
+    except AlignCheckError as exc:  # input, ruleset/vehicle or usage: the message, exit 2
+        _err(f"aligncheck: {'ruleset/vehicle error: ' if isinstance(exc, ConfigError) else ''}{exc}")
         return 2
-    except UsageError as exc:
-        _err(f"aligncheck: {exc}")
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM/SIGHUP (_Terminated)
+        signum = getattr(exc, "signum", None)
+        _err("aligncheck: " + (f"terminated by signal {signum}" if signum else "interrupted") + "; nothing written")
+        return 128 + signum if signum else 130
+    except Exception as exc:  # an OSError of ours (a ruleset, the output) or a bug: exit 2, one line
+        return _failure(exc, verbose=bool({"-v", "--verbose"} & set(argv)))
+    finally:
+        for signum, handler in old_handlers.items():
+            signal.signal(signum, handler)
+
+
+def _failure(exc: Exception, verbose: bool) -> int:
+    """One line for an exception no one else handled (exit 1 means only an error-level
+    finding): an OSError names the file; anything else is an internal error, its traceback
+    shown under -v."""
+    if isinstance(exc, OSError):
+        where = f" {exc.filename}" if exc.filename else ""
+        _err(f"aligncheck: cannot read or write{where}: {exc.strerror or exc}")
         return 2
-    except AlignCheckError as exc:
-        _err(f"aligncheck: {exc}")
-        return 2
-    except KeyboardInterrupt:
-        _err("aligncheck: interrupted; nothing written")
-        return 130
+    if verbose:
+        import traceback
+
+        _err(traceback.format_exc().rstrip())
+    _err(f"aligncheck: internal error ({type(exc).__name__}: {str(exc)[:200]})"
+         + ("" if verbose else "; -v shows the traceback"))
+    return 2
 
 
 def entry() -> None:
-    sys.exit(main())
+    code = main()
+    try:
+        sys.stdout.flush()
+    except (OSError, ValueError, AttributeError):
+        code = code or 2
+    _quiet_exit(code)
+
+
+def _quiet_exit(code: int) -> None:
+    """Exit without the interpreter's own flush of a stdout that is gone (it would print
+    "Exception ignored ..." and change the exit code)."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+    sys.exit(code)
 
 
 def _check_out(out: str | None, inputs: list[str]) -> None:
+    """Refuse an ``--out`` that cannot be written, or that names an input (a manifest too),
+    before any file is checked: a batch is never run for a report that cannot be saved."""
+    import tempfile
+
     if not out:
         return
     target = os.path.abspath(out)
@@ -126,11 +279,84 @@ def _check_out(out: str | None, inputs: list[str]) -> None:
         raise UsageError(f"--out {out}: folder {folder} does not exist")
     if os.path.isdir(target):
         raise UsageError(f"--out {out} is a folder")
-    for p in inputs:
-        if os.path.exists(p) and os.path.exists(target) and os.path.samefile(p, target):
-            raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
+    if os.path.exists(target):
+        for p in inputs:
+            try:
+                same = os.path.exists(p) and os.path.samefile(p, target)
+            except (OSError, ValueError):
+                same = False
+            if same:
+                raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
+        if not os.path.isfile(target):
+            raise UsageError(f"--out {out} exists and is not a regular file")
     if not out.lower().endswith(".xlsx"):
         raise UsageError(f"--out {out}: the workbook must end in .xlsx")
+    try:  # the report is written beside the target and renamed: that must be possible
+        fd, probe = tempfile.mkstemp(prefix=".aligncheck-probe-", dir=folder)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise UsageError(f"--out {out}: cannot write in {folder} ({exc.strerror or exc})") from None
+
+
+class _Output:
+    """stdout for the report: the first failed write (closed pipe, full disk, closed stdout)
+    is kept, not raised, so the workbook is still written; the run then ends with exit 2 and
+    one line saying so."""
+
+    def __init__(self):
+        self.error: str | None = None
+
+    def _fail(self, exc: BaseException | None) -> None:
+        if self.error is None:
+            if isinstance(exc, BrokenPipeError):
+                self.error = "stdout was closed by its reader (broken pipe): output cut short"
+            elif exc is None:
+                self.error = "stdout is closed: nothing printed"
+            else:
+                self.error = f"cannot write to stdout ({getattr(exc, 'strerror', None) or exc})"
+
+    def lines(self, lines) -> None:
+        if self.error is not None:
+            return
+        if sys.stdout is None:
+            return self._fail(None)
+        try:
+            write = sys.stdout.write
+            for line in lines:
+                write(line + "\n")
+            sys.stdout.flush()
+        except (OSError, ValueError) as exc:
+            self._fail(exc)
+
+    def data(self, data: bytes) -> None:
+        """A line of UTF-8 output (the JSON report) as it is, whatever stdout's text encoding."""
+        if self.error is not None:
+            return
+        if sys.stdout is None:
+            return self._fail(None)
+        try:
+            sys.stdout.flush()
+            out = getattr(sys.stdout, "buffer", None)
+            if out is None:
+                sys.stdout.write(data.decode("utf-8") + "\n")
+                sys.stdout.flush()
+                return
+            out.write(data + b"\n")
+            out.flush()
+        except (OSError, ValueError) as exc:
+            self._fail(exc)
+
+
+def _write_workbook(report, out: str, **kwargs) -> None:
+    """The workbook, or a one-line UsageError (full disk, file-size limit, folder gone)."""
+    from .writers import excel
+
+    try:
+        excel.write(report, out, **kwargs)
+    except OSError as exc:
+        raise UsageError(f"cannot write the workbook {out}: {exc.strerror or exc}; "
+                         "any earlier report there is left as it was") from None
 
 
 def cmd_check(argv: list[str]) -> int:
@@ -138,11 +364,13 @@ def cmd_check(argv: list[str]) -> int:
 
     args = _check_parser().parse_args(argv)
     # The API's engine: the same preparation and batch run as alignment_check.check().
+    if args.manifest:
+        _check_out(args.out, [args.manifest])  # --out naming the manifest: refused before it is read
     plan = api.prepare(args.paths, args.ruleset, args.design_speed, args.vehicle, alignment=args.alignment,
                        simulation=not args.no_simulation, reconstruction=args.reconstruction, justified=args.justified_grade,
                        road_class=args.road_class, manifest=args.manifest, reader_options=_reader_options(args),
                        verbose=args.verbose)
-    _check_out(args.out, list(plan.files))
+    _check_out(args.out, list(plan.files) + [args.manifest] * bool(args.manifest))
     meanwhile = None
     if args.out:
         from .writers import excel
@@ -153,7 +381,24 @@ def cmd_check(argv: list[str]) -> int:
     return _emit(report, args)
 
 
+def _manifest(args):
+    """The manifest's rows (None without --manifest); an --out naming it refused first."""
+    if not args.manifest:
+        return None
+    from .batch import read_manifest
+
+    _check_out(args.out, [args.manifest])
+    return read_manifest(args.manifest)
+
+
 def _progress(done: int, total: int, failed: int, started: float) -> None:
+    try:
+        _show_progress(done, total, failed, started)
+    except (OSError, ValueError, AttributeError):
+        pass  # stderr closed: the batch goes on without progress
+
+
+def _show_progress(done: int, total: int, failed: int, started: float) -> None:
     elapsed = time.monotonic() - started
     eta = elapsed / done * (total - done) if done else 0.0
     line = f"aligncheck: {done}/{total} files, {failed} failed, ETA {eta:.0f} s"
@@ -166,44 +411,34 @@ def _progress(done: int, total: int, failed: int, started: float) -> None:
         print(line, file=sys.stderr, flush=True)
 
 
-def _print_bytes(data: bytes) -> None:
-    """A line of UTF-8 output (the JSON report) as it is, whatever stdout's text encoding."""
-    sys.stdout.flush()
-    out = getattr(sys.stdout, "buffer", None)
-    if out is None:
-        print(data.decode("utf-8"))
-        return
-    out.write(data + b"\n")
-    out.flush()
-
-
 def _emit(report, args) -> int:
     from .writers import text
 
+    out = _Output()
     if args.format == "json":
         from .writers import json as json_writer
-        _print_bytes(json_writer.render(report))
+        out.data(json_writer.render(report))
         if not args.quiet:
             _err(text.summary_line(report))
     else:
-        for line in text.render(report, verbose=args.verbose):
-            print(line)
+        out.lines(text.render(report, verbose=args.verbose))
     if args.out:
-        from .writers import excel
-        excel.write(report, args.out, lang=args.lang, detail_sheets=getattr(args, "detail_sheets", 50))
+        _write_workbook(report, args.out, lang=args.lang, detail_sheets=getattr(args, "detail_sheets", 50))
         if not args.quiet:
             _err(f"aligncheck: workbook written to {args.out}")
+    if out.error:
+        _err(f"aligncheck: {out.error}")
+        return 2
     return report.exit_code()
 
 
 def cmd_simulate(argv: list[str]) -> int:
     from . import api
-    from .stations import format_k
 
     p = argparse.ArgumentParser(prog="aligncheck simulate", description="Simulate the vehicle along a profile")
     p.add_argument("path", metavar="PATH")
     p.add_argument("--vehicle", required=True, metavar="NAME|FILE")
-    p.add_argument("--speed", required=True, type=float, metavar="KMH", help="operating (entry) speed")
+    p.add_argument("--speed", required=True, type=_SPEED, metavar="KMH", help="operating (entry) speed")
     p.add_argument("--direction", choices=("forward", "reverse", "both"), default="both")
     p.add_argument("--ruleset", default="scenic", help="ruleset for the IVL/MVL findings (default scenic)")
     p.add_argument("--alignment", metavar="NAME")
@@ -221,45 +456,58 @@ def cmd_simulate(argv: list[str]) -> int:
     vehicle = plan.options.vehicle
     _check_out(args.out, [args.path])
     report = api.run(plan, jobs=1)
+    out = _Output()
     if args.format == "json":
         from .writers import json as json_writer
-        _print_bytes(json_writer.render(report))
+        out.data(json_writer.render(report))
     else:
-        for fr in report.files:
-            if fr.status == "failed":
-                print(f"{fr.path}: failed: {fr.error}")
-            for pr in fr.profiles:
-                if pr.error:
-                    print(f"{fr.path}:{pr.alignment}: failed: {pr.error}")
-                for t in pr.traces:
-                    at = t.station_m[t.speed_kmh.index(t.min_speed_kmh)]
-                    print(f"{fr.path}:{pr.alignment}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
-                          f"minimum {t.min_speed_kmh:.2f} km/h at {pr.display(at)}, largest loss {t.max_drop_kmh:.2f} km/h"
-                          + (f", stalls at {format_k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""))
-                    if args.verbose:
-                        for x, v in zip(t.station_m, t.speed_kmh):
-                            print(f"  {x:12.3f} {v:8.3f}")
-                for f in pr.findings:
-                    if f.code in ("IVL", "MVL"):
-                        print(f"{fr.path}:{pr.alignment}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
-                              f"{f.severity}: {f.message}")
+        from .writers.text import safe
+        out.lines(safe(line) for line in _simulation_lines(report, vehicle, args.verbose))
     if args.out:
-        from .writers import excel
-        excel.write(report, args.out, lang=args.lang)
+        _write_workbook(report, args.out, lang=args.lang)
+    if out.error:
+        _err(f"aligncheck: {out.error}")
+        return 2
     return 2 if report.exit_code() == 2 else 0
+
+
+def _simulation_lines(report, vehicle, verbose: bool):
+    from .stations import format_k
+
+    for fr in report.files:
+        if fr.status == "failed":
+            yield f"{fr.path}: failed: {fr.error}"
+        for pr in fr.profiles:
+            if pr.error:
+                yield f"{fr.path}:{pr.alignment}: failed: {pr.error}"
+            for t in pr.traces:
+                at = t.station_m[t.speed_kmh.index(t.min_speed_kmh)]
+                yield (f"{fr.path}:{pr.alignment}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
+                       f"minimum {t.min_speed_kmh:.2f} km/h at {pr.display(at)}, largest loss {t.max_drop_kmh:.2f} km/h"
+                       + (f", stalls at {format_k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""))
+                if verbose:
+                    for x, v in zip(t.station_m, t.speed_kmh):
+                        yield f"  {x:12.3f} {v:8.3f}"
+            for f in pr.findings:
+                if f.code in ("IVL", "MVL"):
+                    yield (f"{fr.path}:{pr.alignment}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
+                           f"{f.severity}: {f.message}")
 
 
 def cmd_derive(argv: list[str]) -> int:
     from . import api
     from .derive import render_text, write_ruleset  # the module (see __init__)
+    from .readers._common import ELEVATION_RANGE_M
 
     p = argparse.ArgumentParser(prog="aligncheck derive",
                                 description="Derive MLS and LSL per speed for a vehicle (the paper's Table 3 method)")
     p.add_argument("--vehicle", required=True, metavar="NAME|FILE")
     p.add_argument("--speeds", default="60,50,40,30", metavar="60,50,40,30")
-    p.add_argument("--ivl", type=float, default=None, metavar="KMH", help="ideal velocity loss (default: scenic's)")
-    p.add_argument("--mvl-fraction", type=float, default=None, metavar="F", help="maximum velocity loss fraction (default: scenic's)")
-    p.add_argument("--altitude", type=float, default=0.0, metavar="M", help="elevation for the air density (default 0)")
+    p.add_argument("--ivl", type=_SPEED, default=None, metavar="KMH", help="ideal velocity loss (default: scenic's)")
+    p.add_argument("--mvl-fraction", type=_number(above=0.0, high=1.0), default=None, metavar="F",
+                   help="maximum velocity loss fraction (default: scenic's)")
+    p.add_argument("--altitude", type=_number(*ELEVATION_RANGE_M), default=0.0, metavar="M",
+                   help="elevation for the air density (default 0)")
     p.add_argument("--format", choices=("text", "json"), default="text")
     p.add_argument("--out", metavar="RULESET.toml", help="write a ruleset usable with --ruleset")
     args = p.parse_args(argv)
@@ -267,6 +515,10 @@ def cmd_derive(argv: list[str]) -> int:
         speeds = [int(s) for s in args.speeds.split(",") if s.strip()]
     except ValueError:
         raise UsageError(f"--speeds must be whole km/h separated by commas, not {args.speeds!r}") from None
+    if not speeds or any(not 0 < s <= MAX_SPEED_KMH for s in speeds):
+        raise UsageError(f"--speeds needs speeds above 0 and at most {MAX_SPEED_KMH:g} km/h")
+    if args.mvl_fraction is not None and not 0 < args.mvl_fraction < 1:
+        raise UsageError("--mvl-fraction must be between 0 and 1")
     table = api.derive(args.vehicle, speeds, args.ivl, args.mvl_fraction, altitude_m=args.altitude)
     if args.out:
         if os.path.exists(args.out) and not args.out.lower().endswith(".toml"):
