@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from . import climb, readers, segments
 from .errors import AlignCheckError, InputError
 from . import rules
-from .model import Issue, Profile
+from .model import Issue, Profile, SpeedTrace, Vehicle
 from .report import FileReport, ProfileReport
 from .rules import Context
 from .ruleset import Ruleset
@@ -23,7 +23,7 @@ from .stations import shown_k
 class Options:
     design_speed_kmh: float | None = None
     alignment: str | None = None
-    vehicle: object = None               # vehicles.Vehicle or None
+    vehicle: Vehicle | None = None
     vehicle_requested: bool = False      # --vehicle given: run the speed rules even where disabled
     simulate: bool = True
     directions: tuple[str, ...] = ("forward", "reverse")
@@ -115,7 +115,7 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     speed, source, speed_issues = resolve_speed(prof, ruleset, options)
     geometry = segments.build(prof)
     issues = tuple(prof.issues) + tuple(speed_issues) + tuple(geometry.issues)
-    traces = ()
+    traces: tuple[SpeedTrace, ...] = ()
     vehicle = options.vehicle
     if vehicle is not None and options.simulate:
         traces = tuple(climb.simulate(geometry.pieces, vehicle, speed, d) for d in options.directions)
