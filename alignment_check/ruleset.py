@@ -16,8 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .config import Table, bundled, check, check_value, data_dir, read_toml, resolve
-from .config.schema import check_choices
+from .config import Table, bundled, check, check_choices, check_value, data_dir, read_toml, resolve
 from .errors import ConfigError
 from .rules import COMMON_PARAMS, FLOAT, INT, OPTIONAL_COMMON, SEVERITIES, SPEED_GRADE_TABLE, SPEED_TABLE, STR, load_all
 from .rules.lookup import BETWEEN_ROWS, BEYOND_LAST_ROW

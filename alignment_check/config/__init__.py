@@ -7,7 +7,7 @@ validates rule tables against the rules' own declarations, builds on it.
 """
 
 from .files import atomic_write, bundled, data_dir, read_toml, resolve, toml_text, write_toml
-from .schema import KINDS, Table, check, check_value
+from .schema import KINDS, Table, check, check_choices, check_value
 
-__all__ = ["KINDS", "Table", "atomic_write", "bundled", "check", "check_value", "data_dir", "read_toml", "resolve",
+__all__ = ["KINDS", "Table", "atomic_write", "bundled", "check", "check_choices", "check_value", "data_dir", "read_toml", "resolve",
            "toml_text", "write_toml"]
