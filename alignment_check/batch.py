@@ -103,7 +103,7 @@ def _run_chunk(chunk: list[tuple[int, str, int]]) -> list[tuple[int, FileReport,
         rs, opts = _CONFIGS[key]
         fr = check_file(path, rs, opts)
         text = file_entry(fr) if encode_json else None
-        rows = file_rows(fr, (rs, lang) if i < keep_whole else None) if render_sheets else None
+        rows = file_rows(fr, lang, rs if i < keep_whole else None) if render_sheets else None
         if i >= keep_whole:
             # The findings only where the parent still renders them (text output).
             fr = replace(fr, profiles=tuple(p.light(findings=not encode_json) for p in fr.profiles))
@@ -221,5 +221,5 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     if parallel and render_sheets:
         from .writers.excel import file_rows
 
-        file_sheets = tuple(r if r is not None else file_rows(fr) for r, fr in zip(sheets, results))
+        file_sheets = tuple(r if r is not None else file_rows(fr, lang) for r, fr in zip(sheets, results))
     return Report(ruleset, tuple(results), skipped, file_json=file_json, file_sheets=file_sheets)

@@ -30,7 +30,7 @@ def _check_parser() -> argparse.ArgumentParser:
     p.add_argument("--alignment", metavar="NAME", help="check only this alignment")
     p.add_argument("--out", metavar="REPORT.xlsx", help="also write the Excel workbook")
     p.add_argument("--format", choices=("text", "json"), default="text")
-    p.add_argument("--lang", choices=("zh", "en"), default="en", help="workbook headers (default en)")
+    p.add_argument("--lang", choices=("zh", "en"), default="en", help="language of the text output and the workbook (default en)")
     p.add_argument("--units", choices=("m", "ft", "usft"), help="length unit of CSV tables (they cannot say)")
     p.add_argument("--reconstruction", action="store_true", help="apply the +1 %% reconstruction allowance (JTG)")
     p.add_argument("--road-class", type=int, choices=(1, 2, 3, 4), help="JTG road class (class-4 altitude "
@@ -149,6 +149,7 @@ def cmd_check(argv: list[str]) -> int:
     from .pipeline import Options
 
     args = _check_parser().parse_args(argv)
+    args.command_line = ["aligncheck", *argv]  # for the workbook's cover
     rs = rs_mod.load(args.ruleset)
     if args.design_speed is not None and not rs.has_speed(args.design_speed):
         raise UsageError(f"--design-speed {args.design_speed:g} km/h is not in ruleset {rs.name!r}; it has "
@@ -213,13 +214,14 @@ def _emit(report, args) -> int:
         from .writers import json as json_writer
         _print_bytes(json_writer.render(report))
         if not args.quiet:
-            _err(text.summary_line(report))
+            _err(text.summary_line(report, args.lang))
     else:
-        for line in text.render(report, verbose=args.verbose):
+        for line in text.render(report, verbose=args.verbose, lang=args.lang):
             print(line)
     if args.out:
         from .writers import excel
-        excel.write(report, args.out, lang=args.lang, detail_sheets=getattr(args, "detail_sheets", 50))
+        excel.write(report, args.out, lang=args.lang, detail_sheets=getattr(args, "detail_sheets", 50),
+                    command=getattr(args, "command_line", None))
         if not args.quiet:
             _err(f"aligncheck: workbook written to {args.out}")
     return report.exit_code()
@@ -248,6 +250,7 @@ def cmd_simulate(argv: list[str]) -> int:
     q.add_argument("-q", "--quiet", action="store_true")
     q.add_argument("-v", "--verbose", action="store_true")
     args = p.parse_args(argv)
+    command = ["aligncheck", "simulate", *argv]
     if args.speed <= 0:
         raise UsageError("--speed must be positive")
     rs = rs_mod.load(args.ruleset)
@@ -266,12 +269,15 @@ def cmd_simulate(argv: list[str]) -> int:
         for fr in report.files:
             if fr.status == "failed":
                 print(f"{fr.path}: failed: {fr.error}")
+            names = [p.alignment for p in fr.profiles]
             for pr in fr.profiles:
+                # path:alignment, and /profile where the alignment has more than one
+                where = f"{fr.path}:{pr.alignment}" + (f"/{pr.profile}" if names.count(pr.alignment) > 1 else "")
                 if pr.error:
-                    print(f"{fr.path}:{pr.alignment}: failed: {pr.error}")
+                    print(f"{where}: failed: {pr.error}")
                 for t in pr.traces:
                     at = t.station_m[t.speed_kmh.index(t.min_speed_kmh)]
-                    print(f"{fr.path}:{pr.alignment}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
+                    print(f"{where}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
                           f"minimum {t.min_speed_kmh:.2f} km/h at {pr.display(at)}, largest loss {t.max_drop_kmh:.2f} km/h"
                           + (f", stalls at {format_k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""))
                     if args.verbose:
@@ -279,12 +285,17 @@ def cmd_simulate(argv: list[str]) -> int:
                             print(f"  {x:12.3f} {v:8.3f}")
                 for f in pr.findings:
                     if f.code in ("IVL", "MVL"):
-                        print(f"{fr.path}:{pr.alignment}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
+                        print(f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
                               f"{f.severity}: {f.message}")
     if args.out:
         from .writers import excel
-        excel.write(report, args.out, lang=args.lang)
-    return 2 if report.exit_code() == 2 else 0
+        excel.write(report, args.out, lang=args.lang, command=command)
+    code = report.exit_code()
+    if code == 2:
+        return 2
+    # An MVL error (the vehicle cannot keep half its speed) fails the simulation; the other
+    # findings are not what `simulate` was asked about.
+    return 1 if any(f.code == "MVL" and f.severity == "error" for _, pr in report.profiles for f in pr.findings) else 0
 
 
 def cmd_derive(argv: list[str]) -> int:

@@ -66,7 +66,8 @@ def test_one_batch_with_a_good_file(run_json, run, tmp_path):
     assert "root:" not in rep.__repr__()  # nothing of /etc/passwd came back
     wb = load_workbook(out)
     failed = wb["Failed files"]
-    assert failed.max_row - 1 == sum(1 for s, _ in EXPECTED.values() if s == "failed")
+    assert failed.max_row - 2 == sum(  # the header and the totals row
+        1 for s, _ in EXPECTED.values() if s == "failed")
     for ws in wb.worksheets:
         for row in ws.iter_rows():
             for c in row:

@@ -63,44 +63,12 @@ def test_batch_workbook_links_and_detail_limit(run, submissions, tmp_path):
     wb = load_workbook(out)
     s = wb["Summary"]
     details = [s.cell(row=r, column=15).value for r in range(2, s.max_row + 1)]
-    assert details[:3] == ["Speed 1", "not written (limit 1)", "not written (limit 1)"]
-    assert s.cell(row=2, column=15).hyperlink.location == "'Speed 1'!A1" or "Speed 1" in s.cell(row=2, column=15).hyperlink.target
-    assert [ws for ws in wb.sheetnames if ws.startswith("Speed")] == ["Speed 1"]
+    assert details[:3] == ["Profile 1", "not written (limit 1)", "not written (limit 1)"]
+    assert s.cell(row=2, column=15).hyperlink.location == "'Profile 1'!A1"
+    assert [ws for ws in wb.sheetnames if ws.startswith("Profile")] == ["Profile 1"]
     failed = wb["Failed files"]
     assert failed["A2"].value.endswith("broken.xml") and "not well-formed" in failed["B2"].value
     assert s.page_setup.orientation == "landscape" and s.print_title_rows == "$1:$1"
-
-
-def test_speed_sheets_made_like_the_first_read_back_whole(run, submissions, tmp_path):
-    """The speed sheets after the first are the first one's parts with their own rows and chart
-    (_sheetxml.LikeSheet): each reads back with its heading, panes, print titles, chart and
-    links, and its chart refers to its own rows."""
-    import zipfile
-
-    from openpyxl import load_workbook
-
-    out = tmp_path / "review.xlsx"
-    run(submissions, "--out", out, "--lang", "zh", "-q")
-    wb = load_workbook(out)
-    speed = [n for n in wb.sheetnames if n.startswith("Speed")]
-    assert speed == ["Speed 1", "Speed 2", "Speed 3"] and wb.sheetnames[-3:] == speed
-    links = [wb["汇总"].cell(row=r, column=15).hyperlink for r in range(2, 5)]
-    assert [lk.location for lk in links] == [f"'{n}'!A1" for n in speed]
-    paths = [wb["汇总"].cell(row=r, column=1).value for r in range(2, 5)]
-    for name, path in zip(speed, paths):
-        ws = wb[name]
-        assert ws["A1"].value.startswith(path) and ws["A1"].font.b
-        assert ws["A2"].value == "桩号 m" and ws["B2"].value == "正向速度 km/h" and ws["B2"].font.b
-        assert isinstance(ws["A3"].value, float) and ws["B3"].value > 0
-        assert ws.freeze_panes == "A3" and ws.print_title_rows == "$2:$2"
-        assert ws.page_setup.orientation == "landscape" and len(ws._charts) == 1
-    with zipfile.ZipFile(out) as z:
-        assert z.testzip() is None
-        charts = sorted(n for n in z.namelist() if n.startswith("xl/charts/"))
-        assert len(charts) == 3
-        for n, name in enumerate(speed, start=1):
-            xml = z.read(f"xl/charts/chart{n}.xml").decode()
-            assert f"'{name}'!$B$3" in xml and all(f"'{other}'!" not in xml for other in speed if other != name)
 
 
 def test_xlsx_manifest(run_json, submissions):
@@ -137,10 +105,12 @@ def test_parallel_workbook_equals_serial(run, submissions, tmp_path):
         run(submissions, "--out", out, "--jobs", jobs, "--format", "json", "-q")
         wb = load_workbook(out)
         books[jobs] = {ws.title: [[c.value for c in row] for row in ws.iter_rows()] for ws in wb.worksheets}
+        # the cover's time and command line (--jobs) differ
+        books[jobs]["Report"] = [r for r in books[jobs]["Report"] if r[0] not in ("Written at", "Command line")]
     assert books["1"] == books["2"]
     findings = books["2"]["Findings"]
     assert len(findings) > 10 and findings[0][:3] == ["File", "Alignment", "Profile"]
-    assert all(r[8] in ("error", "warning", "info") for r in findings[1:])
+    assert all(r[6] in ("error", "warning", "info") for r in findings[1:-1]) and findings[-1][0] == "Total"
 
 
 def test_detail_sheets_after_failed_files(run, tmp_path):
@@ -158,9 +128,9 @@ def test_detail_sheets_after_failed_files(run, tmp_path):
     code, _, _ = run(root, "--out", out, "--jobs", "2", "--detail-sheets", "1", "--format", "json", "-q")
     assert code == 2
     wb = load_workbook(out)
-    assert [ws for ws in wb.sheetnames if ws.startswith("Speed")] == ["Speed 1"]
-    assert wb["Speed 1"]["A1"].value.startswith(str(root / "b.xml"))
-    grades = [r for r in wb["Grades"].iter_rows(min_row=2, values_only=True)]
+    assert [ws for ws in wb.sheetnames if ws.startswith("Profile")] == ["Profile 1"]
+    assert wb["Profile 1"]["A1"].value.startswith(str(root / "b.xml"))
+    grades = [r for r in wb["Grades"].iter_rows(min_row=2, values_only=True) if r[0] != "Total"]
     assert grades and {r[0] for r in grades} == {str(root / "b.xml")}
     s = wb["Summary"]
     assert s["G2"].value == 7 and s["H2"].value == 10.5  # segments and steepest of the light-free report

@@ -1,6 +1,7 @@
 """The command-line and JSON contract (shared/spec/interface.md), the workbook, exit codes."""
 
 import os
+import zipfile
 
 from conftest import CORPUS, SAMPLES, landxml
 
@@ -100,14 +101,14 @@ def test_workbook(run, tmp_path):
     code, _, _ = run(SAMPLES / "huashan-scenic.xml", "--out", out)
     assert code == 1
     wb = load_workbook(out)
-    assert wb.sheetnames[:6] == ["Summary", "Findings", "Grades", "Issues", "Failed files", "Ruleset"]
-    assert "Speed 1" in wb.sheetnames
+    assert wb.sheetnames == ["Report", "Summary", "Findings", "Grades", "Issues", "Failed files", "Ruleset", "Profile 1"]
     s = wb["Summary"]
     assert s["B2"].value == "Scenic-A" and s["N2"].value == "error"
     assert s.freeze_panes == "A2" and s.auto_filter.ref
     g = wb["Grades"]
     assert [g.cell(row=r, column=8).value for r in range(2, 9)] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0]
-    assert wb["Speed 1"]._charts
+    with zipfile.ZipFile(out) as z:  # the profile chart and the speed chart
+        assert len([n for n in z.namelist() if n.startswith("xl/charts/chart")]) == 2
     assert not list(tmp_path.glob(".aligncheck-*"))  # no temporary file left
     umask = os.umask(0)
     os.umask(umask)

@@ -1,24 +1,30 @@
-"""Excel workbook (openpyxl, imported only here): Summary, Findings, Grades, Issues, Failed,
-Ruleset and one speed sheet per simulated profile with a native line chart.
+"""Excel workbook, written whole by XlsxWriter (imported only here): a cover (Report), Summary,
+Findings, the 纵坡竖曲线表 (Grades), Issues, Failed files, Ruleset, and per detail profile a
+sheet with its profile chart (纵断面示意图) and, where it was simulated, its speed chart.
 
-openpyxl writes the structure, the header rows, styles, conditional fills, print set-up and
-the first speed sheet with its chart; the rows themselves are serialised by ``_sheetxml`` and
-spliced in (ten times faster), and the other speed sheets are made like the first one there,
-each with its own rows and a chart filled into the first one's XML (openpyxl takes about 4 ms
-for a sheet with a chart, and a batch workbook has dozens).
+Every sheet prints: A4 landscape (the grades table A3), fitted to the page width, the header
+rows repeated, a footer with the report's name, the sheet and the page numbers; totals rows
+where a reviewer adds up (plain numbers: the workbook holds no formula).
 
-Text that comes from an input file (names, messages) is always written as a string cell,
-never as a formula, whatever character it starts with.
+Text is always written as a string cell (``write_string``, and the workbook's string
+conversions off), never as a formula or a link, whatever character it starts with.
+``--lang zh`` gives every word of the tool in Chinese; what comes from the input files and the
+ruleset files (names, reader issues, the rulesets' titles, sources and clauses) stands as given.
 """
 
 from __future__ import annotations
 
-import io
-import zipfile
+import hashlib
+import math
+import os
+import time
+from bisect import bisect_right
 from typing import NamedTuple
 
+from .. import __version__
 from ..report import Report
-from . import _sheetxml, atomic_write
+from ..rules import catalogue
+from . import atomic_write
 
 HEAD = {
     "file": ("文件", "File"), "alignment": ("路线", "Alignment"), "profile": ("纵断面", "Profile"),
@@ -28,24 +34,68 @@ HEAD = {
     "errors": ("错误", "Errors"), "warnings": ("警告", "Warnings"), "min_speed": ("模拟最低速度 km/h", "Min simulated speed km/h"),
     "passing": ("通过的最高速度 km/h", "Highest passing speed km/h"), "status": ("状态", "Status"),
     "detail": ("明细", "Detail"), "start_k": ("起点桩号", "Start station"), "end_k": ("终点桩号", "End station"),
-    "start_m": ("起点 m", "Start m"), "end_m": ("终点 m", "End m"), "code": ("代码", "Code"),
-    "severity": ("级别", "Severity"), "direction": ("行驶方向", "Direction"), "value": ("实际值", "Value"),
-    "limit": ("限值", "Limit"), "unit": ("单位", "Unit"), "clause": ("条款", "Clause"), "message": ("说明", "Message"),
-    "pvi_no": ("变坡点号", "PVI no."), "pvi_k": ("变坡点桩号", "PVI station"), "pvi_m": ("桩号 m", "Station m"),
-    "elevation": ("设计高程 m", "Elevation m"), "grade": ("坡度 %", "Grade %"), "slope_len": ("坡长 m", "Slope length m"),
-    "radius": ("竖曲线半径 m", "Curve radius m"), "curve_len": ("竖曲线长度 m", "Curve length m"),
-    "kind": ("凸/凹", "Crest/sag"), "location": ("位置", "Location"), "reason": ("原因", "Reason"),
-    "rule": ("规则", "Rule"), "parameter": ("参数", "Parameter"), "source": ("来源", "Source"),
+    "code": ("代码", "Code"), "severity": ("级别", "Severity"), "direction": ("行驶方向", "Direction"),
+    "value": ("实际值", "Value"), "limit": ("限值", "Limit"), "unit": ("单位", "Unit"), "clause": ("条款", "Clause"),
+    "message": ("说明", "Message"), "agrees": ("模拟是否一致", "Simulation agrees"),
+    "no": ("序号", "No."), "pvi_k": ("变坡点桩号", "PVI station"), "elevation": ("变坡点高程 m", "PVI elevation m"),
+    "i1": ("i₁ %", "i₁ %"), "i2": ("i₂ %", "i₂ %"), "di": ("Δi %", "Δi %"),
+    "slope_len": ("坡长 m（至下一变坡点）", "Slope length m (to the next PVI)"), "kind": ("凸/凹", "Crest/sag"),
+    "radius": ("R m", "R m"), "tangent": ("T m", "T m"), "external": ("E m", "E m"),
+    "vc_start": ("竖曲线起点桩号", "Curve start station"), "vc_end": ("竖曲线终点桩号", "Curve end station"),
+    "on_pvi": ("该变坡点及其后坡段的问题", "Findings on this PVI and the slope after it"),
+    "location": ("位置", "Location"), "reason": ("原因", "Reason"),
+    "rule": ("规则", "Rule"), "name": ("名称", "Name"), "parameter": ("参数", "Parameter"), "source": ("来源", "Source"),
     "station": ("桩号 m", "Station m"), "fwd": ("正向速度 km/h", "Forward speed km/h"),
     "rev": ("反向速度 km/h", "Reverse speed km/h"), "rev_station": ("反向桩号 m", "Reverse station m"),
+    "grade_z": ("设计高程 m", "Design elevation m"), "pvi_x": ("变坡点桩号 m", "PVI station m"),
+    "pvi_z": ("变坡点高程 m", "PVI elevation m"), "size": ("大小 字节", "Size bytes"), "sha": ("SHA-256", "SHA-256"),
+    "setting": ("取值", "Value"), "item": ("项目", "Item"), "content": ("内容", "Value"),
 }
-SHEETS = {"summary": ("汇总", "Summary"), "findings": ("问题清单", "Findings"), "grades": ("纵坡竖曲线表", "Grades"),
-          "issues": ("读入说明", "Issues"), "failed": ("失败文件", "Failed files"), "ruleset": ("规则集", "Ruleset")}
-RED, AMBER, GREEN, GREY = "FFC7CE", "FFEB9C", "C6EFCE", "D9D9D9"
+SHEETS = {"cover": ("报告信息", "Report"), "summary": ("汇总", "Summary"), "findings": ("问题清单", "Findings"),
+          "grades": ("纵坡竖曲线表", "Grades"), "issues": ("读入说明", "Issues"), "failed": ("失败文件", "Failed files"),
+          "ruleset": ("规则集", "Ruleset"), "detail": ("纵断面 {n}", "Profile {n}")}
+WORDS = {
+    "total": ("合计", "Total"), "rows": ("{n} 行", "{n} rows"), "yes": ("是", "yes"), "no": ("否", "no"),
+    "not_written": ("未写出（上限 {n}）", "not written (limit {n})"), "none": ("无", "none"),
+    "unreadable": ("无法读取", "cannot be read"), "profiles_n": ("{n} 个纵断面", "{n} profiles"),
+    "profile_chart": ("纵断面示意图", "Profile"), "speed_chart": ("模拟速度", "Simulated speed"),
+    "grade_line": ("设计线", "Grade line"), "pvis": ("变坡点", "PVIs"), "stretch": ("{s}段", "{s}"),
+    "km": ("km/h", "km/h"), "metres": ("高程 m", "Elevation m"),
+    "cover_title": ("纵断面审查报告", "Vertical alignment review"),
+    "version": ("工具版本", "Tool version"), "date": ("生成时间", "Written at"), "command": ("命令行", "Command line"),
+    "rs_name": ("规则集", "Ruleset"), "rs_source": ("规则集来源", "Ruleset source"), "rs_file": ("规则集文件", "Ruleset file"),
+    "rs_policy": ("表列之间的坡度", "Grades between table rows"), "vehicle": ("模拟车辆", "Simulated vehicle"),
+    "counts": ("统计", "Counts"), "n_files": ("文件", "Files"), "n_profiles": ("纵断面", "Profiles"),
+    "n_failed": ("失败文件", "Failed files"), "n_errors": ("错误", "Errors"), "n_warnings": ("警告", "Warnings"),
+    "n_disagree": ("与模拟不一致的结论", "Findings the simulation disagrees with"), "n_skipped": ("跳过的文件", "Files skipped"),
+    "review": ("审核", "Review"), "reviewer": ("审核人", "Reviewer"), "signature": ("签名", "Signature"),
+    "sign_date": ("日期", "Date"), "remarks": ("审核意见", "Remarks"), "inputs": ("输入文件", "Input files"),
+    "ground": ("地面线：输入文件未提供，未绘制", "Ground line: not in the input, not drawn"),
+    "unsym": ("不对称竖曲线：T 列为 T₁ / T₂（变坡点前 / 后的水平长度），E = T₁·T₂·|Δi| / (2(T₁+T₂))",
+              "Unsymmetric curves: the T column is T₁ / T₂ (horizontal length before / after the PVI), "
+              "E = T₁·T₂·|Δi| / (2(T₁+T₂))"),
+}
+#: Fills of the rows by status or severity (the words as the sheet shows them).
+FILLS = {"error": "FFC7CE", "failed": "FFC7CE", "warning": "FFEB9C", "pass": "C6EFCE"}
+#: Chart colours: distinct, and the same meaning on every chart.
+COLOURS = {"fwd": "#1F4E9E", "rev": "#D9480F", "ivl": "#B8860B", "mvl": "#C00000", "grade": "#000000",
+           "pvi": "#595959", "elev2": "#A6A6A6", "error": "#E03131", "warning": "#F59F00", "info": "#1C7ED6"}
+A4, A3 = 9, 8  # XlsxWriter's paper codes
 
-
-#: Samples per direction on a speed sheet: enough for a chart; the JSON keeps every sample.
+#: Samples per direction on a detail sheet: enough for a chart; the JSON keeps every sample.
 CHART_POINTS = 200
+#: Points a vertical curve is drawn with on the profile chart (straight lines between them).
+CURVE_POINTS = 6
+CURVE_CODES = ("VC-R", "VC-L")  # findings on a PVI's curve; the others are on the slopes they cover
+
+
+def _t(key: str, lang: str, table=HEAD) -> str:
+    zh, en = table[key]
+    return zh if lang == "zh" else en
+
+
+def _w(key: str, lang: str, **kw) -> str:
+    return _t(key, lang, WORDS).format(**kw)
 
 
 def _decimate(xs, vs, n):
@@ -57,419 +107,669 @@ def _decimate(xs, vs, n):
     return [(xs[i], vs[i]) for i in sorted(keep)]
 
 
-def _t(key: str, lang: str, table=HEAD) -> str:
-    zh, en = table[key]
-    return zh if lang == "zh" else en
+# Columns of the table sheets: key, width (characters), kind of cell.
+F_COLS = [("file", 20, "wrap"), ("alignment", 11, "wrap"), ("profile", 8, "wrap"), ("start_k", 11, "text"),
+          ("end_k", 11, "text"), ("code", 8, "text"), ("severity", 7, "text"), ("direction", 7, "text"),
+          ("value", 8, "num3"), ("limit", 8, "num3"), ("unit", 5, "text"), ("clause", 18, "wrap"),
+          ("message", 44, "wrap"), ("agrees", 7, "text")]
+I_COLS = [("file", 28, "wrap"), ("alignment", 14, "wrap"), ("code", 20, "wrap"), ("severity", 7, "text"),
+          ("location", 18, "wrap"), ("message", 60, "wrap")]
+S_COLS = [("file", 24, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"), ("speed", 8, "num0"),
+          ("speed_source", 8, "text"), ("ruleset", 8, "text"), ("segments", 6, "int"), ("steepest", 8, "num2"),
+          ("longest", 9, "num1"), ("errors", 6, "int"), ("warnings", 6, "int"), ("min_speed", 9, "num1"),
+          ("passing", 9, "num0"), ("status", 7, "text"), ("detail", 14, "wrap")]
+G_COLS = [("file", 24, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"), ("no", 5, "int"),
+          ("pvi_k", 12, "text"), ("elevation", 10, "num3"), ("i1", 8, "num3"), ("i2", 8, "num3"), ("di", 8, "num3"),
+          ("slope_len", 11, "num3"), ("kind", 6, "text"), ("radius", 10, "num1"), ("tangent", 9, "num3"),
+          ("external", 8, "num3"), ("vc_start", 12, "text"), ("vc_end", 12, "text"), ("on_pvi", 30, "wrap")]
+R_COLS = [("rule", 8, "text"), ("name", 14, "wrap"), ("parameter", 22, "wrap"), ("speed", 8, "num0"),
+          ("setting", 30, "wrap"), ("clause", 22, "wrap"), ("source", 46, "wrap")]
+FAIL_COLS = [("file", 40, "wrap"), ("reason", 100, "wrap")]
+
+PARAM_ZH = {"max_grade_percent": "最大纵坡 %", "max_length_m": "最大坡长 m（各坡度）", "min_length_m": "最小坡长 m",
+            "relief_max_grade_percent": "缓和坡段最大纵坡 %", "relief_min_length_m": "缓和坡段最小长度 m",
+            "crest_general_m": "凸形半径一般值 m", "crest_limit_m": "凸形半径极限值 m", "sag_general_m": "凹形半径一般值 m",
+            "sag_limit_m": "凹形半径极限值 m", "length_general_m": "竖曲线长度一般值 m", "length_limit_m": "竖曲线长度极限值 m",
+            "general_severity": "低于一般值的级别", "min_grade_percent": "最小纵坡 %", "height_steps_m": "高差分级 m",
+            "max_average_percent": "最大平均纵坡 %", "window_m": "任意连续长度 m", "window_max_percent": "其平均纵坡上限 %",
+            "road_classes": "适用公路等级", "ivl_kmh": "理想速度损失 km/h", "mvl_fraction": "最大速度损失（占运行速度）",
+            "altitude_steps_m": "海拔分级 m", "altitude_reduction_percent": "海拔折减 %", "altitude_floor_percent": "折减后不小于 %",
+            "reconstruction_allowance_percent": "改建增加 %", "reconstruction_speeds_kmh": "改建适用速度 km/h",
+            "class4_altitude_m": "四级公路海拔 m", "class4_max_grade_percent": "四级公路最大纵坡 %",
+            "include_end_segments": "检查首末坡段", "enabled": "启用", "note": "说明", "severity": "级别",
+            "name": "名称", "between_rows": "表列之间的坡度", "notes": "说明"}
 
 
-F_KEYS = ["file", "alignment", "profile", "start_k", "end_k", "start_m", "end_m", "code", "severity",
-          "direction", "value", "limit", "unit", "clause", "message"]
-I_KEYS = ["file", "alignment", "code", "severity", "location", "message"]
-# Column widths of the sheets whose rows a batch worker renders (no values at hand to measure).
-F_WIDTHS = {"file": 30, "alignment": 16, "profile": 12, "start_k": 14, "end_k": 14, "start_m": 11, "end_m": 11,
-            "code": 9, "severity": 9, "direction": 10, "value": 10, "limit": 10, "unit": 7, "clause": 24,
-            "message": 80}
-I_WIDTHS = {"file": 30, "alignment": 16, "code": 24, "severity": 9, "location": 20, "message": 90}
-
-
-def file_rows(fr, speed: tuple | None = None) -> dict[str, list]:
-    """One file's rows of the Findings and Issues sheets, rendered (``_sheetxml.row_bodies``)
-    before their place in the workbook is known: a batch worker calls this for its files.
-    ``speed``: (ruleset, lang) to render the speed sheets of its simulated profiles too
-    (:func:`speed_data`; for the files whose details the workbook shows)."""
-    findings = [[fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), round(f.start_m, 3),
-                 round(f.end_m, 3), f.code, f.severity, f.direction or "", round(f.value, 3), round(f.limit, 3),
-                 f.unit, f.clause, f.message] for pr in fr.profiles for f in pr.findings]
-    issues = [[fr.path, "", i.code, i.severity, i.location, i.message] for i in fr.issues]
-    for pr in fr.profiles:
-        issues += [[fr.path, pr.alignment, i.code, i.severity, i.location, i.message] for i in pr.issues]
-        if pr.error:
-            issues.append([fr.path, pr.alignment, "PROFILE-FAILED", "error", "", pr.error])
-    out = {"findings": _sheetxml.row_bodies(findings), "issues": _sheetxml.row_bodies(issues)}
-    if speed is not None:
-        out["speed"] = [speed_data(fr, pr, *speed) if pr.traces and pr.geometry else None for pr in fr.profiles]
+def file_rows(fr, lang: str = "en", detail_rs=None) -> dict:
+    """One file's rows of the Findings and Issues sheets (lists of values), before their place
+    in the workbook is known: a batch worker calls this for its files. ``detail_rs``: the
+    ruleset, to render the detail sheets of its profiles too (:func:`detail_data`; for the
+    files whose details the workbook shows). ``disagreements``: its findings the simulation
+    disagrees with (the parent may have the findings no more)."""
+    out = {"findings": [finding_row(fr, pr, f, lang) for pr in fr.profiles for f in pr.findings],
+           "issues": issue_rows(fr, lang),
+           "disagreements": sum(_agrees(f) is False for pr in fr.profiles for f in pr.findings)}
+    if detail_rs is not None:
+        out["detail"] = [detail_data(fr, pr, detail_rs, lang) if pr.geometry else None for pr in fr.profiles]
     return out
 
 
+def _agrees(f):
+    return (f.simulated or {}).get("agrees")
+
+
+def finding_row(fr, pr, f, lang: str) -> list:
+    agrees = _agrees(f)
+    return [fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), f.code,
+            catalogue.severity(f.severity, lang), catalogue.word("direction", f.direction, lang),
+            round(f.value, 3), round(f.limit, 3), catalogue.word("unit", f.unit, lang), f.clause,
+            catalogue.message(f, lang), "" if agrees is None else _w("yes" if agrees else "no", lang)]
+
+
+def issue_rows(fr, lang: str) -> list[list]:
+    sev = catalogue.severity
+    rows = [[fr.path, "", i.code, sev(i.severity, lang), i.location, i.message] for i in fr.issues]
+    for pr in fr.profiles:
+        rows += [[fr.path, pr.alignment, i.code, sev(i.severity, lang), i.location, i.message] for i in pr.issues]
+        if pr.error:
+            rows.append([fr.path, pr.alignment, "PROFILE-FAILED", sev("error", lang), "", pr.error])
+    return rows
+
+
+class DetailData(NamedTuple):
+    """What a detail sheet shows: its heading, its columns and which of them each chart line
+    draws (role -> (x column, y column)); a batch worker makes these for the detail files."""
+
+    heading: str
+    columns: list           # (header, values); None in values: a gap in the line
+    series: dict            # role -> (x column, y column)
+    x_range_m: tuple
+    z_range_m: tuple
+    speed_kmh: float | None  # the operating speed of the simulation; None: not simulated
+
+
+def detail_data(fr, pr, rs, lang: str) -> DetailData:
+    """The grade line with its PVIs and the stretches with findings by severity, and, where
+    simulated, both directions' speeds (decimated) with the IVL/MVL lines."""
+    g = pr.geometry
+    columns: list = []
+    series: dict = {}
+
+    def add(role, x_head, xs, y_head, ys):
+        series[role] = (len(columns), len(columns) + 1)
+        columns.extend([(x_head, xs), (y_head, ys)])
+
+    _speed_columns(pr, rs, lang, columns, series, add)
+    line = _grade_line(g)
+    add("grade", _t("station", lang), [round(x, 2) for x, _ in line], _t("grade_z", lang), [round(z, 3) for _, z in line])
+    add("pvi", _t("pvi_x", lang), [round(p.station_m, 3) for p in g.pvis], _t("pvi_z", lang),
+        [round(p.elevation_m, 3) for p in g.pvis])
+    for sev in ("error", "warning", "info"):
+        xs, zs = _stretches(g, [f for f in pr.findings if f.severity == sev])
+        if xs:
+            word = _w("stretch", lang, s=catalogue.severity(sev, lang))
+            add(sev, f"{word} {_t('station', lang)}", xs, f"{word} {_t('grade_z', lang)}", zs)
+    zs = [z for _, z in line]
+    speed = pr.design_speed_kmh if pr.traces else None
+    return DetailData(f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", columns, series,
+                      (float(g.start_m), float(g.end_m)), (min(zs), max(zs)), speed)
+
+
+def _speed_columns(pr, rs, lang, columns, series, add) -> None:
+    from ..rules.speed import THRESHOLDS_KMH
+
+    first_x = None
+    for direction, k1, k2 in (("forward", "station", "fwd"), ("reverse", "rev_station", "rev")):
+        t = next((t for t in pr.traces if t.direction == direction), None)
+        if t is None:
+            continue
+        pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS)
+        add(k2, _t(k1, lang), [round(x, 2) for x, _ in pts], _t(k2, lang), [round(v, 3) for _, v in pts])
+        first_x = first_x if first_x is not None else series[k2][0]
+    if first_x is None:
+        return
+    n = len(columns[first_x][1])
+    for code, below in THRESHOLDS_KMH.items():
+        if code in rs.rules:
+            # A constant column beside the first trace's stations: the line across the chart.
+            series[code.lower()] = (first_x, len(columns))
+            columns.append((f"{code} km/h", [round(below(pr.design_speed_kmh, rs.rules[code].params), 3)] * n))
+
+
+def _grade_line(g) -> list[tuple[float, float]]:
+    """The finished grade line: every piece's start, a curve's inner points, the end."""
+    out = []
+    for pc in g.pieces:
+        n = CURVE_POINTS - 1 if pc.k_per_m else 1
+        out += [(x, pc.elevation_at(x)) for x in (pc.start_m + (pc.end_m - pc.start_m) * j / n for j in range(n))]
+    last = g.pieces[-1]
+    out.append((last.end_m, last.elevation_at(last.end_m)))
+    return out
+
+
+def _elevation(g, starts, x: float) -> float:
+    pc = g.pieces[max(0, min(len(g.pieces) - 1, bisect_right(starts, x) - 1))]
+    return pc.elevation_at(x)
+
+
+def _stretches(g, findings) -> tuple[list, list]:
+    """The grade line over each finding's stretch, stretches apart by a gap (None). A finding at
+    one station (a grade change with no curve) is drawn 1 % of the profile long, to be seen."""
+    starts = [pc.start_m for pc in g.pieces]
+    half = max(5.0, 0.005 * (g.end_m - g.start_m))
+    xs: list = []
+    zs: list = []
+    for f in findings:
+        a, b = (f.start_m, f.end_m) if f.end_m - f.start_m > 1e-6 else (f.start_m - half, f.end_m + half)
+        a, b = max(a, g.start_m), min(b, g.end_m)
+        inner = [s for s in starts if a < s < b]
+        for x in [a, *inner, b]:
+            xs.append(round(x, 2))
+            zs.append(round(_elevation(g, starts, x), 3))
+        xs.append(None)
+        zs.append(None)
+    return xs, zs
+
+
 def preload() -> None:
-    """Import what :func:`write` needs (openpyxl takes about 0.15 s): a batch does it while its
-    workers check the files."""
-    import importlib
-
-    for name in ("openpyxl", "openpyxl.chart", "openpyxl.formatting.rule"):
-        importlib.import_module(name)
+    """Import what :func:`write` needs: a batch does it while its workers check the files."""
+    import xlsxwriter  # noqa: F401
 
 
-def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50) -> None:
-    """Write the workbook atomically: a temporary file beside the target, then a rename.
+class _Book:
+    """The workbook being written: its formats, the language, the footer and the print set-up."""
 
-    openpyxl's write-only mode writes the structure, the header rows and styles, and the
-    first speed sheet with its chart; the rows (plain values, a number format or a link style
-    per column) are serialised by ``_sheetxml`` and spliced in, ten times faster, where the
-    other speed sheets are added like the first (``_sheetxml.LikeSheet``).
-    """
-    from openpyxl import Workbook
-    from openpyxl.cell import WriteOnlyCell
-    from openpyxl.formatting.rule import FormulaRule
-    from openpyxl.styles import Font, PatternFill
-    from openpyxl.utils import get_column_letter
+    def __init__(self, path: str, lang: str, report_name: str):
+        import xlsxwriter
 
-    wb = Workbook(write_only=True)
-    bulk: dict[str, str] = {}  # sheet title -> its data rows as SpreadsheetML
-    hyperlinks: dict[str, str] = {}  # sheet title -> its <hyperlinks>
+        # No string turns into a formula, a number or a link: text from the input stays text.
+        self.wb = xlsxwriter.Workbook(path, {"in_memory": True, "strings_to_formulas": False, "strings_to_urls": False,
+                                             "strings_to_numbers": False, "nan_inf_to_errors": False})
+        self.lang = lang
+        self.footer = "&L" + report_name.replace("&", "&&") + "&C&A&R" + (
+            "第 &P 页，共 &N 页" if lang == "zh" else "Page &P of &N")
+        base = {"font_size": 10, "valign": "top", "border": 1, "border_color": "#BFBFBF"}
+        kinds = {"text": {}, "wrap": {"text_wrap": True}, "num3": {"num_format": "0.000"}, "num2": {"num_format": "0.00"},
+                 "num1": {"num_format": "0.0"}, "num0": {"num_format": "0"}, "int": {"num_format": "0"}}
+        self.fmt = {k: self.wb.add_format({**base, **v}) for k, v in kinds.items()}
+        self.total = {k: self.wb.add_format({**base, **v, "bold": True, "top": 2}) for k, v in kinds.items()}
+        self.head = self.wb.add_format({**base, "bold": True, "text_wrap": True, "bg_color": "#D9D9D9", "valign": "vcenter"})
+        self.link = self.wb.add_format({**base, "font_color": "#0563C1", "underline": 1})
+        self.title = self.wb.add_format({"bold": True, "font_size": 16})
+        self.bold = self.wb.add_format({"bold": True, "font_size": 11})
+        self.label = self.wb.add_format({**base, "bold": True, "bg_color": "#F2F2F2"})
+        self.sign = self.wb.add_format({**base, "bottom": 1, "bottom_color": "#000000"})
+        self.left = self.wb.add_format({**base, "align": "left"})
+        self.mono = self.wb.add_format({**base, "font_name": "Consolas", "font_size": 9})
+        self.fills = {k: self.wb.add_format({"bg_color": "#" + c}) for k, c in FILLS.items()}
 
-    def style_id(ws, fmt, font=None):
-        """openpyxl's index of a cell style, for the rows ``_sheetxml`` writes."""
-        if not fmt and not font:
-            return None
-        c = WriteOnlyCell(ws, 0)
-        if fmt:
-            c.number_format = fmt
-        if font:
-            c.font = font
-        return c.style_id
-
-    bold = Font(bold=True)
-    link_font = Font(color="0563C1", underline="single")
-    fills = {k: PatternFill("solid", fgColor=c) for k, c in
-             {"error": RED, "failed": RED, "warning": AMBER, "pass": GREEN, "head": GREY}.items()}
-
-    def cell(ws, value, font=None, fill=None):
-        """A header cell: styled, and text is always a string cell, never a formula."""
-        c = WriteOnlyCell(ws, value)
-        if isinstance(value, str):
-            c.data_type = "s"
-        if font:
-            c.font = font
-        if fill:
-            c.fill = fill
-        return c
-
-    def sheet(title, keys, rows, formats=None, widths=None, status_col=None, links=None, bodies=None):
-        """A table sheet: ``rows`` of values (``links``: row -> (column, place in the workbook)),
-        or ``bodies``, the rows already rendered (``file_rows``)."""
-        ws = wb.create_sheet(title)
-        count = len(bodies) if bodies is not None else len(rows)
-        formats = formats or {}
-        for c, k in enumerate(keys, start=1):
-            width = (widths or {}).get(k)
-            if width is None:
-                longest = max([len(str(_t(k, lang)))] + [len(str(r[c - 1])) for r in rows[:500] if r[c - 1] is not None])
-                width = min(60, max(8, longest + 2))
-            ws.column_dimensions[get_column_letter(c)].width = width
-        ws.freeze_panes = "A2"
-        # Write-only: what the file puts before the rows (sheet properties, views, columns)
-        # must be set before the first append.
-        _print_setup(ws, "1:1")
-        ws.append([cell(ws, _t(k, lang), font=bold, fill=fills["head"]) for k in keys])
-        fmts = [formats.get(k) for k in keys]
-        if bodies is not None:
-            bulk[title] = _sheetxml.number_rows(bodies, 2)
-        else:
-            if links:
-                link_style = style_id(ws, None, link_font)
-                rows = [list(row) for row in rows]
-                for r, (col, _) in links.items():
-                    rows[r][col] = _sheetxml.Styled(rows[r][col], link_style)
-                hyperlinks[title] = _sheetxml.hyperlinks_xml(
-                    [(f"{get_column_letter(col + 1)}{r + 2}", place) for r, (col, place) in sorted(links.items())])
-            bulk[title] = _sheetxml.rows_xml(rows, 2, [style_id(ws, f) for f in fmts])
-        if count:
-            ws.auto_filter.ref = f"A1:{get_column_letter(len(keys))}{count + 1}"
-        if status_col is not None and count:
-            # Conditional fills on the whole row, keyed on the status/severity column.
-            col = get_column_letter(status_col + 1)
-            span = f"A2:{get_column_letter(len(keys))}{count + 1}"
-            for value in ("error", "failed", "warning", "pass"):
-                ws.conditional_formatting.add(span, FormulaRule(formula=[f'${col}2="{value}"'], fill=fills[value]))
+    def sheet(self, name: str, paper: int = A4, title_rows: tuple[int, int] | None = (0, 0)):
+        ws = self.wb.add_worksheet(name)
+        ws.set_paper(paper)
+        ws.set_landscape()
+        ws.fit_to_pages(1, 0)
+        ws.set_margins(left=0.4, right=0.4, top=0.5, bottom=0.6)
+        ws.set_footer(self.footer)
+        if title_rows is not None:
+            ws.repeat_rows(*title_rows)
         return ws
 
-    rs = report.ruleset
-    profs = report.profiles
-    detail_names: dict[int, str] = {}
-    detailed = report.detail_profiles(detail_sheets)
-    for n, i in enumerate([i for i in detailed if profs[i][1].min_speed_kmh is not None], start=1):
-        detail_names[i] = f"Speed {n}"
+    def table(self, name: str, cols, rows, paper: int = A4, status_key: str | None = None,
+              totals: list | None = None, bold_rows=()):
+        """A table sheet: one header row, ``rows`` of values, an optional totals row; rows
+        filled by the word in the ``status_key`` column."""
+        ws = self.sheet(name, paper)
+        heads = [_t(key, self.lang) for key, _, _ in cols]
+        for c, (key, width, _) in enumerate(cols):
+            ws.set_column(c, c, width)
+            ws.write_string(0, c, heads[c], self.head)
+        ws.set_row(0, row_height(heads, [(c, w - 1) for c, (_, w, _) in enumerate(cols)]) or LINE_PT + 4)
+        ws.freeze_panes(1, 0)
+        formats = [self.fmt[kind] for _, _, kind in cols]
+        wraps = [(c, w) for c, (_, w, kind) in enumerate(cols) if kind == "wrap"]
+        write_rows(ws, 1, rows, formats, {r: [self.total[kind] for _, _, kind in cols] for r in bold_rows}, wraps)
+        last = len(rows)
+        if rows:
+            ws.autofilter(0, 0, last, len(cols) - 1)
+        if totals is not None:
+            write_rows(ws, last + 1, [totals], [self.total[kind] for _, _, kind in cols], wraps=wraps)
+        if status_key is not None and rows:
+            self.status_fills(ws, [k for k, _, _ in cols].index(status_key), last, len(cols))
+        return ws
 
-    s_keys = ["file", "alignment", "profile", "speed", "speed_source", "ruleset", "segments", "steepest", "longest",
-              "errors", "warnings", "min_speed", "passing", "status", "detail"]
-    s_rows, links = [], {}
-    for i, (fr, pr) in enumerate(profs):
-        longest = None if pr.longest_steep_m is None else round(pr.longest_steep_m, 1)
-        detail = detail_names.get(i, "" if pr.min_speed_kmh is None else f"not written (limit {detail_sheets})")
-        if i in detail_names:
-            links[len(s_rows)] = (len(s_keys) - 1, f"'{detail_names[i]}'!A1")
-        s_rows.append([fr.path, pr.alignment, pr.profile, pr.design_speed_kmh, pr.speed_source, rs.name,
-                       pr.segment_count,
-                       round(pr.steepest_percent, 3) if pr.steepest_percent is not None else None, longest,
-                       pr.errors, pr.warnings, round(pr.min_speed_kmh, 2) if pr.min_speed_kmh is not None else None,
-                       pr.max_passing_speed_kmh, pr.status, detail])
+    def status_fills(self, ws, col: int, last: int, width: int) -> None:
+        from xlsxwriter.utility import xl_col_to_name
+
+        letter = xl_col_to_name(col)
+        for key, fill in self.fills.items():
+            word = catalogue.status(key, self.lang)
+            ws.conditional_format(1, 0, last, width - 1, {"type": "formula", "criteria": f'=${letter}2="{word}"',
+                                                          "format": fill})
+
+
+LINE_PT = 14.0  # the height of a line of 10-point text (CJK fonts are the tallest)
+
+
+def lines(text: str, width: float) -> int:
+    """Lines ``text`` takes wrapped in a column ``width`` characters wide (characters of the
+    default 11-point font; the cells' text is 10-point): a Latin character about 0.8 of one, a
+    CJK character about two (one plus 0.7 for each UTF-8 byte beyond the first), a little spare
+    for the breaks at word ends. Neither Excel nor LibreOffice fits a row's height to wrapped
+    text it did not lay out itself, so the rows are given their heights."""
+    per_line = max(1.0, 1.1 * width)
+    return sum(math.ceil((len(part) + 0.7 * (len(part.encode()) - len(part))) / per_line) or 1
+               for part in text.split("\n"))
+
+
+def row_height(row, wraps) -> float | None:
+    """The height [pt] of a row whose wrapped cells need more than one line, else None."""
+    n = max((lines(row[c], w) for c, w in wraps if type(row[c]) is str and len(row[c]) > 0.4 * w), default=1)
+    return n * LINE_PT + 2 if n > 1 else None
+
+
+def write_rows(ws, first: int, rows, formats, other: dict | None = None, wraps=()) -> None:
+    """Rows of plain values from row ``first``: text always as a string cell, numbers as numbers
+    (a value that is not finite is left out), None as an empty cell with the column's format.
+    ``other``: the formats of some rows (index in ``rows``) instead; ``wraps``: (column, width)
+    of the wrapped columns, whose text sets the row's height."""
+    s, n, b = ws.write_string, ws.write_number, ws.write_blank
+    other = other or {}
+    for k, row in enumerate(rows):
+        r, fmts = first + k, other.get(k, formats)
+        if wraps:
+            height = row_height(row, wraps)
+            if height:
+                ws.set_row(r, height)
+        for c, v in enumerate(row):
+            if type(v) is str:
+                s(r, c, v, fmts[c])
+            elif v is None or v != v or v in (float("inf"), float("-inf")):
+                b(r, c, None, fmts[c])
+            else:
+                n(r, c, v, fmts[c])
+
+
+def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50, command: list[str] | None = None) -> None:
+    """Write the workbook atomically: a temporary file beside the target, then a rename.
+    ``command``: the command line, for the cover."""
+    atomic_write(path, lambda tmp: _write(report, tmp, lang, detail_sheets, command, os.path.basename(path)))
+
+
+def _write(report: Report, tmp: str, lang: str, detail_sheets: int, command, name: str) -> None:
+    book = _Book(tmp, lang, name)
+    per_file = report.file_sheets or tuple(file_rows(fr, lang) for fr in report.files)
+    detailed = [i for i in report.detail_profiles(detail_sheets) if report.profiles[i][1].geometry is not None]
+    names = {i: _t("detail", lang, SHEETS).format(n=n) for n, i in enumerate(detailed, start=1)}
+    _cover(book, report, command, per_file)
+    _summary(book, report, names, detail_sheets)
+    rows = [r for rows in per_file for r in rows["findings"]]
+    book.table(_t("findings", lang, SHEETS), F_COLS, rows, status_key="severity",
+               totals=_count_totals(rows, 6, len(F_COLS), lang))
+    _grades(book, report, detailed)
+    rows = [r for rows in per_file for r in rows["issues"]]
+    book.table(_t("issues", lang, SHEETS), I_COLS, rows, status_key="severity",
+               totals=[_w("total", lang), _w("rows", lang, n=len(rows))] + [None] * (len(I_COLS) - 2))
+    rows = [[fr.path, fr.error] for fr in report.files if fr.status == "failed"]
+    book.table(_t("failed", lang, SHEETS), FAIL_COLS, rows, totals=[_w("total", lang), _w("rows", lang, n=len(rows))])
+    book.table(_t("ruleset", lang, SHEETS), R_COLS, _ruleset_rows(report.ruleset, lang))
+    given = {}  # the detail sheets the batch workers rendered, by profile
+    for fr, rows in zip(report.files, per_file):
+        given.update(zip([id(p) for p in fr.profiles], rows.get("detail") or ()))
+    for i, sheet_name in names.items():
+        fr, pr = report.profiles[i]
+        d = given.get(id(pr)) or detail_data(fr, pr, report.ruleset, lang)
+        _detail_sheet(book, sheet_name, d)
+    book.wb.close()
+
+
+def _count_totals(rows, sev_col: int, width: int, lang: str) -> list:
+    """The Findings' totals row: how many, and how many of each severity."""
+    counts = {}
+    for r in rows:
+        counts[r[sev_col]] = counts.get(r[sev_col], 0) + 1
+    text = "；".join(f"{catalogue.severity(s, lang)} {counts[catalogue.severity(s, lang)]}"
+                    for s in ("error", "warning", "info") if catalogue.severity(s, lang) in counts)
+    out = [_w("total", lang), _w("rows", lang, n=len(rows))] + [None] * (width - 2)
+    out[[k for k, _, _ in F_COLS].index("message")] = text
+    return out
+
+
+def _cover(book: _Book, report: Report, command, per_file) -> None:
+    """报告信息: what was checked, with what, by which version and command; the counts; the
+    reviewer's place; every input with its size and SHA-256."""
+    lang, rs = book.lang, report.ruleset
+    ws = book.sheet(_t("cover", lang, SHEETS), title_rows=None)
+    for c, width in enumerate((24, 64, 14, 68)):
+        ws.set_column(c, c, width)
+    ws.write_string(0, 0, _w("cover_title", lang), book.title)
+    s = report.summary()
+    disagree = sum(rows.get("disagreements", 0) for rows in per_file)
+    import shlex
+
+    info = [("version", f"aligncheck {__version__}"),
+            ("date", time.strftime("%Y-%m-%d %H:%M:%S %z", time.localtime())),
+            ("command", shlex.join(command) if command else ""),
+            ("rs_name", f"{rs.name}: {rs.title}"), ("rs_source", rs.source), ("rs_file", rs.path or ""),
+            ("rs_policy", f"{rs.between_rows}: {rs.between_rows_reason}"), ("vehicle", _vehicles(report, lang))]
+    counts = [("n_files", s["files"]), ("n_profiles", s["profiles"]), ("n_failed", s["failed"]),
+              ("n_errors", s["errors"]), ("n_warnings", s["warnings"]), ("n_disagree", disagree),
+              ("n_skipped", report.skipped)]
+    r = 2
+    for key, value in info + counts:
+        ws.write_string(r, 0, _w(key, lang), book.label)
+        _merged(ws, r, value, book.fmt["wrap"] if isinstance(value, str) else book.left)
+        if isinstance(value, str) and lines(value, 146) > 1:
+            ws.set_row(r, lines(value, 146) * LINE_PT + 2)
+        r += 1
+    r += 1
+    ws.write_string(r, 0, _w("review", lang), book.bold)
+    for key in ("reviewer", "signature", "sign_date", "remarks"):
+        r += 1
+        ws.write_string(r, 0, _w(key, lang), book.label)
+        ws.merge_range(r, 1, r, 3, "", book.sign)
+        ws.set_row(r, 60 if key == "remarks" else 30)
+    r += 2
+    ws.write_string(r, 0, _w("inputs", lang), book.bold)
+    r += 1
+    for c, key in enumerate(("no", "file", "size", "sha")):
+        ws.write_string(r, c, _t(key, lang), book.head)
+    ws.repeat_rows(r, r)
+    for n, path in enumerate(_inputs(report), start=1):
+        r += 1
+        size, digest = _digest(path)
+        ws.write_number(r, 0, n, book.left)
+        ws.write_string(r, 1, path, book.fmt["wrap"])
+        if lines(path, 64) > 1:
+            ws.set_row(r, lines(path, 64) * LINE_PT + 2)
+        ws.write(r, 2, size if size is not None else _w("unreadable", lang), book.fmt["int"])
+        ws.write_string(r, 3, digest, book.mono)
+
+
+def _merged(ws, r: int, value, fmt) -> None:
+    if isinstance(value, str):
+        ws.merge_range(r, 1, r, 3, value, fmt)
+    else:
+        ws.merge_range(r, 1, r, 3, "", fmt)
+        ws.write_number(r, 1, value, fmt)
+
+
+def _inputs(report: Report) -> list[str]:
+    """The files checked, then the ruleset file."""
+    out = [fr.path for fr in report.files]
+    if getattr(report.ruleset, "path", None):
+        out.append(str(report.ruleset.path))
+    return out
+
+
+def _digest(path: str) -> tuple[int | None, str]:
+    h = hashlib.sha256()
+    try:
+        with open(path, "rb") as fh:
+            for block in iter(lambda: fh.read(1 << 20), b""):
+                h.update(block)
+        return os.path.getsize(path), h.hexdigest()
+    except OSError:
+        return None, ""
+
+
+def _vehicles(report: Report, lang: str) -> str:
+    seen = {}
+    for _, pr in report.profiles:
+        if pr.vehicle:
+            seen.setdefault(pr.vehicle.get("name"), pr.vehicle)
+    if not seen:
+        return _w("none", lang)
+    return "\n".join(f"{name}: " + ", ".join(f"{k} {v:g}" for k, v in v.items() if k != "name" and isinstance(v, (int, float)))
+                     for name, v in seen.items())
+
+
+def _summary(book: _Book, report: Report, names: dict, detail_sheets: int) -> None:
+    lang, rs = book.lang, report.ruleset
+    rows, links = [], {}
+    for i, (fr, pr) in enumerate(report.profiles):
+        if i in names:
+            links[len(rows)] = names[i]
+        detail = names.get(i) or _w("not_written", lang, n=detail_sheets)
+        rows.append([fr.path, pr.alignment, pr.profile, pr.design_speed_kmh, catalogue.word("speed_source", pr.speed_source, lang),
+                     rs.name, pr.segment_count, _r(pr.steepest_percent, 3), _r(pr.longest_steep_m, 1), pr.errors,
+                     pr.warnings, _r(pr.min_speed_kmh, 2), pr.max_passing_speed_kmh, catalogue.status(pr.status, lang),
+                     "" if pr.error else detail])
     for fr in report.files:
         if fr.status == "failed":
-            s_rows.append([fr.path, "", "", None, "", rs.name, None, None, None, None, None, None, None, "failed",
-                           (fr.error or "")[:200]])
-    sheet(_t("summary", lang, SHEETS), s_keys, s_rows, {"steepest": "0.000", "min_speed": "0.0"},
-          {"file": 40, "detail": 16}, status_col=s_keys.index("status"), links=links)
+            rows.append([fr.path, "", "", None, "", rs.name, None, None, None, None, None, None, None,
+                         catalogue.status("failed", lang), (fr.error or "")[:200]])
+    profs = [p for _, p in report.profiles]
+    mins = [p.min_speed_kmh for p in profs if p.min_speed_kmh is not None]
+    totals = [_w("total", lang), _w("profiles_n", lang, n=len(profs)), None, None, None, None,
+              sum(p.segment_count or 0 for p in profs), max((p.steepest_percent for p in profs if p.steepest_percent is not None), default=None),
+              None, sum(p.errors for p in profs), sum(p.warnings for p in profs), _r(min(mins), 2) if mins else None,
+              None, None, None]
+    ws = book.table(_t("summary", lang, SHEETS), S_COLS, rows, status_key="status", totals=totals)
+    col = len(S_COLS) - 1
+    for r, name in links.items():
+        ws.write_url(r + 1, col, "internal:" + _quote(name) + "!A1", book.link, string=name)
 
-    # Each file's Findings and Issues rows: rendered by the batch workers, or here.
-    per_file = report.file_sheets or tuple(file_rows(fr) for fr in report.files)
-    sheet(_t("findings", lang, SHEETS), F_KEYS, None, widths=F_WIDTHS, status_col=F_KEYS.index("severity"),
-          bodies=[b for rows in per_file for b in rows["findings"]])
 
-    g_keys = ["file", "alignment", "profile", "pvi_no", "pvi_k", "pvi_m", "elevation", "grade", "slope_len",
-              "radius", "curve_len", "kind"]
-    g_rows = []
-    # The 纵坡竖曲线表 of the detail profiles (the same limit as the speed sheets: a batch of
-    # hundreds would otherwise write tens of thousands of rows nobody pages).
-    for n in detailed:
-        fr, pr = profs[n]
-        g = pr.geometry
-        curves = {round(c.pvi_m, 6): c for c in g.curves}
-        for k, p in enumerate(g.pvis):
-            seg = g.segments[k] if k < len(g.segments) else None
-            c = curves.get(round(p.station_m, 6))
-            g_rows.append([fr.path, pr.alignment, pr.profile, k + 1, pr.display(p.station_m), round(p.station_m, 3),
-                           round(p.elevation_m, 3), round(100 * seg.grade, 3) if seg else None,
-                           round(seg.length_m, 3) if seg else None, round(c.radius_m, 1) if c else None,
-                           round(c.length_m, 3) if c else None,
-                           ("凸" if c.kind == "crest" else "凹") if (c and lang == "zh") else (c.kind if c else "")])
-    sheet(_t("grades", lang, SHEETS), g_keys, g_rows, {"pvi_m": "0.000", "elevation": "0.000", "grade": "0.000",
-                                                      "slope_len": "0.000", "radius": "0.0", "curve_len": "0.000"},
-          {"file": 30})
+def _r(x, n):
+    return None if x is None else round(x, n)
 
-    sheet(_t("issues", lang, SHEETS), I_KEYS, None, widths=I_WIDTHS, status_col=I_KEYS.index("severity"),
-          bodies=[b for rows in per_file for b in rows["issues"]])
 
-    sheet(_t("failed", lang, SHEETS), ["file", "reason"],
-          [[fr.path, fr.error] for fr in report.files if fr.status == "failed"], widths={"file": 40, "reason": 100})
+def _quote(name: str) -> str:
+    return "'" + name.replace("'", "''") + "'"
 
-    r_keys = ["rule", "parameter", "speed", "value", "clause", "source"]
-    r_rows = [["ruleset", "name", None, rs.name, rs.title, rs.source],
-              ["ruleset", "between_rows", None, rs.between_rows, "", rs.between_rows_reason]]
-    r_rows += [["ruleset", "note", None, n, "", ""] for n in rs.notes]
+
+def _grades(book: _Book, report: Report, detailed: list[int]) -> None:
+    """The 纵坡竖曲线表 of the detail profiles (the limit of the detail sheets: a batch of
+    hundreds would otherwise write tens of thousands of rows nobody pages), with a totals row
+    (the slope lengths added up) after each profile."""
+    lang = book.lang
+    rows, total_rows, unsym = [], set(), False
+    for i in detailed:
+        fr, pr = report.profiles[i]
+        prof_rows, has_unsym = grade_rows(fr, pr, lang)
+        unsym |= has_unsym
+        rows += prof_rows
+        total_rows.add(len(rows))
+        rows.append([_w("total", lang), pr.alignment, pr.profile, None, None, None, None, None, None,
+                     round(sum(s.length_m for s in pr.geometry.segments), 3)] + [None] * 7)
+    ws = book.table(_t("grades", lang, SHEETS), G_COLS, rows, paper=A3, bold_rows=total_rows)
+    if unsym:
+        ws.write_string(len(rows) + 2, 0, _w("unsym", lang))
+
+
+def grade_rows(fr, pr, lang: str) -> tuple[list[list], bool]:
+    """One profile's rows of the 纵坡竖曲线表, and whether it has an unsymmetric curve.
+
+    Per PVI: i₁ the grade before it, i₂ after it, Δi = i₂ − i₁ (> 0 sag, < 0 crest), the slope
+    length to the next PVI; for its curve R (the geometry's), T = L/2 and E = T²/(2R) (the
+    parabola's external distance; for a circular curve the same to the small-angle order the
+    grades have). An unsymmetric curve shows T₁ / T₂ and E = T₁·T₂·|Δi| / (2(T₁+T₂)), the
+    parabola's offset at the PVI.
+    """
+    g = pr.geometry
+    curves = {round(c.pvi_m, 6): c for c in g.curves}
+    on = _findings_by_pvi(g, pr.findings, lang)
+    rows, unsym = [], False
+    for k, p in enumerate(g.pvis):
+        g1 = g.segments[k - 1].grade if k > 0 else None
+        g2 = g.segments[k].grade if k < len(g.segments) else None
+        c = curves.get(round(p.station_m, 6))
+        row = [fr.path, pr.alignment, pr.profile, k + 1, pr.display(p.station_m), round(p.elevation_m, 3),
+               _r(g1 and 100 * g1, 3) if g1 is not None else None, _r(100 * g2, 3) if g2 is not None else None,
+               round(100 * (g2 - g1), 3) if g1 is not None and g2 is not None else None,
+               round(g.segments[k].length_m, 3) if g2 is not None else None]
+        row += _curve_cells(pr, c, lang) + [on.get(k, "")]
+        unsym |= c is not None and c.curve_type == "unsymmetric"
+        rows.append(row)
+    return rows, unsym
+
+
+def _curve_cells(pr, c, lang: str) -> list:
+    if c is None:
+        return [None] * 6
+    t1, t2 = c.pvi_m - c.start_m, c.end_m - c.pvi_m
+    kind = ("凸" if c.kind == "crest" else "凹") if lang == "zh" else c.kind
+    if c.curve_type == "unsymmetric" and abs(t1 - t2) > 1e-6:
+        tangent = f"{t1:.3f} / {t2:.3f}"
+        external = t1 * t2 * abs(c.grade_out - c.grade_in) / (2 * (t1 + t2))
+    else:
+        t = c.length_m / 2
+        tangent = round(t, 3)
+        external = t * t / (2 * c.radius_m) if c.radius_m else None
+    return [kind, round(c.radius_m, 1), tangent, _r(external, 3), pr.display(c.start_m), pr.display(c.end_m)]
+
+
+def _findings_by_pvi(g, findings, lang: str) -> dict[int, str]:
+    """Row k: the findings on PVI k's curve (VC-R, VC-L: at or around the PVI) and on the slope
+    from PVI k to the next one (the others: every slope their stretch overlaps)."""
+    xs = [p.station_m for p in g.pvis]
+    out: dict[int, list[str]] = {}
+    for f in findings:
+        if f.code in CURVE_CODES:
+            ks = [min(range(len(xs)), key=lambda k: abs(xs[k] - 0.5 * (f.start_m + f.end_m)))]
+        else:
+            ks = [k for k in range(len(xs) - 1) if min(f.end_m, xs[k + 1]) - max(f.start_m, xs[k]) > 1e-6]
+        text = f"{f.code} {catalogue.severity(f.severity, lang)}"
+        for k in ks:
+            if text not in out.setdefault(k, []):
+                out[k].append(text)
+    return {k: "；".join(v) if lang == "zh" else "; ".join(v) for k, v in out.items()}
+
+
+def _ruleset_rows(rs, lang: str) -> list[list]:
+    def pname(key):
+        return PARAM_ZH.get(key, key) if lang == "zh" else key
+
+    rows = [["", _t("ruleset", lang), pname("name"), None, rs.name, rs.title, rs.source],
+            ["", _t("ruleset", lang), pname("between_rows"), None, rs.between_rows, "", rs.between_rows_reason]]
+    rows += [["", _t("ruleset", lang), pname("notes"), None, n, "", ""] for n in rs.notes]
     for code, rc in rs.rules.items():
+        name, clause, source = catalogue.rule_name(code, lang), rc.params["clause"], rc.params["source"]
         for key, val in rc.params.items():
             if key in ("clause", "source", "severity"):
                 continue
             if isinstance(val, dict):
                 for sp, v in val.items():
                     text = ", ".join(f"{g} %: {x:g} m" for g, x in v.items()) if isinstance(v, dict) else v
-                    r_rows.append([code, key, int(sp), text, rc.params["clause"], rc.params["source"]])
+                    rows.append([code, name, pname(key), int(sp), text, clause, source])
             else:
-                r_rows.append([code, key, None, str(val), rc.params["clause"], rc.params["source"]])
-        r_rows.append([code, "severity", None, rc.params["severity"], rc.params["clause"], rc.params["source"]])
-    sheet(_t("ruleset", lang, SHEETS), r_keys, r_rows, widths={"source": 80, "value": 40, "clause": 30})
-
-    charts = _SpeedCharts()
-    # Speed sheets the batch workers rendered (for the files they kept whole), by profile index.
-    speed_of = {i: d for i, d in enumerate(d for fr, rows in zip(report.files, per_file)
-                                           for d in rows.get("speed") or [None] * len(fr.profiles)) if d}
-    # The first speed sheet is openpyxl's; the others are made like it in the splice
-    # (_sheetxml.LikeSheet), each with its rows and its chart.
-    like: list = []
-    heading_style = None
-    for n, (i, name) in enumerate(detail_names.items()):
-        fr, pr = profs[i]
-        d = speed_of.get(i) or speed_data(fr, pr, rs, lang)
-        if n == 0:
-            ws = _speed_sheet(wb, name, d, charts, get_column_letter)
-            heading_style = style_id(ws, None, bold)
-        rows = _sheetxml.rows_xml([[d.heading], d.header], 1, [heading_style] * len(d.header)) + d.rows_xml
-        if n == 0:
-            bulk[name] = rows
-        else:
-            like.append(_sheetxml.LikeSheet(name, rows, charts.xml(name, d.chart_title, d.labels, d.counts,
-                                                                    *d.x_range_m)))
-
-    # openpyxl's save_workbook without its compression: the parts are read back at once by
-    # the splice, which compresses the finished file (once, not twice).
-    from openpyxl.writer.excel import ExcelWriter
-
-    buffer = io.BytesIO()
-    ExcelWriter(wb, zipfile.ZipFile(buffer, "w", zipfile.ZIP_STORED, allowZip64=True)).save()
-    first = next(iter(detail_names.values()), None)
-    atomic_write(path, lambda tmp: _sheetxml.splice(buffer.getvalue(), bulk, tmp, hyperlinks, first, like))
+                shown = catalogue.severity(val, lang) if key == "general_severity" else str(val)
+                rows.append([code, name, pname(key), None, shown, clause, source])
+        rows.append([code, name, pname("severity"), None, catalogue.severity(rc.params["severity"], lang), clause, source])
+    # A rule's clause and source on its first row only: the printed table would repeat them
+    # on every speed and grade.
+    for k in range(len(rows) - 1, 0, -1):
+        if rows[k][0] and rows[k][0] == rows[k - 1][0]:
+            rows[k][5:7] = ["", ""]
+    return rows
 
 
-class SpeedData(NamedTuple):
-    """What a speed sheet shows, rendered (a batch worker makes these for the detail files)."""
-
-    heading: str                      # the sheet's first row
-    header: list[str]                 # its second: the columns
-    rows_xml: str                     # the data rows from row 3 (``_sheetxml.rows_xml``)
-    labels: tuple                     # the chart's series labels (``_build_speed_chart``)
-    counts: tuple[int, int, int]      # rows of the forward, reverse and elevation columns
-    chart_title: str
-    x_range_m: tuple[float, float]    # the station axis
+# The detail sheet: heading row, the two charts, then (from a new page) the chart's numbers.
+CHART_W, CHART_H = 1060, 300
+TABLE_ROW = 33  # the table's header row: below the charts (row 1 on, 20 px a row)
 
 
-def speed_data(fr, pr, rs, lang: str) -> SpeedData:
-    """Both directions' speeds (decimated for the chart), the elevation and the IVL/MVL lines of
-    a simulated profile, as the speed sheet shows them."""
-    from ..rules.speed import THRESHOLDS_KMH
-
-    g = pr.geometry
-    fwd = next((t for t in pr.traces if t.direction == "forward"), None)
-    rev = next((t for t in pr.traces if t.direction == "reverse"), None)
-    columns: list[list] = []  # column-wise data from row 3 on
-    header = []
-    for t, k1, k2 in ((fwd, "station", "fwd"), (rev, "rev_station", "rev")):
-        pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS) if t else []
-        columns += [[round(x, 2) for x, _ in pts], [round(v, 3) for _, v in pts]]
-        header += [_t(k1, lang), _t(k2, lang)]
-    # The grade line at each piece's start, and at the middle of a curve (the chart draws lines).
-    elev = [(x, pc.elevation_at(x)) for pc in g.pieces
-            for x in ((pc.start_m, 0.5 * (pc.start_m + pc.end_m)) if pc.k_per_m else (pc.start_m,))] + \
-        [(g.pieces[-1].end_m, g.pieces[-1].elevation_at(g.pieces[-1].end_m))]
-    columns += [[round(x, 2) for x, _ in elev], [round(z, 3) for _, z in elev], []]
-    header += [_t("station", lang), _t("elevation", lang), ""]
-    lines = [(code, below(pr.design_speed_kmh, rs.rules[code].params))
-             for code, below in THRESHOLDS_KMH.items() if code in rs.rules]
-    for label, val in lines:
-        columns += [[round(g.start_m, 2), round(g.end_m, 2)], [round(val, 3)] * 2]
-        header += [f"{label} station m", f"{label} km/h"]
-    data = [[c[r] if r < len(c) else None for c in columns] for r in range(max(len(c) for c in columns))]
-    labels = (_t("fwd", lang) if fwd else None, _t("rev", lang) if rev else None, _t("elevation", lang),
-              _t("station", lang), tuple(label for label, _ in lines))
-    return SpeedData(f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", header,
-                     _sheetxml.rows_xml(data, 3), labels, (len(columns[0]), len(columns[2]), len(elev)),
-                     f"{pr.alignment}: {'速度与高程' if lang == 'zh' else 'speed and elevation'}",
-                     (float(g.start_m), float(g.end_m)))
+def _detail_sheet(book: _Book, name: str, d: DetailData) -> None:
+    lang = book.lang
+    ws = book.sheet(name, title_rows=(TABLE_ROW, TABLE_ROW))
+    ws.set_column(0, max(len(d.columns), 14) - 1, 10)
+    ws.write_string(0, 0, d.heading, book.bold)
+    ws.insert_chart(1, 0, _profile_chart(book, name, d), {"x_offset": 2, "y_offset": 4})
+    if d.speed_kmh is not None:
+        ws.insert_chart(16, 0, _speed_chart(book, name, d), {"x_offset": 2, "y_offset": 4})
+    # Profiles carry no ground line (the readers skip ProfSurf): the sheet says so.
+    ws.write_string(TABLE_ROW - 1, 0, _w("ground", lang))
+    ws.set_h_pagebreaks([TABLE_ROW])
+    ws.set_row(TABLE_ROW, 45)
+    for c, (head, _) in enumerate(d.columns):
+        ws.write_string(TABLE_ROW, c, head, book.head)
+    depth = max(len(v) for _, v in d.columns)
+    data = [[v[r] if r < len(v) else None for _, v in d.columns] for r in range(depth)]
+    # Only the cells there are: a shorter column ends (no empty bordered cells below it).
+    n, f = ws.write_number, book.fmt["num3"]
+    for r, row in enumerate(data, TABLE_ROW + 1):
+        for c, v in enumerate(row):
+            if v is not None:
+                n(r, c, v, f)
+    ws.freeze_panes(TABLE_ROW + 1, 0)
 
 
-def _speed_sheet(wb, name: str, d: SpeedData, charts, get_column_letter):
-    """A speed sheet's structure: columns, frozen header rows, print set-up and the chart (the
-    rows, from the heading on, are spliced in: ``SpeedData``)."""
-    ws = wb.create_sheet(name)
-    for col in range(1, 12):
-        ws.column_dimensions[get_column_letter(col)].width = 13
-    ws.freeze_panes = "A3"
-    _print_setup(ws, "2:2")
-    ws.add_chart(charts.chart(name, d.chart_title, d.labels, d.counts, *d.x_range_m), "M3")
-    return ws
+def _ref(name: str, col: int, first: int, n: int) -> list:
+    return [name, first, col, first + n - 1, col]
 
 
-def _build_speed_chart(sheet: str, title: str, labels: tuple, counts: tuple[int, int, int], x_min: float,
-                       x_max: float):
-    """The speed sheet's chart (openpyxl): both directions' speeds, the IVL/MVL lines (dashed)
-    and the elevation on a second axis, over the sheet's columns (see :func:`_speed_sheet`)."""
-    from openpyxl.chart import Reference, ScatterChart, Series
-    from openpyxl.utils import get_column_letter, quote_sheetname
+def _line(book, name, d: DetailData, role: str, label: str, width: float = 1.5, dash: str | None = None,
+          y2: bool = False, marker: str | None = None) -> dict:
+    x, y = d.series[role]
+    n = len(d.columns[y][1])
+    s = {"name": label, "categories": _ref(name, x, TABLE_ROW + 1, n), "values": _ref(name, y, TABLE_ROW + 1, n),
+         "line": {"color": COLOURS[role], "width": width, **({"dash_type": dash} if dash else {})},
+         "marker": {"type": "none"}, "smooth": False}
+    if marker:
+        s["line"] = {"none": True}
+        s["marker"] = {"type": marker, "size": 5, "border": {"color": COLOURS[role]}, "fill": {"color": COLOURS[role]}}
+    if y2:
+        s["y2_axis"] = True
+    return s
 
-    fwd_label, rev_label, elev_label, station_label, line_labels = labels
-    q = quote_sheetname(sheet)
 
-    def series(x_col: str, y_col: str, last_row: int, label: str):
-        s = Series(Reference(range_string=f"{q}!${y_col}$3:${y_col}${last_row}"),
-                   Reference(range_string=f"{q}!${x_col}$3:${x_col}${last_row}"), title=label)
-        s.marker.symbol = "none"
-        return s
+def _axes(chart, d: DetailData, lang: str, y_title: str, y_range=None) -> None:
+    chart.set_x_axis({"name": _t("station", lang), "min": d.x_range_m[0], "max": d.x_range_m[1],
+                      "num_font": {"size": 8}, "name_font": {"size": 9}, "major_gridlines": {"visible": True,
+                                                                                           "line": {"color": "#E0E0E0"}}})
+    y = {"name": y_title, "num_font": {"size": 8}, "name_font": {"size": 9},
+         "major_gridlines": {"visible": True, "line": {"color": "#E0E0E0"}}}
+    if y_range:
+        y.update(min=y_range[0], max=y_range[1])
+    chart.set_y_axis(y)
+    chart.set_legend({"position": "bottom", "font": {"size": 8}})
+    chart.show_blanks_as("gap")
+    chart.set_size({"width": CHART_W, "height": CHART_H})
 
-    chart = ScatterChart()
-    chart.title = title
-    chart.x_axis.title = station_label
-    chart.y_axis.title = "km/h"
-    chart.style = 13
-    chart.height, chart.width = 12, 26
-    for (x_col, y_col), label, n in ((("A", "B"), fwd_label, counts[0]), (("C", "D"), rev_label, counts[1])):
-        if label is not None and n:
-            chart.series.append(series(x_col, y_col, 2 + n, label))
-    for n_line, label in enumerate(line_labels):
-        s = series(get_column_letter(8 + 2 * n_line), get_column_letter(9 + 2 * n_line), 4, label)
-        s.graphicalProperties.line.dashStyle = "dash"
-        chart.series.append(s)
-    elev_chart = ScatterChart()
-    elev_chart.series.append(series("E", "F", 2 + counts[2], elev_label))
-    elev_chart.y_axis.axId = 200
-    elev_chart.y_axis.title = elev_label
-    elev_chart.y_axis.crosses = "max"
-    elev_chart.x_axis.delete = True  # shares the speed chart's station axis
-    chart.x_axis.scaling.min = x_min
-    chart.x_axis.scaling.max = x_max
-    chart += elev_chart
+
+def _nice_range(lo: float, hi: float) -> tuple[float, float]:
+    """An axis range around [lo, hi] on round numbers (a tenth of the span padded on each side)."""
+    span = max(hi - lo, 1.0)
+    step = 10 ** math.floor(math.log10(span / 2))
+    return math.floor((lo - 0.1 * span) / step) * step, math.ceil((hi + 0.1 * span) / step) * step
+
+
+def _profile_chart(book: _Book, name: str, d: DetailData):
+    """纵断面示意图: the grade line, its PVIs, and the stretches with findings by severity."""
+    lang = book.lang
+    chart = book.wb.add_chart({"type": "scatter", "subtype": "straight"})
+    chart.add_series(_line(book, name, d, "grade", _w("grade_line", lang), 1.75))
+    chart.add_series(_line(book, name, d, "pvi", _w("pvis", lang), marker="diamond"))
+    for sev in ("error", "warning", "info"):
+        if sev in d.series:
+            chart.add_series(_line(book, name, d, sev, _w("stretch", lang, s=catalogue.severity(sev, lang)), 4.5))
+    chart.set_title({"name": _w("profile_chart", lang),
+                     "name_font": {"size": 11, "bold": True}})
+    _axes(chart, d, lang, _w("metres", lang), _nice_range(*d.z_range_m))
     return chart
 
 
-class _SpeedCharts:
-    """The speed sheets' charts, one openpyxl chart rendered per shape and the rest filled in.
-
-    openpyxl takes about 4 ms to build and serialise a chart; a batch workbook has dozens that
-    differ only in their sheet, row counts, title and station range. The first of each shape
-    (which series there are, their labels) is built with recognisable stand-ins for those,
-    serialised once, and each sheet's chart is that XML with its own values put in; a stand-in
-    not found where expected means the chart is built by openpyxl as usual.
-    """
-
-    _SHEET, _TITLE = "ZQX SHEET", "ZQXTITLEZQX"
-    _ROWS = (900001, 900002, 900003)  # row numbers no sheet of ours reaches
-    _RANGE = (900004.25, 900005.25)
-
-    def __init__(self):
-        from openpyxl.chart import ScatterChart
-        from openpyxl.xml.functions import fromstring
-
-        class Rendered(ScatterChart):
-            """A chart whose XML is rendered already; openpyxl only places it."""
-
-            def __init__(self, xml: str):
-                super().__init__()
-                self.height, self.width = 12, 26
-                self._xml = xml
-
-            def _write(self):
-                return fromstring(self._xml.encode("utf-8"))
-
-        self._rendered = Rendered
-        self._templates: dict[tuple, str | None] = {}
-
-    def chart(self, sheet: str, title: str, labels: tuple, counts: tuple[int, int, int], x_min: float, x_max: float):
-        """The chart for openpyxl to place."""
-        return self._rendered(self.xml(sheet, title, labels, counts, x_min, x_max))
-
-    def xml(self, sheet: str, title: str, labels: tuple, counts: tuple[int, int, int], x_min: float,
-            x_max: float) -> str:
-        """The chart part (for a sheet made like another, ``_sheetxml.LikeSheet``)."""
-        from openpyxl.compat import safe_string
-        from openpyxl.utils import quote_sheetname
-        from openpyxl.xml.functions import tostring
-
-        key = (labels, tuple(n > 0 for n in counts))
-        if key not in self._templates:
-            self._templates[key] = self._template(labels, counts)
-        xml = self._templates[key]
-        if xml is None:
-            return tostring(_build_speed_chart(sheet, title, labels, counts, x_min, x_max)._write()).decode("utf-8")
-        for token, value in ((quote_sheetname(self._SHEET), _sheetxml.xml_text(quote_sheetname(sheet))),
-                             (self._TITLE, _sheetxml.xml_text(title)),
-                             *((f"${r}<", f"${2 + n}<") for r, n in zip(self._ROWS, counts)),
-                             *((f'val="{safe_string(t)}"', f'val="{safe_string(v)}"')
-                               for t, v in zip(self._RANGE, (x_min, x_max)))):
-            xml = xml.replace(token, value)
-        return xml
-
-    def _template(self, labels: tuple, counts: tuple[int, int, int]) -> str | None:
-        from openpyxl.compat import safe_string
-        from openpyxl.utils import quote_sheetname
-        from openpyxl.xml.functions import tostring
-
-        rows = [r if n else 0 for r, n in zip(self._ROWS, counts)]
-        chart = _build_speed_chart(self._SHEET, self._TITLE, labels, tuple(r - 2 if r else 0 for r in rows),
-                                   *self._RANGE)
-        xml = tostring(chart._write()).decode("utf-8")
-        tokens = [quote_sheetname(self._SHEET), self._TITLE, *(f"${r}<" for r in rows if r),
-                  *(f'val="{safe_string(v)}"' for v in self._RANGE)]
-        if any(t not in xml for t in tokens) or xml.count(self._TITLE) != 1:
-            return None
-        return xml
+def _speed_chart(book: _Book, name: str, d: DetailData):
+    """Both directions' simulated speeds, the IVL/MVL lines (dashed), the grade line faintly on
+    a second axis; straight lines between the samples (no smoothing)."""
+    lang = book.lang
+    chart = book.wb.add_chart({"type": "scatter", "subtype": "straight"})
+    for role in ("fwd", "rev"):
+        if role in d.series:
+            chart.add_series(_line(book, name, d, role, _t(role, lang), 2))
+    for role in ("ivl", "mvl"):
+        if role in d.series:
+            chart.add_series(_line(book, name, d, role, f"{role.upper()} km/h", 1.25, dash="dash"))
+    elev = _line(book, name, d, "grade", _t("grade_z", lang), 1, y2=True)
+    elev["line"]["color"] = COLOURS["elev2"]
+    chart.add_series(elev)
+    chart.set_title({"name": _w("speed_chart", lang),
+                     "name_font": {"size": 11, "bold": True}})
+    top = 10 * (int(d.speed_kmh * 1.1) // 10 + 1)
+    _axes(chart, d, lang, "km/h", (0, top))
+    chart.set_y2_axis({"name": _w("metres", lang), "min": _nice_range(*d.z_range_m)[0],
+                       "max": _nice_range(*d.z_range_m)[1], "num_font": {"size": 8}, "name_font": {"size": 9}})
+    return chart
 
 
-def _print_setup(ws, title_rows: str) -> None:
-    """Landscape, fit to the page width, header rows repeated on every printed page."""
-    ws.page_setup.orientation = "landscape"
-    ws.page_setup.fitToWidth = 1
-    ws.page_setup.fitToHeight = 0
-    ws.sheet_properties.pageSetUpPr.fitToPage = True
-    ws.print_title_rows = title_rows
-
-
-__all__ = ["write"]
+__all__ = ["write", "file_rows", "detail_data", "preload", "DetailData"]
