@@ -27,7 +27,7 @@ from ..rules import catalogue
 from . import atomic_write
 
 HEAD = {
-    "file": ("文件", "File"), "alignment": ("路线", "Alignment"), "profile": ("纵断面", "Profile"),
+    "file": ("文件", "File"), "alignment": ("路线", "Alignment"), "where": ("路线 / 纵断面", "Alignment / profile"), "profile": ("纵断面", "Profile"),
     "speed": ("设计速度 km/h", "Speed km/h"), "speed_source": ("速度来源", "Speed source"),
     "ruleset": ("规则集", "Ruleset"), "segments": ("坡段数", "Segments"),
     "steepest": ("最大纵坡 %", "Steepest grade %"), "longest": ("最长限长坡段 m", "Longest steep slope m"),
@@ -79,13 +79,13 @@ WORDS = {
 FILLS = {"error": "FFC7CE", "failed": "FFC7CE", "warning": "FFEB9C", "pass": "C6EFCE"}
 #: Chart colours: distinct, and the same meaning on every chart.
 COLOURS = {"fwd": "#1F4E9E", "rev": "#D9480F", "ivl": "#B8860B", "mvl": "#C00000", "grade": "#000000",
-           "pvi": "#595959", "elev2": "#A6A6A6", "error": "#E03131", "warning": "#F59F00", "info": "#1C7ED6"}
+           "pvi": "#595959", "error": "#E03131", "warning": "#F59F00", "info": "#1C7ED6"}
 A4, A3 = 9, 8  # XlsxWriter's paper codes
 
 #: Samples per direction on a detail sheet: enough for a chart; the JSON keeps every sample.
 CHART_POINTS = 200
 #: Points a vertical curve is drawn with on the profile chart (straight lines between them).
-CURVE_POINTS = 6
+CURVE_POINTS = 4
 CURVE_CODES = ("VC-R", "VC-L")  # findings on a PVI's curve; the others are on the slopes they cover
 
 
@@ -108,10 +108,11 @@ def _decimate(xs, vs, n):
 
 
 # Columns of the table sheets: key, width (characters), kind of cell.
-F_COLS = [("file", 20, "wrap"), ("alignment", 11, "wrap"), ("profile", 8, "wrap"), ("start_k", 11, "text"),
-          ("end_k", 11, "text"), ("code", 8, "text"), ("severity", 7, "text"), ("direction", 7, "text"),
-          ("value", 8, "num3"), ("limit", 8, "num3"), ("unit", 5, "text"), ("clause", 18, "wrap"),
-          ("message", 44, "wrap"), ("agrees", 7, "text")]
+# Findings: the value and the limit show their unit in their number format (numbers still).
+F_COLS = [("file", 22, "wrap"), ("where", 14, "wrap"), ("start_k", 11, "text"), ("end_k", 11, "text"),
+          ("code", 8, "text"), ("severity", 7, "text"), ("direction", 7, "text"), ("value", 11, "num3"),
+          ("limit", 11, "num3"), ("clause", 18, "wrap"), ("message", 46, "wrap"), ("agrees", 7, "text")]
+UNIT_COLS = (7, 8)  # the value and the limit
 I_COLS = [("file", 28, "wrap"), ("alignment", 14, "wrap"), ("code", 20, "wrap"), ("severity", 7, "text"),
           ("location", 18, "wrap"), ("message", 60, "wrap")]
 S_COLS = [("file", 24, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"), ("speed", 8, "num0"),
@@ -159,11 +160,12 @@ def _agrees(f):
 
 
 def finding_row(fr, pr, f, lang: str) -> list:
+    """The cells of the finding's Findings row, and (not a cell) its unit last."""
     agrees = _agrees(f)
-    return [fr.path, pr.alignment, pr.profile, pr.display(f.start_m), pr.display(f.end_m), f.code,
+    return [fr.path, f"{pr.alignment} / {pr.profile}", pr.display(f.start_m), pr.display(f.end_m), f.code,
             catalogue.severity(f.severity, lang), catalogue.word("direction", f.direction, lang),
-            round(f.value, 3), round(f.limit, 3), catalogue.word("unit", f.unit, lang), f.clause,
-            catalogue.message(f, lang), "" if agrees is None else _w("yes" if agrees else "no", lang)]
+            round(f.value, 3), round(f.limit, 3), f.clause, catalogue.message(f, lang),
+            "" if agrees is None else _w("yes" if agrees else "no", lang), f.unit]
 
 
 def issue_rows(fr, lang: str) -> list[list]:
@@ -205,7 +207,7 @@ def detail_data(fr, pr, rs, lang: str) -> DetailData:
     add("pvi", _t("pvi_x", lang), [round(p.station_m, 3) for p in g.pvis], _t("pvi_z", lang),
         [round(p.elevation_m, 3) for p in g.pvis])
     for sev in ("error", "warning", "info"):
-        xs, zs = _stretches(g, [f for f in pr.findings if f.severity == sev])
+        xs, zs = _stretches(g, line, [f for f in pr.findings if f.severity == sev])
         if xs:
             word = _w("stretch", lang, s=catalogue.severity(sev, lang))
             add(sev, f"{word} {_t('station', lang)}", xs, f"{word} {_t('grade_z', lang)}", zs)
@@ -218,22 +220,23 @@ def detail_data(fr, pr, rs, lang: str) -> DetailData:
 def _speed_columns(pr, rs, lang, columns, series, add) -> None:
     from ..rules.speed import THRESHOLDS_KMH
 
-    first_x = None
     for direction, k1, k2 in (("forward", "station", "fwd"), ("reverse", "rev_station", "rev")):
         t = next((t for t in pr.traces if t.direction == direction), None)
         if t is None:
             continue
         pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS)
         add(k2, _t(k1, lang), [round(x, 2) for x, _ in pts], _t(k2, lang), [round(v, 3) for _, v in pts])
-        first_x = first_x if first_x is not None else series[k2][0]
-    if first_x is None:
+    lines = [(code, below(pr.design_speed_kmh, rs.rules[code].params)) for code, below in THRESHOLDS_KMH.items()
+             if code in rs.rules]
+    if not pr.traces or not lines:
         return
-    n = len(columns[first_x][1])
-    for code, below in THRESHOLDS_KMH.items():
-        if code in rs.rules:
-            # A constant column beside the first trace's stations: the line across the chart.
-            series[code.lower()] = (first_x, len(columns))
-            columns.append((f"{code} km/h", [round(below(pr.design_speed_kmh, rs.rules[code].params), 3)] * n))
+    # The IVL/MVL lines across the chart: the profile's two ends, a column of each line's speed.
+    x = len(columns)
+    g = pr.geometry
+    columns.append((f"{'/'.join(code for code, _ in lines)} {_t('station', lang)}", [round(g.start_m, 2), round(g.end_m, 2)]))
+    for code, value in lines:
+        series[code.lower()] = (x, len(columns))
+        columns.append((f"{code} km/h", [round(value, 3)] * 2))
 
 
 def _grade_line(g) -> list[tuple[float, float]]:
@@ -252,18 +255,25 @@ def _elevation(g, starts, x: float) -> float:
     return pc.elevation_at(x)
 
 
-def _stretches(g, findings) -> tuple[list, list]:
-    """The grade line over each finding's stretch, stretches apart by a gap (None). A finding at
-    one station (a grade change with no curve) is drawn 1 % of the profile long, to be seen."""
+def _stretches(g, line, findings) -> tuple[list, list]:
+    """The grade line (``line``: its points) over the stretches with findings, overlapping
+    stretches joined, apart by a gap (None). A finding at one station (a grade change with no
+    curve) is drawn 1 % of the profile long, to be seen."""
     starts = [pc.start_m for pc in g.pieces]
     half = max(5.0, 0.005 * (g.end_m - g.start_m))
+    spans = sorted((max(a, g.start_m), min(b, g.end_m)) for a, b in
+                   ((f.start_m, f.end_m) if f.end_m - f.start_m > 1e-6 else (f.start_m - half, f.end_m + half)
+                    for f in findings))
+    joined: list[list[float]] = []
+    for a, b in spans:
+        if joined and a <= joined[-1][1]:
+            joined[-1][1] = max(joined[-1][1], b)
+        else:
+            joined.append([a, b])
     xs: list = []
     zs: list = []
-    for f in findings:
-        a, b = (f.start_m, f.end_m) if f.end_m - f.start_m > 1e-6 else (f.start_m - half, f.end_m + half)
-        a, b = max(a, g.start_m), min(b, g.end_m)
-        inner = [s for s in starts if a < s < b]
-        for x in [a, *inner, b]:
+    for a, b in joined:
+        for x in [a, *(x for x, _ in line if a < x < b), b]:
             xs.append(round(x, 2))
             zs.append(round(_elevation(g, starts, x), 3))
         xs.append(None)
@@ -301,7 +311,17 @@ class _Book:
         self.sign = self.wb.add_format({**base, "bottom": 1, "bottom_color": "#000000"})
         self.left = self.wb.add_format({**base, "align": "left"})
         self.mono = self.wb.add_format({**base, "font_name": "Consolas", "font_size": 9})
+        self.units: dict = {}
         self.fills = {k: self.wb.add_format({"bg_color": "#" + c}) for k, c in FILLS.items()}
+
+    def unit_format(self, unit: str):
+        """A number to 3 decimals with its unit (a dimensionless share: none)."""
+        fmt = self.units.get(unit)
+        if fmt is None:
+            shown = "" if unit == "share" else ' "' + unit.replace('"', '') + '"'
+            fmt = self.units[unit] = self.wb.add_format({"font_size": 10, "valign": "top", "border": 1,
+                                                         "border_color": "#BFBFBF", "num_format": f"0.000{shown}"})
+        return fmt
 
     def sheet(self, name: str, paper: int = A4, title_rows: tuple[int, int] | None = (0, 0)):
         ws = self.wb.add_worksheet(name)
@@ -315,7 +335,7 @@ class _Book:
         return ws
 
     def table(self, name: str, cols, rows, paper: int = A4, status_key: str | None = None,
-              totals: list | None = None, bold_rows=()):
+              totals: list | None = None, bold_rows=(), sparse: bool = False, units=()):
         """A table sheet: one header row, ``rows`` of values, an optional totals row; rows
         filled by the word in the ``status_key`` column."""
         ws = self.sheet(name, paper)
@@ -327,7 +347,8 @@ class _Book:
         ws.freeze_panes(1, 0)
         formats = [self.fmt[kind] for _, _, kind in cols]
         wraps = [(c, w) for c, (_, w, kind) in enumerate(cols) if kind == "wrap"]
-        write_rows(ws, 1, rows, formats, {r: [self.total[kind] for _, _, kind in cols] for r in bold_rows}, wraps)
+        write_rows(ws, 1, rows, formats, {r: [self.total[kind] for _, _, kind in cols] for r in bold_rows}, wraps, sparse,
+                   (units, self.unit_format) if units else None)
         last = len(rows)
         if rows:
             ws.autofilter(0, 0, last, len(cols) - 1)
@@ -363,23 +384,58 @@ def lines(text: str, width: float) -> int:
 
 def row_height(row, wraps) -> float | None:
     """The height [pt] of a row whose wrapped cells need more than one line, else None."""
-    n = max((lines(row[c], w) for c, w in wraps if type(row[c]) is str and len(row[c]) > 0.4 * w), default=1)
+    n = 1
+    for c, w in wraps:
+        v = row[c]
+        if type(v) is str and len(v) > 0.4 * w:
+            n = max(n, _lines_cached(v, w))
     return n * LINE_PT + 2 if n > 1 else None
 
 
-def write_rows(ws, first: int, rows, formats, other: dict | None = None, wraps=()) -> None:
+_LINES: dict = {}
+
+
+def _lines_cached(text: str, width: float) -> int:
+    """:func:`lines`, remembered for the texts that recur (paths, names, clauses) on every row."""
+    key = (text, width)
+    n = _LINES.get(key)
+    if n is None:
+        if len(_LINES) > 20000:
+            _LINES.clear()
+        n = _LINES[key] = lines(text, width)
+    return n
+
+
+def write_rows(ws, first: int, rows, formats, other: dict | None = None, wraps=(), sparse: bool = False,
+               units=None) -> None:
     """Rows of plain values from row ``first``: text always as a string cell, numbers as numbers
     (a value that is not finite is left out), None as an empty cell with the column's format.
     ``other``: the formats of some rows (index in ``rows``) instead; ``wraps``: (column, width)
-    of the wrapped columns, whose text sets the row's height."""
+    of the wrapped columns, whose text sets the row's height; ``sparse``: no cell at all for
+    an empty value (a long sheet: a third fewer cells to write, the empty cells unbordered);
+    ``units``: (columns, unit -> format): each row ends in a unit (not a cell), the format of
+    those columns."""
     s, n, b = ws.write_string, ws.write_number, ws.write_blank
     other = other or {}
     for k, row in enumerate(rows):
         r, fmts = first + k, other.get(k, formats)
+        if units:
+            fmts = list(fmts)
+            for c in units[0]:
+                fmts[c] = units[1](row[-1])
+            row = row[:-1]
         if wraps:
             height = row_height(row, wraps)
             if height:
                 ws.set_row(r, height)
+        if sparse:
+            for c, v in enumerate(row):
+                if type(v) is str:
+                    if v:
+                        s(r, c, v, fmts[c])
+                elif v is not None and v == v and v not in (float("inf"), float("-inf")):
+                    n(r, c, v, fmts[c])
+            continue
         for c, v in enumerate(row):
             if type(v) is str:
                 s(r, c, v, fmts[c])
@@ -404,10 +460,10 @@ def _write(report: Report, tmp: str, lang: str, detail_sheets: int, command, nam
     _summary(book, report, names, detail_sheets)
     rows = [r for rows in per_file for r in rows["findings"]]
     book.table(_t("findings", lang, SHEETS), F_COLS, rows, status_key="severity",
-               totals=_count_totals(rows, 6, len(F_COLS), lang))
+               totals=_count_totals(rows, 5, len(F_COLS), lang), sparse=True, units=UNIT_COLS)
     _grades(book, report, detailed)
     rows = [r for rows in per_file for r in rows["issues"]]
-    book.table(_t("issues", lang, SHEETS), I_COLS, rows, status_key="severity",
+    book.table(_t("issues", lang, SHEETS), I_COLS, rows, status_key="severity", sparse=True,
                totals=[_w("total", lang), _w("rows", lang, n=len(rows))] + [None] * (len(I_COLS) - 2))
     rows = [[fr.path, fr.error] for fr in report.files if fr.status == "failed"]
     book.table(_t("failed", lang, SHEETS), FAIL_COLS, rows, totals=[_w("total", lang), _w("rows", lang, n=len(rows))])
@@ -699,7 +755,7 @@ def _ref(name: str, col: int, first: int, n: int) -> list:
 
 
 def _line(book, name, d: DetailData, role: str, label: str, width: float = 1.5, dash: str | None = None,
-          y2: bool = False, marker: str | None = None) -> dict:
+          marker: str | None = None) -> dict:
     x, y = d.series[role]
     n = len(d.columns[y][1])
     s = {"name": label, "categories": _ref(name, x, TABLE_ROW + 1, n), "values": _ref(name, y, TABLE_ROW + 1, n),
@@ -708,8 +764,6 @@ def _line(book, name, d: DetailData, role: str, label: str, width: float = 1.5, 
     if marker:
         s["line"] = {"none": True}
         s["marker"] = {"type": marker, "size": 5, "border": {"color": COLOURS[role]}, "fill": {"color": COLOURS[role]}}
-    if y2:
-        s["y2_axis"] = True
     return s
 
 
@@ -750,8 +804,8 @@ def _profile_chart(book: _Book, name: str, d: DetailData):
 
 
 def _speed_chart(book: _Book, name: str, d: DetailData):
-    """Both directions' simulated speeds, the IVL/MVL lines (dashed), the grade line faintly on
-    a second axis; straight lines between the samples (no smoothing)."""
+    """Both directions' simulated speeds and the IVL/MVL lines (dashed), straight lines between
+    the samples (no smoothing); the profile chart above it has the same station axis."""
     lang = book.lang
     chart = book.wb.add_chart({"type": "scatter", "subtype": "straight"})
     for role in ("fwd", "rev"):
@@ -760,15 +814,10 @@ def _speed_chart(book: _Book, name: str, d: DetailData):
     for role in ("ivl", "mvl"):
         if role in d.series:
             chart.add_series(_line(book, name, d, role, f"{role.upper()} km/h", 1.25, dash="dash"))
-    elev = _line(book, name, d, "grade", _t("grade_z", lang), 1, y2=True)
-    elev["line"]["color"] = COLOURS["elev2"]
-    chart.add_series(elev)
     chart.set_title({"name": _w("speed_chart", lang),
                      "name_font": {"size": 11, "bold": True}})
     top = 10 * (int(d.speed_kmh * 1.1) // 10 + 1)
     _axes(chart, d, lang, "km/h", (0, top))
-    chart.set_y2_axis({"name": _w("metres", lang), "min": _nice_range(*d.z_range_m)[0],
-                       "max": _nice_range(*d.z_range_m)[1], "num_font": {"size": 8}, "name_font": {"size": 9}})
     return chart
 
 

@@ -1,0 +1,349 @@
+"""The workbook (XlsxWriter), read back whole with openpyxl; the zh catalogue and text output.
+
+Expected values: the sample's PVIs worked by hand (grades, T = L/2, R = L/|Δi|, E = T²/(2R)),
+the inputs' SHA-256 from hashlib, the IVL/MVL lines from the paper (10 km/h, 50 % of 40 km/h).
+"""
+
+import hashlib
+import re
+import shutil
+import zipfile
+
+import pytest
+
+from conftest import SAMPLES, landxml
+from alignment_check.model import Finding
+from alignment_check.rules import catalogue
+
+CJK = re.compile(r"[\u4e00-\u9fff]")
+ZH_SHEETS = ["报告信息", "汇总", "问题清单", "纵坡竖曲线表", "读入说明", "失败文件", "规则集", "纵断面 1", "纵断面 2", "纵断面 3"]
+
+
+@pytest.fixture
+def submissions(tmp_path):
+    root = tmp_path / "subs"
+    (root / "institute-a" / "road1").mkdir(parents=True)
+    (root / "institute-b").mkdir()
+    shutil.copy(SAMPLES / "huashan-scenic.xml", root / "institute-a" / "road1" / "a.xml")
+    shutil.copy(SAMPLES / "scenic-pvi-gbk.csv", root / "institute-a" / "b.csv")
+    shutil.copy(SAMPLES / "scenic.zdm", root / "institute-b" / "c.ZDM")
+    (root / "institute-b" / "broken.xml").write_text("<LandXML><Alignments>")
+    return root
+
+
+def cells(ws):
+    return [[c.value for c in row] for row in ws.iter_rows()]
+
+
+@pytest.fixture
+def zh_batch(run_json, submissions, tmp_path):
+    out = tmp_path / "审查.xlsx"
+    code, rep, _ = run_json(submissions, "--out", out, "--lang", "zh", "-q", "--jobs", "2")
+    assert code == 2  # the broken file
+    return out, rep
+
+
+def test_zh_batch_workbook_read_back_whole(zh_batch):
+    from openpyxl import load_workbook
+
+    out, rep = zh_batch
+    wb = load_workbook(out)
+    assert wb.sheetnames == ZH_SHEETS
+    every = {ws.title: cells(ws) for ws in wb.worksheets}  # every sheet, read whole
+    for ws in wb.worksheets:
+        for row in ws.iter_rows():
+            assert all(c.data_type != "f" for c in row), ws.title  # no formula anywhere
+    findings = every["问题清单"]
+    n = sum(len(p["findings"]) for f in rep["files"] for p in f["profiles"])
+    assert len(findings) == n + 2 and findings[-1][:2] == ["合计", f"{n} 行"]  # header, rows, totals
+    assert findings[0] == ["文件", "路线 / 纵断面", "起点桩号", "终点桩号", "代码", "级别", "行驶方向", "实际值", "限值",
+                           "条款", "说明", "模拟是否一致"]
+    assert {r[5] for r in findings[1:-1]} <= {"错误", "警告", "提示"}
+    assert findings[-1][10] == f"错误 {rep['summary']['errors']}；警告 {rep['summary']['warnings']}"
+    summary = every["汇总"]
+    assert [r[13] for r in summary[1:5]] == ["错误", "错误", "错误", "失败"]
+    assert [r[14] for r in summary[1:4]] == ["纵断面 1", "纵断面 2", "纵断面 3"]
+    assert summary[-1][0] == "合计" and summary[-1][9:11] == [rep["summary"]["errors"], rep["summary"]["warnings"]]
+    links = [wb["汇总"].cell(row=r, column=15).hyperlink.location for r in range(2, 5)]
+    assert links == ["'纵断面 1'!A1", "'纵断面 2'!A1", "'纵断面 3'!A1"]
+    assert {r[3] for r in every["读入说明"][1:-1]} <= {"错误", "警告", "提示"}
+    assert every["失败文件"][1][0].endswith("broken.xml") and every["失败文件"][-1][0] == "合计"
+    ruleset = every["规则集"]
+    assert all(CJK.search(h) for h in ruleset[0] if h)
+    assert {r[1] for r in ruleset[1:] if r[0]} >= {"最大纵坡", "最大坡长", "竖曲线长度", "理想速度损失", "最大速度损失"}
+    assert all(CJK.search(r[2]) for r in ruleset[1:])  # every parameter named in Chinese
+    assert {r[4] for r in ruleset[1:] if r[2] == "级别"} <= {"错误", "警告", "提示"}
+    for name in ZH_SHEETS[1:7]:  # the tool's headers are Chinese (or symbols with units)
+        assert all(CJK.search(h) or h in ("i₁ %", "i₂ %", "Δi %", "R m", "T m", "E m") for h in every[name][0]), name
+
+
+def test_every_sheet_prints_on_a4_or_a3_landscape_fitted_with_titles_and_footer(zh_batch):
+    from openpyxl import load_workbook
+
+    out, _ = zh_batch
+    wb = load_workbook(out)
+    for ws in wb.worksheets:
+        ps = ws.page_setup
+        assert ps.orientation == "landscape", ws.title
+        assert int(ps.paperSize) == (8 if ws.title == "纵坡竖曲线表" else 9), ws.title  # A3 / A4
+        # one page wide (fitToWidth absent: its default, 1), as many pages down as it takes
+        assert ws.sheet_properties.pageSetUpPr.fitToPage and (ps.fitToWidth or 1) == 1 and int(ps.fitToHeight) == 0
+        footer = ws.oddFooter
+        assert footer.left.text == out.name and "&P" in footer.right.text and "&N" in footer.right.text
+        if ws.title != "报告信息":
+            assert ws.print_title_rows in ("$1:$1", "$34:$34"), ws.title
+    assert wb["纵断面 1"].print_title_rows == "$34:$34"  # the table under the charts
+
+
+def test_cover_names_every_input_with_its_size_and_sha256(zh_batch, submissions):
+    from openpyxl import load_workbook
+
+    out, rep = zh_batch
+    rows = cells(load_workbook(out)["报告信息"])
+    info = {r[0]: r[1] for r in rows if r[0]}
+    assert info["工具版本"].startswith("aligncheck ") and re.fullmatch(r"\d{4}-\d\d-\d\d \d\d:\d\d:\d\d [+-]\d{4}", info["生成时间"])
+    assert info["命令行"].startswith("aligncheck ") and "--lang zh" in info["命令行"]
+    assert info["规则集"].startswith("scenic: ") and info["表列之间的坡度"].startswith("next-steeper")
+    assert info["模拟车辆"].startswith("jinlong-xmq6801g: ") and "power_kw 132" in info["模拟车辆"]
+    s = rep["summary"]
+    assert [info[k] for k in ("文件", "纵断面", "失败文件", "错误", "警告", "与模拟不一致的结论", "跳过的文件")] == \
+        [s["files"], s["profiles"], s["failed"], s["errors"], s["warnings"], 0, 0]
+    assert {"审核人", "签名", "日期", "审核意见"} <= set(info)
+    head = next(i for i, r in enumerate(rows) if r[:4] == ["序号", "文件", "大小 字节", "SHA-256"])
+    listed = rows[head + 1:]
+    paths = [f["path"] for f in rep["files"]]
+    assert [r[1] for r in listed[:len(paths)]] == paths and listed[-1][1].endswith("scenic.toml")
+    for no, path, size, digest in listed:
+        data = open(path, "rb").read()
+        assert size == len(data) and digest == hashlib.sha256(data).hexdigest()
+
+
+def test_grades_table_as_reviewers_draw_it(run, tmp_path):
+    """huashan-scenic.xml by hand: grades 6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0 %; at K0+400 a sag
+    (Δi +2.5 %) of L 80 m: T 40 m, R 80/0.025 = 3200 m, E 40²/6400 = 0.25 m, K0+360 to K0+440;
+    at K0+950 a crest (Δi -10.5 %), L 100: T 50, R 952.4, E 2500/(2·952.38) = 1.3125 m."""
+    from openpyxl import load_workbook
+
+    out = tmp_path / "r.xlsx"
+    run(SAMPLES / "huashan-scenic.xml", "--out", out, "-q")
+    rows = cells(load_workbook(out)["Grades"])
+    assert rows[0][3:10] == ["No.", "PVI station", "PVI elevation m", "i₁ %", "i₂ %", "Δi %", "Slope length m (to the next PVI)"]
+    body = rows[1:9]
+    assert [r[3] for r in body] == list(range(1, 9))
+    assert [r[7] for r in body[:-1]] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0] and body[-1][7] is None
+    assert [r[6] for r in body[1:]] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0] and body[0][6] is None
+    assert [r[9] for r in body[:-1]] == [400.0, 550.0, 300.0, 350.0, 400.0, 300.0, 500.0]
+    k400, k950 = body[1], body[2]
+    assert k400[4:6] == ["K0+400.000", 1224.0] and k400[8] == 2.5
+    assert k400[10:16] == ["sag", 3200.0, 40.0, 0.25, "K0+360.000", "K0+440.000"]
+    assert k950[8] == -10.5 and k950[10:13] == ["crest", 952.4, 50.0] and k950[13] == pytest.approx(1.3125, abs=6e-4)
+    assert k950[14:16] == ["K0+900.000", "K1+000.000"]
+    assert body[0][10:16] == [None] * 6  # no curve at the ends
+    # the findings on each PVI and the slope after it
+    assert k400[16] == "VC-L warning; LSL error" and body[3][16] == "MLS error" and body[6][16] == "VC-L warning"
+    assert rows[9][0] == "Total" and rows[9][9] == 2800.0  # the slope lengths add up to the profile
+
+
+def test_unsymmetric_curve_shows_both_tangents(run, write, tmp_path):
+    """A crest of 40 m before and 60 m after the PVI between +2 % and -2 %: T₁ / T₂ = 40 / 60,
+    E = T₁·T₂·|Δi| / (2(T₁+T₂)) = 40·60·0.04 / 200 = 0.48 m, from K0+460 to K0+560."""
+    from openpyxl import load_workbook
+
+    path = write("u.xml", landxml('<PVI>0 1200</PVI><UnsymParaCurve lengthIn="40" lengthOut="60">500 1210'
+                                  '</UnsymParaCurve><PVI>1000 1200</PVI>'))
+    out = tmp_path / "u.xlsx"
+    run(path, "--out", out, "--ruleset", "jtg", "--design-speed", "40", "-q")
+    rows = cells(load_workbook(out)["Grades"])
+    assert rows[2][8] == -4.0 and rows[2][10] == "crest" and rows[2][12] == "40.000 / 60.000"
+    assert rows[2][13] == pytest.approx(0.48, abs=5e-4) and rows[2][14:16] == ["K0+460.000", "K0+560.000"]
+    assert rows[-1][0].startswith("Unsymmetric curves: the T column is T₁ / T₂")
+
+
+def _charts(out):
+    with zipfile.ZipFile(out) as z:
+        return {n: z.read(n).decode() for n in sorted(z.namelist()) if n.startswith("xl/charts/chart")}
+
+
+def test_detail_sheets_charts_and_their_numbers(zh_batch):
+    """Each detail sheet: the heading, the profile chart and the speed chart over the table of
+    their numbers; straight lines only, each series on its own sheet's columns, IVL at 40 − 10 and
+    MVL at 50 % of 40 km/h."""
+    from openpyxl import load_workbook
+
+    out, rep = zh_batch
+    wb = load_workbook(out)
+    charts = _charts(out)
+    assert len(charts) == 6  # a profile chart and a speed chart per simulated profile
+    for n, (name, f) in enumerate(zip(ZH_SHEETS[7:], [f for f in rep["files"] if f["status"] == "ok"])):
+        ws = wb[name]
+        rows = cells(ws)
+        assert rows[0][0] == f"{f['path']} · {f['profiles'][0]['alignment']} · {f['profiles'][0]['profile']} · 40 km/h"
+        head = rows[33]
+        assert head[:4] == ["桩号 m", "正向速度 km/h", "反向桩号 m", "反向速度 km/h"]
+        assert head[4:7] == ["IVL/MVL 桩号 m", "IVL km/h", "MVL km/h"] and rows[34][5:7] == [30.0, 20.0]
+        assert head[7:11] == ["桩号 m", "设计高程 m", "变坡点桩号 m", "变坡点高程 m"] and "错误段 桩号 m" in head
+        pvis = [r[9] for r in rows[34:] if r[9] is not None]
+        assert pvis == [s["start_m"] for s in f["profiles"][0]["segments"]] + [f["profiles"][0]["segments"][-1]["end_m"]]
+        assert ws.freeze_panes == "A35"
+        profile, speed = charts[f"xl/charts/chart{2 * n + 1}.xml"], charts[f"xl/charts/chart{2 * n + 2}.xml"]
+        for xml in (profile, speed):
+            assert '<c:smooth val="1"/>' not in xml and "<c:scatterStyle val=\"lineMarker\"/>" in xml
+            assert re.findall(r"<c:f>'?([^'!<]+)'?!", xml) and set(re.findall(r"<c:f>'?([^'!<]+)'?!", xml)) == {name}
+        assert "纵断面示意图" in profile and "设计线" in profile and "错误段" in profile and "警告段" in profile
+        assert "模拟速度" in speed and 'prstDash val="dash"' in speed
+        colours = re.findall(r'<a:srgbClr val="([0-9A-F]{6})"/>', speed)
+        assert {"1F4E9E", "D9480F"} <= set(colours)  # forward and reverse in colours apart
+
+
+def test_jtg_without_a_vehicle_still_has_the_profile_chart(run, tmp_path):
+    from openpyxl import load_workbook
+
+    out = tmp_path / "j.xlsx"
+    run(SAMPLES / "huashan-scenic.xml", "--ruleset", "jtg", "--out", out, "-q")
+    wb = load_workbook(out)
+    assert wb.sheetnames[-1] == "Profile 1" and len(_charts(out)) == 1
+    assert cells(wb["Profile 1"])[33][:2] == ["Station m", "Design elevation m"]
+    assert cells(wb["Report"])[9][:2] == ["Simulated vehicle", "none"]
+
+
+def test_disagreements_counted_on_the_cover(tmp_path):
+    """Findings whose ``simulated`` block says the vehicle does not bear them out."""
+    from dataclasses import replace
+
+    from openpyxl import load_workbook
+
+    from alignment_check import ruleset
+    from alignment_check.pipeline import Options, check_file
+    from alignment_check.report import Report
+    from alignment_check.writers import excel
+
+    rs = ruleset.load("scenic")
+    fr = check_file(str(SAMPLES / "huashan-scenic.xml"), rs, Options())
+    pr = fr.profiles[0]
+    marked = [f._replace(simulated={"agrees": k % 2 == 1}) for k, f in enumerate(pr.findings)]
+    fr = replace(fr, profiles=(replace(pr, findings=tuple(marked)),))
+    out = tmp_path / "d.xlsx"
+    excel.write(Report(rs, (fr,)), str(out), "zh", command=["aligncheck", "x.xml"])
+    wb = load_workbook(out)
+    info = {r[0]: r[1] for r in cells(wb["报告信息"]) if r[0]}
+    assert info["与模拟不一致的结论"] == (len(marked) + 1) // 2 and info["命令行"] == "aligncheck x.xml"
+    assert [r[11] for r in cells(wb["问题清单"])[1:-1]] == ["否" if k % 2 == 0 else "是" for k in range(len(marked))]
+
+
+def test_text_output_in_chinese(run):
+    code, out, _ = run(SAMPLES / "huashan-scenic.xml", "--lang", "zh")
+    lines = out.splitlines()
+    assert code == 1
+    assert any(re.search(r":K0\+400\.000–K0\+950\.000: LSL 错误 550\.00 m > 427\.00 m \(", line) for line in lines)
+    assert any(" VC-L 警告 80.00 m < 90.00 m " in line for line in lines)
+    assert lines[-1] == "aligncheck：1 个文件，1 个纵断面，0 个失败，2 个错误，2 个警告 [规则集 scenic，next-steeper]"
+
+
+def _f(code, params, message="english", **kw):
+    return Finding(code, "error", 0.0, 100.0, 1.0, 1.0, "m", "c", message, params=tuple(params.items()), **kw)
+
+
+@pytest.mark.parametrize("params,want", [
+    ({"template": "MLS", "grade_percent": 10.5, "limit_percent": 9.7, "speed_kmh": 40.0},
+     "纵坡 +10.50 % 大于最大纵坡 9.70 %（设计速度 40 km/h）"),
+    ({"template": "LSL", "grade_percent": -8.5, "length_m": 550.0, "limit_m": 427.0, "speed_kmh": 40.0},
+     "纵坡 -8.50 % 的坡长 550.0 m 大于最大坡长 427 m（设计速度 40 km/h）"),
+    ({"template": "LSL-SUM", "direction": "reverse", "start": "K0+000.000", "end": "K1+300.000",
+      "parts": "6.00 %×400 m→0.57 + 5.00 %×900 m→1.00", "total": 1.5714, "segment_start": "K0+400.000",
+      "segment_end": "K1+300.000", "speed_kmh": 30.0},
+     "反向连续上坡 K0+000.000–K1+300.000：Σ L/Lmax = 6.00 %×400 m→0.57 + 5.00 %×900 m→1.00 = 1.57 > 1，"
+     "在坡段 K0+400.000–K1+300.000 超过 1（设计速度 30 km/h）"),
+    ({"template": "MIN-LEN", "start": "K0+100.000", "end": "K0+220.000", "grade_percent": 3.0, "length_m": 120.0,
+      "limit_m": 150.0, "speed_kmh": 60.0},
+     "K0+100.000 至 K0+220.000 的纵坡 +3.00 % 坡长 120.0 m，小于最小坡长 150 m（设计速度 60 km/h）"),
+    ({"template": "VC-R", "station": "K0+950.000", "kind": "crest", "value_m": 1300.0, "bound": "limit",
+      "limit_m": 1400.0, "speed_kmh": 60.0},
+     "K0+950.000 处凸形竖曲线半径 1300.0 m 小于极限值 1400 m（设计速度 60 km/h）"),
+    ({"template": "VC-L", "station": "K0+400.000", "kind": "sag", "value_m": 80.0, "bound": "general",
+      "limit_m": 90.0, "speed_kmh": 40.0},
+     "K0+400.000 处凹形竖曲线长度 80.0 m 小于一般值 90 m（设计速度 40 km/h）"),
+    ({"template": "VC-L-none", "station": "K1+000.000", "delta_percent": -2.5, "limit_m": 35.0, "speed_kmh": 40.0},
+     "K1+000.000 处变坡 -2.50 % 未设竖曲线（最小长度 35 m，设计速度 40 km/h）"),
+    ({"template": "DRAIN", "grade_percent": -0.2, "limit_percent": 0.3},
+     "纵坡 -0.20 % 小于 0.3 %：位于挖方、低填方或排水不良路段时需设纵向排水"),
+    ({"template": "AVG", "kind": "climb", "height_m": 250.0, "length_m": 4166.7, "value_percent": 6.0,
+      "limit_percent": 5.5, "road_classes": "2, 3, 4"},
+     "连续上坡高差 250 m、长 4167 m，平均纵坡 6.00 % 大于 5.5 %（未给出公路等级；本条适用于 2, 3, 4 级公路）"),
+    ({"template": "AVG-window", "kind": "descent", "start": "K2+000.000", "window_m": 3000.0, "value_percent": 5.8,
+      "limit_percent": 5.5, "road_classes": ""},
+     "下坡中自 K2+000.000 起 3000 m 的平均纵坡 5.80 % 大于 5.5 %"),
+    ({"template": "IVL", "vehicle": "jinlong-xmq6801g", "direction": "forward", "station": "K1+500.000",
+      "speed_kmh": 28.04, "loss_kmh": 11.96, "ivl_kmh": 10.0},
+     "jinlong-xmq6801g 正向行驶：速度在 K1+500.000 降至 28.0 km/h（速度损失 12.0 km/h，大于理想速度损失 10 km/h）"),
+    ({"template": "MVL", "vehicle": "bus", "direction": "reverse", "station": "K1+500.000", "speed_kmh": 0.0,
+      "loss_kmh": 40.0, "operating_kmh": 40.0, "mvl_percent": 50.0, "stall_station": "K1+620.000"},
+     "bus 反向行驶：速度在 K1+500.000 降至 0.0 km/h（速度损失 40.0 km/h，大于运行速度 40 km/h 的 50 %）；车辆在 K1+620.000 处停驶"),
+])
+def test_catalogue_renders_every_template_in_chinese(params, want):
+    f = _f(params["template"].split("-none")[0].split("-window")[0], params)
+    assert catalogue.message(f, "zh") == want
+    assert catalogue.message(f, "en") == "english"
+
+
+def test_catalogue_falls_back_to_english():
+    assert catalogue.message(_f("MLS", {"template": "MLS", "grade_percent": 10.5}), "zh") == "english"  # a key missing
+    assert catalogue.message(_f("MLS", {"template": "MLS", "grade_percent": "x", "limit_percent": 1,
+                                        "speed_kmh": 1}), "zh") == "english"  # not a number
+    assert catalogue.message(_f("NEW", {"template": "NEW"}), "zh") == "english"  # no template
+    assert catalogue.message(_f("MLS", {}), "zh") == "english"  # no params (a rule not yet giving them)
+    # the code stands for the template where the params do not name one
+    assert catalogue.message(_f("DRAIN", {"grade_percent": 0.2, "limit_percent": 0.3}), "zh").startswith("纵坡 +0.20 %")
+    assert (catalogue.severity("warning", "zh"), catalogue.status("pass", "zh"), catalogue.severity("odd", "zh")) == \
+        ("警告", "通过", "odd")
+
+
+def test_workbook_and_text_use_the_catalogue(tmp_path):
+    from openpyxl import load_workbook
+
+    from alignment_check import ruleset
+    from alignment_check.report import FileReport, ProfileReport, Report
+    from alignment_check.writers import excel, text
+
+    f = Finding("DRAIN", "warning", 100.0, 300.0, 0.2, 0.3, "%", "JTG", "grade +0.20 % is flatter than 0.3 %",
+                params=(("template", "DRAIN"), ("grade_percent", 0.2), ("limit_percent", 0.3)))
+    pr = ProfileReport("A", "FG", 40.0, "option", (), None, (f,), segment_count=3, steepest_percent=2.0)
+    rep = Report(ruleset.load("jtg"), (FileReport("x.xml", "ok", None, (), (pr,)),))
+    zh = "纵坡 +0.20 % 小于 0.3 %：位于挖方、低填方或排水不良路段时需设纵向排水"
+    assert text.render(rep, lang="zh")[0] == f"x.xml:A:K0+100.000–K0+300.000: DRAIN 警告 0.20 % < 0.30 % (JTG): {zh}"
+    assert text.render(rep)[0].endswith("DRAIN warning 0.20 % < 0.30 % (JTG): grade +0.20 % is flatter than 0.3 %")
+    out = tmp_path / "c.xlsx"
+    excel.write(rep, str(out), "zh")
+    wb = load_workbook(out)
+    row = cells(wb["问题清单"])[1]
+    assert row[:2] == ["x.xml", "A / FG"] and row[5:11] == ["警告", None, 0.2, 0.3, "JTG", zh]
+    assert wb["问题清单"]["H2"].number_format == '0.000 "%"'  # the unit in the number's format
+
+
+def test_text_that_looks_like_a_formula_or_a_link_stays_text(tmp_path):
+    from openpyxl import load_workbook
+
+    from alignment_check import ruleset
+    from alignment_check.report import FileReport, Report
+    from alignment_check.writers import excel
+
+    bad = ["=HYPERLINK(\"http://x\")", "http://example.com", "+1", "-2", "@SUM(A1)", "123", "bad\x01name"]
+    rep = Report(ruleset.load("jtg"), tuple(FileReport(b, "failed", b) for b in bad))
+    out = tmp_path / "t.xlsx"
+    excel.write(rep, str(out))
+    wb = load_workbook(out)
+    rows = cells(wb["Failed files"])[1:-1]
+    assert [r[0] for r in rows[:-1]] == bad[:-1] and rows[-1][0].startswith("bad")
+    for ws in wb.worksheets:
+        for row in ws.iter_rows():
+            assert all(c.data_type != "f" and c.hyperlink is None for c in row if c.coordinate != "O2")
+
+
+def test_simulate_exits_1_on_an_mvl_error_and_names_each_profile(run, write):
+    """A 15 % climb of 2 km: the 120 kg/kW truck's equilibrium speed, 0.9·300 kW / (36 t·g·0.15)
+    = 5.1 m/s = 18 km/h, is below the MVL speed of 20 km/h (50 % of 40 km/h)."""
+    steep = "<PVI>0 1000</PVI><PVI>2000 1300</PVI><PVI>2500 1300</PVI>"
+    xml = landxml(steep).replace("</ProfAlign>", f'</ProfAlign><ProfAlign name="FG2">{steep}</ProfAlign>')
+    code, out, _ = run("simulate", write("s.xml", xml), "--vehicle", "design-truck-120", "--speed", "40")
+    assert code == 1
+    assert re.search(r"s\.xml:A/FG: forward: design-truck-120 enters", out)
+    assert re.search(r"s\.xml:A/FG2:K\S+: MVL error", out)
