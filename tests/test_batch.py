@@ -109,8 +109,8 @@ def test_parallel_workbook_equals_serial(run, submissions, tmp_path):
         books[jobs]["Report"] = [r for r in books[jobs]["Report"] if r[0] not in ("Written at", "Command line")]
     assert books["1"] == books["2"]
     findings = books["2"]["Findings"]
-    assert len(findings) > 10 and findings[0][:3] == ["File", "Alignment", "Profile"]
-    assert all(r[6] in ("error", "warning", "info") for r in findings[1:-1]) and findings[-1][0] == "Total"
+    assert len(findings) > 10 and findings[0][:3] == ["File", "Alignment / profile", "Start station"]
+    assert all(r[5] in ("error", "warning", "info") for r in findings[1:-1]) and findings[-1][0] == "Total"
 
 
 def test_detail_sheets_after_failed_files(run, tmp_path):
