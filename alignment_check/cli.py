@@ -233,6 +233,7 @@ def cmd_simulate(argv: list[str]) -> int:
     from .batch import run_batch
     from .pipeline import Options
     from .stations import format_k
+    from .writers.text import where as text_where
 
     p = argparse.ArgumentParser(prog="aligncheck simulate", description="Simulate the vehicle along a profile")
     p.add_argument("path", metavar="PATH")
@@ -271,8 +272,7 @@ def cmd_simulate(argv: list[str]) -> int:
                 print(f"{fr.path}: failed: {fr.error}")
             names = [p.alignment for p in fr.profiles]
             for pr in fr.profiles:
-                # path:alignment, and /profile where the alignment has more than one
-                where = f"{fr.path}:{pr.alignment}" + (f"/{pr.profile}" if names.count(pr.alignment) > 1 else "")
+                where = text_where(fr, pr, names.count(pr.alignment) > 1)
                 if pr.error:
                     print(f"{where}: failed: {pr.error}")
                 for t in pr.traces:
@@ -290,12 +290,15 @@ def cmd_simulate(argv: list[str]) -> int:
     if args.out:
         from .writers import excel
         excel.write(report, args.out, lang=args.lang, command=command)
-    code = report.exit_code()
-    if code == 2:
+    return _simulate_exit(report)
+
+
+def _simulate_exit(report) -> int:
+    """2 for an unreadable input; 1 for an MVL error (the vehicle cannot keep half its speed: the
+    simulation fails; the other findings are not what `simulate` was asked about); else 0."""
+    if report.exit_code() == 2:
         return 2
-    # An MVL error (the vehicle cannot keep half its speed) fails the simulation; the other
-    # findings are not what `simulate` was asked about.
-    return 1 if any(f.code == "MVL" and f.severity == "error" for _, pr in report.profiles for f in pr.findings) else 0
+    return int(any(f.code == "MVL" and f.severity == "error" for _, pr in report.profiles for f in pr.findings))
 
 
 def cmd_derive(argv: list[str]) -> int:

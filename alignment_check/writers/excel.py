@@ -339,12 +339,7 @@ class _Book:
         """A table sheet: one header row, ``rows`` of values, an optional totals row; rows
         filled by the word in the ``status_key`` column."""
         ws = self.sheet(name, paper)
-        heads = [_t(key, self.lang) for key, _, _ in cols]
-        for c, (key, width, _) in enumerate(cols):
-            ws.set_column(c, c, width)
-            ws.write_string(0, c, heads[c], self.head)
-        ws.set_row(0, row_height(heads, [(c, w - 1) for c, (_, w, _) in enumerate(cols)]) or LINE_PT + 4)
-        ws.freeze_panes(1, 0)
+        self.header(ws, cols)
         formats = [self.fmt[kind] for _, _, kind in cols]
         wraps = [(c, w) for c, (_, w, kind) in enumerate(cols) if kind == "wrap"]
         write_rows(ws, 1, rows, formats, {r: [self.total[kind] for _, _, kind in cols] for r in bold_rows}, wraps, sparse,
@@ -357,6 +352,15 @@ class _Book:
         if status_key is not None and rows:
             self.status_fills(ws, [k for k, _, _ in cols].index(status_key), last, len(cols))
         return ws
+
+    def header(self, ws, cols) -> None:
+        """The header row (its height for the wrapped words), frozen."""
+        heads = [_t(key, self.lang) for key, _, _ in cols]
+        for c, (key, width, _) in enumerate(cols):
+            ws.set_column(c, c, width)
+            ws.write_string(0, c, heads[c], self.head)
+        ws.set_row(0, row_height(heads, [(c, w - 1) for c, (_, w, _) in enumerate(cols)]) or LINE_PT + 4)
+        ws.freeze_panes(1, 0)
 
     def status_fills(self, ws, col: int, last: int, width: int) -> None:
         from xlsxwriter.utility import xl_col_to_name
@@ -415,34 +419,38 @@ def write_rows(ws, first: int, rows, formats, other: dict | None = None, wraps=(
     an empty value (a long sheet: a third fewer cells to write, the empty cells unbordered);
     ``units``: (columns, unit -> format): each row ends in a unit (not a cell), the format of
     those columns."""
-    s, n, b = ws.write_string, ws.write_number, ws.write_blank
     other = other or {}
     for k, row in enumerate(rows):
         r, fmts = first + k, other.get(k, formats)
         if units:
-            fmts = list(fmts)
-            for c in units[0]:
-                fmts[c] = units[1](row[-1])
-            row = row[:-1]
-        if wraps:
-            height = row_height(row, wraps)
-            if height:
-                ws.set_row(r, height)
-        if sparse:
-            for c, v in enumerate(row):
-                if type(v) is str:
-                    if v:
-                        s(r, c, v, fmts[c])
-                elif v is not None and v == v and v not in (float("inf"), float("-inf")):
-                    n(r, c, v, fmts[c])
-            continue
-        for c, v in enumerate(row):
-            if type(v) is str:
+            row, fmts = _unit_formats(row, fmts, units)
+        height = row_height(row, wraps) if wraps else None
+        if height:
+            ws.set_row(r, height)
+        _cells(ws, r, row, fmts, sparse)
+
+
+def _unit_formats(row, fmts, units):
+    """The row without its trailing unit, and the formats with the unit's in ``units[0]``."""
+    fmts = list(fmts)
+    for c in units[0]:
+        fmts[c] = units[1](row[-1])
+    return row[:-1], fmts
+
+
+_INF = (float("inf"), float("-inf"))
+
+
+def _cells(ws, r: int, row, fmts, sparse: bool) -> None:
+    s, n = ws.write_string, ws.write_number
+    for c, v in enumerate(row):
+        if type(v) is str:
+            if v or not sparse:
                 s(r, c, v, fmts[c])
-            elif v is None or v != v or v in (float("inf"), float("-inf")):
-                b(r, c, None, fmts[c])
-            else:
-                n(r, c, v, fmts[c])
+        elif v is not None and v == v and v not in _INF:
+            n(r, c, v, fmts[c])
+        elif not sparse:
+            ws.write_blank(r, c, None, fmts[c])
 
 
 def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50, command: list[str] | None = None) -> None:
@@ -458,6 +466,14 @@ def _write(report: Report, tmp: str, lang: str, detail_sheets: int, command, nam
     names = {i: _t("detail", lang, SHEETS).format(n=n) for n, i in enumerate(detailed, start=1)}
     _cover(book, report, command, per_file)
     _summary(book, report, names, detail_sheets)
+    _tables(book, report, per_file, detailed)
+    _details(book, report, per_file, names)
+    book.wb.close()
+
+
+def _tables(book: _Book, report: Report, per_file, detailed: list[int]) -> None:
+    """Findings, the grades table, Issues, Failed files and the Ruleset."""
+    lang = book.lang
     rows = [r for rows in per_file for r in rows["findings"]]
     book.table(_t("findings", lang, SHEETS), F_COLS, rows, status_key="severity",
                totals=_count_totals(rows, 5, len(F_COLS), lang), sparse=True, units=UNIT_COLS)
@@ -468,14 +484,17 @@ def _write(report: Report, tmp: str, lang: str, detail_sheets: int, command, nam
     rows = [[fr.path, fr.error] for fr in report.files if fr.status == "failed"]
     book.table(_t("failed", lang, SHEETS), FAIL_COLS, rows, totals=[_w("total", lang), _w("rows", lang, n=len(rows))])
     book.table(_t("ruleset", lang, SHEETS), R_COLS, _ruleset_rows(report.ruleset, lang))
-    given = {}  # the detail sheets the batch workers rendered, by profile
+
+
+def _details(book: _Book, report: Report, per_file, names: dict) -> None:
+    """The detail sheets, from what the batch workers rendered where they did."""
+    given = {}
     for fr, rows in zip(report.files, per_file):
         given.update(zip([id(p) for p in fr.profiles], rows.get("detail") or ()))
+    profiles = report.profiles
     for i, sheet_name in names.items():
-        fr, pr = report.profiles[i]
-        d = given.get(id(pr)) or detail_data(fr, pr, report.ruleset, lang)
-        _detail_sheet(book, sheet_name, d)
-    book.wb.close()
+        fr, pr = profiles[i]
+        _detail_sheet(book, sheet_name, given.get(id(pr)) or detail_data(fr, pr, report.ruleset, book.lang))
 
 
 def _count_totals(rows, sev_col: int, width: int, lang: str) -> list:
@@ -585,25 +604,31 @@ def _summary(book: _Book, report: Report, names: dict, detail_sheets: int) -> No
     for i, (fr, pr) in enumerate(report.profiles):
         if i in names:
             links[len(rows)] = names[i]
-        detail = names.get(i) or _w("not_written", lang, n=detail_sheets)
-        rows.append([fr.path, pr.alignment, pr.profile, pr.design_speed_kmh, catalogue.word("speed_source", pr.speed_source, lang),
-                     rs.name, pr.segment_count, _r(pr.steepest_percent, 3), _r(pr.longest_steep_m, 1), pr.errors,
-                     pr.warnings, _r(pr.min_speed_kmh, 2), pr.max_passing_speed_kmh, catalogue.status(pr.status, lang),
-                     "" if pr.error else detail])
-    for fr in report.files:
-        if fr.status == "failed":
-            rows.append([fr.path, "", "", None, "", rs.name, None, None, None, None, None, None, None,
-                         catalogue.status("failed", lang), (fr.error or "")[:200]])
-    profs = [p for _, p in report.profiles]
-    mins = [p.min_speed_kmh for p in profs if p.min_speed_kmh is not None]
-    totals = [_w("total", lang), _w("profiles_n", lang, n=len(profs)), None, None, None, None,
-              sum(p.segment_count or 0 for p in profs), max((p.steepest_percent for p in profs if p.steepest_percent is not None), default=None),
-              None, sum(p.errors for p in profs), sum(p.warnings for p in profs), _r(min(mins), 2) if mins else None,
-              None, None, None]
-    ws = book.table(_t("summary", lang, SHEETS), S_COLS, rows, status_key="status", totals=totals)
+        rows.append(_summary_row(fr, pr, rs.name, lang, "" if pr.error else
+                                 names.get(i) or _w("not_written", lang, n=detail_sheets)))
+    rows += [[fr.path, "", "", None, "", rs.name, None, None, None, None, None, None, None,
+              catalogue.status("failed", lang), (fr.error or "")[:200]] for fr in report.files if fr.status == "failed"]
+    ws = book.table(_t("summary", lang, SHEETS), S_COLS, rows, status_key="status",
+                    totals=_summary_totals([p for _, p in report.profiles], lang))
     col = len(S_COLS) - 1
     for r, name in links.items():
         ws.write_url(r + 1, col, "internal:" + _quote(name) + "!A1", book.link, string=name)
+
+
+def _summary_row(fr, pr, ruleset_name: str, lang: str, detail: str) -> list:
+    return [fr.path, pr.alignment, pr.profile, pr.design_speed_kmh, catalogue.word("speed_source", pr.speed_source, lang),
+            ruleset_name, pr.segment_count, _r(pr.steepest_percent, 3), _r(pr.longest_steep_m, 1), pr.errors,
+            pr.warnings, _r(pr.min_speed_kmh, 2), pr.max_passing_speed_kmh, catalogue.status(pr.status, lang), detail]
+
+
+def _summary_totals(profs, lang: str) -> list:
+    """How many profiles, their segments, the steepest grade, the errors and warnings, the lowest speed."""
+    mins = [p.min_speed_kmh for p in profs if p.min_speed_kmh is not None]
+    steepest = [p.steepest_percent for p in profs if p.steepest_percent is not None]
+    return [_w("total", lang), _w("profiles_n", lang, n=len(profs)), None, None, None, None,
+            sum(p.segment_count or 0 for p in profs), _r(max(steepest), 3) if steepest else None, None,
+            sum(p.errors for p in profs), sum(p.warnings for p in profs), _r(min(mins), 2) if mins else None,
+            None, None, None]
 
 
 def _r(x, n):

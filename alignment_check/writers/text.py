@@ -28,20 +28,21 @@ def _w(key: str, lang: str, **kw) -> str:
     return (zh if lang == "zh" else en).format(**kw)
 
 
-def _where(fr, pr, multi: bool) -> str:
+def where(fr, pr, multi: bool) -> str:
+    """`path:alignment`, and `/profile` where the alignment has more than one (``multi``)."""
     return f"{fr.path}:{pr.alignment}/{pr.profile}" if multi else f"{fr.path}:{pr.alignment}"
 
 
-def _issue(where: str, i, lang: str) -> str:
-    return f"{where}: {catalogue.severity(i.severity, lang)}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else "")
+def _issue(at: str, i, lang: str) -> str:
+    return f"{at}: {catalogue.severity(i.severity, lang)}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else "")
 
 
-def _finding(where: str, pr, f, lang: str) -> str:
+def _finding(at: str, pr, f, lang: str) -> str:
     unit = catalogue.word("unit", f.unit, lang)
     unit = " %" if unit == "%" else f" {unit}"
     op = "<" if f.code in ("MIN-LEN", "VC-R", "VC-L", "DRAIN") else ">"
     value, limit = apart(f.value, f.limit)
-    return (f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {catalogue.severity(f.severity, lang)} "
+    return (f"{at}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {catalogue.severity(f.severity, lang)} "
             f"{value}{unit} {op} {limit}{unit} ({f.clause}): {catalogue.message(f, lang)}")
 
 
@@ -62,14 +63,14 @@ def render(report: Report, verbose: bool = False, lang: str = "en") -> list[str]
             counts[pr.alignment] = counts.get(pr.alignment, 0) + 1
         lines += [_issue(fr.path, i, lang) for i in fr.issues if verbose or i.severity != "info"]
         for pr in fr.profiles:
-            where = _where(fr, pr, counts[pr.alignment] > 1)
+            at = where(fr, pr, counts[pr.alignment] > 1)
             if pr.error:
-                lines.append(f"{where}: {_w('failed', lang)}: {pr.error}")
+                lines.append(f"{at}: {_w('failed', lang)}: {pr.error}")
                 continue
             if verbose:
-                lines.append(f"{where}: {_checked(pr, lang)}")
-            lines += [_issue(where, i, lang) for i in pr.issues if verbose or i.severity != "info"]
-            lines += [_finding(where, pr, f, lang) for f in pr.findings]
+                lines.append(f"{at}: {_checked(pr, lang)}")
+            lines += [_issue(at, i, lang) for i in pr.issues if verbose or i.severity != "info"]
+            lines += [_finding(at, pr, f, lang) for f in pr.findings]
     lines.append(summary_line(report, lang))
     return lines
 
