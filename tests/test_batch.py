@@ -109,8 +109,8 @@ def test_parallel_workbook_equals_serial(run, submissions, tmp_path):
         books[jobs]["Report"] = [r for r in books[jobs]["Report"] if r[0] not in ("Written at", "Command line")]
     assert books["1"] == books["2"]
     findings = books["2"]["Findings"]
-    assert len(findings) > 10 and findings[0][:3] == ["File", "Alignment / profile", "Start station"]
-    assert all(r[5] in ("error", "warning", "info") for r in findings[1:-1]) and findings[-1][0] == "Total"
+    assert len(findings) > 10 and findings[0][:3] == ["File", "Alignment / profile", "Stations"]
+    assert all(r[4] in ("error", "warning", "info") for r in findings[1:-1]) and findings[-1][0] == "Total"
 
 
 def test_detail_sheets_after_failed_files(run, tmp_path):
@@ -130,8 +130,8 @@ def test_detail_sheets_after_failed_files(run, tmp_path):
     wb = load_workbook(out)
     assert [ws for ws in wb.sheetnames if ws.startswith("Profile")] == ["Profile 1"]
     assert wb["Profile 1"]["A1"].value.startswith(str(root / "b.xml"))
-    grades = [r for r in wb["Grades"].iter_rows(min_row=2, values_only=True) if r[0] != "Total"]
-    assert grades and {r[0] for r in grades} == {str(root / "b.xml")}
+    titles = [r[0] for r in wb["Grades"].iter_rows(min_row=2, values_only=True) if isinstance(r[0], str) and "·" in r[0]]
+    assert titles == [f"{root / 'b.xml'} · Scenic-A · Design · 40 km/h"]
     s = wb["Summary"]
     assert s["G2"].value == 7 and s["H2"].value == 10.5  # segments and steepest of the light-free report
     assert s["G3"].value is not None and s["L3"].value is not None  # c.zdm came back light: values kept

@@ -106,7 +106,7 @@ def test_workbook(run, tmp_path):
     assert s["B2"].value == "Scenic-A" and s["N2"].value == "error"
     assert s.freeze_panes == "A2" and s.auto_filter.ref
     g = wb["Grades"]
-    assert [g.cell(row=r, column=8).value for r in range(2, 9)] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0]
+    assert [g.cell(row=r, column=5).value for r in range(3, 10)] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0]
     with zipfile.ZipFile(out) as z:  # the profile chart and the speed chart
         assert len([n for n in z.namelist() if n.startswith("xl/charts/chart")]) == 2
     assert not list(tmp_path.glob(".aligncheck-*"))  # no temporary file left
@@ -122,7 +122,7 @@ def test_workbook_chinese_headers(run, tmp_path):
     run(SAMPLES / "scenic-pvi-gbk.csv", "--out", out, "--lang", "zh")
     wb = load_workbook(out)
     assert "纵坡竖曲线表" in wb.sheetnames
-    assert wb["纵坡竖曲线表"]["E1"].value == "变坡点桩号"
+    assert wb["纵坡竖曲线表"]["B1"].value == "变坡点桩号"
 
 
 def test_formula_in_alignment_name_stays_text(run, write, tmp_path):

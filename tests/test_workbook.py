@@ -56,10 +56,11 @@ def test_zh_batch_workbook_read_back_whole(zh_batch):
     findings = every["问题清单"]
     n = sum(len(p["findings"]) for f in rep["files"] for p in f["profiles"])
     assert len(findings) == n + 2 and findings[-1][:2] == ["合计", f"{n} 行"]  # header, rows, totals
-    assert findings[0] == ["文件", "路线 / 纵断面", "起点桩号", "终点桩号", "代码", "级别", "行驶方向", "实际值", "限值",
+    assert findings[0] == ["文件", "路线 / 纵断面", "桩号范围", "代码", "级别", "行驶方向", "实际值", "限值",
                            "条款", "说明", "模拟是否一致"]
-    assert {r[5] for r in findings[1:-1]} <= {"错误", "警告", "提示"}
-    assert findings[-1][10] == f"错误 {rep['summary']['errors']}；警告 {rep['summary']['warnings']}"
+    assert {r[4] for r in findings[1:-1]} <= {"错误", "警告", "提示"}
+    assert re.fullmatch(r"K\d+\+\d{3}\.\d{3}(–K\d+\+\d{3}\.\d{3})?", findings[1][2])
+    assert findings[-1][9] == f"错误 {rep['summary']['errors']}；警告 {rep['summary']['warnings']}"
     summary = every["汇总"]
     assert [r[13] for r in summary[1:5]] == ["错误", "错误", "错误", "失败"]
     assert [r[14] for r in summary[1:4]] == ["纵断面 1", "纵断面 2", "纵断面 3"]
@@ -127,21 +128,22 @@ def test_grades_table_as_reviewers_draw_it(run, tmp_path):
     out = tmp_path / "r.xlsx"
     run(SAMPLES / "huashan-scenic.xml", "--out", out, "-q")
     rows = cells(load_workbook(out)["Grades"])
-    assert rows[0][3:10] == ["No.", "PVI station", "PVI elevation m", "i₁ %", "i₂ %", "Δi %", "Slope length m (to the next PVI)"]
-    body = rows[1:9]
-    assert [r[3] for r in body] == list(range(1, 9))
-    assert [r[7] for r in body[:-1]] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0] and body[-1][7] is None
-    assert [r[6] for r in body[1:]] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0] and body[0][6] is None
-    assert [r[9] for r in body[:-1]] == [400.0, 550.0, 300.0, 350.0, 400.0, 300.0, 500.0]
+    assert rows[0][:7] == ["No.", "PVI station", "PVI elevation m", "i₁ %", "i₂ %", "Δi %", "Slope length m (to the next PVI)"]
+    assert rows[1][0] == f"{SAMPLES / 'huashan-scenic.xml'} · Scenic-A · Design · 40 km/h" and rows[1][1:] == [None] * 13
+    body = rows[2:10]
+    assert [r[0] for r in body] == list(range(1, 9))
+    assert [r[4] for r in body[:-1]] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0] and body[-1][4] is None
+    assert [r[3] for r in body[1:]] == [6.0, 8.5, -2.0, 10.5, 3.0, -7.5, -4.0] and body[0][3] is None
+    assert [r[6] for r in body[:-1]] == [400.0, 550.0, 300.0, 350.0, 400.0, 300.0, 500.0]
     k400, k950 = body[1], body[2]
-    assert k400[4:6] == ["K0+400.000", 1224.0] and k400[8] == 2.5
-    assert k400[10:16] == ["sag", 3200.0, 40.0, 0.25, "K0+360.000", "K0+440.000"]
-    assert k950[8] == -10.5 and k950[10:13] == ["crest", 952.4, 50.0] and k950[13] == pytest.approx(1.3125, abs=6e-4)
-    assert k950[14:16] == ["K0+900.000", "K1+000.000"]
-    assert body[0][10:16] == [None] * 6  # no curve at the ends
+    assert k400[1:3] == ["K0+400.000", 1224.0] and k400[5] == 2.5
+    assert k400[7:13] == ["sag", 3200.0, 40.0, 0.25, "K0+360.000", "K0+440.000"]
+    assert k950[5] == -10.5 and k950[7:10] == ["crest", 952.4, 50.0] and k950[10] == pytest.approx(1.3125, abs=6e-4)
+    assert k950[11:13] == ["K0+900.000", "K1+000.000"]
+    assert body[0][7:13] == [None] * 6  # no curve at the ends
     # the findings on each PVI and the slope after it
-    assert k400[16] == "VC-L warning; LSL error" and body[3][16] == "MLS error" and body[6][16] == "VC-L warning"
-    assert rows[9][0] == "Total" and rows[9][9] == 2800.0  # the slope lengths add up to the profile
+    assert k400[13] == "VC-L warning; LSL error" and body[3][13] == "MLS error" and body[6][13] == "VC-L warning"
+    assert rows[10][0] == "Total" and rows[10][6] == 2800.0  # the slope lengths add up to the profile
 
 
 def test_unsymmetric_curve_shows_both_tangents(run, write, tmp_path):
@@ -154,8 +156,8 @@ def test_unsymmetric_curve_shows_both_tangents(run, write, tmp_path):
     out = tmp_path / "u.xlsx"
     run(path, "--out", out, "--ruleset", "jtg", "--design-speed", "40", "-q")
     rows = cells(load_workbook(out)["Grades"])
-    assert rows[2][8] == -4.0 and rows[2][10] == "crest" and rows[2][12] == "40.000 / 60.000"
-    assert rows[2][13] == pytest.approx(0.48, abs=5e-4) and rows[2][14:16] == ["K0+460.000", "K0+560.000"]
+    assert rows[3][5] == -4.0 and rows[3][7] == "crest" and rows[3][9] == "40.000 / 60.000"
+    assert rows[3][10] == pytest.approx(0.48, abs=5e-4) and rows[3][11:13] == ["K0+460.000", "K0+560.000"]
     assert rows[-1][0].startswith("Unsymmetric curves: the T column is T₁ / T₂")
 
 
@@ -227,7 +229,7 @@ def test_disagreements_counted_on_the_cover(tmp_path):
     wb = load_workbook(out)
     info = {r[0]: r[1] for r in cells(wb["报告信息"]) if r[0]}
     assert info["与模拟不一致的结论"] == (len(marked) + 1) // 2 and info["命令行"] == "aligncheck x.xml"
-    assert [r[11] for r in cells(wb["问题清单"])[1:-1]] == ["否" if k % 2 == 0 else "是" for k in range(len(marked))]
+    assert [r[10] for r in cells(wb["问题清单"])[1:-1]] == ["否" if k % 2 == 0 else "是" for k in range(len(marked))]
 
 
 def test_text_output_in_chinese(run):
@@ -315,8 +317,8 @@ def test_workbook_and_text_use_the_catalogue(tmp_path):
     excel.write(rep, str(out), "zh")
     wb = load_workbook(out)
     row = cells(wb["问题清单"])[1]
-    assert row[:2] == ["x.xml", "A / FG"] and row[5:11] == ["警告", None, 0.2, 0.3, "JTG", zh]
-    assert wb["问题清单"]["H2"].number_format == '0.000 "%"'  # the unit in the number's format
+    assert row[:3] == ["x.xml", "A / FG", "K0+100.000–K0+300.000"] and row[4:10] == ["警告", None, 0.2, 0.3, "JTG", zh]
+    assert wb["问题清单"]["G2"].number_format == '0.000 "%"'  # the unit in the number's format
 
 
 def test_text_that_looks_like_a_formula_or_a_link_stays_text(tmp_path):

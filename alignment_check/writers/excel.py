@@ -33,7 +33,7 @@ HEAD = {
     "steepest": ("最大纵坡 %", "Steepest grade %"), "longest": ("最长限长坡段 m", "Longest steep slope m"),
     "errors": ("错误", "Errors"), "warnings": ("警告", "Warnings"), "min_speed": ("模拟最低速度 km/h", "Min simulated speed km/h"),
     "passing": ("通过的最高速度 km/h", "Highest passing speed km/h"), "status": ("状态", "Status"),
-    "detail": ("明细", "Detail"), "start_k": ("起点桩号", "Start station"), "end_k": ("终点桩号", "End station"),
+    "detail": ("明细", "Detail"), "stretch": ("桩号范围", "Stations"),
     "code": ("代码", "Code"), "severity": ("级别", "Severity"), "direction": ("行驶方向", "Direction"),
     "value": ("实际值", "Value"), "limit": ("限值", "Limit"), "unit": ("单位", "Unit"), "clause": ("条款", "Clause"),
     "message": ("说明", "Message"), "agrees": ("模拟是否一致", "Simulation agrees"),
@@ -85,7 +85,7 @@ A4, A3 = 9, 8  # XlsxWriter's paper codes
 #: Samples per direction on a detail sheet: enough for a chart; the JSON keeps every sample.
 CHART_POINTS = 200
 #: Points a vertical curve is drawn with on the profile chart (straight lines between them).
-CURVE_POINTS = 4
+CURVE_POINTS = 3
 CURVE_CODES = ("VC-R", "VC-L")  # findings on a PVI's curve; the others are on the slopes they cover
 
 
@@ -109,17 +109,16 @@ def _decimate(xs, vs, n):
 
 # Columns of the table sheets: key, width (characters), kind of cell.
 # Findings: the value and the limit show their unit in their number format (numbers still).
-F_COLS = [("file", 22, "wrap"), ("where", 14, "wrap"), ("start_k", 11, "text"), ("end_k", 11, "text"),
-          ("code", 8, "text"), ("severity", 7, "text"), ("direction", 7, "text"), ("value", 11, "num3"),
+F_COLS = [("file", 22, "wrap"), ("where", 14, "wrap"), ("stretch", 21, "text"), ("code", 8, "text"), ("severity", 7, "text"), ("direction", 7, "text"), ("value", 11, "num3"),
           ("limit", 11, "num3"), ("clause", 18, "wrap"), ("message", 46, "wrap"), ("agrees", 7, "text")]
-UNIT_COLS = (7, 8)  # the value and the limit
+UNIT_COLS = (6, 7)  # the value and the limit
 I_COLS = [("file", 28, "wrap"), ("alignment", 14, "wrap"), ("code", 20, "wrap"), ("severity", 7, "text"),
           ("location", 18, "wrap"), ("message", 60, "wrap")]
-S_COLS = [("file", 24, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"), ("speed", 8, "num0"),
-          ("speed_source", 8, "text"), ("ruleset", 8, "text"), ("segments", 6, "int"), ("steepest", 8, "num2"),
-          ("longest", 9, "num1"), ("errors", 6, "int"), ("warnings", 6, "int"), ("min_speed", 9, "num1"),
+S_COLS = [("file", 22, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"), ("speed", 8, "num0"),
+          ("speed_source", 8, "text"), ("ruleset", 8, "text"), ("segments", 9, "int"), ("steepest", 8, "num2"),
+          ("longest", 9, "num1"), ("errors", 7, "int"), ("warnings", 9, "int"), ("min_speed", 9, "num1"),
           ("passing", 9, "num0"), ("status", 7, "text"), ("detail", 14, "wrap")]
-G_COLS = [("file", 24, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"), ("no", 5, "int"),
+G_COLS = [("no", 5, "int"),
           ("pvi_k", 12, "text"), ("elevation", 10, "num3"), ("i1", 8, "num3"), ("i2", 8, "num3"), ("di", 8, "num3"),
           ("slope_len", 11, "num3"), ("kind", 6, "text"), ("radius", 10, "num1"), ("tangent", 9, "num3"),
           ("external", 8, "num3"), ("vc_start", 12, "text"), ("vc_end", 12, "text"), ("on_pvi", 30, "wrap")]
@@ -162,7 +161,8 @@ def _agrees(f):
 def finding_row(fr, pr, f, lang: str) -> list:
     """The cells of the finding's Findings row, and (not a cell) its unit last."""
     agrees = _agrees(f)
-    return [fr.path, f"{pr.alignment} / {pr.profile}", pr.display(f.start_m), pr.display(f.end_m), f.code,
+    a, b = pr.display(f.start_m), pr.display(f.end_m)
+    return [fr.path, f"{pr.alignment} / {pr.profile}", a if a == b else f"{a}–{b}", f.code,
             catalogue.severity(f.severity, lang), catalogue.word("direction", f.direction, lang),
             round(f.value, 3), round(f.limit, 3), f.clause, catalogue.message(f, lang),
             "" if agrees is None else _w("yes" if agrees else "no", lang), f.unit]
@@ -306,6 +306,7 @@ class _Book:
         self.head = self.wb.add_format({**base, "bold": True, "text_wrap": True, "bg_color": "#D9D9D9", "valign": "vcenter"})
         self.link = self.wb.add_format({**base, "font_color": "#0563C1", "underline": 1})
         self.title = self.wb.add_format({"bold": True, "font_size": 16})
+        self.title_row = self.wb.add_format({"bold": True, "font_size": 10, "valign": "bottom"})
         self.bold = self.wb.add_format({"bold": True, "font_size": 11})
         self.label = self.wb.add_format({**base, "bold": True, "bg_color": "#F2F2F2"})
         self.sign = self.wb.add_format({**base, "bottom": 1, "bottom_color": "#000000"})
@@ -335,17 +336,17 @@ class _Book:
         return ws
 
     def table(self, name: str, cols, rows, paper: int = A4, status_key: str | None = None,
-              totals: list | None = None, bold_rows=(), sparse: bool = False, units=()):
+              totals: list | None = None, special: dict | None = None, sparse: bool = False, units=(),
+              filter: bool = True):
         """A table sheet: one header row, ``rows`` of values, an optional totals row; rows
-        filled by the word in the ``status_key`` column."""
+        filled by the word in the ``status_key`` column; ``special``: the formats of some rows."""
         ws = self.sheet(name, paper)
         self.header(ws, cols)
         formats = [self.fmt[kind] for _, _, kind in cols]
         wraps = [(c, w) for c, (_, w, kind) in enumerate(cols) if kind == "wrap"]
-        write_rows(ws, 1, rows, formats, {r: [self.total[kind] for _, _, kind in cols] for r in bold_rows}, wraps, sparse,
-                   (units, self.unit_format) if units else None)
+        write_rows(ws, 1, rows, formats, special, wraps, sparse, (units, self.unit_format) if units else None)
         last = len(rows)
-        if rows:
+        if rows and filter:
             ws.autofilter(0, 0, last, len(cols) - 1)
         if totals is not None:
             write_rows(ws, last + 1, [totals], [self.total[kind] for _, _, kind in cols], wraps=wraps)
@@ -381,7 +382,7 @@ def lines(text: str, width: float) -> int:
     CJK character about two (one plus 0.7 for each UTF-8 byte beyond the first), a little spare
     for the breaks at word ends. Neither Excel nor LibreOffice fits a row's height to wrapped
     text it did not lay out itself, so the rows are given their heights."""
-    per_line = max(1.0, 1.1 * width)
+    per_line = max(1.0, 1.2 * width)
     return sum(math.ceil((len(part) + 0.7 * (len(part.encode()) - len(part))) / per_line) or 1
                for part in text.split("\n"))
 
@@ -390,7 +391,7 @@ def row_height(row, wraps) -> float | None:
     """The height [pt] of a row whose wrapped cells need more than one line, else None."""
     n = 1
     for c, w in wraps:
-        v = row[c]
+        v = row[c] if c < len(row) else None
         if type(v) is str and len(v) > 0.4 * w:
             n = max(n, _lines_cached(v, w))
     return n * LINE_PT + 2 if n > 1 else None
@@ -456,7 +457,18 @@ def _cells(ws, r: int, row, fmts, sparse: bool) -> None:
 def write(report: Report, path: str, lang: str = "en", detail_sheets: int = 50, command: list[str] | None = None) -> None:
     """Write the workbook atomically: a temporary file beside the target, then a rename.
     ``command``: the command line, for the cover."""
-    atomic_write(path, lambda tmp: _write(report, tmp, lang, detail_sheets, command, os.path.basename(path)))
+    import gc
+
+    # XlsxWriter keeps every cell as an object until the file is closed; the cyclic collector
+    # would walk those hundreds of thousands of live objects again and again (an eighth of the
+    # time), and none of them is garbage. Reference counting still frees what goes.
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        atomic_write(path, lambda tmp: _write(report, tmp, lang, detail_sheets, command, os.path.basename(path)))
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def _write(report: Report, tmp: str, lang: str, detail_sheets: int, command, name: str) -> None:
@@ -476,7 +488,7 @@ def _tables(book: _Book, report: Report, per_file, detailed: list[int]) -> None:
     lang = book.lang
     rows = [r for rows in per_file for r in rows["findings"]]
     book.table(_t("findings", lang, SHEETS), F_COLS, rows, status_key="severity",
-               totals=_count_totals(rows, 5, len(F_COLS), lang), sparse=True, units=UNIT_COLS)
+               totals=_count_totals(rows, 4, len(F_COLS), lang), sparse=True, units=UNIT_COLS)
     _grades(book, report, detailed)
     rows = [r for rows in per_file for r in rows["issues"]]
     book.table(_t("issues", lang, SHEETS), I_COLS, rows, status_key="severity", sparse=True,
@@ -644,21 +656,27 @@ def _grades(book: _Book, report: Report, detailed: list[int]) -> None:
     hundreds would otherwise write tens of thousands of rows nobody pages), with a totals row
     (the slope lengths added up) after each profile."""
     lang = book.lang
-    rows, total_rows, unsym = [], set(), False
+    rows: list[list] = []
+    special, unsym = {}, False
+    title = [book.title_row] * len(G_COLS)
+    total = [book.total[kind] for _, _, kind in G_COLS]
     for i in detailed:
         fr, pr = report.profiles[i]
-        prof_rows, has_unsym = grade_rows(fr, pr, lang)
+        # A title row per profile (one cell: its text runs on over the empty ones beside it).
+        special[len(rows)] = title
+        rows.append([f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h"])
+        prof_rows, has_unsym = grade_rows(pr, lang)
         unsym |= has_unsym
         rows += prof_rows
-        total_rows.add(len(rows))
-        rows.append([_w("total", lang), pr.alignment, pr.profile, None, None, None, None, None, None,
+        special[len(rows)] = total
+        rows.append([_w("total", lang), None, None, None, None, None,
                      round(sum(s.length_m for s in pr.geometry.segments), 3)] + [None] * 7)
-    ws = book.table(_t("grades", lang, SHEETS), G_COLS, rows, paper=A3, bold_rows=total_rows)
+    ws = book.table(_t("grades", lang, SHEETS), G_COLS, rows, paper=A3, special=special, filter=False)
     if unsym:
         ws.write_string(len(rows) + 2, 0, _w("unsym", lang))
 
 
-def grade_rows(fr, pr, lang: str) -> tuple[list[list], bool]:
+def grade_rows(pr, lang: str) -> tuple[list[list], bool]:
     """One profile's rows of the 纵坡竖曲线表, and whether it has an unsymmetric curve.
 
     Per PVI: i₁ the grade before it, i₂ after it, Δi = i₂ − i₁ (> 0 sag, < 0 crest), the slope
@@ -675,7 +693,7 @@ def grade_rows(fr, pr, lang: str) -> tuple[list[list], bool]:
         g1 = g.segments[k - 1].grade if k > 0 else None
         g2 = g.segments[k].grade if k < len(g.segments) else None
         c = curves.get(round(p.station_m, 6))
-        row = [fr.path, pr.alignment, pr.profile, k + 1, pr.display(p.station_m), round(p.elevation_m, 3),
+        row = [k + 1, pr.display(p.station_m), round(p.elevation_m, 3),
                _r(g1 and 100 * g1, 3) if g1 is not None else None, _r(100 * g2, 3) if g2 is not None else None,
                round(100 * (g2 - g1), 3) if g1 is not None and g2 is not None else None,
                round(g.segments[k].length_m, 3) if g2 is not None else None]
