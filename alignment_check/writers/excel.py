@@ -17,6 +17,7 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+import re
 import time
 from bisect import bisect_right
 from typing import NamedTuple
@@ -35,7 +36,7 @@ HEAD = {
     "passing": ("通过的最高速度 km/h", "Highest passing speed km/h"), "status": ("状态", "Status"),
     "detail": ("明细", "Detail"), "stretch": ("桩号范围", "Stations"),
     "code": ("代码", "Code"), "severity": ("级别", "Severity"), "direction": ("行驶方向", "Direction"),
-    "value": ("实际值", "Value"), "limit": ("限值", "Limit"), "unit": ("单位", "Unit"), "clause": ("条款", "Clause"),
+    "value": ("实际值", "Value"), "limit": ("限值", "Limit"), "clause": ("条款", "Clause"),
     "message": ("说明", "Message"), "agrees": ("模拟是否一致", "Simulation agrees"),
     "no": ("序号", "No."), "pvi_k": ("变坡点桩号", "PVI station"), "elevation": ("变坡点高程 m", "PVI elevation m"),
     "i1": ("i₁ %", "i₁ %"), "i2": ("i₂ %", "i₂ %"), "di": ("Δi %", "Δi %"),
@@ -49,7 +50,7 @@ HEAD = {
     "rev": ("反向速度 km/h", "Reverse speed km/h"), "rev_station": ("反向桩号 m", "Reverse station m"),
     "grade_z": ("设计高程 m", "Design elevation m"), "pvi_x": ("变坡点桩号 m", "PVI station m"),
     "pvi_z": ("变坡点高程 m", "PVI elevation m"), "size": ("大小 字节", "Size bytes"), "sha": ("SHA-256", "SHA-256"),
-    "setting": ("取值", "Value"), "item": ("项目", "Item"), "content": ("内容", "Value"),
+    "setting": ("取值", "Value"),
 }
 SHEETS = {"cover": ("报告信息", "Report"), "summary": ("汇总", "Summary"), "findings": ("问题清单", "Findings"),
           "grades": ("纵坡竖曲线表", "Grades"), "issues": ("读入说明", "Issues"), "failed": ("失败文件", "Failed files"),
@@ -58,14 +59,14 @@ WORDS = {
     "total": ("合计", "Total"), "rows": ("{n} 行", "{n} rows"), "yes": ("是", "yes"), "no": ("否", "no"),
     "not_written": ("未写出（上限 {n}）", "not written (limit {n})"), "none": ("无", "none"),
     "unreadable": ("无法读取", "cannot be read"), "profiles_n": ("{n} 个纵断面", "{n} profiles"),
-    "profile_chart": ("纵断面示意图", "Profile"), "speed_chart": ("模拟速度", "Simulated speed"),
-    "grade_line": ("设计线", "Grade line"), "pvis": ("变坡点", "PVIs"), "stretch": ("{s}段", "{s}"),
-    "km": ("km/h", "km/h"), "metres": ("高程 m", "Elevation m"),
+    "profile_chart": ("纵断面示意图", "Vertical profile"), "speed_chart": ("模拟速度", "Simulated speed"),
+    "grade_line": ("设计线", "Grade line"), "pvis": ("变坡点", "PVIs"), "stretch": ("{s}段", "{s} stretches"),
+    "metres": ("高程 m", "Elevation m"),
     "cover_title": ("纵断面审查报告", "Vertical alignment review"),
     "version": ("工具版本", "Tool version"), "date": ("生成时间", "Written at"), "command": ("命令行", "Command line"),
     "rs_name": ("规则集", "Ruleset"), "rs_source": ("规则集来源", "Ruleset source"), "rs_file": ("规则集文件", "Ruleset file"),
     "rs_policy": ("表列之间的坡度", "Grades between table rows"), "vehicle": ("模拟车辆", "Simulated vehicle"),
-    "counts": ("统计", "Counts"), "n_files": ("文件", "Files"), "n_profiles": ("纵断面", "Profiles"),
+    "n_files": ("文件", "Files"), "n_profiles": ("纵断面", "Profiles"),
     "n_failed": ("失败文件", "Failed files"), "n_errors": ("错误", "Errors"), "n_warnings": ("警告", "Warnings"),
     "n_disagree": ("与模拟不一致的结论", "Findings the simulation disagrees with"), "n_skipped": ("跳过的文件", "Files skipped"),
     "review": ("审核", "Review"), "reviewer": ("审核人", "Reviewer"), "signature": ("签名", "Signature"),
@@ -112,8 +113,8 @@ def _decimate(xs, vs, n):
 F_COLS = [("file", 22, "wrap"), ("where", 14, "wrap"), ("stretch", 21, "text"), ("code", 8, "text"), ("severity", 7, "text"), ("direction", 7, "text"), ("value", 11, "num3"),
           ("limit", 11, "num3"), ("clause", 18, "wrap"), ("message", 46, "wrap"), ("agrees", 7, "text")]
 UNIT_COLS = (6, 7)  # the value and the limit
-I_COLS = [("file", 28, "wrap"), ("alignment", 14, "wrap"), ("code", 20, "wrap"), ("severity", 7, "text"),
-          ("location", 18, "wrap"), ("message", 60, "wrap")]
+I_COLS = [("file", 26, "wrap"), ("alignment", 14, "wrap"), ("code", 18, "wrap"), ("severity", 7, "text"),
+          ("location", 24, "wrap"), ("message", 56, "wrap")]
 S_COLS = [("file", 22, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"), ("speed", 8, "num0"),
           ("speed_source", 8, "text"), ("ruleset", 8, "text"), ("segments", 9, "int"), ("steepest", 8, "num2"),
           ("longest", 9, "num1"), ("errors", 7, "int"), ("warnings", 9, "int"), ("min_speed", 9, "num1"),
@@ -376,15 +377,35 @@ class _Book:
 LINE_PT = 14.0  # the height of a line of 10-point text (CJK fonts are the tallest)
 
 
+_BREAKS = re.compile(r"[^\s/-]*[\s/-]*")  # a word and the spaces, slashes or hyphens after it
+
+
+def _units(text: str) -> float:
+    """The width of ``text`` in characters of a column: a Latin character one (at 10 points in
+    a column measured in 11-point characters, a little to spare), a CJK character 2.4 (one plus
+    0.7 for each UTF-8 byte beyond the first)."""
+    return len(text) + 0.7 * (len(text.encode()) - len(text))
+
+
 def lines(text: str, width: float) -> int:
-    """Lines ``text`` takes wrapped in a column ``width`` characters wide (characters of the
-    default 11-point font; the cells' text is 10-point): a Latin character about 0.8 of one, a
-    CJK character about two (one plus 0.7 for each UTF-8 byte beyond the first), a little spare
-    for the breaks at word ends. Neither Excel nor LibreOffice fits a row's height to wrapped
-    text it did not lay out itself, so the rows are given their heights."""
+    """Lines ``text`` takes wrapped in a column ``width`` characters wide: words go whole onto a
+    line (breaking after spaces, slashes and hyphens, as LibreOffice and Excel do), a word longer
+    than a line (CJK text has no spaces) is broken anywhere. Neither Excel nor LibreOffice fits a
+    row's height to wrapped text it did not lay out itself, so the rows are given their heights."""
     per_line = max(1.0, 1.2 * width)
-    return sum(math.ceil((len(part) + 0.7 * (len(part.encode()) - len(part))) / per_line) or 1
-               for part in text.split("\n"))
+    total = 0
+    for part in text.split("\n"):
+        count, used = 1, 0.0
+        for word in _BREAKS.findall(part):
+            fit = _units(word.rstrip())
+            if used and used + fit > per_line:
+                count, used = count + 1, 0.0
+            if fit > per_line:
+                extra = math.ceil(fit / per_line) - 1
+                count, used = count + extra, fit - extra * per_line
+            used += _units(word) - fit if fit > per_line else _units(word)
+        total += count
+    return total
 
 
 def row_height(row, wraps) -> float | None:
@@ -694,7 +715,7 @@ def grade_rows(pr, lang: str) -> tuple[list[list], bool]:
         g2 = g.segments[k].grade if k < len(g.segments) else None
         c = curves.get(round(p.station_m, 6))
         row = [k + 1, pr.display(p.station_m), round(p.elevation_m, 3),
-               _r(g1 and 100 * g1, 3) if g1 is not None else None, _r(100 * g2, 3) if g2 is not None else None,
+               _r(100 * g1, 3) if g1 is not None else None, _r(100 * g2, 3) if g2 is not None else None,
                round(100 * (g2 - g1), 3) if g1 is not None and g2 is not None else None,
                round(g.segments[k].length_m, 3) if g2 is not None else None]
         row += _curve_cells(pr, c, lang) + [on.get(k, "")]
@@ -752,7 +773,8 @@ def _ruleset_rows(rs, lang: str) -> list[list]:
                     text = ", ".join(f"{g} %: {x:g} m" for g, x in v.items()) if isinstance(v, dict) else v
                     rows.append([code, name, pname(key), int(sp), text, clause, source])
             else:
-                shown = catalogue.severity(val, lang) if key == "general_severity" else str(val)
+                shown = (catalogue.severity(val, lang) if key == "general_severity" else
+                         _w("yes" if val else "no", lang) if isinstance(val, bool) else str(val))
                 rows.append([code, name, pname(key), None, shown, clause, source])
         rows.append([code, name, pname("severity"), None, catalogue.severity(rc.params["severity"], lang), clause, source])
     # A rule's clause and source on its first row only: the printed table would repeat them
