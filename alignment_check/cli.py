@@ -233,6 +233,7 @@ def cmd_simulate(argv: list[str]) -> int:
     from .batch import run_batch
     from .pipeline import Options
     from .stations import format_k
+    from .rules import catalogue
     from .writers.text import where as text_where
 
     p = argparse.ArgumentParser(prog="aligncheck simulate", description="Simulate the vehicle along a profile")
@@ -286,7 +287,7 @@ def cmd_simulate(argv: list[str]) -> int:
                 for f in pr.findings:
                     if f.code in ("IVL", "MVL"):
                         print(f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
-                              f"{f.severity}: {f.message}")
+                              f"{catalogue.severity(f.severity, args.lang)}: {catalogue.message(f, args.lang)}")
     if args.out:
         from .writers import excel
         excel.write(report, args.out, lang=args.lang, command=command)

@@ -353,10 +353,10 @@ def test_simulate_exits_1_on_an_mvl_error_and_names_each_profile(run, write):
 
 def test_wrapped_lines_break_after_spaces_slashes_and_hyphens():
     """Row heights come from these counts (LibreOffice rendered the first in four lines at 18
-    characters: a line holds 1.2 × 18 = 21.6 Latin characters, words go whole onto a line)."""
+    characters: a line holds 1.3 × 18 = 23.4 Latin characters, words go whole onto a line)."""
     from alignment_check.writers.excel import lines
 
     assert lines("Alignment[Mountain]/Profile[1]/ProfAlign[Design]/ParaCurve[11]", 18) == 4  # 20 | 11 | 18 | 13
-    assert lines("one two three", 10) == 2  # "one two " fits 12, "three" does not
-    assert lines("纵坡大于最大纵坡", 10) == 2  # 8 × 2.4 = 19.2 wide: broken anywhere
-    assert lines("x" * 100, 10) == 9 and lines("a\nb", 10) == 2 and lines("", 10) == 1
+    assert lines("one two three", 9) == 2 and lines("one two three", 10) == 1  # 8 + 5 against 11.7 and 13
+    assert lines("纵坡大于最大纵坡", 10) == 2  # 8 × 2.6 = 20.8 wide: broken anywhere
+    assert lines("x" * 100, 10) == 8 and lines("a\nb", 10) == 2 and lines("", 10) == 1

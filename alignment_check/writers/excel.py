@@ -381,10 +381,11 @@ _BREAKS = re.compile(r"[^\s/-]*[\s/-]*")  # a word and the spaces, slashes or hy
 
 
 def _units(text: str) -> float:
-    """The width of ``text`` in characters of a column: a Latin character one (at 10 points in
-    a column measured in 11-point characters, a little to spare), a CJK character 2.4 (one plus
-    0.7 for each UTF-8 byte beyond the first)."""
-    return len(text) + 0.7 * (len(text.encode()) - len(text))
+    """The width of ``text`` in Latin characters of the cells' 10-point font: a CJK character is
+    2.6 of them (one plus 0.8 for each UTF-8 byte beyond the first). Measured on LibreOffice's
+    pages: a column ``w`` characters wide (11-point digits) holds about 1.35·w Latin characters
+    of a 10-point message and 0.52·w CJK characters."""
+    return len(text) + 0.8 * (len(text.encode()) - len(text))
 
 
 def lines(text: str, width: float) -> int:
@@ -392,7 +393,7 @@ def lines(text: str, width: float) -> int:
     line (breaking after spaces, slashes and hyphens, as LibreOffice and Excel do), a word longer
     than a line (CJK text has no spaces) is broken anywhere. Neither Excel nor LibreOffice fits a
     row's height to wrapped text it did not lay out itself, so the rows are given their heights."""
-    per_line = max(1.0, 1.2 * width)
+    per_line = max(1.0, 1.3 * width)  # 1.35 measured, a little to spare
     total = 0
     for part in text.split("\n"):
         count, used = 1, 0.0
