@@ -183,15 +183,15 @@ def test_detail_sheets_charts_and_their_numbers(zh_batch):
         head = rows[33]
         assert head[:4] == ["桩号 m", "正向速度 km/h", "反向桩号 m", "反向速度 km/h"]
         assert head[4:7] == ["IVL/MVL 桩号 m", "IVL km/h", "MVL km/h"] and rows[34][5:7] == [30.0, 20.0]
-        assert head[7:11] == ["桩号 m", "设计高程 m", "变坡点桩号 m", "变坡点高程 m"] and "错误段 桩号 m" in head
-        pvis = [r[9] for r in rows[34:] if r[9] is not None]
+        assert head[7:9] == ["变坡点桩号 m", "变坡点高程 m"] and head[9:11] == ["错误段 桩号 m", "错误段 设计高程 m"]
+        pvis = [r[7] for r in rows[34:] if r[7] is not None]
         assert pvis == [s["start_m"] for s in f["profiles"][0]["segments"]] + [f["profiles"][0]["segments"][-1]["end_m"]]
         assert ws.freeze_panes == "A35"
         profile, speed = charts[f"xl/charts/chart{2 * n + 1}.xml"], charts[f"xl/charts/chart{2 * n + 2}.xml"]
         for xml in (profile, speed):
             assert '<c:smooth val="1"/>' not in xml and "<c:scatterStyle val=\"lineMarker\"/>" in xml
             assert re.findall(r"<c:f>'?([^'!<]+)'?!", xml) and set(re.findall(r"<c:f>'?([^'!<]+)'?!", xml)) == {name}
-        assert "纵断面示意图" in profile and "设计线" in profile and "错误段" in profile and "警告段" in profile
+        assert "纵断面示意图" in profile and "设计线（变坡点）" in profile and "错误段" in profile and "警告段" in profile
         assert "模拟速度" in speed and 'prstDash val="dash"' in speed
         colours = re.findall(r'<a:srgbClr val="([0-9A-F]{6})"/>', speed)
         assert {"1F4E9E", "D9480F"} <= set(colours)  # forward and reverse in colours apart
@@ -204,7 +204,7 @@ def test_jtg_without_a_vehicle_still_has_the_profile_chart(run, tmp_path):
     run(SAMPLES / "huashan-scenic.xml", "--ruleset", "jtg", "--out", out, "-q")
     wb = load_workbook(out)
     assert wb.sheetnames[-1] == "Profile 1" and len(_charts(out)) == 1
-    assert cells(wb["Profile 1"])[33][:2] == ["Station m", "Design elevation m"]
+    assert cells(wb["Profile 1"])[33][:2] == ["PVI station m", "PVI elevation m"]
     assert cells(wb["Report"])[9][:2] == ["Simulated vehicle", "none"]
 
 

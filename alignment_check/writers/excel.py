@@ -48,7 +48,7 @@ HEAD = {
     "rule": ("规则", "Rule"), "name": ("名称", "Name"), "parameter": ("参数", "Parameter"), "source": ("来源", "Source"),
     "station": ("桩号 m", "Station m"), "fwd": ("正向速度 km/h", "Forward speed km/h"),
     "rev": ("反向速度 km/h", "Reverse speed km/h"), "rev_station": ("反向桩号 m", "Reverse station m"),
-    "grade_z": ("设计高程 m", "Design elevation m"), "pvi_x": ("变坡点桩号 m", "PVI station m"),
+    "grade_z": ("设计高程 m", "Grade line elevation m"), "pvi_x": ("变坡点桩号 m", "PVI station m"),
     "pvi_z": ("变坡点高程 m", "PVI elevation m"), "size": ("大小 字节", "Size bytes"), "sha": ("SHA-256", "SHA-256"),
     "setting": ("取值", "Value"),
 }
@@ -60,7 +60,7 @@ WORDS = {
     "not_written": ("未写出（上限 {n}）", "not written (limit {n})"), "none": ("无", "none"),
     "unreadable": ("无法读取", "cannot be read"), "profiles_n": ("{n} 个纵断面", "{n} profiles"),
     "profile_chart": ("纵断面示意图", "Vertical profile"), "speed_chart": ("模拟速度", "Simulated speed"),
-    "grade_line": ("设计线", "Grade line"), "pvis": ("变坡点", "PVIs"), "stretch": ("{s}段", "{s} stretches"),
+    "grade_line": ("设计线（变坡点）", "Grade line (PVIs)"), "stretch": ("{s}段", "{s} stretches"),
     "metres": ("高程 m", "Elevation m"),
     "cover_title": ("纵断面审查报告", "Vertical alignment review"),
     "version": ("工具版本", "Tool version"), "date": ("生成时间", "Written at"), "command": ("命令行", "Command line"),
@@ -79,14 +79,12 @@ WORDS = {
 #: Fills of the rows by status or severity (the words as the sheet shows them).
 FILLS = {"error": "FFC7CE", "failed": "FFC7CE", "warning": "FFEB9C", "pass": "C6EFCE"}
 #: Chart colours: distinct, and the same meaning on every chart.
-COLOURS = {"fwd": "#1F4E9E", "rev": "#D9480F", "ivl": "#B8860B", "mvl": "#C00000", "grade": "#000000",
-           "pvi": "#595959", "error": "#E03131", "warning": "#F59F00", "info": "#1C7ED6"}
+COLOURS = {"fwd": "#1F4E9E", "rev": "#D9480F", "ivl": "#B8860B", "mvl": "#C00000", "pvi": "#000000",
+           "error": "#E03131", "warning": "#F59F00", "info": "#1C7ED6"}
 A4, A3 = 9, 8  # XlsxWriter's paper codes
 
 #: Samples per direction on a detail sheet: enough for a chart; the JSON keeps every sample.
 CHART_POINTS = 200
-#: Points a vertical curve is drawn with on the profile chart (straight lines between them).
-CURVE_POINTS = 3
 CURVE_CODES = ("VC-R", "VC-L")  # findings on a PVI's curve; the others are on the slopes they cover
 
 
@@ -203,16 +201,17 @@ def detail_data(fr, pr, rs, lang: str) -> DetailData:
         columns.extend([(x_head, xs), (y_head, ys)])
 
     _speed_columns(pr, rs, lang, columns, series, add)
-    line = _grade_line(g)
-    add("grade", _t("station", lang), [round(x, 2) for x, _ in line], _t("grade_z", lang), [round(z, 3) for _, z in line])
+    # The grade line is drawn through its PVIs (the tangents): a vertical curve leaves them by
+    # its E, a metre or two at most, which is below what a chart of the whole profile shows;
+    # the curves themselves are in the 纵坡竖曲线表.
     add("pvi", _t("pvi_x", lang), [round(p.station_m, 3) for p in g.pvis], _t("pvi_z", lang),
         [round(p.elevation_m, 3) for p in g.pvis])
     for sev in ("error", "warning", "info"):
-        xs, zs = _stretches(g, line, [f for f in pr.findings if f.severity == sev])
+        xs, zs = _stretches(g, [f for f in pr.findings if f.severity == sev])
         if xs:
             word = _w("stretch", lang, s=catalogue.severity(sev, lang))
             add(sev, f"{word} {_t('station', lang)}", xs, f"{word} {_t('grade_z', lang)}", zs)
-    zs = [z for _, z in line]
+    zs = [p.elevation_m for p in g.pvis]
     speed = pr.design_speed_kmh if pr.traces else None
     return DetailData(f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", columns, series,
                       (float(g.start_m), float(g.end_m)), (min(zs), max(zs)), speed)
@@ -240,27 +239,17 @@ def _speed_columns(pr, rs, lang, columns, series, add) -> None:
         columns.append((f"{code} km/h", [round(value, 3)] * 2))
 
 
-def _grade_line(g) -> list[tuple[float, float]]:
-    """The finished grade line: every piece's start, a curve's inner points, the end."""
-    out = []
-    for pc in g.pieces:
-        n = CURVE_POINTS - 1 if pc.k_per_m else 1
-        out += [(x, pc.elevation_at(x)) for x in (pc.start_m + (pc.end_m - pc.start_m) * j / n for j in range(n))]
-    last = g.pieces[-1]
-    out.append((last.end_m, last.elevation_at(last.end_m)))
-    return out
+def _tangent_elevation(g, starts, x: float) -> float:
+    """The elevation [m] of the tangent through the PVIs at station ``x``."""
+    s = g.segments[max(0, min(len(g.segments) - 1, bisect_right(starts, x) - 1))]
+    return s.start_elevation_m + s.grade * (x - s.start_m)
 
 
-def _elevation(g, starts, x: float) -> float:
-    pc = g.pieces[max(0, min(len(g.pieces) - 1, bisect_right(starts, x) - 1))]
-    return pc.elevation_at(x)
-
-
-def _stretches(g, line, findings) -> tuple[list, list]:
-    """The grade line (``line``: its points) over the stretches with findings, overlapping
-    stretches joined, apart by a gap (None). A finding at one station (a grade change with no
-    curve) is drawn 1 % of the profile long, to be seen."""
-    starts = [pc.start_m for pc in g.pieces]
+def _stretches(g, findings) -> tuple[list, list]:
+    """The grade line through the PVIs over the stretches with findings, overlapping stretches
+    joined, apart by a gap (None). A finding at one station (a grade change with no curve) is
+    drawn 1 % of the profile long, to be seen."""
+    starts = [s.start_m for s in g.segments]
     half = max(5.0, 0.005 * (g.end_m - g.start_m))
     spans = sorted((max(a, g.start_m), min(b, g.end_m)) for a, b in
                    ((f.start_m, f.end_m) if f.end_m - f.start_m > 1e-6 else (f.start_m - half, f.end_m + half)
@@ -274,9 +263,9 @@ def _stretches(g, line, findings) -> tuple[list, list]:
     xs: list = []
     zs: list = []
     for a, b in joined:
-        for x in [a, *(x for x, _ in line if a < x < b), b]:
+        for x in [a, *(x for x in starts if a < x < b), b]:
             xs.append(round(x, 2))
-            zs.append(round(_elevation(g, starts, x), 3))
+            zs.append(round(_tangent_elevation(g, starts, x), 3))
         xs.append(None)
         zs.append(None)
     return xs, zs
@@ -828,7 +817,6 @@ def _line(book, name, d: DetailData, role: str, label: str, width: float = 1.5, 
          "line": {"color": COLOURS[role], "width": width, **({"dash_type": dash} if dash else {})},
          "marker": {"type": "none"}, "smooth": False}
     if marker:
-        s["line"] = {"none": True}
         s["marker"] = {"type": marker, "size": 5, "border": {"color": COLOURS[role]}, "fill": {"color": COLOURS[role]}}
     return s
 
@@ -855,11 +843,10 @@ def _nice_range(lo: float, hi: float) -> tuple[float, float]:
 
 
 def _profile_chart(book: _Book, name: str, d: DetailData):
-    """纵断面示意图: the grade line, its PVIs, and the stretches with findings by severity."""
+    """纵断面示意图: the grade line with its PVIs marked, and the stretches with findings by severity."""
     lang = book.lang
     chart = book.wb.add_chart({"type": "scatter", "subtype": "straight"})
-    chart.add_series(_line(book, name, d, "grade", _w("grade_line", lang), 1.75))
-    chart.add_series(_line(book, name, d, "pvi", _w("pvis", lang), marker="diamond"))
+    chart.add_series(_line(book, name, d, "pvi", _w("grade_line", lang), 1.75, marker="diamond"))
     for sev in ("error", "warning", "info"):
         if sev in d.series:
             chart.add_series(_line(book, name, d, sev, _w("stretch", lang, s=catalogue.severity(sev, lang)), 4.5))
