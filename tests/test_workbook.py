@@ -360,3 +360,22 @@ def test_wrapped_lines_break_after_spaces_slashes_and_hyphens():
     assert lines("one two three", 9) == 2 and lines("one two three", 10) == 1  # 8 + 5 against 11.7 and 13
     assert lines("纵坡大于最大纵坡", 10) == 2  # 8 × 2.6 = 20.8 wide: broken anywhere
     assert lines("x" * 100, 10) == 8 and lines("a\nb", 10) == 2 and lines("", 10) == 1
+
+
+def test_the_writers_touch_no_private_api():
+    """No attribute or import of another library's with a leading underscore (a named tuple's
+    ``_replace``/``_asdict``/``_fields`` are public API)."""
+    import ast
+    from pathlib import Path
+
+    import alignment_check.writers as writers
+
+    public = {"_replace", "_asdict", "_fields", "_make"}
+    for path in Path(writers.__file__).parent.glob("*.py"):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.endswith("__"):
+                assert node.attr in public, (path.name, node.lineno, node.attr)
+            if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module != "__future__":
+                assert not any(part.startswith("_") for part in (node.module or "").split(".")), (path.name, node.module)
+                assert not any(a.name.startswith("_") for a in node.names), (path.name, node.lineno)
