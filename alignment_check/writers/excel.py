@@ -120,7 +120,7 @@ S_COLS = [("file", 22, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"
 G_COLS = [("no", 5, "int"),
           ("pvi_k", 12, "text"), ("elevation", 10, "num3"), ("i1", 8, "num3"), ("i2", 8, "num3"), ("di", 8, "num3"),
           ("slope_len", 11, "num3"), ("kind", 6, "text"), ("radius", 10, "num1"), ("tangent", 9, "num3"),
-          ("external", 8, "num3"), ("vc_start", 12, "text"), ("vc_end", 12, "text"), ("on_pvi", 30, "wrap")]
+          ("external", 8, "num3"), ("vc_start", 12, "text"), ("vc_end", 12, "text"), ("on_pvi", 44, "wrap")]
 R_COLS = [("rule", 8, "text"), ("name", 14, "wrap"), ("parameter", 22, "wrap"), ("speed", 8, "num0"),
           ("setting", 30, "wrap"), ("clause", 22, "wrap"), ("source", 46, "wrap")]
 FAIL_COLS = [("file", 40, "wrap"), ("reason", 100, "wrap")]
