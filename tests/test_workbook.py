@@ -275,10 +275,10 @@ def _f(code, params, message="english", **kw):
       "limit_percent": 5.5, "road_classes": ""},
      "下坡中自 K2+000.000 起 3000 m 的平均纵坡 5.80 % 大于 5.5 %"),
     ({"template": "IVL", "vehicle": "jinlong-xmq6801g", "direction": "forward", "station": "K1+500.000",
-      "speed_kmh": 28.04, "loss_kmh": 11.96, "ivl_kmh": 10.0},
+      "min_speed_kmh": 28.04, "loss_kmh": 11.96, "ivl_kmh": 10.0, "speed_kmh": 40.0},
      "jinlong-xmq6801g 正向行驶：速度在 K1+500.000 降至 28.0 km/h（速度损失 12.0 km/h，大于理想速度损失 10 km/h）"),
-    ({"template": "MVL", "vehicle": "bus", "direction": "reverse", "station": "K1+500.000", "speed_kmh": 0.0,
-      "loss_kmh": 40.0, "operating_kmh": 40.0, "mvl_percent": 50.0, "stall_station": "K1+620.000"},
+    ({"template": "MVL", "vehicle": "bus", "direction": "reverse", "station": "K1+500.000", "min_speed_kmh": 0.0,
+      "loss_kmh": 40.0, "speed_kmh": 40.0, "mvl_percent": 50.0, "stall_station": "K1+620.000"},
      "bus 反向行驶：速度在 K1+500.000 降至 0.0 km/h（速度损失 40.0 km/h，大于运行速度 40 km/h 的 50 %）；车辆在 K1+620.000 处停驶"),
 ])
 def test_catalogue_renders_every_template_in_chinese(params, want):

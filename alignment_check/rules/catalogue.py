@@ -5,9 +5,11 @@ renders another language asks :func:`message` for it. Templates are keyed by the
 ``params["template"]`` (else its code); where no template in the language exists, or the
 finding's params do not fill it, the English message stands.
 
-Params hold numbers as numbers (the templates format them, as the English messages do) and
-stations as the display strings (``K1+250.000``). Enumerated words among the params
-(``direction``, ``kind``, ``bound``) are translated before the template is filled.
+Params hold numbers as numbers (the templates format them, as the English messages do; grades
+signed, in percent) and stations as the display strings (``K1+250.000``); ``speed_kmh`` is
+always the design (operating) speed. Enumerated words among the params (``direction``:
+forward/reverse, ``kind``: crest/sag/climb/descent, ``bound``: general/limit) are translated
+before the template is filled.
 """
 
 from __future__ import annotations
@@ -54,10 +56,10 @@ ZH: dict[str, str] = {
     "DRAIN": "纵坡 {grade_percent:+.2f} % 小于 {limit_percent:g} %：位于挖方、低填方或排水不良路段时需设纵向排水",
     "AVG": "连续{kind}高差 {height_m:.0f} m、长 {length_m:.0f} m，平均纵坡 {value_percent:.2f} % 大于 {limit_percent:g} %",
     "AVG-window": "{kind}中自 {start} 起 {window_m:g} m 的平均纵坡 {value_percent:.2f} % 大于 {limit_percent:g} %",
-    "IVL": "{vehicle} {direction}行驶：速度在 {station} 降至 {speed_kmh:.1f} km/h（速度损失 {loss_kmh:.1f} km/h，"
+    "IVL": "{vehicle} {direction}行驶：速度在 {station} 降至 {min_speed_kmh:.1f} km/h（速度损失 {loss_kmh:.1f} km/h，"
            "大于理想速度损失 {ivl_kmh:g} km/h）",
-    "MVL": "{vehicle} {direction}行驶：速度在 {station} 降至 {speed_kmh:.1f} km/h（速度损失 {loss_kmh:.1f} km/h，"
-           "大于运行速度 {operating_kmh:g} km/h 的 {mvl_percent:g} %）",
+    "MVL": "{vehicle} {direction}行驶：速度在 {station} 降至 {min_speed_kmh:.1f} km/h（速度损失 {loss_kmh:.1f} km/h，"
+           "大于运行速度 {speed_kmh:g} km/h 的 {mvl_percent:g} %）",
 }
 
 #: Appended to a zh message when the param is present and not empty.
