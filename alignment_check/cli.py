@@ -36,7 +36,7 @@ def _check_parser() -> argparse.ArgumentParser:
     p.add_argument("--road-class", type=int, choices=(1, 2, 3, 4), help="JTG road class (class-4 altitude "
                    "limit; the average-grade rule applies to classes 2-4)")
     p.add_argument("--detail-sheets", type=int, default=50, metavar="N",
-                   help="profiles with detail (grades table, speed sheet) at most (default 50)")
+                   help="profiles with detail (grades table, profile and speed charts) at most (default 50)")
     p.add_argument("--jobs", type=int, default=0, metavar="N", help="parallel processes (default: CPU count)")
     p.add_argument("--manifest", metavar="FILE", help="CSV with path, design speed, ruleset, alignment columns")
     _dxf_options(p)
