@@ -223,7 +223,7 @@ def _run_one(i: int, path: str, key: int) -> tuple[int, FileReport, bytes | None
         text = file_entry(fr) if encode_json else None
         if render_sheets:  # the workbook writer only where a workbook is written
             from .writers.excel import file_rows
-            rows = file_rows(fr, (rs, lang) if i < keep_whole else None)
+            rows = file_rows(fr, lang, rs if i < keep_whole else None)
         else:
             rows = None
     except Exception as exc:  # a bug in rendering: this file fails, the batch goes on
@@ -512,11 +512,11 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
             counter.add(1, fr.status == "failed")
     if not parallel:
         return Report(ruleset, tuple(results), skipped)
-    return _gathered(ruleset, results, texts, sheets, per_file, skipped, encode_json, render_sheets, detail_sheets)
+    return _gathered(ruleset, results, texts, sheets, per_file, skipped, encode_json, render_sheets, detail_sheets, lang)
 
 
 def _gathered(ruleset: Ruleset, results: list, texts: list, sheets: list, per_file: list, skipped: int,
-              encode_json: bool, render_sheets: bool, detail_sheets: int) -> Report:
+              encode_json: bool, render_sheets: bool, detail_sheets: int, lang: str = "en") -> Report:
     """The report of a parallel run: detail files made whole, every file's JSON and rows."""
     if detail_sheets:
         # The workers kept whole the first files; a detail profile further on (where files
@@ -535,7 +535,7 @@ def _gathered(ruleset: Ruleset, results: list, texts: list, sheets: list, per_fi
     if render_sheets:
         from .writers.excel import file_rows
 
-        file_sheets = tuple(r if r is not None else file_rows(fr) for r, fr in zip(sheets, results))
+        file_sheets = tuple(r if r is not None else file_rows(fr, lang) for r, fr in zip(sheets, results))
     return Report(ruleset, tuple(results), skipped, file_json=file_json, file_sheets=file_sheets)
 
 

@@ -64,7 +64,7 @@ def _check_parser() -> argparse.ArgumentParser:
     p.add_argument("--alignment", metavar="NAME", help="check only this alignment")
     p.add_argument("--out", metavar="REPORT.xlsx", help="also write the Excel workbook")
     p.add_argument("--format", choices=("text", "json"), default="text")
-    p.add_argument("--lang", choices=("zh", "en"), default="en", help="workbook headers (default en)")
+    p.add_argument("--lang", choices=("zh", "en"), default="en", help="language of the text output and the workbook (default en)")
     p.add_argument("--units", choices=("m", "ft", "usft"), help="length unit of CSV tables (they cannot say)")
     p.add_argument("--reconstruction", action="store_true", help="apply the +1 %% reconstruction allowance (JTG, "
                    "40/30/20 km/h)")
@@ -73,7 +73,7 @@ def _check_parser() -> argparse.ArgumentParser:
     p.add_argument("--road-class", type=int, choices=(1, 2, 3, 4), help="JTG road class (class-4 altitude "
                    "limit; the average-grade rule applies to classes 2-4)")
     p.add_argument("--detail-sheets", type=_number(0, whole=True), default=50, metavar="N",
-                   help="profiles with detail (grades table, speed sheet) at most (default 50)")
+                   help="profiles with detail (grades table, profile and speed charts) at most (default 50)")
     p.add_argument("--jobs", type=_number(0, MAX_JOBS, whole=True), default=0, metavar="N",
                    help="parallel processes (default: CPU count)")
     p.add_argument("--manifest", metavar="FILE", help="CSV with path, design speed, ruleset, alignment columns")
@@ -364,6 +364,7 @@ def cmd_check(argv: list[str]) -> int:
 
     args = _check_parser().parse_args(argv)
     # The API's engine: the same preparation and batch run as alignment_check.check().
+    args.command_line = ["aligncheck", *argv]  # for the workbook's cover
     if args.manifest:
         _check_out(args.out, [args.manifest])  # --out naming the manifest: refused before it is read
     plan = api.prepare(args.paths, args.ruleset, args.design_speed, args.vehicle, alignment=args.alignment,
@@ -419,11 +420,12 @@ def _emit(report, args) -> int:
         from .writers import json as json_writer
         out.data(json_writer.render(report))
         if not args.quiet:
-            _err(text.summary_line(report))
+            _err(text.summary_line(report, args.lang))
     else:
-        out.lines(text.render(report, verbose=args.verbose))
+        out.lines(text.render(report, verbose=args.verbose, lang=args.lang))
     if args.out:
-        _write_workbook(report, args.out, lang=args.lang, detail_sheets=getattr(args, "detail_sheets", 50))
+        _write_workbook(report, args.out, lang=args.lang, detail_sheets=getattr(args, "detail_sheets", 50),
+                        command=getattr(args, "command_line", None))
         if not args.quiet:
             _err(f"aligncheck: workbook written to {args.out}")
     if out.error:
@@ -451,6 +453,7 @@ def cmd_simulate(argv: list[str]) -> int:
     q.add_argument("-q", "--quiet", action="store_true")
     q.add_argument("-v", "--verbose", action="store_true")
     args = p.parse_args(argv)
+    command = ["aligncheck", "simulate", *argv]
     plan = api.simulation_plan(args.path, args.vehicle, args.speed, args.direction, ruleset=args.ruleset,
                                alignment=args.alignment, reader_options=_reader_options(args), verbose=args.verbose)
     vehicle = plan.options.vehicle
@@ -462,36 +465,54 @@ def cmd_simulate(argv: list[str]) -> int:
         out.data(json_writer.render(report))
     else:
         from .writers.text import safe
-        out.lines(safe(line) for line in _simulation_lines(report, vehicle, args.verbose))
+        out.lines(safe(line) for line in _simulation_lines(report, vehicle, args.verbose, args.lang))
     if args.out:
-        _write_workbook(report, args.out, lang=args.lang)
+        _write_workbook(report, args.out, lang=args.lang, command=command)
     if out.error:
         _err(f"aligncheck: {out.error}")
         return 2
-    return 2 if report.exit_code() == 2 else 0
+    return _simulate_exit(report)
 
 
-def _simulation_lines(report, vehicle, verbose: bool):
+def _simulate_exit(report) -> int:
+    """2 for an unreadable input; 1 for an error of a simulation rule (MVL: the vehicle cannot
+    keep half its speed, the simulation fails; the other findings are not what `simulate` was
+    asked about); else 0."""
+    from . import rules
+
+    if report.exit_code() == 2:
+        return 2
+    codes = rules.simulation_codes()
+    return int(any(f.code in codes and f.severity == "error" for _, pr in report.profiles for f in pr.findings))
+
+
+def _simulation_lines(report, vehicle, verbose: bool, lang: str = "en"):
+    from . import rules
+    from .rules import catalogue
     from .stations import format_k
+    from .writers.text import where as text_where
 
+    codes = rules.simulation_codes()
     for fr in report.files:
         if fr.status == "failed":
             yield f"{fr.path}: failed: {fr.error}"
+        names = [p.alignment for p in fr.profiles]
         for pr in fr.profiles:
+            where = text_where(fr, pr, names.count(pr.alignment) > 1)
             if pr.error:
-                yield f"{fr.path}:{pr.alignment}: failed: {pr.error}"
+                yield f"{where}: failed: {pr.error}"
             for t in pr.traces:
                 at = t.station_m[t.speed_kmh.index(t.min_speed_kmh)]
-                yield (f"{fr.path}:{pr.alignment}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
+                yield (f"{where}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
                        f"minimum {t.min_speed_kmh:.2f} km/h at {pr.display(at)}, largest loss {t.max_drop_kmh:.2f} km/h"
                        + (f", stalls at {format_k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""))
                 if verbose:
                     for x, v in zip(t.station_m, t.speed_kmh):
                         yield f"  {x:12.3f} {v:8.3f}"
             for f in pr.findings:
-                if f.code in ("IVL", "MVL"):
-                    yield (f"{fr.path}:{pr.alignment}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
-                           f"{f.severity}: {f.message}")
+                if f.code in codes:
+                    yield (f"{where}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
+                           f"{catalogue.severity(f.severity, lang)}: {catalogue.message(f, lang)}")
 
 
 def cmd_derive(argv: list[str]) -> int:

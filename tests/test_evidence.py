@@ -151,13 +151,11 @@ def test_workbook_shows_the_evidence_and_the_count(run, tmp_path):
     wb = load_workbook(out)
     f = wb["Findings"]
     head = [c.value for c in f[1]]
-    col = head.index("Simulated vehicle")
     rows = [[c.value for c in r] for r in f.iter_rows(min_row=2)]
     lsl = next(r for r in rows if r[head.index("Code")] == "LSL")
-    assert "the table is stricter here" in lsl[col]
-    s = wb["Summary"]
-    shead = [c.value for c in s[1]]
-    assert s.cell(row=2, column=shead.index("Table/simulation disagreements") + 1).value == 3  # LSL 8.5 %, LSL and MLS 10.5 %
+    assert "the table is stricter here" in lsl[head.index("Message")] and lsl[head.index("Simulation agrees")] == "no"
+    cover = {r[0].value: r[1].value for r in wb["Report"].iter_rows() if r[0].value}
+    assert cover["Findings the simulation disagrees with"] == 3  # LSL 8.5 %, LSL and MLS 10.5 %
 
 
 def test_light_reports_keep_their_disagreements(run_json):

@@ -641,7 +641,7 @@ def test_closed_pipe_ends_quietly_and_the_workbook_is_written(tmp_path):
         proc.kill()
     assert proc.returncode == 2
     assert err.strip() == "aligncheck: stdout was closed by its reader (broken pipe): output cut short"
-    assert load_workbook(out)["Summary"].max_row == 201
+    assert load_workbook(out)["Summary"].max_row == 202  # heading, 200 profiles, totals
 
 
 def test_file_size_limit_keeps_the_previous_report_whole(tmp_path):

@@ -151,22 +151,34 @@ def disagrees(f: Finding) -> bool:
     return f.simulated is not None and not f.simulated.get("agrees", True)
 
 
-def describe(f: Finding) -> str:
+_DESCRIBE = {
+    "en": {"head": "simulated: {loss} km/h ({vehicle} {direction}, lowest {lowest} km/h)",
+           "beyond": "{head}, beyond the {bound} \u2014 both agree",
+           "within": "{head}, within the {bound} \u2014 the table is stricter here",
+           "flagged": "{head}; the table flags this stretch too \u2014 both agree",
+           "unflagged": "{head}; no table limit is exceeded here \u2014 the simulation is stricter here",
+           "forward": "forward", "reverse": "reverse"},
+    "zh": {"head": "仿真：{loss} km/h（{vehicle} {direction}，最低 {lowest} km/h）",
+           "beyond": "{head}，超过 {bound}——两者一致",
+           "within": "{head}，未超过 {bound}——此处规范表更严",
+           "flagged": "{head}；规范表在此段也有超限——两者一致",
+           "unflagged": "{head}；此段未超过规范表限值——此处仿真更严",
+           "forward": "正向", "reverse": "反向"},
+}
+
+
+def describe(f: Finding, lang: str = "en") -> str:
     """The simulation's side of a finding in words, for the text line and the workbook:
     "simulated: −6.3 km/h (jinlong-xmq6801g forward, lowest 33.7 km/h), within the IVL — the
     table is stricter here"; "" without a block."""
     s = f.simulated
     if not s:
         return ""
+    words = _DESCRIBE.get(lang, _DESCRIBE["en"])
     loss = f"{s['loss_kmh']:.1f}"
     loss = "\u2212" + loss if float(loss) > 0 else "0.0"  # no "−0.0" where the speed was held
-    head = (f"simulated: {loss} km/h ({s['vehicle']} {s['direction']}, "
-            f"lowest {s['min_speed_kmh']:.1f} km/h)")
+    head = words["head"].format(loss=loss, vehicle=s["vehicle"], direction=words.get(s["direction"], s["direction"]),
+                                lowest=f"{s['min_speed_kmh']:.1f}")
     if f.code in TABLE_CODES:
-        bound = BOUND_OF[f.code]
-        if s["agrees"]:
-            return f"{head}, beyond the {bound} \u2014 both agree"
-        return f"{head}, within the {bound} \u2014 the table is stricter here"
-    if s["agrees"]:
-        return f"{head}; the table flags this stretch too \u2014 both agree"
-    return f"{head}; no table limit is exceeded here \u2014 the simulation is stricter here"
+        return words["beyond" if s["agrees"] else "within"].format(head=head, bound=BOUND_OF[f.code])
+    return words["flagged" if s["agrees"] else "unflagged"].format(head=head)
