@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import math
 
-from . import climb
-from .config import write_toml
 from .errors import UsageError
 from .model import Vehicle
 
@@ -47,6 +45,8 @@ def row(speed_kmh: int, vehicle: Vehicle, ivl_kmh: float, mvl_fraction: float, e
     first that does: the slope-length look-up needs one limited row per speed (a grade above
     the free grade takes the first row), and that row is what the vehicle does there.
     """
+    from . import climb  # imported where used: `import alignment_check` stays light
+
     raw = climb.derive_row(float(speed_kmh), vehicle, ivl_kmh, mvl_fraction, elevation_m)
     if raw["mls_percent"] <= 0.0:
         raise UsageError(f"{vehicle.name} cannot hold {speed_kmh * (1 - mvl_fraction):g} km/h (the MVL bound at "
@@ -131,6 +131,7 @@ def write_ruleset(table: dict, vehicle_ref: str, path: str) -> None:
     """The derived ruleset file (tomli_w: any vehicle name round-trips), with the method and the
     vehicle's parameters as a comment."""
     from . import ruleset as ruleset_mod
+    from .config import write_toml
 
     jtg = ruleset_mod.load("jtg")
     comment = "\n".join([
