@@ -294,7 +294,11 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
 
 #: Rounds of refitting the tangents on the points between the curves found (a tangent refitted
 #: on points reaching into a curve tilts; each round moves the curve ends closer to the truth).
-REFITS = 3
+#: One round, as before the refinements came: three cost the 20 000-point benchmark 15 % more
+#: instructions (2.86 → 3.28 G) for no test or benchmark the first round does not already pass;
+#: where the line still misses the points, the refinements below (and the uncertainty bands of
+#: the values fitted) take over.
+REFITS = 1
 #: Refinement rounds at most (each adds one tangent where the grade line misses the points).
 MAX_REFINEMENTS = 12
 #: A refinement is kept where it brings the largest miss below this fraction of what it was.

@@ -40,33 +40,52 @@ def thresholds(ruleset, speed_kmh: float) -> dict[str, float]:
     return speed_thresholds_kmh(ruleset, speed_kmh)
 
 
+#: Per trace, its samples in ascending stations (a reverse run's reversed), and per geometry its
+#: pieces' starts, made once for all the findings of a profile (keyed by identity; the value
+#: holds the object, so an id is never taken for another's).
+_MEMO: dict[int, tuple] = {}
+
+
+def _memo(obj, make):
+    hit = _MEMO.get(id(obj))
+    if hit is None or hit[0] is not obj:
+        if len(_MEMO) > 64:
+            _MEMO.clear()
+        hit = _MEMO[id(obj)] = (obj, make(obj))
+    return hit[1]
+
+
+def _ascending(trace: SpeedTrace) -> tuple[list[float], list[float]]:
+    xs, vs = list(trace.station_m), list(trace.speed_kmh)
+    return (xs[::-1], vs[::-1]) if xs and xs[-1] < xs[0] else (xs, vs)
+
+
 def speed_at(trace: SpeedTrace, station_m: float) -> float:
     """The simulated speed [km/h] at a station, linear between samples (clamped to the run)."""
-    xs, vs = trace.station_m, trace.speed_kmh
-    forward = xs[-1] >= xs[0]
-    keys = xs if forward else [-x for x in xs]
-    x = station_m if forward else -station_m
-    i = bisect_left(keys, x)
+    xs, vs = _memo(trace, _ascending)
+    i = bisect_left(xs, station_m)
     if i <= 0:
         return vs[0]
     if i >= len(xs):
         return vs[-1]
-    x0, x1 = keys[i - 1], keys[i]
-    f = 0.0 if x1 == x0 else (x - x0) / (x1 - x0)
+    x0, x1 = xs[i - 1], xs[i]
+    f = 0.0 if x1 == x0 else (station_m - x0) / (x1 - x0)
     return vs[i - 1] + f * (vs[i] - vs[i - 1])
 
 
 def min_speed_on(trace: SpeedTrace, start_m: float, end_m: float) -> float:
     """The lowest simulated speed [km/h] on [start_m, end_m]: every sample within and both ends."""
     lo, hi = min(start_m, end_m), max(start_m, end_m)
-    inside = [v for x, v in zip(trace.station_m, trace.speed_kmh) if lo <= x <= hi]
-    return min([speed_at(trace, lo), speed_at(trace, hi), *inside])
+    xs, vs = _memo(trace, _ascending)
+    i, j = bisect_left(xs, lo), bisect_right(xs, hi)
+    ends = min(speed_at(trace, lo), speed_at(trace, hi))
+    return min(ends, min(vs[i:j])) if i < j else ends
 
 
 def elevation_at(geometry: Geometry, station_m: float) -> float:
     """The elevation [m] of the grade line at a station (its pieces), clamped to the profile."""
     pieces = geometry.pieces
-    starts = [p.start_m for p in pieces]
+    starts = _memo(geometry, lambda g: [p.start_m for p in g.pieces])
     pc = pieces[max(0, min(bisect_right(starts, station_m) - 1, len(pieces) - 1))]
     x = min(max(station_m, pc.start_m), pc.end_m)
     return pc.elevation_at(x)
