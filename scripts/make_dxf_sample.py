@@ -1,7 +1,9 @@
 """Write samples/huashan-profile.dxf: the road of samples/huashan-scenic.xml drawn as a Chinese
 profile drawing (纵断面图) at 1:2000 horizontal / 1:200 vertical, in millimetres, with a grid,
-station labels, a ground line and the design grade line (an LWPOLYLINE whose bulges are the
-vertical curves).
+station labels, a ground line and the design grade line (an LWPOLYLINE: straight tangents, the
+vertical curves as vertices every metre along their parabolas, as profile software draws them; a
+curve drawn as a circular arc in the exaggerated drawing is no parabola of the road, and its
+fitted values carry a wide uncertainty).
 
 Read it back with:
   aligncheck samples/huashan-profile.dxf --dxf-origin 100,50 --dxf-station0 0 --dxf-datum 1180 \
@@ -53,14 +55,12 @@ def main(out=ROOT / "samples" / "huashan-profile.dxf"):
     ground = [(0, 1198.2), (200, 1210.5), (400, 1221.0), (700, 1245.3), (950, 1268.0), (1250, 1262.1),
               (1600, 1300.9), (2000, 1311.0), (2300, 1290.2), (2800, 1270.4)]
     msp.add_lwpolyline([to(s, z) for s, z in ground], dxfattribs={"layer": "地面线"})
-    verts = [(*to(geo.start_m, geo.pvis[0].elevation_m), 0.0)]
+    verts = [to(geo.start_m, geo.pvis[0].elevation_m)]
     for c in geo.curves:
-        p1, m, p2 = to(c.start_m, z_at(c.start_m)), to(c.pvi_m, z_at(c.pvi_m)), to(c.end_m, z_at(c.end_m))
-        chord = math.dist(p1, p2)
-        sag = ((p2[0] - p1[0]) * (m[1] - p1[1]) - (p2[1] - p1[1]) * (m[0] - p1[0])) / chord
-        verts += [(*p1, -sag / (chord / 2)), (*p2, 0.0)]
-    verts.append((*to(geo.end_m, geo.pvis[-1].elevation_m), 0.0))
-    msp.add_lwpolyline(verts, format="xyb", dxfattribs={"layer": "设计线"})
+        n = max(2, int(math.ceil(c.end_m - c.start_m)))
+        verts += [to(x, z_at(x)) for x in (c.start_m + (c.end_m - c.start_m) * k / n for k in range(n + 1))]
+    verts.append(to(geo.end_m, geo.pvis[-1].elevation_m))
+    msp.add_lwpolyline(verts, dxfattribs={"layer": "设计线"})
     doc.saveas(out)
     print(f"wrote {out}")
 

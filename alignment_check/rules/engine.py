@@ -46,11 +46,17 @@ def _finding(spec: RuleSpec, p: dict, m: Measurement, tier, severity: str, uncer
     value_s, limit_s = apart(m.value, tier.bound, spec.decimals, spec.decimals + 3)
     params = dict(m.params() if callable(m.params) else m.params)
     params.update(value=value_s, limit=limit_s, unit=spec.unit, word=tier.word, uncertain=uncertain,
-                  uncertainty=None if m.uncertainty is None else f"{m.uncertainty:.{spec.decimals}f}")
+                  uncertainty=None if m.uncertainty is None else _band(m.uncertainty, spec.decimals))
     params["template"] = key = f"{spec.code}:{m.template}" if m.template else spec.code
     text = render(spec.messages, key, m.template, params, "en")
     return Finding(spec.code, severity, m.start_m, m.end_m, m.value, tier.bound, spec.unit, p["clause"],
                    text, m.direction, m.uncertainty, None, tuple(params.items()))
+
+
+def _band(u: float, decimals: int) -> str:
+    """An uncertainty as printed: to the rule's decimals, or to one significant digit where it is
+    smaller than they show (±0.004 m, not ±0.0 m)."""
+    return f"{u:.{decimals}f}" if u >= 10.0 ** -decimals or u == 0 else f"{u:.1g}"
 
 
 def findings(spec: RuleSpec, p: dict, ctx: Context, measurements: Iterable[Measurement]) -> Iterator[Finding]:
