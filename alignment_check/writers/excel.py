@@ -108,7 +108,7 @@ def _decimate(xs, vs, n):
 
 # Columns of the table sheets: key, width (characters), kind of cell.
 # Findings: the value and the limit show their unit in their number format (numbers still).
-F_COLS = [("file", 22, "wrap"), ("where", 14, "wrap"), ("stretch", 21, "text"), ("code", 8, "text"), ("severity", 7, "text"), ("direction", 7, "text"), ("value", 11, "num3"),
+F_COLS = [("file", 22, "wrap"), ("where", 14, "wrap"), ("stretch", 15, "wrap"), ("code", 8, "text"), ("severity", 7, "text"), ("direction", 7, "text"), ("value", 11, "num3"),
           ("limit", 11, "num3"), ("clause", 18, "wrap"), ("message", 46, "wrap"), ("agrees", 7, "text")]
 UNIT_COLS = (6, 7)  # the value and the limit
 I_COLS = [("file", 26, "wrap"), ("alignment", 14, "wrap"), ("code", 18, "wrap"), ("severity", 7, "text"),
