@@ -9,8 +9,8 @@
   values, the value-level helpers, config and their own package (geometry may import fit);
 - only the CLI imports a concrete writer (``writers.text``, ``writers.json``, ...; the
   ``writers`` package itself only re-exports ``atomic_write``), besides the writers themselves;
-  the front ends count as the CLI: ``cli``, ``api`` (the Python API, the CLI's engine: its
-  ``Report.to_json``/``to_excel`` render) and ``__main__``;
+  the front ends count as the CLI: the ``cli`` package (every module of it), ``api`` (the Python
+  API, the CLI's engine: its ``Report.to_json``/``to_excel`` render) and ``__main__``;
 - writers import no reader, pipeline, batch, climb or CLI.
 
 A violation in a file another branch is changing is listed in :data:`KNOWN` with its reason:
@@ -101,7 +101,7 @@ def violations(module: str, imported: set[str]) -> list[tuple[str, str]]:
         elif top in STAGES and not (imp in VALUES or imp in HELPERS or t in ("config", top)
                                     or (top in ("segments", "geometry") and t == "fit")):
             out.append((imp, f"{top} imports only values, the value-level helpers and config"))
-        if imp.startswith("writers.") and module not in FRONT_ENDS and top != "writers":
+        if imp.startswith("writers.") and top not in FRONT_ENDS and top != "writers":
             out.append((imp, "only the CLI imports a concrete writer"))
         if top == "writers" and t in NOT_FOR_WRITERS:
             out.append((imp, "writers import no reader, pipeline, batch, climb or CLI"))
@@ -110,12 +110,14 @@ def violations(module: str, imported: set[str]) -> list[tuple[str, str]]:
 
 def test_the_graph_is_read():
     """The rules are not vacuous: imports of every form are found."""
-    assert {"writers.text", "writers.json", "writers.excel"} <= GRAPH["cli"]  # function-level imports
+    cli = set().union(*(GRAPH[m] for m in MODULES if _top(m) == "cli"))
+    assert {"writers.text", "writers.json", "writers.excel"} <= cli  # function-level imports
     assert {"climb", "readers", "segments", "rules"} <= GRAPH["pipeline"]     # from . import a, b
     assert {"model", "errors"} <= GRAPH["readers.csvtable"]                   # from ..model import X
     assert "climb.integrator" in GRAPH["climb"] and "config.files" in GRAPH["config.vehicle"]
     assert not GRAPH["model"] and not GRAPH["errors"]
     assert violations("readers.x", {"rules"}) and violations("pipeline", {"writers.json"})
+    assert not violations("cli.commands", {"writers.text"}) and violations("clinic", {"writers.text"})
     assert violations("writers.text", {"pipeline"}) and violations("model", {"errors"})
     assert not violations("climb.table3", {"model", "climb.equations"})
 

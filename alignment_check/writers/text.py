@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 
+from ..model import Vehicle
 from ..numbers import apart
 from ..report import Report
 from ..rules import catalogue, evidence, symbol
@@ -106,3 +107,45 @@ def summary_line(report: Report, lang: str = "en") -> str:
     return (_w("summary", lang, **s) + (_w("skipped", lang, n=report.skipped) if report.skipped else "")
             + (_w("disagree", lang, n=n) if n else "")
             + _w("ruleset", lang, name=report.ruleset.name, policy=report.ruleset.between_rows))
+
+
+def _trace_line(at: str, pr, t, vehicle: Vehicle) -> str:
+    from ..stations import format_k
+
+    low_m = t.station_m[t.speed_kmh.index(t.min_speed_kmh)]
+    return (f"{at}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
+            f"minimum {t.min_speed_kmh:.2f} km/h at {pr.display(low_m)}, largest loss {t.max_drop_kmh:.2f} km/h"
+            + (f", stalls at {format_k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""))
+
+
+def _simulated_profile(at: str, pr, vehicle: Vehicle, verbose: bool, lang: str, codes: tuple[str, ...]) -> list[str]:
+    lines = [f"{at}: failed: {pr.error}"] if pr.error else []
+    for t in pr.traces:
+        lines.append(_trace_line(at, pr, t, vehicle))
+        if verbose:
+            lines += [f"  {x:12.3f} {v:8.3f}" for x, v in zip(t.station_m, t.speed_kmh)]
+    lines += [f"{at}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
+              f"{catalogue.severity(f.severity, lang)}: {catalogue.message(f, lang)}"
+              for f in pr.findings if f.code in codes]
+    return lines
+
+
+def render_simulation(report: Report, vehicle: Vehicle, verbose: bool = False, lang: str = "en") -> list[str]:
+    """``aligncheck simulate``'s text: per profile and direction one line (entry, minimum speed
+    and where, largest loss, where the vehicle stalls), under ``verbose`` the speed at every
+    step (station m, speed km/h), then the findings of the simulation rules (IVL, MVL).
+
+    The words other than the findings' severities and messages are English in either
+    ``lang`` (as the command has always printed them); every line made safe (:func:`safe`)."""
+    from ..rules import simulation_codes
+
+    codes = simulation_codes()
+    lines: list[str] = []
+    for fr in report.files:
+        if fr.status == "failed":
+            lines.append(f"{fr.path}: failed: {fr.error}")
+        names = [p.alignment for p in fr.profiles]
+        for pr in fr.profiles:
+            at = where(fr, pr, names.count(pr.alignment) > 1)
+            lines += _simulated_profile(at, pr, vehicle, verbose, lang, codes)
+    return [safe(line) for line in lines]

@@ -1,0 +1,170 @@
+"""Command line: the only place that prints, reads argv or exits.
+
+stdout is the product (findings, JSON, tables); stderr is for people (progress, notes, errors).
+Exit codes: 0 no error-level finding, 1 at least one, 2 usage/ruleset error or an unreadable
+input (2 wins over 1); 130 for Ctrl-C, 128 + the signal for SIGTERM and SIGHUP.
+
+``parsers`` holds the one argparse tree, ``commands`` the commands, ``output`` stdout, stderr
+and the files ``--out`` names; this module sets the process up (signals, encodings, library
+log lines) and turns every exception into its one line and exit code.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from types import FrameType
+from typing import Any
+
+from ..errors import AlignCheckError, ConfigError
+from .output import err as _err
+from .parsers import SUBCOMMANDS, parse
+
+__all__ = ["SUBCOMMANDS", "collect", "entry", "main"]
+
+
+def collect(paths: list[str], refused: dict[str, str] | None = None) -> tuple[list[str], int]:
+    """Files to check, in a stable order, and how many other files a folder walk skipped
+    (``api.collect``: unreadable folders and symlinks out of the folder go to ``refused``)."""
+    from ..api import collect as api_collect
+
+    return api_collect(paths, refused)
+
+
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM (or SIGHUP), raised like Ctrl-C so the batch ends the same way: workers
+    ended, nothing written."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _on_signal(signum: int, frame: FrameType | None) -> None:
+    raise _Terminated(signum)
+
+
+def _setup_process(argv: list[str]) -> dict[int, Any]:
+    """Signals, output encodings and library log lines for a run of the command line; the
+    signal handlers it replaced are returned (:func:`main` puts them back)."""
+    import signal
+
+    # A file-size limit (ulimit -f) makes writes fail with EFBIG instead of killing us;
+    # SIGTERM and SIGHUP end a batch like Ctrl-C.
+    wanted: dict[str, Any] = {"SIGXFSZ": signal.SIG_IGN, "SIGTERM": _on_signal, "SIGHUP": _on_signal}
+    old: dict[int, Any] = {}
+    for name, handler in wanted.items():
+        if hasattr(signal, name):
+            try:
+                old[getattr(signal, name)] = signal.signal(getattr(signal, name), handler)
+            except ValueError:  # not the main thread (an embedding program): leave its signals
+                pass
+    for stream in (sys.stdout, sys.stderr):
+        try:  # a terminal that cannot show a character gets an escape, never an exception
+            stream.reconfigure(errors="backslashreplace")  # type: ignore[union-attr]
+        except (AttributeError, ValueError, OSError):
+            pass
+    _route_library_logs(quiet=bool({"-q", "--quiet"} & set(argv)), verbose=bool({"-v", "--verbose"} & set(argv)))
+    return old
+
+
+class _LibraryLog:
+    """Library log lines (ezdxf's, openpyxl's) through -q/-v: none under -q, errors by default
+    (a reader reports what the library repaired as issues already), warnings too under -v
+    (ezdxf's notes are dozens a drawing); each as one escaped line (their text can carry a
+    drawing's control bytes)."""
+
+    handler: Any = None
+
+    @classmethod
+    def install(cls, level: int | None) -> None:
+        import logging
+
+        class Handler(logging.Handler):
+            def emit(self, record: logging.LogRecord) -> None:
+                try:
+                    _err(f"aligncheck: {record.name}: {record.levelname.lower()}: {record.getMessage()}")
+                except Exception:
+                    pass
+        root = logging.getLogger()
+        if cls.handler is None:
+            cls.handler = Handler()
+            root.addHandler(cls.handler)
+        cls.handler.setLevel(logging.CRITICAL + 1 if level is None else level)
+        for name in ("ezdxf", "openpyxl"):
+            logging.getLogger(name).setLevel(logging.CRITICAL + 1 if level is None else level)
+
+
+def _route_library_logs(quiet: bool, verbose: bool) -> None:
+    import logging
+
+    _LibraryLog.install(None if quiet else (logging.WARNING if verbose else logging.ERROR))
+
+
+def _run(argv: list[str]) -> int:
+    """The command ``argv`` names (``check`` where it names none), its exit code."""
+    from .commands import COMMANDS
+
+    args = parse(argv)
+    return COMMANDS[args.command](args, ["aligncheck", *argv])
+
+
+def main(argv: list[str] | None = None) -> int:
+    import signal
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    old_handlers: dict[int, Any] = {}
+    try:
+        old_handlers = _setup_process(argv)
+        return _run(argv)
+    except SystemExit as exc:  # argparse: --help (0) or a usage error (2)
+        return int(exc.code or 0) if isinstance(exc.code, int) else 2
+    except AlignCheckError as exc:  # input, ruleset/vehicle or usage: the message, exit 2
+        _err(f"aligncheck: {'ruleset/vehicle error: ' if isinstance(exc, ConfigError) else ''}{exc}")
+        return 2
+    except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM/SIGHUP (_Terminated)
+        signum = getattr(exc, "signum", None)
+        _err("aligncheck: " + (f"terminated by signal {signum}" if signum else "interrupted") + "; nothing written")
+        return 128 + signum if signum else 130
+    except Exception as exc:  # an OSError of ours (a ruleset, the output) or a bug: exit 2, one line
+        return _failure(exc, verbose=bool({"-v", "--verbose"} & set(argv)))
+    finally:
+        for signum, handler in old_handlers.items():
+            signal.signal(signum, handler)
+
+
+def _failure(exc: Exception, verbose: bool) -> int:
+    """One line for an exception no one else handled (exit 1 means only an error-level
+    finding): an OSError names the file; anything else is an internal error, its traceback
+    shown under -v."""
+    if isinstance(exc, OSError):
+        where = f" {exc.filename}" if exc.filename else ""
+        _err(f"aligncheck: cannot read or write{where}: {exc.strerror or exc}")
+        return 2
+    if verbose:
+        import traceback
+
+        _err(traceback.format_exc().rstrip())
+    _err(f"aligncheck: internal error ({type(exc).__name__}: {str(exc)[:200]})"
+         + ("" if verbose else "; -v shows the traceback"))
+    return 2
+
+
+def entry() -> None:
+    code = main()
+    try:
+        sys.stdout.flush()
+    except (OSError, ValueError, AttributeError):
+        code = code or 2
+    _quiet_exit(code)
+
+
+def _quiet_exit(code: int) -> None:
+    """Exit without the interpreter's own flush of a stdout that is gone (it would print
+    "Exception ignored ..." and change the exit code)."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+    sys.exit(code)

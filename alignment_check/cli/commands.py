@@ -1,0 +1,210 @@
+"""The commands: each takes its parsed options (and the command line, for the workbook's cover),
+gets its report from the API, and prints what a writer rendered; each returns the exit code."""
+
+from __future__ import annotations
+
+import argparse
+import os
+from typing import TYPE_CHECKING, Callable, cast
+
+from ..errors import UsageError
+from .output import Output, check_out, check_toml_out, err, progress, write_workbook
+from .parsers import MAX_SPEED_KMH, reader_options
+
+if TYPE_CHECKING:
+    from ..pipeline import Options
+
+
+def cmd_check(args: argparse.Namespace, command_line: list[str]) -> int:
+    from .. import api
+
+    # The API's engine: the same preparation and batch run as alignment_check.check().
+    args.command_line = command_line  # for the workbook's cover
+    if args.manifest:
+        check_out(args.out, [args.manifest])  # --out naming the manifest: refused before it is read
+    plan = api.prepare(args.paths, args.ruleset, args.design_speed, args.vehicle, alignment=args.alignment,
+                       simulation=not args.no_simulation, reconstruction=args.reconstruction, justified=args.justified_grade,
+                       road_class=args.road_class, manifest=args.manifest, reader_options=reader_options(args),
+                       verbose=args.verbose)
+    check_out(args.out, list(plan.files) + [args.manifest] * bool(args.manifest))
+    meanwhile = None
+    if args.out:
+        from ..writers import excel
+        meanwhile = excel.preload
+    report = api.run(plan, jobs=args.jobs, progress=None if args.quiet else progress,
+                     encode_json=args.format == "json", render_sheets=bool(args.out),
+                     detail_sheets=args.detail_sheets if args.out else 0, meanwhile=meanwhile, lang=args.lang)
+    return _emit(report, args)
+
+
+def _emit(report, args: argparse.Namespace) -> int:
+    from ..writers import text
+
+    out = Output()
+    if args.format == "json":
+        from ..writers import json as json_writer
+        out.data(json_writer.render(report))
+        if not args.quiet:
+            err(text.summary_line(report, args.lang))
+    else:
+        out.lines(text.render(report, verbose=args.verbose, lang=args.lang))
+    if args.out:
+        write_workbook(report, args.out, lang=args.lang, detail_sheets=args.detail_sheets,
+                       command=args.command_line)
+        if not args.quiet:
+            err(f"aligncheck: workbook written to {args.out}")
+    return out.finish(report.exit_code())
+
+
+def cmd_simulate(args: argparse.Namespace, command_line: list[str]) -> int:
+    from .. import api
+    from ..writers import text
+
+    plan = api.simulation_plan(args.path, args.vehicle, args.speed, args.direction, ruleset=args.ruleset,
+                               alignment=args.alignment, reader_options=reader_options(args), verbose=args.verbose)
+    vehicle = cast("Options", plan.options).vehicle  # api.Plan.options is a pipeline.Options
+    assert vehicle is not None  # simulation_plan loads the vehicle --vehicle names, or refuses
+    check_out(args.out, [args.path])
+    report = api.run(plan, jobs=1)
+    out = Output()
+    if args.format == "json":
+        from ..writers import json as json_writer
+        out.data(json_writer.render(report))
+    else:
+        out.lines(text.render_simulation(report, vehicle, args.verbose, args.lang))
+    if args.out:
+        write_workbook(report, args.out, lang=args.lang, command=command_line)
+    return out.finish(_simulate_exit(report))
+
+
+def _simulate_exit(report) -> int:
+    """2 for an unreadable input; 1 for an error of a simulation rule (MVL: the vehicle cannot
+    keep half its speed, the simulation fails; the other findings are not what `simulate` was
+    asked about); else 0."""
+    from .. import rules
+
+    if report.exit_code() == 2:
+        return 2
+    codes = rules.simulation_codes()
+    return int(any(f.code in codes and f.severity == "error" for _, pr in report.profiles for f in pr.findings))
+
+
+def _speeds(args: argparse.Namespace) -> list[int]:
+    """``--speeds`` as whole km/h, each in (0, MAX_SPEED_KMH]."""
+    try:
+        speeds = [int(s) for s in args.speeds.split(",") if s.strip()]
+    except ValueError:
+        raise UsageError(f"--speeds must be whole km/h separated by commas, not {args.speeds!r}") from None
+    if not speeds or any(not 0 < s <= MAX_SPEED_KMH for s in speeds):
+        raise UsageError(f"--speeds needs speeds above 0 and at most {MAX_SPEED_KMH:g} km/h")
+    return speeds
+
+
+def cmd_derive(args: argparse.Namespace, command_line: list[str]) -> int:
+    from .. import api
+    from ..derive import render_text, write_ruleset  # the module (see __init__)
+
+    speeds = _speeds(args)
+    if args.mvl_fraction is not None and not 0 < args.mvl_fraction < 1:
+        raise UsageError("--mvl-fraction must be between 0 and 1")
+    table = api.derive(args.vehicle, speeds, args.ivl, args.mvl_fraction, altitude_m=args.altitude)
+    if args.out:
+        if os.path.exists(args.out) and not args.out.lower().endswith(".toml"):
+            raise UsageError(f"--out {args.out}: a ruleset file must end in .toml")
+        write_ruleset(table, args.vehicle, args.out)
+        err(f"aligncheck: ruleset written to {args.out} (use it with --ruleset {args.out})")
+    if args.format == "json":
+        import json
+        print(json.dumps(table, ensure_ascii=False, indent=1))
+    else:
+        for line in render_text(table):
+            print(line)
+    return 0
+
+
+def _road_profile(args: argparse.Namespace):
+    """The one profile of ``--profile`` (``--alignment`` picks) and its geometry."""
+    from .. import readers, segments
+
+    profiles = readers.read(args.profile, **reader_options(args)).profiles
+    if args.alignment is not None:
+        profiles = tuple(p for p in profiles if args.alignment in (p.alignment, f"{p.alignment}/{p.name}"))
+    if len(profiles) != 1:
+        names = ", ".join(f"{p.alignment}/{p.name}" for p in readers.read(args.profile, **reader_options(args)).profiles)
+        raise UsageError(f"--profile {args.profile}: {'no' if not profiles else len(profiles)} matching profiles; "
+                         f"pick one with --alignment (the file has: {names or 'none'})")
+    return profiles[0], segments.build(profiles[0])
+
+
+def cmd_calibrate(args: argparse.Namespace, command_line: list[str]) -> int:
+    from .. import calibrate, vehicles
+
+    base = vehicles.load(args.vehicle)
+    names = [n.strip() for n in args.fit.split(",") if n.strip()]
+    check_toml_out(args.out, [args.profile, *args.trace])
+    # A bad road or trace is an InputError naming the file and the row: main() prints it, exit 2.
+    prof, geometry = _road_profile(args)
+    traces = [calibrate.read_trace(t) for t in args.trace]
+    above = calibrate.MAX_ABOVE_KMH if args.max_above is None else args.max_above
+    cal = calibrate.fit(base, geometry.pieces, traces, names, above)
+    name = args.name or f"{base.name}-calibrated"
+    cal = cal.named(name)
+    if args.out:
+        calibrate.write_vehicle(cal, vehicles.sources(args.vehicle), name, args.out,
+                                f"{args.profile} ({prof.alignment}/{prof.name})")
+        err(f"aligncheck: vehicle written to {args.out} (use it with --vehicle {args.out})")
+    if args.format == "json":
+        import json
+        print(json.dumps(cal.as_dict(), ensure_ascii=False, indent=1))
+    else:
+        for line in calibrate.render_text(cal):
+            print(line)
+    return 0
+
+
+def cmd_rulesets(args: argparse.Namespace, command_line: list[str]) -> int:
+    from .. import ruleset as rs_mod
+
+    for name, path in rs_mod.bundled("rulesets").items():
+        rs = rs_mod.load(str(path))
+        ext = f" (extends {rs.extends})" if rs.extends else ""
+        print(f"{name}{ext}: {rs.title}")
+        print(f"  speeds {', '.join(map(str, rs.speeds_kmh))} km/h, default {rs.default_speed_kmh}; "
+              f"between rows: {rs.between_rows}; vehicle: {rs.vehicle or 'none'}")
+        print(f"  source: {rs.source}")
+        for code, rc in rs.rules.items():
+            print(f"  {code:8s} {rc.params['severity']:8s} {rc.params['clause']}")
+    return 0
+
+
+def cmd_vehicles(args: argparse.Namespace, command_line: list[str]) -> int:
+    from .. import vehicles
+
+    for name, path in vehicles.available().items():
+        v = vehicles.load(str(path))
+        src = vehicles.sources(str(path))
+        print(f"{name}: {v.title}")
+        for key, value in v.params().items():
+            if key == "name":
+                continue
+            print(f"  {key:20s} {value:<10g} {src[key]}")
+    return 0
+
+
+def cmd_rules(args: argparse.Namespace, command_line: list[str]) -> int:
+    from .. import rules
+    from .. import ruleset as rs_mod
+
+    rs = rs_mod.load(args.ruleset) if args.ruleset else None
+    for line in rules.describe(rs):
+        print(line)
+    return 0
+
+
+Command = Callable[[argparse.Namespace, list[str]], int]
+
+#: Each command of the tree (``parsers.COMMANDS``) by name.
+COMMANDS: dict[str, Command] = {
+    "check": cmd_check, "simulate": cmd_simulate, "derive": cmd_derive, "calibrate": cmd_calibrate,
+    "rulesets": cmd_rulesets, "vehicles": cmd_vehicles, "rules": cmd_rules,
+}

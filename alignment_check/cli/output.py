@@ -1,0 +1,159 @@
+"""Where the command line's output goes: the report on stdout (kept going past a closed pipe),
+lines for people on stderr, the workbook and the files ``--out`` names (checked before any
+work), the progress line."""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from typing import Iterable
+
+from ..errors import UsageError
+
+
+def err(msg: str) -> None:
+    """A line for people on stderr, control characters and non-UTF-8 bytes escaped."""
+    from ..writers.text import safe
+
+    try:
+        print(safe(msg), file=sys.stderr, flush=True)
+    except (OSError, ValueError, AttributeError):
+        pass  # stderr closed: nowhere left to say it
+
+
+class Output:
+    """stdout for the report: the first failed write (closed pipe, full disk, closed stdout)
+    is kept, not raised, so the workbook is still written; the run then ends with exit 2 and
+    one line saying so."""
+
+    def __init__(self) -> None:
+        self.error: str | None = None
+
+    def _fail(self, exc: BaseException | None) -> None:
+        if self.error is None:
+            if isinstance(exc, BrokenPipeError):
+                self.error = "stdout was closed by its reader (broken pipe): output cut short"
+            elif exc is None:
+                self.error = "stdout is closed: nothing printed"
+            else:
+                self.error = f"cannot write to stdout ({getattr(exc, 'strerror', None) or exc})"
+
+    def lines(self, lines: Iterable[str]) -> None:
+        if self.error is not None:
+            return
+        if sys.stdout is None:
+            return self._fail(None)
+        try:
+            write = sys.stdout.write
+            for line in lines:
+                write(line + "\n")
+            sys.stdout.flush()
+        except (OSError, ValueError) as exc:
+            self._fail(exc)
+
+    def data(self, data: bytes) -> None:
+        """A line of UTF-8 output (the JSON report) as it is, whatever stdout's text encoding."""
+        if self.error is not None:
+            return
+        if sys.stdout is None:
+            return self._fail(None)
+        try:
+            sys.stdout.flush()
+            out = getattr(sys.stdout, "buffer", None)
+            if out is None:
+                sys.stdout.write(data.decode("utf-8") + "\n")
+                sys.stdout.flush()
+                return
+            out.write(data + b"\n")
+            out.flush()
+        except (OSError, ValueError) as exc:
+            self._fail(exc)
+
+    def finish(self, code: int) -> int:
+        """``code``, or 2 (said on stderr) where the report could not be written whole."""
+        if self.error:
+            err(f"aligncheck: {self.error}")
+            return 2
+        return code
+
+
+def write_workbook(report, out: str, **kwargs) -> None:
+    """The workbook, or a one-line UsageError (full disk, file-size limit, folder gone)."""
+    from ..writers import excel
+
+    try:
+        excel.write(report, out, **kwargs)
+    except OSError as exc:
+        raise UsageError(f"cannot write the workbook {out}: {exc.strerror or exc}; "
+                         "any earlier report there is left as it was") from None
+
+
+def _names_an_input(target: str, inputs: list[str]) -> bool:
+    for p in inputs:
+        try:
+            if os.path.exists(p) and os.path.samefile(p, target):
+                return True
+        except (OSError, ValueError):
+            pass
+    return False
+
+
+def check_out(out: str | None, inputs: list[str]) -> None:
+    """Refuse an ``--out`` that cannot be written, or that names an input (a manifest too),
+    before any file is checked: a batch is never run for a report that cannot be saved."""
+    import tempfile
+
+    if not out:
+        return
+    target = os.path.abspath(out)
+    folder = os.path.dirname(target)
+    if not os.path.isdir(folder):
+        raise UsageError(f"--out {out}: folder {folder} does not exist")
+    if os.path.isdir(target):
+        raise UsageError(f"--out {out} is a folder")
+    if os.path.exists(target):
+        if _names_an_input(target, inputs):
+            raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
+        if not os.path.isfile(target):
+            raise UsageError(f"--out {out} exists and is not a regular file")
+    if not out.lower().endswith(".xlsx"):
+        raise UsageError(f"--out {out}: the workbook must end in .xlsx")
+    try:  # the report is written beside the target and renamed: that must be possible
+        fd, probe = tempfile.mkstemp(prefix=".aligncheck-probe-", dir=folder)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        raise UsageError(f"--out {out}: cannot write in {folder} ({exc.strerror or exc})") from None
+
+
+def check_toml_out(out: str | None, inputs: list[str]) -> None:
+    """Refuse a vehicle ``--out`` that is not a .toml file or that names an input."""
+    if not out:
+        return
+    if not out.lower().endswith(".toml"):
+        raise UsageError(f"--out {out}: a vehicle file must end in .toml")
+    for src in inputs:
+        if os.path.exists(src) and os.path.exists(out) and os.path.samefile(src, out):
+            raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
+
+
+def progress(done: int, total: int, failed: int, started: float) -> None:
+    """The batch's progress on stderr (a bar on a terminal, a line per file otherwise)."""
+    try:
+        _show_progress(done, total, failed, started)
+    except (OSError, ValueError, AttributeError):
+        pass  # stderr closed: the batch goes on without progress
+
+
+def _show_progress(done: int, total: int, failed: int, started: float) -> None:
+    elapsed = time.monotonic() - started
+    eta = elapsed / done * (total - done) if done else 0.0
+    line = f"aligncheck: {done}/{total} files, {failed} failed, ETA {eta:.0f} s"
+    if sys.stderr.isatty():
+        width = 30
+        filled = int(width * done / total) if total else width
+        print(f"\r[{'#' * filled}{'.' * (width - filled)}] {line}", end="" if done < total else "\n",
+              file=sys.stderr, flush=True)
+    else:
+        print(line, file=sys.stderr, flush=True)
