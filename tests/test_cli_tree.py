@@ -104,6 +104,7 @@ def test_the_tree_has_every_command():
     for name in parsers.SUBCOMMANDS:
         assert commands[name].prog == f"aligncheck {name}"
     assert parsers.parse(["vehicles"]).command == "vehicles"
-    assert parsers.parse(["x.xml"]).paths == ["x.xml"]
+    assert parsers.parse(["x.xml"]).paths == parsers.parse(["check", "x.xml"]).paths == ["x.xml"]
+    assert parsers.parse(["--", "simulate"]).paths == ["simulate"]  # a path named like a command
     assert json.loads(json.dumps(parsers.reader_options(parsers.parse(["--dxf-origin", "1,2", "x"])))) == {
         "dxf_mode": "auto", "dxf_origin": [1.0, 2.0]}

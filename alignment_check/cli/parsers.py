@@ -1,6 +1,6 @@
 """The command line's one argparse tree: a subparser per command, the options several commands
 share defined once in parent parsers, and ``check`` the command when the first argument names
-none (``aligncheck FILE ...``)."""
+none (``aligncheck FILE ...``, as ever; ``aligncheck check FILE ...`` says it)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from .. import __version__
 from ..errors import UsageError
 
 COMMANDS = ("check", "simulate", "derive", "calibrate", "rulesets", "vehicles", "rules")
-#: The commands named on the command line; anything else is a path of ``check``.
+#: The commands other than ``check`` (the one a first argument naming no command gets).
 SUBCOMMANDS = COMMANDS[1:]
 
 # Bounds of the numbers an option may give; beyond them the option is refused (a NaN speed
@@ -210,7 +210,7 @@ def parse(argv: list[str]) -> argparse.Namespace:
     A usage error (or ``--help``) is the command parser's own (its usage line, exit 2 or 0),
     unrecognized arguments too, as when each command parsed its arguments alone."""
     tree, commands = build()
-    if not argv or argv[0] not in SUBCOMMANDS:
+    if not argv or argv[0] not in COMMANDS:
         argv = ["check", *argv]
     args, extra = tree.parse_known_args(argv)
     if extra:
