@@ -108,14 +108,31 @@ def prepare(paths: Iterable[PathLike], ruleset: str = "scenic", design_speed_kmh
 
 def run(plan: Plan, *, jobs: int = 0, progress=None, encode_json: bool = False, render_sheets: bool = False,
         detail_sheets: int = 0, meanwhile=None, lang: str = "en"):
-    """Check the plan's files (``batch.run_batch``): the report records every writer renders."""
+    """Check the plan's files (``batch.run_batch``): the report records every writer renders.
+
+    ``encode_json``: the JSON document is written (the workers encode each file's entry);
+    ``render_sheets``: a workbook in ``lang`` is (the workers render each file's rows, and the
+    details of the first ``detail_sheets`` files, which come back whole)."""
     from .batch import run_batch
 
     return run_batch(list(plan.files), plan.ruleset, plan.options, jobs=jobs, skipped=plan.skipped,
                      manifest=list(plan.manifest) if plan.manifest is not None else None, progress=progress,
-                     refused=dict(plan.refused),
-                     encode_json=encode_json, render_sheets=render_sheets, detail_sheets=detail_sheets,
-                     meanwhile=meanwhile, lang=lang)
+                     refused=dict(plan.refused), renderers=renderers(encode_json, render_sheets, detail_sheets, lang),
+                     detail_sheets=detail_sheets, meanwhile=meanwhile)
+
+
+def renderers(encode_json: bool, render_sheets: bool, detail_sheets: int = 0, lang: str = "en") -> tuple:
+    """The writers' per-file render steps (:mod:`.render`) the chosen outputs need."""
+    out: list = []
+    if encode_json:
+        from .writers.json import EntryRenderer
+
+        out.append(EntryRenderer())
+    if render_sheets:  # the workbook writer only where a workbook is written
+        from .writers.excel import RowsRenderer
+
+        out.append(RowsRenderer(lang, detail_sheets))
+    return tuple(out)
 
 
 # --- typed options ----------------------------------------------------------------------------

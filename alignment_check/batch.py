@@ -10,10 +10,11 @@ import time
 import traceback
 from collections import deque
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import Any, Sequence
 
 from .errors import AlignCheckError, InputError, UsageError
 from .pipeline import Options, check_file
+from .render import FileRenderer, findings_needed
 from .report import FileReport, Report
 from .ruleset import Ruleset
 from . import ruleset as ruleset_mod
@@ -197,42 +198,35 @@ def _shown_report(fr: FileReport) -> FileReport:
 
 
 _CONFIGS: dict = {}  # in a worker: configuration key -> (ruleset, options), sent once
-_RENDER: list = [False, False, 0, "en"]  # in a worker: encode JSON, render workbook rows, files kept whole, lang
+_RENDER: list = [(), 0]  # in a worker: the renderers (render.FileRenderer), files kept whole
 
 
-def _init_worker(configs: dict, render: tuple[bool, bool, int, str]) -> None:
+def _init_worker(configs: dict, render: tuple[Sequence[FileRenderer], int]) -> None:
     _CONFIGS.update(configs)
     _RENDER[:] = render
 
 
-def _run_one(i: int, path: str, key: int) -> tuple[int, FileReport, bytes | None, dict | None]:
+def _run_one(i: int, path: str, key: int) -> tuple[int, FileReport, tuple | None]:
     """Check one file in a worker; its config is looked up, not re-sent.
 
     The worker also renders what the parent will write, in parallel instead of all at the end:
-    the file's JSON entry, its workbook rows (Findings, Issues; the speed sheets of the files
-    kept whole). Only the first ``keep_whole`` files come back with their geometry and speed
-    traces (the workbook's detail sheets need them; the JSON has them already): the rest are
-    light, which is most of the pickling saved.
+    each renderer's part of the file (:mod:`.render`; e.g. its JSON entry, its workbook rows).
+    Only the first ``keep_whole`` files come back with their geometry and speed traces (the
+    workbook's detail sheets need them; the JSON has them already): the rest are light, which
+    is most of the pickling saved.
     """
-    from .writers.json import file_entry
-
-    encode_json, render_sheets, keep_whole, lang = _RENDER
+    renderers, keep_whole = _RENDER
     rs, opts = _CONFIGS[key]
     try:
         fr = _shown_report(_named(check_file(path, rs, opts), rs))
-        text = file_entry(fr) if encode_json else None
-        if render_sheets:  # the workbook writer only where a workbook is written
-            from .writers.excel import file_rows
-            rows = file_rows(fr, lang, rs if i < keep_whole else None)
-        else:
-            rows = None
+        rendered = tuple(r.render_file(fr, i, rs) for r in renderers)
     except Exception as exc:  # a bug in rendering: this file fails, the batch goes on
         detail = traceback.format_exc() if opts.verbose else f"{type(exc).__name__}: {exc}"
-        return i, FileReport(shown(path), "failed", f"internal error ({shown(detail)})"), None, None
+        return i, FileReport(shown(path), "failed", f"internal error ({shown(detail)})"), None
     if i >= keep_whole:
-        # The findings only where the parent still renders them (text output).
-        fr = replace(fr, profiles=tuple(p.light(findings=not encode_json) for p in fr.profiles))
-    return i, fr, text, rows
+        # The findings only where the parent still renders them (e.g. text output).
+        fr = replace(fr, profiles=tuple(p.light(findings=findings_needed(renderers)) for p in fr.profiles))
+    return i, fr, rendered
 
 
 def _named(fr: FileReport, rs: Ruleset) -> FileReport:
@@ -286,7 +280,7 @@ def _worker(conn, parent: int, configs: dict, render: tuple) -> None:
                 return  # the parent is gone
             except Exception as exc:  # the report would not pickle: a bug, this file fails
                 conn.send((task[0], FileReport(shown(task[1]), "failed", f"internal error ({type(exc).__name__}: "
-                                               f"{exc})"), None, None))
+                                               f"{exc})"), None))
 
 
 # A file takes a second or less (a 61 MB LandXML a few); a worker still on one file after this
@@ -335,7 +329,7 @@ class _Pool:
             self._start(self._queue.popleft())
 
     def results(self):
-        """Yield ``(index, FileReport, json, rows)`` as the files are done, in any order."""
+        """Yield ``(index, FileReport, rendered)`` as the files are done, in any order."""
         from multiprocessing.connection import wait
 
         while self._queue or self._busy:
@@ -397,14 +391,14 @@ class _Pool:
         i = culprit[0]
         if proc in self._stopped:  # not retried: it would take as long again
             yield i, FileReport(shown(culprit[1]), "failed", f"stopped after {FILE_TIME_LIMIT_S:g} s (a file takes "
-                                "seconds at most): not checked"), None, None
+                                "seconds at most): not checked"), None
             return
         self.deaths[i] = self.deaths.get(i, 0) + 1
         if self.deaths[i] < 2:
             queue.appendleft([culprit])  # once more, alone, in a fresh worker
             return
         yield i, FileReport(shown(culprit[1]), "failed", f"the worker process checking it died twice "
-                            f"({_death(proc.exitcode)}); not checked"), None, None
+                            f"({_death(proc.exitcode)}); not checked"), None
 
     def close(self) -> None:
         """End every worker still running (after an interrupt or an error in the parent)."""
@@ -473,13 +467,14 @@ def _check_here(f: str, rs: Ruleset, opts: Options) -> FileReport:
 
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,
-              manifest: list[ManifestRow] | None = None, progress=None, encode_json: bool = False,
-              render_sheets: bool = False, detail_sheets: int = 0, meanwhile=None, lang: str = "en",
+              manifest: list[ManifestRow] | None = None, progress=None,
+              renderers: Sequence[FileRenderer] = (), detail_sheets: int = 0, meanwhile=None,
               refused: dict[str, str] | None = None) -> Report:
-    """Check every file. Parallel workers also encode the files' JSON entries (``encode_json``)
-    and render their workbook rows (``render_sheets``; the detail files' speed sheets too, in
-    ``lang``). The geometry and speed traces come back
-    only for the profiles the workbook details (``detail_sheets``; none for JSON or text).
+    """Check every file. Parallel workers also render each file for the writers (``renderers``,
+    :mod:`.render`: e.g. its JSON entry, its workbook rows), which the parent puts into the
+    report; a serial run renders nothing ahead (the writers render it all). The geometry and
+    speed traces come back only for the profiles the workbook details (``detail_sheets``;
+    none for JSON or text).
     ``meanwhile``: called in the parent once the workers are running (it is idle until their
     results come), e.g. to load the workbook writer. ``manifest``: the rows of the first files.
     ``refused``: files not to open, each with the reason (a failed row)."""
@@ -487,8 +482,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     per_file = [(f, rs, opts) for f, rs, opts, _ in settings]
     jobs = jobs or os.cpu_count() or 1
     results: list[FileReport | None] = [None] * len(per_file)
-    texts: list[bytes | None] = [None] * len(per_file)
-    sheets: list[dict | None] = [None] * len(per_file)
+    rendered: list[tuple | None] = [None] * len(per_file)
     started = time.monotonic()
     todo = []
     for i, (f, rs, opts, error) in enumerate(settings):
@@ -506,18 +500,18 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
             results[i] = _check_here(*per_file[i])
             counter.add(1, results[i].status == "failed")
     else:
-        for i, fr, text, rows in _in_workers([(i, *per_file[i]) for i in todo], jobs,
-                                             (encode_json, render_sheets, detail_sheets, lang), meanwhile):
-            results[i], texts[i], sheets[i] = fr, text, rows
+        for i, fr, parts in _in_workers([(i, *per_file[i]) for i in todo], jobs,
+                                        (tuple(renderers), detail_sheets), meanwhile):
+            results[i], rendered[i] = fr, parts
             counter.add(1, fr.status == "failed")
     if not parallel:
         return Report(ruleset, tuple(results), skipped)
-    return _gathered(ruleset, results, texts, sheets, per_file, skipped, encode_json, render_sheets, detail_sheets, lang)
+    return _gathered(ruleset, results, rendered, per_file, skipped, renderers, detail_sheets)
 
 
-def _gathered(ruleset: Ruleset, results: list, texts: list, sheets: list, per_file: list, skipped: int,
-              encode_json: bool, render_sheets: bool, detail_sheets: int, lang: str = "en") -> Report:
-    """The report of a parallel run: detail files made whole, every file's JSON and rows."""
+def _gathered(ruleset: Ruleset, results: list, rendered: list, per_file: list, skipped: int,
+              renderers: Sequence[FileRenderer], detail_sheets: int) -> Report:
+    """The report of a parallel run: detail files made whole, every renderer's parts in it."""
     if detail_sheets:
         # The workers kept whole the first files; a detail profile further on (where files
         # before it failed or had no profile) is checked again here for its geometry and traces.
@@ -527,16 +521,10 @@ def _gathered(ruleset: Ruleset, results: list, texts: list, sheets: list, per_fi
             i = owner[k]
             if any(p.geometry is None and p.error is None for p in results[i].profiles):
                 results[i] = _check_here(*per_file[i])
-    file_json = file_sheets = None
-    if encode_json:
-        from .writers.json import file_entry
-
-        file_json = tuple(t if t is not None else file_entry(fr) for t, fr in zip(texts, results))
-    if render_sheets:
-        from .writers.excel import file_rows
-
-        file_sheets = tuple(r if r is not None else file_rows(fr, lang) for r, fr in zip(sheets, results))
-    return Report(ruleset, tuple(results), skipped, file_json=file_json, file_sheets=file_sheets)
+    report = Report(ruleset, tuple(results), skipped)
+    for k, renderer in enumerate(renderers):
+        report = renderer.assemble(report, [None if parts is None else parts[k] for parts in rendered])
+    return report
 
 
 def _in_workers(todo: list[tuple[int, str, Ruleset, Options]], jobs: int, render: tuple, meanwhile):

@@ -34,12 +34,7 @@ NOT_FOR_WRITERS = {"readers", "pipeline", "batch", "climb", "cli"}
 FRONT_ENDS = {"cli", "api", "__main__"}
 
 #: (module, imported module): why it is still so. Remove an entry when its xfail passes.
-KNOWN: dict[tuple[str, str], str] = {
-    ("batch", "writers.json"): "batch.py renders each file's JSON entry in the workers; issue #14 moves this "
-                               "behind the writers' render protocol (reliability branch owns batch.py)",
-    ("batch", "writers.excel"): "batch.py renders each file's workbook rows in the workers; issue #14 moves this "
-                                "behind the writers' render protocol (reliability branch owns batch.py)",
-}
+KNOWN: dict[tuple[str, str], str] = {}
 
 
 def _module_name(path: Path) -> str:

@@ -20,6 +20,7 @@ import os
 import re
 import time
 from bisect import bisect_right
+from dataclasses import dataclass, replace
 from typing import NamedTuple
 
 from .. import __version__
@@ -155,6 +156,25 @@ def file_rows(fr, lang: str = "en", detail_rs=None) -> dict:
     if detail_rs is not None:
         out["detail"] = [detail_data(fr, pr, detail_rs, lang) if pr.geometry else None for pr in fr.profiles]
     return out
+
+
+@dataclass(frozen=True)
+class RowsRenderer:
+    """The workbook writer's per-file render step (:class:`alignment_check.render.FileRenderer`):
+    each file's rows (:func:`file_rows`; the detail sheets' data of the first ``detail_files``
+    files too) rendered in the batch worker that checked it, put in ``Report.file_sheets`` in
+    the parent (:func:`write` uses them as they are)."""
+
+    lang: str = "en"
+    detail_files: int = 0           # the files the worker keeps whole, whose details it renders
+    findings_rendered: bool = False  # the parent's other writers (text) may still need them
+
+    def render_file(self, report, index: int, ruleset) -> dict:
+        return file_rows(report, self.lang, ruleset if index < self.detail_files else None)
+
+    def assemble(self, report: Report, rendered) -> Report:
+        rows = tuple(r if isinstance(r, dict) else file_rows(f, self.lang) for r, f in zip(rendered, report.files))
+        return replace(report, file_sheets=rows)
 
 
 def _agrees(f):

@@ -7,6 +7,9 @@ printed by orjson (stations, lengths and speeds to 3 decimals, grades and findin
 
 from __future__ import annotations
 
+from dataclasses import dataclass, replace
+from typing import Sequence
+
 import orjson
 
 from .. import __version__
@@ -101,6 +104,22 @@ def file_dict(f: FileReport) -> dict:
 def file_entry(f: FileReport) -> bytes:
     """One file's entry of the report's ``files`` array, encoded (a batch worker makes these)."""
     return encode(file_dict(f))
+
+
+@dataclass(frozen=True)
+class EntryRenderer:
+    """The JSON writer's per-file render step (:class:`alignment_check.render.FileRenderer`):
+    each file's entry encoded in the batch worker that checked it, the entries put in
+    ``Report.file_json`` in the parent (:func:`render` writes them as they are)."""
+
+    findings_rendered: bool = True  # the entries hold the findings
+
+    def render_file(self, report: FileReport, index: int, ruleset: object) -> bytes:
+        return file_entry(report)
+
+    def assemble(self, report: Report, rendered: Sequence[object | None]) -> Report:
+        entries = tuple(t if isinstance(t, bytes) else file_entry(f) for t, f in zip(rendered, report.files))
+        return replace(report, file_json=entries)
 
 
 def header_dict(report: Report) -> dict:
