@@ -129,7 +129,7 @@ def renderers(encode_json: bool, render_sheets: bool, detail_sheets: int = 0, la
 
         out.append(EntryRenderer())
     if render_sheets:  # the workbook writer only where a workbook is written
-        from .writers.excel import RowsRenderer
+        from .writers.xlsx import RowsRenderer
 
         out.append(RowsRenderer(lang, detail_sheets))
     return tuple(out)

@@ -1,0 +1,234 @@
+"""The workbook being written (XlsxWriter, imported only when it is): its formats, the print
+set-up of every sheet, table sheets, and rows of plain values written as string or number cells
+(never a formula or a link), with row heights for their wrapped text."""
+
+from __future__ import annotations
+
+
+import math
+import re
+
+
+from ...rules import catalogue
+from .words import text as _t
+
+
+#: Fills of the rows by status or severity (the words as the sheet shows them).
+FILLS = {"error": "FFC7CE", "failed": "FFC7CE", "warning": "FFEB9C", "pass": "C6EFCE"}
+
+
+A4, A3 = 9, 8  # XlsxWriter's paper codes
+
+
+def preload() -> None:
+    """Import what :func:`write` needs: a batch does it while its workers check the files."""
+    import xlsxwriter  # type: ignore[import-untyped]  # noqa: F401
+
+
+class Book:
+    """The workbook being written: its formats, the language, the footer and the print set-up."""
+
+    def __init__(self, path: str, lang: str, report_name: str):
+        import xlsxwriter  # type: ignore[import-untyped]
+
+        # No string turns into a formula, a number or a link: text from the input stays text.
+        self.wb = xlsxwriter.Workbook(path, {"in_memory": True, "strings_to_formulas": False, "strings_to_urls": False,
+                                             "strings_to_numbers": False, "nan_inf_to_errors": False})
+        self.lang = lang
+        self.footer = "&L" + report_name.replace("&", "&&") + "&C&A&R" + (
+            "第 &P 页，共 &N 页" if lang == "zh" else "Page &P of &N")
+        base: dict[str, object] = {"font_size": 10, "valign": "top", "border": 1, "border_color": "#BFBFBF"}
+        kinds: dict[str, dict[str, object]] = {"text": {}, "wrap": {"text_wrap": True}, "num3": {"num_format": "0.000"}, "num2": {"num_format": "0.00"},
+                 "num1": {"num_format": "0.0"}, "num0": {"num_format": "0"}, "int": {"num_format": "0"}}
+        self.fmt = {k: self.wb.add_format({**base, **v}) for k, v in kinds.items()}
+        self.total = {k: self.wb.add_format({**base, **v, "bold": True, "top": 2}) for k, v in kinds.items()}
+        self.head = self.wb.add_format({**base, "bold": True, "text_wrap": True, "bg_color": "#D9D9D9", "valign": "vcenter"})
+        self.link = self.wb.add_format({**base, "font_color": "#0563C1", "underline": 1})
+        self.title = self.wb.add_format({"bold": True, "font_size": 16})
+        self.title_row = self.wb.add_format({"bold": True, "font_size": 10, "valign": "bottom"})
+        self.bold = self.wb.add_format({"bold": True, "font_size": 11})
+        self.label = self.wb.add_format({**base, "bold": True, "bg_color": "#F2F2F2"})
+        self.sign = self.wb.add_format({**base, "bottom": 1, "bottom_color": "#000000"})
+        self.left = self.wb.add_format({**base, "align": "left"})
+        self.mono = self.wb.add_format({**base, "font_name": "Consolas", "font_size": 9})
+        self.units: dict = {}
+        self.fills = {k: self.wb.add_format({"bg_color": "#" + c}) for k, c in FILLS.items()}
+
+    def unit_format(self, unit: str):
+        """A number to 3 decimals with its unit (a dimensionless share: none)."""
+        fmt = self.units.get(unit)
+        if fmt is None:
+            shown = "" if unit == "share" else ' "' + unit.replace('"', '') + '"'
+            fmt = self.units[unit] = self.wb.add_format({"font_size": 10, "valign": "top", "border": 1,
+                                                         "border_color": "#BFBFBF", "num_format": f"0.000{shown}"})
+        return fmt
+
+    def sheet(self, name: str, paper: int = A4, title_rows: tuple[int, int] | None = (0, 0)):
+        ws = self.wb.add_worksheet(name)
+        ws.set_paper(paper)
+        ws.set_landscape()
+        ws.fit_to_pages(1, 0)
+        ws.set_margins(left=0.4, right=0.4, top=0.5, bottom=0.6)
+        ws.set_footer(self.footer)
+        if title_rows is not None:
+            ws.repeat_rows(*title_rows)
+        return ws
+
+    def table(self, name: str, cols, rows, paper: int = A4, status_key: str | None = None,
+              totals: list | None = None, special: dict | None = None, sparse: bool = False, units=(),
+              filter: bool = True):
+        """A table sheet: one header row, ``rows`` of values, an optional totals row; rows
+        filled by the word in the ``status_key`` column; ``special``: the formats of some rows."""
+        ws = self.sheet(name, paper)
+        self.header(ws, cols)
+        formats = [self.fmt[kind] for _, _, kind in cols]
+        wraps = [(c, w) for c, (_, w, kind) in enumerate(cols) if kind == "wrap"]
+        write_rows(ws, 1, rows, formats, special, wraps, sparse, (units, self.unit_format) if units else None)
+        last = len(rows)
+        if rows and filter:
+            ws.autofilter(0, 0, last, len(cols) - 1)
+        if totals is not None:
+            write_rows(ws, last + 1, [totals], [self.total[kind] for _, _, kind in cols], wraps=wraps)
+        if status_key is not None and rows:
+            self.status_fills(ws, [k for k, _, _ in cols].index(status_key), last, len(cols))
+        return ws
+
+    def header(self, ws, cols) -> None:
+        """The header row (its height for the wrapped words), frozen."""
+        heads = [_t(key, self.lang) for key, _, _ in cols]
+        for c, (key, width, _) in enumerate(cols):
+            ws.set_column(c, c, width)
+            ws.write_string(0, c, heads[c], self.head)
+        ws.set_row(0, row_height(heads, [(c, w - 1) for c, (_, w, _) in enumerate(cols)]) or LINE_PT + 4)
+        ws.freeze_panes(1, 0)
+
+    def status_fills(self, ws, col: int, last: int, width: int) -> None:
+        from xlsxwriter.utility import xl_col_to_name  # type: ignore[import-untyped]
+
+        letter = xl_col_to_name(col)
+        for key, fill in self.fills.items():
+            word = catalogue.status(key, self.lang)
+            ws.conditional_format(1, 0, last, width - 1, {"type": "formula", "criteria": f'=${letter}2="{word}"',
+                                                          "format": fill})
+
+
+LINE_PT = 14.0  # the height of a line of 10-point text (CJK fonts are the tallest)
+
+
+_BREAKS = re.compile(r"[^\s/-]*[\s/-]*")  # a word and the spaces, slashes or hyphens after it
+
+
+def _units(text: str) -> float:
+    """The width of ``text`` in Latin characters of the cells' 10-point font: a CJK character is
+    2.6 of them (one plus 0.8 for each UTF-8 byte beyond the first). Measured on LibreOffice's
+    pages: a column ``w`` characters wide (11-point digits) holds about 1.35·w Latin characters
+    of a 10-point message and 0.52·w CJK characters."""
+    return len(text) + 0.8 * (len(text.encode()) - len(text))
+
+
+def lines(text: str, width: float) -> int:
+    """Lines ``text`` takes wrapped in a column ``width`` characters wide: words go whole onto a
+    line (breaking after spaces, slashes and hyphens, as LibreOffice and Excel do), a word longer
+    than a line (CJK text has no spaces) is broken anywhere. Neither Excel nor LibreOffice fits a
+    row's height to wrapped text it did not lay out itself, so the rows are given their heights."""
+    per_line = max(1.0, 1.3 * width)  # 1.35 measured, a little to spare
+    total = 0
+    for part in text.split("\n"):
+        count, used = 1, 0.0
+        for word in _BREAKS.findall(part):
+            fit = _units(word.rstrip())
+            if used and used + fit > per_line:
+                count, used = count + 1, 0.0
+            if fit > per_line:
+                extra = math.ceil(fit / per_line) - 1
+                count, used = count + extra, fit - extra * per_line
+            used += _units(word) - fit if fit > per_line else _units(word)
+        total += count
+    return total
+
+
+def row_height(row, wraps) -> float | None:
+    """The height [pt] of a row whose wrapped cells need more than one line, else None."""
+    n = 1
+    for c, w in wraps:
+        v = row[c] if c < len(row) else None
+        if type(v) is str and len(v) > 0.4 * w:
+            n = max(n, _lines_cached(v, w))
+    return n * LINE_PT + 2 if n > 1 else None
+
+
+_LINES: dict = {}
+
+
+def _lines_cached(text: str, width: float) -> int:
+    """:func:`lines`, remembered for the texts that recur (paths, names, clauses) on every row."""
+    key = (text, width)
+    n = _LINES.get(key)
+    if n is None:
+        if len(_LINES) > 20000:
+            _LINES.clear()
+        n = _LINES[key] = lines(text, width)
+    return n
+
+
+def write_rows(ws, first: int, rows, formats, other: dict | None = None, wraps=(), sparse: bool = False,
+               units=None) -> None:
+    """Rows of plain values from row ``first``: text always as a string cell, numbers as numbers
+    (a value that is not finite is left out), None as an empty cell with the column's format.
+    ``other``: the formats of some rows (index in ``rows``) instead; ``wraps``: (column, width)
+    of the wrapped columns, whose text sets the row's height; ``sparse``: no cell at all for
+    an empty value (a long sheet: a third fewer cells to write, the empty cells unbordered);
+    ``units``: (columns, unit -> format): each row ends in a unit (not a cell), the format of
+    those columns."""
+    other = other or {}
+    for k, row in enumerate(rows):
+        r, fmts = first + k, other.get(k, formats)
+        if units:
+            row, fmts = _unit_formats(row, fmts, units)
+        height = row_height(row, wraps) if wraps else None
+        if height:
+            ws.set_row(r, height)
+        _cells(ws, r, row, fmts, sparse)
+
+
+def _unit_formats(row, fmts, units):
+    """The row without its trailing unit, and the formats with the unit's in ``units[0]``."""
+    fmts = list(fmts)
+    for c in units[0]:
+        fmts[c] = units[1](row[-1])
+    return row[:-1], fmts
+
+
+_INF = (float("inf"), float("-inf"))
+
+
+#: Excel's limit on the characters of a cell, and the mark a text cut to it ends with.
+CELL_LIMIT = 32767
+
+
+CUT_MARK = " …[cut: {n} characters]"
+
+
+def cell_text(v: str) -> str:
+    """Text as a cell may hold it: within Excel's 32 767 characters, a cut text marked so."""
+    if len(v) <= CELL_LIMIT:
+        return v
+    mark = CUT_MARK.format(n=len(v))
+    return v[:CELL_LIMIT - len(mark)] + mark
+
+
+def _cells(ws, r: int, row, fmts, sparse: bool) -> None:
+    s, n = ws.write_string, ws.write_number
+    for c, v in enumerate(row):
+        if type(v) is str:
+            if v or not sparse:
+                s(r, c, v if len(v) <= CELL_LIMIT else cell_text(v), fmts[c])
+        elif v is not None and v == v and v not in _INF:
+            n(r, c, v, fmts[c])
+        elif not sparse:
+            ws.write_blank(r, c, None, fmts[c])
+
+
+def rounded(x, n):
+    """``x`` rounded to ``n`` decimals; None stays None."""
+    return None if x is None else round(x, n)

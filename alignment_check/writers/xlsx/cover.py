@@ -1,0 +1,138 @@
+"""The cover (报告信息): what was checked, with what, by which version and command; the counts;
+the reviewer's place; every input with its size and SHA-256."""
+
+from __future__ import annotations
+
+
+import hashlib
+import os
+import time
+from typing import TYPE_CHECKING, cast
+
+
+from ... import __version__
+from ...report import Report
+from .book import LINE_PT, Book, lines
+from .words import SHEETS, text as _t, word as _w
+
+if TYPE_CHECKING:
+    from ...ruleset import Ruleset
+
+
+def cover_sheet(book: Book, report: Report, command, per_file) -> None:
+    """报告信息: what was checked, with what, by which version and command; the counts; the
+    reviewer's place; every input with its size and SHA-256."""
+    lang = book.lang
+    ws = book.sheet(_t("cover", lang, SHEETS), title_rows=None)
+    for c, width in enumerate((24, 64, 14, 68)):
+        ws.set_column(c, c, width)
+    ws.write_string(0, 0, _w("cover_title", lang), book.title)
+    r = 2
+    for key, value in _facts(report, command, per_file, lang):
+        ws.write_string(r, 0, _w(key, lang), book.label)
+        _merged(ws, r, value, book.fmt["wrap"] if isinstance(value, str) else book.left)
+        if isinstance(value, str) and lines(value, 146) > 1:
+            ws.set_row(r, lines(value, 146) * LINE_PT + 2)
+        r += 1
+    r = _review(book, ws, r + 1)
+    _input_table(book, ws, r + 2, report)
+
+
+def _facts(report: Report, command, per_file, lang: str) -> list[tuple[str, str | int]]:
+    """The cover's (word, value) rows: the version, date, command, ruleset, vehicle; the counts."""
+    import shlex
+
+    rs = cast("Ruleset", report.ruleset)
+    s = report.summary()
+    disagree = sum(rows.get("disagreements", 0) for rows in per_file)
+    info: list[tuple[str, str | int]] = [
+        ("version", f"aligncheck {__version__}"), ("date", time.strftime("%Y-%m-%d %H:%M:%S %z", time.localtime())),
+        ("command", shlex.join(command) if command else ""),
+        ("rs_name", f"{rs.name}: {rs.title}"), ("rs_source", rs.source), ("rs_file", rs.path or ""),
+        ("rs_policy", f"{rs.between_rows}: {rs.between_rows_reason}"), ("vehicle", _vehicles(report, lang))]
+    counts: list[tuple[str, str | int]] = [
+        ("n_files", s["files"]), ("n_profiles", s["profiles"]), ("n_failed", s["failed"]),
+        ("n_errors", s["errors"]), ("n_warnings", s["warnings"]), ("n_disagree", disagree),
+        ("n_skipped", report.skipped)]
+    return info + counts
+
+
+def _review(book: Book, ws, r: int) -> int:
+    """The reviewer's place from row ``r``; the last row it takes."""
+    ws.write_string(r, 0, _w("review", book.lang), book.bold)
+    for key in ("reviewer", "signature", "sign_date", "remarks"):
+        r += 1
+        ws.write_string(r, 0, _w(key, book.lang), book.label)
+        ws.merge_range(r, 1, r, 3, "", book.sign)
+        ws.set_row(r, 60 if key == "remarks" else 30)
+    return r
+
+
+def _input_table(book: Book, ws, r: int, report: Report) -> None:
+    """Every input from row ``r``: number, path, size, SHA-256 (a failed file is not read again)."""
+    lang = book.lang
+    ws.write_string(r, 0, _w("inputs", lang), book.bold)
+    r += 1
+    for c, key in enumerate(("no", "file", "size", "sha")):
+        ws.write_string(r, c, _t(key, lang), book.head)
+    ws.repeat_rows(r, r)
+    failed = {fr.path for fr in report.files if fr.status == "failed"}
+    for n, path in enumerate(_inputs(report), start=1):
+        r += 1
+        size, digest = _digest(path, read=path not in failed)
+        ws.write_number(r, 0, n, book.left)
+        ws.write_string(r, 1, path, book.fmt["wrap"])
+        if lines(path, 64) > 1:
+            ws.set_row(r, lines(path, 64) * LINE_PT + 2)
+        ws.write(r, 2, size if size is not None else _w("unreadable", lang), book.fmt["int"])
+        ws.write_string(r, 3, digest, book.mono)
+
+
+def _merged(ws, r: int, value, fmt) -> None:
+    if isinstance(value, str):
+        ws.merge_range(r, 1, r, 3, value, fmt)
+    else:
+        ws.merge_range(r, 1, r, 3, "", fmt)
+        ws.write_number(r, 1, value, fmt)
+
+
+def _inputs(report: Report) -> list[str]:
+    """The files checked, then the ruleset file."""
+    out = [fr.path for fr in report.files]
+    path = getattr(report.ruleset, "path", None)
+    if path:
+        out.append(str(path))
+    return out
+
+
+def _digest(path: str, read: bool = True) -> tuple[int | None, str]:
+    """Size and SHA-256 of an input that was read (``read``): a file that failed is not opened
+    again (a FIFO, a device, a symlink out of the folder), nor is anything but a regular file."""
+    import stat
+
+    if not read:
+        return None, ""
+    h = hashlib.sha256()
+    try:
+        if not stat.S_ISREG(os.stat(path).st_mode):
+            return None, ""
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(fd, "rb") as fh:
+            if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
+                return None, ""
+            for block in iter(lambda: fh.read(1 << 20), b""):
+                h.update(block)
+        return os.path.getsize(path), h.hexdigest()
+    except OSError:
+        return None, ""
+
+
+def _vehicles(report: Report, lang: str) -> str:
+    seen: dict[str | None, dict] = {}
+    for _, pr in report.profiles:
+        if pr.vehicle:
+            seen.setdefault(pr.vehicle.get("name"), pr.vehicle)
+    if not seen:
+        return _w("none", lang)
+    return "\n".join(f"{name}: " + ", ".join(f"{k} {v:g}" for k, v in v.items() if k != "name" and isinstance(v, (int, float)))
+                     for name, v in seen.items())

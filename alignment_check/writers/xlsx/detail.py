@@ -1,0 +1,128 @@
+"""The detail sheets: per detail profile its profile chart (纵断面示意图) and, where it was
+simulated, its speed chart, over the table of the charts' numbers."""
+
+from __future__ import annotations
+
+
+import math
+
+from ...report import Report
+from ...rules import catalogue
+from .book import Book
+from .rows import DetailData, detail_data
+from .words import text as _t, word as _w
+
+
+#: Chart colours: distinct, and the same meaning on every chart.
+COLOURS = {"fwd": "#1F4E9E", "rev": "#D9480F", "ivl": "#B8860B", "mvl": "#C00000", "pvi": "#000000",
+           "error": "#E03131", "warning": "#F59F00", "info": "#1C7ED6"}
+
+
+# The detail sheet: heading row, the two charts, then (from a new page) the chart's numbers.
+CHART_W, CHART_H = 1060, 300
+TABLE_ROW = 33  # the table's header row: below the charts (row 1 on, 20 px a row)
+
+
+def write_details(book: Book, report: Report, per_file, names: dict) -> None:
+    """The detail sheets, from what the batch workers rendered where they did."""
+    given: dict[int, DetailData | None] = {}
+    for fr, rows in zip(report.files, per_file):
+        given.update(zip([id(p) for p in fr.profiles], rows.get("detail") or ()))
+    profiles = report.profiles
+    for i, sheet_name in names.items():
+        fr, pr = profiles[i]
+        _detail_sheet(book, sheet_name, given.get(id(pr)) or detail_data(fr, pr, report.ruleset, book.lang))
+
+
+def _detail_sheet(book: Book, name: str, d: DetailData) -> None:
+    lang = book.lang
+    ws = book.sheet(name, title_rows=(TABLE_ROW, TABLE_ROW))
+    ws.set_column(0, max(len(d.columns), 14) - 1, 10)
+    ws.write_string(0, 0, d.heading, book.bold)
+    ws.insert_chart(1, 0, _profile_chart(book, name, d), {"x_offset": 2, "y_offset": 4})
+    if d.speed_kmh is not None:
+        ws.insert_chart(16, 0, _speed_chart(book, name, d), {"x_offset": 2, "y_offset": 4})
+    # Profiles carry no ground line (the readers skip ProfSurf): the sheet says so.
+    ws.write_string(TABLE_ROW - 1, 0, _w("ground", lang))
+    ws.set_h_pagebreaks([TABLE_ROW])
+    ws.set_row(TABLE_ROW, 45)
+    for c, (head, _) in enumerate(d.columns):
+        ws.write_string(TABLE_ROW, c, head, book.head)
+    depth = max(len(v) for _, v in d.columns)
+    data = [[v[r] if r < len(v) else None for _, v in d.columns] for r in range(depth)]
+    # Only the cells there are: a shorter column ends (no empty bordered cells below it).
+    n, f = ws.write_number, book.fmt["num3"]
+    for r, row in enumerate(data, TABLE_ROW + 1):
+        for c, v in enumerate(row):
+            if v is not None:
+                n(r, c, v, f)
+    ws.freeze_panes(TABLE_ROW + 1, 0)
+
+
+def _ref(name: str, col: int, first: int, n: int) -> list:
+    return [name, first, col, first + n - 1, col]
+
+
+def _line(book, name, d: DetailData, role: str, label: str, width: float = 1.5, dash: str | None = None,
+          marker: str | None = None) -> dict:
+    x, y = d.series[role]
+    n = len(d.columns[y][1])
+    s = {"name": label, "categories": _ref(name, x, TABLE_ROW + 1, n), "values": _ref(name, y, TABLE_ROW + 1, n),
+         "line": {"color": COLOURS[role], "width": width, **({"dash_type": dash} if dash else {})},
+         "marker": {"type": "none"}, "smooth": False}
+    if marker:
+        s["marker"] = {"type": marker, "size": 5, "border": {"color": COLOURS[role]}, "fill": {"color": COLOURS[role]}}
+    return s
+
+
+def _axes(chart, d: DetailData, lang: str, y_title: str, y_range=None) -> None:
+    chart.set_x_axis({"name": _t("station", lang), "min": d.x_range_m[0], "max": d.x_range_m[1],
+                      "num_font": {"size": 8}, "name_font": {"size": 9}, "major_gridlines": {"visible": True,
+                                                                                           "line": {"color": "#E0E0E0"}}})
+    y = {"name": y_title, "num_font": {"size": 8}, "name_font": {"size": 9},
+         "major_gridlines": {"visible": True, "line": {"color": "#E0E0E0"}}}
+    if y_range:
+        y.update(min=y_range[0], max=y_range[1])
+    chart.set_y_axis(y)
+    chart.set_legend({"position": "bottom", "font": {"size": 8}})
+    chart.show_blanks_as("gap")
+    chart.set_size({"width": CHART_W, "height": CHART_H})
+
+
+def _nice_range(lo: float, hi: float) -> tuple[float, float]:
+    """An axis range around [lo, hi] on round numbers (a tenth of the span padded on each side)."""
+    span = max(hi - lo, 1.0)
+    step = 10 ** math.floor(math.log10(span / 2))
+    return math.floor((lo - 0.1 * span) / step) * step, math.ceil((hi + 0.1 * span) / step) * step
+
+
+def _profile_chart(book: Book, name: str, d: DetailData):
+    """纵断面示意图: the grade line with its PVIs marked, and the stretches with findings by severity."""
+    lang = book.lang
+    chart = book.wb.add_chart({"type": "scatter", "subtype": "straight"})
+    chart.add_series(_line(book, name, d, "pvi", _w("grade_line", lang), 1.75, marker="diamond"))
+    for sev in ("error", "warning", "info"):
+        if sev in d.series:
+            chart.add_series(_line(book, name, d, sev, _w("stretch", lang, s=catalogue.severity(sev, lang)), 4.5))
+    chart.set_title({"name": _w("profile_chart", lang),
+                     "name_font": {"size": 11, "bold": True}})
+    _axes(chart, d, lang, _w("metres", lang), _nice_range(*d.z_range_m))
+    return chart
+
+
+def _speed_chart(book: Book, name: str, d: DetailData):
+    """Both directions' simulated speeds and the IVL/MVL lines (dashed), straight lines between
+    the samples (no smoothing); the profile chart above it has the same station axis."""
+    lang = book.lang
+    chart = book.wb.add_chart({"type": "scatter", "subtype": "straight"})
+    for role in ("fwd", "rev"):
+        if role in d.series:
+            chart.add_series(_line(book, name, d, role, _t(role, lang), 2))
+    for role in ("ivl", "mvl"):
+        if role in d.series:
+            chart.add_series(_line(book, name, d, role, f"{role.upper()} km/h", 1.25, dash="dash"))
+    chart.set_title({"name": _w("speed_chart", lang),
+                     "name_font": {"size": 11, "bold": True}})
+    top = 10 * (int((d.speed_kmh or 0.0) * 1.1) // 10 + 1)  # drawn only where simulated: a speed
+    _axes(chart, d, lang, "km/h", (0, top))
+    return chart

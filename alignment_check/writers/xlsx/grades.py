@@ -1,0 +1,105 @@
+"""The 纵坡竖曲线表 (Grades): per detail profile its PVIs with grades, slope lengths, curves and the
+findings on them."""
+
+from __future__ import annotations
+
+
+from ...report import Report
+from ...rules import catalogue
+from .book import A3, Book, rounded as _r
+from .words import SHEETS, text as _t, word as _w
+
+
+G_COLS = [("no", 5, "int"),
+          ("pvi_k", 12, "text"), ("elevation", 10, "num3"), ("i1", 8, "num3"), ("i2", 8, "num3"), ("di", 8, "num3"),
+          ("slope_len", 11, "num3"), ("kind", 6, "text"), ("radius", 10, "num1"), ("tangent", 9, "num3"),
+          ("external", 8, "num3"), ("vc_start", 12, "text"), ("vc_end", 12, "text"), ("on_pvi", 44, "wrap")]
+
+
+CURVE_CODES = ("VC-R", "VC-L")  # findings on a PVI's curve; the others are on the slopes they cover
+
+
+def grades_sheet(book: Book, report: Report, detailed: list[int]) -> None:
+    """The 纵坡竖曲线表 of the detail profiles (the limit of the detail sheets: a batch of
+    hundreds would otherwise write tens of thousands of rows nobody pages), with a totals row
+    (the slope lengths added up) after each profile."""
+    lang = book.lang
+    rows: list[list] = []
+    special: dict[int, list] = {}
+    unsym = False
+    title = [book.title_row] * len(G_COLS)
+    total = [book.total[kind] for _, _, kind in G_COLS]
+    for i in detailed:
+        fr, pr = report.profiles[i]
+        # A title row per profile (one cell: its text runs on over the empty ones beside it).
+        special[len(rows)] = title
+        rows.append([f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h"])
+        prof_rows, has_unsym = grade_rows(pr, lang)
+        unsym |= has_unsym
+        rows += prof_rows
+        special[len(rows)] = total
+        segments = pr.geometry.segments if pr.geometry else ()  # the detailed ones have their geometry
+        slopes_m: float = sum(s.length_m for s in segments)
+        rows.append([_w("total", lang), None, None, None, None, None, round(slopes_m, 3)] + [None] * 7)
+    ws = book.table(_t("grades", lang, SHEETS), G_COLS, rows, paper=A3, special=special, filter=False)
+    if unsym:
+        ws.write_string(len(rows) + 2, 0, _w("unsym", lang))
+
+
+def grade_rows(pr, lang: str) -> tuple[list[list], bool]:
+    """One profile's rows of the 纵坡竖曲线表, and whether it has an unsymmetric curve.
+
+    Per PVI: i₁ the grade before it, i₂ after it, Δi = i₂ − i₁ (> 0 sag, < 0 crest), the slope
+    length to the next PVI; for its curve R (the geometry's), T = L/2 and E = T²/(2R) (the
+    parabola's external distance; for a circular curve the same to the small-angle order the
+    grades have). An unsymmetric curve shows T₁ / T₂ and E = T₁·T₂·|Δi| / (2(T₁+T₂)), the
+    parabola's offset at the PVI.
+    """
+    g = pr.geometry
+    curves = {round(c.pvi_m, 6): c for c in g.curves}
+    on = _findings_by_pvi(g, pr.findings, lang)
+    rows, unsym = [], False
+    for k, p in enumerate(g.pvis):
+        g1 = g.segments[k - 1].grade if k > 0 else None
+        g2 = g.segments[k].grade if k < len(g.segments) else None
+        c = curves.get(round(p.station_m, 6))
+        row = [k + 1, pr.display(p.station_m), round(p.elevation_m, 3),
+               _r(100 * g1, 3) if g1 is not None else None, _r(100 * g2, 3) if g2 is not None else None,
+               round(100 * (g2 - g1), 3) if g1 is not None and g2 is not None else None,
+               round(g.segments[k].length_m, 3) if g2 is not None else None]
+        row += _curve_cells(pr, c, lang) + [on.get(k, "")]
+        unsym |= c is not None and c.curve_type == "unsymmetric"
+        rows.append(row)
+    return rows, unsym
+
+
+def _curve_cells(pr, c, lang: str) -> list:
+    if c is None:
+        return [None] * 6
+    t1, t2 = c.pvi_m - c.start_m, c.end_m - c.pvi_m
+    kind = ("凸" if c.kind == "crest" else "凹") if lang == "zh" else c.kind
+    if c.curve_type == "unsymmetric" and abs(t1 - t2) > 1e-6:
+        tangent = f"{t1:.3f} / {t2:.3f}"
+        external = t1 * t2 * abs(c.grade_out - c.grade_in) / (2 * (t1 + t2))
+    else:
+        t = c.length_m / 2
+        tangent = round(t, 3)
+        external = t * t / (2 * c.radius_m) if c.radius_m else None
+    return [kind, round(c.radius_m, 1), tangent, _r(external, 3), pr.display(c.start_m), pr.display(c.end_m)]
+
+
+def _findings_by_pvi(g, findings, lang: str) -> dict[int, str]:
+    """Row k: the findings on PVI k's curve (VC-R, VC-L: at or around the PVI) and on the slope
+    from PVI k to the next one (the others: every slope their stretch overlaps)."""
+    xs = [p.station_m for p in g.pvis]
+    out: dict[int, list[str]] = {}
+    for f in findings:
+        if f.code in CURVE_CODES:
+            ks = [min(range(len(xs)), key=lambda k: abs(xs[k] - 0.5 * (f.start_m + f.end_m)))]
+        else:
+            ks = [k for k in range(len(xs) - 1) if min(f.end_m, xs[k + 1]) - max(f.start_m, xs[k]) > 1e-6]
+        text = f"{f.code} {catalogue.severity(f.severity, lang)}"
+        for k in ks:
+            if text not in out.setdefault(k, []):
+                out[k].append(text)
+    return {k: "；".join(v) if lang == "zh" else "; ".join(v) for k, v in out.items()}

@@ -1,0 +1,178 @@
+"""What a batch worker renders of a file for the workbook (no XlsxWriter here): its Findings and
+Issues rows and, for the files whose details the workbook shows, its detail sheets' data."""
+
+from __future__ import annotations
+
+
+from bisect import bisect_right
+from dataclasses import dataclass, replace
+from typing import NamedTuple
+
+
+from ...report import Report
+from ...rules import catalogue, evidence
+from .words import text as _t, word as _w
+
+
+#: Samples per direction on a detail sheet: enough for a chart; the JSON keeps every sample.
+CHART_POINTS = 200
+
+
+def _decimate(xs, vs, n):
+    """At most about ``n`` samples, always keeping the first, the last and the slowest."""
+    if len(xs) <= n:
+        return list(zip(xs, vs))
+    step = len(xs) / n
+    keep = {int(k * step) for k in range(n)} | {0, len(xs) - 1, vs.index(min(vs))}
+    return [(xs[i], vs[i]) for i in sorted(keep)]
+
+
+def file_rows(fr, lang: str = "en", detail_rs=None) -> dict:
+    """One file's rows of the Findings and Issues sheets (lists of values), before their place
+    in the workbook is known: a batch worker calls this for its files. ``detail_rs``: the
+    ruleset, to render the detail sheets of its profiles too (:func:`detail_data`; for the
+    files whose details the workbook shows). ``disagreements``: its findings the simulation
+    disagrees with (the parent may have the findings no more)."""
+    out = {"findings": [finding_row(fr, pr, f, lang) for pr in fr.profiles for f in pr.findings],
+           "issues": issue_rows(fr, lang),
+           "disagreements": sum(_agrees(f) is False for pr in fr.profiles for f in pr.findings)}
+    if detail_rs is not None:
+        out["detail"] = [detail_data(fr, pr, detail_rs, lang) if pr.geometry else None for pr in fr.profiles]
+    return out
+
+
+@dataclass(frozen=True)
+class RowsRenderer:
+    """The workbook writer's per-file render step (:class:`alignment_check.render.FileRenderer`):
+    each file's rows (:func:`file_rows`; the detail sheets' data of the first ``detail_files``
+    files too) rendered in the batch worker that checked it, put in ``Report.file_sheets`` in
+    the parent (:func:`write` uses them as they are)."""
+
+    lang: str = "en"
+    detail_files: int = 0           # the files the worker keeps whole, whose details it renders
+    findings_rendered: bool = False  # the parent's other writers (text) may still need them
+
+    def render_file(self, report, index: int, ruleset) -> dict:
+        return file_rows(report, self.lang, ruleset if index < self.detail_files else None)
+
+    def assemble(self, report: Report, rendered) -> Report:
+        rows = tuple(r if isinstance(r, dict) else file_rows(f, self.lang) for r, f in zip(rendered, report.files))
+        return replace(report, file_sheets=rows)
+
+
+def _agrees(f):
+    return (f.simulated or {}).get("agrees")
+
+
+def finding_row(fr, pr, f, lang: str) -> list:
+    """The cells of the finding's Findings row, and (not a cell) its unit last."""
+    agrees = _agrees(f)
+    a, b = pr.display(f.start_m), pr.display(f.end_m)
+    return [fr.path, f"{pr.alignment} / {pr.profile}", a if a == b else f"{a}–{b}", f.code,
+            catalogue.severity(f.severity, lang), catalogue.word("direction", f.direction, lang),
+            round(f.value, 3), round(f.limit, 3), f.clause,
+            catalogue.message(f, lang) + (f"; {evidence.describe(f, lang)}" if f.simulated else ""),
+            "" if agrees is None else _w("yes" if agrees else "no", lang), f.unit]
+
+
+def issue_rows(fr, lang: str) -> list[list]:
+    sev = catalogue.severity
+    rows = [[fr.path, "", i.code, sev(i.severity, lang), i.location, i.message] for i in fr.issues]
+    for pr in fr.profiles:
+        rows += [[fr.path, pr.alignment, i.code, sev(i.severity, lang), i.location, i.message] for i in pr.issues]
+        if pr.error:
+            rows.append([fr.path, pr.alignment, "PROFILE-FAILED", sev("error", lang), "", pr.error])
+    return rows
+
+
+class DetailData(NamedTuple):
+    """What a detail sheet shows: its heading, its columns and which of them each chart line
+    draws (role -> (x column, y column)); a batch worker makes these for the detail files."""
+
+    heading: str
+    columns: list           # (header, values); None in values: a gap in the line
+    series: dict            # role -> (x column, y column)
+    x_range_m: tuple
+    z_range_m: tuple
+    speed_kmh: float | None  # the operating speed of the simulation; None: not simulated
+
+
+def detail_data(fr, pr, rs, lang: str) -> DetailData:
+    """The grade line with its PVIs and the stretches with findings by severity, and, where
+    simulated, both directions' speeds (decimated) with the IVL/MVL lines."""
+    g = pr.geometry
+    columns: list = []
+    series: dict = {}
+
+    def add(role, x_head, xs, y_head, ys):
+        series[role] = (len(columns), len(columns) + 1)
+        columns.extend([(x_head, xs), (y_head, ys)])
+
+    _speed_columns(pr, rs, lang, columns, series, add)
+    # The grade line is drawn through its PVIs (the tangents): a vertical curve leaves them by
+    # its E, a metre or two at most, which is below what a chart of the whole profile shows;
+    # the curves themselves are in the 纵坡竖曲线表.
+    add("pvi", _t("pvi_x", lang), [round(p.station_m, 3) for p in g.pvis], _t("pvi_z", lang),
+        [round(p.elevation_m, 3) for p in g.pvis])
+    for sev in ("error", "warning", "info"):
+        xs, zs = _stretches(g, [f for f in pr.findings if f.severity == sev])
+        if xs:
+            word = _w("stretch", lang, s=catalogue.severity(sev, lang))
+            add(sev, f"{word} {_t('station', lang)}", xs, f"{word} {_t('grade_z', lang)}", zs)
+    zs = [p.elevation_m for p in g.pvis]
+    speed = pr.design_speed_kmh if pr.traces else None
+    return DetailData(f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", columns, series,
+                      (float(g.start_m), float(g.end_m)), (min(zs), max(zs)), speed)
+
+
+def _speed_columns(pr, rs, lang, columns, series, add) -> None:
+    from ...rules import speed_thresholds_kmh
+
+    for direction, k1, k2 in (("forward", "station", "fwd"), ("reverse", "rev_station", "rev")):
+        t = next((t for t in pr.traces if t.direction == direction), None)
+        if t is None:
+            continue
+        pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS)
+        add(k2, _t(k1, lang), [round(x, 2) for x, _ in pts], _t(k2, lang), [round(v, 3) for _, v in pts])
+    lines = list(speed_thresholds_kmh(rs, pr.design_speed_kmh).items())
+    if not pr.traces or not lines:
+        return
+    # The IVL/MVL lines across the chart: the profile's two ends, a column of each line's speed.
+    x = len(columns)
+    g = pr.geometry
+    columns.append((f"{'/'.join(code for code, _ in lines)} {_t('station', lang)}", [round(g.start_m, 2), round(g.end_m, 2)]))
+    for code, value in lines:
+        series[code.lower()] = (x, len(columns))
+        columns.append((f"{code} km/h", [round(value, 3)] * 2))
+
+
+def _tangent_elevation(g, starts, x: float) -> float:
+    """The elevation [m] of the tangent through the PVIs at station ``x``."""
+    s = g.segments[max(0, min(len(g.segments) - 1, bisect_right(starts, x) - 1))]
+    return s.start_elevation_m + s.grade * (x - s.start_m)
+
+
+def _stretches(g, findings) -> tuple[list, list]:
+    """The grade line through the PVIs over the stretches with findings, overlapping stretches
+    joined, apart by a gap (None). A finding at one station (a grade change with no curve) is
+    drawn 1 % of the profile long, to be seen."""
+    starts = [s.start_m for s in g.segments]
+    half = max(5.0, 0.005 * (g.end_m - g.start_m))
+    spans = sorted((max(a, g.start_m), min(b, g.end_m)) for a, b in
+                   ((f.start_m, f.end_m) if f.end_m - f.start_m > 1e-6 else (f.start_m - half, f.end_m + half)
+                    for f in findings))
+    joined: list[list[float]] = []
+    for a, b in spans:
+        if joined and a <= joined[-1][1]:
+            joined[-1][1] = max(joined[-1][1], b)
+        else:
+            joined.append([a, b])
+    xs: list = []
+    zs: list = []
+    for a, b in joined:
+        for x in [a, *(x for x in starts if a < x < b), b]:
+            xs.append(round(x, 2))
+            zs.append(round(_tangent_elevation(g, starts, x), 3))
+        xs.append(None)
+        zs.append(None)
+    return xs, zs
