@@ -1,0 +1,82 @@
+"""DXF drawings: profile drawings (纵断面图) and 3D centrelines, read through ezdxf's recover loader.
+
+Two kinds of drawing (``dxf_mode``):
+
+* ``profile``: the design grade line drawn in a profile view, x along the station and y up the
+  elevation, usually exaggerated vertically: ``station = station0 + (x − x0)·u / hscale`` and
+  ``elevation = datum + (y − y0)·u / vscale``, with u the drawing unit in metres ($INSUNITS)
+  and hscale/vscale the drawing length per real length (1/2000 and 1/200 for a 1:2000 / 1:200
+  drawing in metres; 1.0 for a 1:1 drawing). Findings never come from drawing units: each
+  axis's scale is the option's (``--dxf-hscale``, ``--dxf-vscale``) or, where the drawing
+  carries them, read from its labels — station labels (K0+100, …) along x and elevation labels
+  (1180, 1190, …) along y, a least-squares line of label position to value giving the scale
+  and the origin (``_label_axis``); with neither the drawing is refused, naming the options.
+* ``3d``: a 3D centreline (POLYLINE, LINE pieces, LWPOLYLINE at an elevation): station is the
+  cumulative plan length, elevation is z. Pieces that meet end to end are joined; others are
+  separate profiles, reported.
+
+``auto`` takes ``3d`` when the chosen entities vary in z, ``profile`` otherwise. Entities inside
+blocks count (INSERTs are exploded with their transforms; a block that inserts itself is
+refused naming the cycle, and so is a drawing whose nested inserts multiply beyond
+``MAX_EXPLODED``, counted before anything is exploded). The layer is ``dxf_layer`` (``A,B``
+joins the pieces of several layers), or the only candidate, or the one whose name marks a
+design line, or the one whose content stands out (``_rank``); otherwise an error lists the
+candidates with what they hold — never a guess among several. Arcs and bulges (vertical
+curves) and dense vertices are sampled into points and fitted by ``segments.fit_points``.
+"""
+
+from __future__ import annotations
+
+from ...errors import InputError
+from ...model import Issue, ReadResult
+from .centreline import _centrelines
+from .drawing import EXACT_M, JOIN_M, MAX_ELEVATION_M, _profile_drawing
+from .entities import Drawn, _collect
+from .layers import RANK_MARGIN, _choose_layers
+from .load import (
+    INSUNITS_M, MAX_COORD_M, MAX_DEPTH, MAX_DXF_BYTES, MAX_EXPLODED, _audit_issues, _check_options,
+    _has_eof, _load, _unit)
+from .scales import Axis, MAX_LABELS, _axes
+
+
+def read(path: str, dxf_mode: str = "auto", dxf_layer: str | None = None, dxf_origin=None,
+         dxf_station0: float | None = None, dxf_datum: float | None = None, dxf_hscale: float | None = None,
+         dxf_vscale: float | None = None, **options) -> ReadResult:
+    path = str(path)
+    _check_options(path, dxf_origin, dxf_station0, dxf_datum, dxf_hscale, dxf_vscale)
+    doc, auditor = _load(path)
+    issues = _audit_issues(auditor)
+    unit = _unit(doc, issues)
+    by_layer, texts = _collect(path, doc, unit)
+    if not by_layer:
+        raise InputError(path, "no LINE, ARC, LWPOLYLINE or POLYLINE entity in model space"
+                         + ("; the file ends without the EOF marker: truncated?" if not _has_eof(path) else ""))
+    layers = _choose_layers(path, by_layer, dxf_layer, issues)
+    layer = "+".join(layers)
+    drawn = [d for name in layers for d in by_layer[name]]
+    pieces = [d.points for d in drawn if len(d.points) >= 2]
+    if not pieces:
+        raise InputError(path, f"layer {layer!r} has no drawable line", f"layer {layer}")
+    mode = _mode(path, dxf_mode, layer, pieces, len(drawn), issues)
+    if mode == "profile":
+        axes = _axes(path, texts, unit, dxf_origin, dxf_station0, dxf_datum, dxf_hscale, dxf_vscale, issues)
+        profiles = [_profile_drawing(path, layer, pieces, axes, issues)]
+    elif mode == "3d":
+        for name, val in (("--dxf-hscale", dxf_hscale), ("--dxf-vscale", dxf_vscale)):
+            if val not in (None, 1.0):
+                issues.append(Issue("DXF-OPTION-IGNORED", f"{name} applies to profile drawings only", "", "info"))
+        profiles = _centrelines(path, layer, pieces, dxf_station0 or 0.0, issues)
+    return ReadResult(tuple(profiles), tuple(issues))
+
+
+def _mode(path, dxf_mode, layer, pieces, n_entities, issues) -> str:
+    """``profile`` or ``3d``: as asked, or ``3d`` where the chosen lines vary in z."""
+    mode = dxf_mode or "auto"
+    if mode == "auto":
+        zs = [pt[2] for p in pieces for pt in p]
+        mode = "3d" if (max(zs) - min(zs)) > 1e-9 else "profile"
+        issues.append(Issue("DXF-MODE", f"read as a {'3D centreline' if mode == '3d' else 'profile drawing'} "
+                            f"(layer {layer!r}, {n_entities} entities)", f"layer {layer}", "info"))
+    if mode not in ("profile", "3d"):
+        raise InputError(path, f"dxf mode must be auto, profile or 3d, not {mode!r}")
+    return mode

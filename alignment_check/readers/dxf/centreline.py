@@ -1,0 +1,27 @@
+"""3D centrelines: station is the cumulative plan length, elevation is z."""
+
+from __future__ import annotations
+
+import math
+
+from ...model import Issue, Profile
+from .drawing import _as_profile, _join_pieces
+from .entities import _dedupe
+
+
+def _centrelines(path, layer, pieces, station0, issues) -> list[Profile]:
+    chains = _join_pieces([list(_dedupe(p)) for p in pieces], layer, issues)
+    if len(chains) > 1:
+        issues.append(Issue("DXF-PIECES", f"the centreline on layer {layer!r} is in {len(chains)} pieces that do "
+                            "not meet: each is its own profile", f"layer {layer}", "warning"))
+    out = []
+    for k, c in enumerate(chains, start=1):
+        s = station0
+        pts = [(s, c[0][2])]
+        for a, b in zip(c, c[1:]):
+            s += math.hypot(b[0] - a[0], b[1] - a[1])
+            pts.append((s, b[2]))
+        # A centreline's vertices sample the road (plan curves too), never its PVIs: always fitted.
+        out.append(_as_profile(path, layer, "centreline" if len(chains) == 1 else f"piece {k}", pts, issues,
+                               sampled=True))
+    return out

@@ -1,0 +1,134 @@
+"""A profile drawing's pieces to one profile: snapped and joined end to end, checked for extent."""
+
+from __future__ import annotations
+
+import math
+
+from ...errors import InputError
+from ...model import PVI, Issue, Profile
+from .._common import ELEVATION_RANGE_M, MAX_PROFILE_LENGTH_M, looks_dense
+
+
+#: Gaps and overlaps between pieces closed silently below this and with an issue up to JOIN_M.
+EXACT_M = 1e-6
+JOIN_M = 0.5
+
+
+#: Elevations [m] beyond which a drawn line is refused (a datum-shifted drawing is flagged
+#: outside −500…9000 m, as the tables are; beyond 10⁵ m the scales or units are wrong, and a
+#: grade of "inf %" would follow).
+MAX_ELEVATION_M = 1e5
+
+
+def _profile_drawing(path, layer, pieces, axes, issues) -> Profile:
+    xa, ya = axes
+
+    def st(x):
+        return xa.offset + (x - xa.origin_m) / xa.scale
+
+    def el(y):
+        return ya.offset + (y - ya.origin_m) / ya.scale
+
+    chains = []
+    for p in pieces:
+        q = [(st(x), el(y)) for x, y, _ in p]
+        if q[-1][0] < q[0][0]:
+            q.reverse()
+        for a, b in zip(q, q[1:]):
+            if b[0] < a[0] - 1e-6:
+                raise InputError(path, f"the line on layer {layer!r} runs backwards near station {a[0]:.3f} m: "
+                                 "a grade line must advance along the station", f"layer {layer}")
+        chains.append(q)
+    chains.sort(key=lambda c: c[0][0])
+    return _as_profile(path, layer, "design", _chain(path, layer, chains, issues), issues)
+
+
+def _chain(path, layer, chains, issues):
+    """Pieces sorted by station joined end to start (sorting: n log n)."""
+    pts = list(chains[0])
+    for c in chains[1:]:
+        gap = c[0][0] - pts[-1][0]
+        dz = c[0][1] - pts[-1][1]
+        if abs(gap) <= EXACT_M and abs(dz) <= EXACT_M:
+            pts.extend(c[1:])
+            continue
+        if -JOIN_M <= gap <= JOIN_M and abs(dz) <= JOIN_M / 10:
+            issues.append(Issue("DXF-JOINED", f"{'gap' if gap > 0 else 'overlap'} of {abs(gap):.3f} m "
+                                f"(elevation {dz:+.3f} m) between pieces closed at station {pts[-1][0]:.3f} m",
+                                f"layer {layer}", "warning"))
+            if gap < 0:
+                c = [q for q in c if q[0] > pts[-1][0] + 1e-6] or c[-1:]
+            else:
+                c = c[1:] if gap <= EXACT_M else c
+            pts.extend(c)
+            continue
+        raise InputError(path, f"the grade line on layer {layer!r} is broken at station {pts[-1][0]:.3f} m: "
+                         f"{'gap' if gap > 0 else 'overlap'} of {abs(gap):.3f} m, elevation step {dz:+.3f} m "
+                         f"(more than the {JOIN_M} m the reader closes)", f"layer {layer}")
+    return pts
+
+
+def _check_extent(path, layer, pts, issues) -> None:
+    """Stations within 2000 km, elevations within 10⁵ m (refused: the scales or units are
+    wrong) and flagged outside −500…9000 m."""
+    if abs(pts[0][0]) > MAX_PROFILE_LENGTH_M or pts[-1][0] - pts[0][0] > MAX_PROFILE_LENGTH_M:
+        raise InputError(path, f"stations {pts[0][0]:.6g} to {pts[-1][0]:.6g} m: longer than any road "
+                         f"({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the scales and units", f"layer {layer}")
+    z_lo, z_hi = min(p[1] for p in pts), max(p[1] for p in pts)
+    if not (-MAX_ELEVATION_M <= z_lo and z_hi <= MAX_ELEVATION_M):
+        raise InputError(path, f"elevations {z_lo:.6g} to {z_hi:.6g} m: no road is there; check the scales, the "
+                         "datum and the units", f"layer {layer}")
+    if not (ELEVATION_RANGE_M[0] <= z_lo and z_hi <= ELEVATION_RANGE_M[1]):
+        issues.append(Issue("ELEVATION-RANGE", f"elevations {z_lo:.3f} to {z_hi:.3f} m reach outside "
+                            f"{ELEVATION_RANGE_M[0]:g}..{ELEVATION_RANGE_M[1]:g} m", f"layer {layer}"))
+
+
+def _as_profile(path, layer, name, pts, issues, sampled: bool = False) -> Profile:
+    pts = [p for i, p in enumerate(pts) if i == 0 or p[0] > pts[i - 1][0] + 1e-6]
+    if len(pts) < 2:
+        raise InputError(path, f"the line on layer {layer!r} has fewer than two distinct stations", f"layer {layer}")
+    _check_extent(path, layer, pts, issues)
+    pvis = tuple(PVI(float(s), float(z), location=f"layer {layer}, vertex {i + 1}") for i, (s, z) in enumerate(pts))
+    return Profile(source=path, alignment=layer if name == "design" else f"{layer} {name}", name=name, pvis=pvis,
+                   kind="points" if (sampled and len(pvis) > 3) or looks_dense(pvis) else "pvi")
+
+
+def _snap_ends(chains, layer, issues) -> None:
+    """Ends closer than JOIN_M snapped to one point (reported when more than a micrometre apart):
+    linemerge joins exactly coincident ends only. A grid of JOIN_M cells holds the ends, so each
+    end is compared with the few in its own and the neighbouring cells: linear time (the
+    all-pairs comparison took two minutes on 20 000 LINE pieces)."""
+    grid: dict = {}
+    joined = 0
+    for k, chain in enumerate(chains):
+        for e in (0, -1):
+            a = chain[e]
+            cx, cy = math.floor(a[0] / JOIN_M), math.floor(a[1] / JOIN_M)
+            hit = None
+            for dx in (-1, 0, 1):
+                for dy in (-1, 0, 1):
+                    for other in grid.get((cx + dx, cy + dy), ()):
+                        if other[0] != k and math.dist(other[1], a) <= JOIN_M:
+                            hit = other[1]
+                            break
+            if hit is not None:
+                joined += math.dist(hit, a) > EXACT_M
+                chain[e] = hit
+            grid.setdefault((cx, cy), []).append((k, chain[e]))
+    if joined:
+        issues.append(Issue("DXF-JOINED", f"{joined} centreline piece end(s) up to {JOIN_M} m apart snapped together",
+                            f"layer {layer}", "warning"))
+
+
+def _join_pieces(chains, layer, issues):
+    """Join centreline pieces whose ends meet, in either orientation (shapely's linemerge). Z is
+    carried through."""
+    from shapely.geometry import MultiLineString
+    from shapely.ops import linemerge
+
+    if len(chains) == 1:
+        return chains
+    _snap_ends(chains, layer, issues)
+    merged = linemerge(MultiLineString([c for c in chains if len(c) >= 2]))
+    lines = list(merged.geoms) if hasattr(merged, "geoms") else [merged]
+    return [[tuple(pt) for pt in line.coords] for line in lines]

@@ -1,0 +1,141 @@
+"""The drawn entities of a DXF drawing, by layer, as points in metres, and its texts."""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+from ...errors import InputError
+from .load import MAX_COORD_M, MAX_EXPLODED, _explode, _exploded_size
+
+
+_CURVES = ("LINE", "ARC", "LWPOLYLINE", "POLYLINE")
+
+
+class Drawn(NamedTuple):
+    """One drawn entity as points [m], with what the layer ranking needs."""
+
+    points: list
+    closed: bool
+    in_block: bool
+    where: str
+
+
+def _collect(path: str, doc, unit: float):
+    """The line entities by layer (as points) and the texts (value, x, y [m]) of model space."""
+    msp = doc.modelspace()
+    size = _exploded_size(path, doc, msp)
+    if size > MAX_EXPLODED:
+        raise InputError(path, f"more than {MAX_EXPLODED:,} entities once its blocks are exploded (nested inserts "
+                         "that multiply): not a profile drawing or a centreline")
+    by_layer: dict[str, list[Drawn]] = {}
+    texts: list[tuple[str, float, float]] = []
+    for k, (e, in_block) in enumerate(_explode(msp)):
+        kind = e.dxftype()
+        if kind in _CURVES:
+            where = _entity_where(e, k)
+            pts = _points(e, unit)
+            _check_points(path, pts, where)
+            by_layer.setdefault(e.dxf.layer, []).append(Drawn(pts, _is_closed(e), in_block, where))
+        elif kind in ("TEXT", "MTEXT", "ATTRIB"):
+            label = _text(e, unit)
+            if label is not None:
+                texts.append(label)
+    return by_layer, texts
+
+
+def _entity_where(e, k: int) -> str:
+    handle = e.dxf.get("handle", None)
+    return f"{e.dxftype()} handle {handle}" if handle else f"{e.dxftype()} (entity {k + 1}, inside a block)"
+
+
+def _check_points(path, pts, where) -> None:
+    """Every vertex finite and on this planet: a NaN or 1e300 vertex is refused naming its entity
+    (never dropped with its neighbour)."""
+    for i, p in enumerate(pts):
+        if not all(math.isfinite(c) and abs(c) <= MAX_COORD_M for c in p):
+            raise InputError(path, f"vertex {i + 1} ({', '.join(f'{c:.6g}' for c in p)}) is "
+                             f"{'not finite' if not all(map(math.isfinite, p)) else 'farther than any drawing reaches'}"
+                             f" (limit {MAX_COORD_M:.0e} m from the origin)", where)
+
+
+def _is_closed(e) -> bool:
+    try:
+        return bool(e.closed) if e.dxftype() == "LWPOLYLINE" else bool(e.dxftype() == "POLYLINE" and e.is_closed)
+    except Exception:
+        return False
+
+
+def _text(e, unit: float):
+    try:
+        value = e.plain_text() if e.dxftype() == "MTEXT" else e.dxf.text
+        point = e.dxf.insert if e.dxftype() == "MTEXT" else e.get_placement()[1]
+    except Exception:
+        return None
+    value = value.strip()
+    if not value or len(value) > 40:
+        return None
+    return value, point[0] * unit, point[1] * unit
+
+
+def _points(e, unit: float) -> list[tuple[float, float, float]]:
+    """Sample an entity into WCS points [m]; arcs every ~1/64 of their sweep (at least)."""
+    from ezdxf import path as ezpath
+
+    kind = e.dxftype()
+    if kind == "LINE":
+        s, t = e.dxf.start, e.dxf.end
+        return [(s.x * unit, s.y * unit, s.z * unit), (t.x * unit, t.y * unit, t.z * unit)]
+    if kind == "POLYLINE" and (e.is_3d_polyline or not any(v.dxf.hasattr("bulge") and v.dxf.bulge for v in e.vertices)):
+        return _polyline_vertices(e, unit)
+    raw = _defining_points(e)
+    if any(not all(math.isfinite(c) and abs(c) * unit <= MAX_COORD_M for c in v) for v in raw):
+        # A NaN drops out of ezdxf's path (or fails it) and a huge arc flattens into millions of
+        # points: the defining points as they are, for _check_points to refuse.
+        return [(x * unit, y * unit, 0.0) for x, y in raw]
+    try:
+        p = ezpath.make_path(e)
+    except Exception:
+        return []
+    pts = list(p.flattening(distance=_flattening_distance(raw, unit), segments=64))
+    return [(v.x * unit, v.y * unit, v.z * unit) for v in pts]
+
+
+def _flattening_distance(raw, unit: float) -> float:
+    """The largest distance [drawing units] of a flattened curve from the true one: 0.1 mm, or
+    1e-7 of the entity's size where that is more (a curve of 10⁸ m at 0.1 mm: 10⁶ points)."""
+    extent = max((max(c) - min(c) for c in zip(*raw)), default=0.0) if raw else 0.0
+    return max(1e-4 / unit if unit < 1 else 1e-4, 1e-7 * extent)
+
+
+def _defining_points(e) -> list[tuple[float, float]]:
+    """The points that define an ARC or a bulged polyline (an arc's centre widened by its radius
+    both ways), in drawing units."""
+    try:
+        if e.dxftype() == "ARC":
+            c, r = e.dxf.center, e.dxf.radius
+            return [(c.x - r, c.y - r), (c.x + r, c.y + r)]
+        if e.dxftype() == "LWPOLYLINE":
+            return [(x, y) for x, y, _ in e.get_points("xyb")]
+        return [(v.dxf.location.x, v.dxf.location.y) for v in e.vertices]
+    except Exception:
+        return []
+
+
+def _polyline_vertices(e, unit: float) -> list[tuple[float, float, float]]:
+    """A POLYLINE without bulges: its vertices as they are (z from the entity for a 2D one)."""
+    pts = [v.dxf.location for v in e.vertices]
+    if e.is_closed and pts:
+        pts.append(pts[0])
+    if not e.is_3d_polyline:
+        elev = e.dxf.elevation.z if e.dxf.hasattr("elevation") else 0.0
+        return [(p.x * unit, p.y * unit, elev * unit) for p in pts]
+    return [(p.x * unit, p.y * unit, p.z * unit) for p in pts]
+
+
+def _dedupe(pts):
+    out = [pts[0]]
+    for p in pts[1:]:
+        if abs(p[0] - out[-1][0]) > 1e-9 or abs(p[1] - out[-1][1]) > 1e-9 or abs(p[2] - out[-1][2]) > 1e-9:
+            out.append(p)
+    return out

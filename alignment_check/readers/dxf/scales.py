@@ -1,0 +1,149 @@
+"""A profile drawing's two axes (station along x, elevation along y): scale and origin from the
+options or fitted to the drawing's station and elevation labels."""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+from ...errors import InputError
+from ...model import Issue
+from ...stations import parse_station
+from .._common import ELEVATION_RANGE_M
+from .load import INSUNITS_M
+
+
+class Axis(NamedTuple):
+    """value = offset + (coordinate [m] − origin [m]) / scale."""
+
+    offset: float
+    origin_m: float
+    scale: float
+
+
+def _axes(path, texts, unit, origin, station0, datum, hscale, vscale, issues) -> tuple[Axis, Axis]:
+    """The station axis and the elevation axis: each from its options or the drawing's labels."""
+    # Labels are in the drawing's length unit where it is a foot (stations as 100-ft stations,
+    # 11+00 = 1100 ft), in metres otherwise (K notation).
+    label_m = unit if unit in (INSUNITS_M[2], INSUNITS_M[21]) else 1.0
+    x_axis = _axis(path, "station", texts, 0, hscale, origin, station0, unit, issues, label_m)
+    y_axis = _axis(path, "elevation", texts, 1, vscale, origin, datum, unit, issues, label_m)
+    return x_axis, y_axis
+
+
+_OPTIONS = {"station": ("--dxf-hscale", "--dxf-station0"), "elevation": ("--dxf-vscale", "--dxf-datum")}
+
+
+def _axis(path, what, texts, k, scale, origin, offset, unit, issues, label_m=1.0) -> Axis:
+    fitted = _label_axis(texts, what, label_m)
+    scale_opt, offset_opt = _OPTIONS[what]
+    if scale is not None:
+        return _option_axis(what, k, fitted, scale, origin, offset, unit, issues)
+    if fitted is None:
+        raise InputError(path, f"profile drawing without a {what} scale: no {scale_opt} given and no {what} labels "
+                         f"({'K0+100, …' if k == 0 else '1180, 1190, …'}) to read it from; give {scale_opt}, "
+                         f"--dxf-origin and {offset_opt} (findings are never made in drawing units)")
+    axis, n, lo, hi, misfit = fitted
+    if origin is not None or offset is not None:
+        issues.append(Issue("DXF-OPTION-IGNORED", f"{what} axis read from its labels: --dxf-origin / {offset_opt} "
+                            f"apply with {scale_opt} only", "", "info"))
+    issues.append(Issue("DXF-SCALE-DERIVED", f"{what} axis read from {n} labels ({lo} … {hi}): 1 drawing unit = "
+                        f"{unit / axis.scale:.6g} m ({scale_opt} {axis.scale:.6g}), "
+                        f"{'x' if k == 0 else 'y'} = 0 is {what} {axis.offset:.3f} m, largest label misfit "
+                        f"{misfit:.3f} m" + (" (labels in feet, stations as 100-ft stations)" if label_m != 1.0 else ""),
+                        "", "info"))
+    return axis
+
+
+def _option_axis(what, k, fitted, scale, origin, offset, unit, issues) -> Axis:
+    """An axis from the options; what was not given (origin, station0, datum) is 0, stated."""
+    scale_opt, offset_opt = _OPTIONS[what]
+    if fitted is not None and abs(fitted[0].scale - scale) > 0.01 * scale:
+        issues.append(Issue("DXF-SCALE-DISAGREES", f"{scale_opt} {scale:g} differs from the {what} labels' "
+                            f"{fitted[0].scale:g}; the option is used", "", "warning"))
+    missing = [name for name, value in (("--dxf-origin", origin), (offset_opt, offset)) if value is None]
+    if missing:
+        issues.append(Issue("DXF-ORIGIN-ASSUMED", f"{what} axis: {' and '.join(missing)} not given: "
+                            f"{'x' if k == 0 else 'y'} = {(origin or (0.0, 0.0))[k]:g} read as {what} "
+                            f"{offset or 0.0:g} m", "", "info"))
+    return Axis(offset or 0.0, (origin or (0.0, 0.0))[k] * unit, scale)
+
+
+def _label_values(texts, what, label_m=1.0):
+    """(value [m], coordinate [m], text) of the labels of one axis: stations (K notation, or
+    100-ft stations where the labels are in feet: ``label_m`` ≠ 1) along x, plain numbers in
+    the elevation range along y."""
+    out = []
+    for text, x, y in texts:
+        t = text.replace(" ", "")
+        if what == "station":
+            if "+" not in t and "＋" not in t:
+                continue
+            try:
+                out.append((parse_station(t, 1000.0 if label_m == 1.0 else 100.0) * label_m, x, text))
+            except ValueError:
+                continue
+        else:
+            try:
+                value = float(t) * label_m
+            except ValueError:
+                continue
+            if math.isfinite(value) and ELEVATION_RANGE_M[0] <= value <= ELEVATION_RANGE_M[1]:
+                out.append((value, y, text))
+    return out
+
+
+#: Labels read for one axis at most (a drawing repeats its grid labels on every sheet).
+MAX_LABELS = 400
+
+
+def _label_axis(texts, what, label_m=1.0):
+    """(Axis, labels used, first, last, largest misfit [m]) from the labels of one axis, or None.
+
+    Robust before least squares: the line through a pair of labels that most other labels
+    agree with (within 5 % of the labels' usual step) picks the inliers (annotation that
+    happens to be a number or a station is left out); the inliers' least-squares line of value
+    against position gives the scale and the origin. At least three labels must agree, on
+    distinct positions, with values rising along the axis."""
+    labels = _label_values(texts, what, label_m)[:MAX_LABELS]
+    values = sorted({v for v, _, _ in labels})
+    if len(values) < 3:
+        return None
+    steps = sorted(b - a for a, b in zip(values, values[1:]))
+    tol = max(0.05 * steps[len(steps) // 2], 1e-3)
+    inliers = _consensus(labels, tol)
+    if inliers is None:
+        return None
+    import numpy as np
+
+    v = np.array([p[0] for p in inliers])
+    c = np.array([p[1] for p in inliers])
+    slope, intercept = np.polyfit(c, v, 1)
+    if not slope > 0:
+        return None
+    misfit = float(np.max(np.abs(v - (intercept + slope * c))))
+    ordered = sorted(inliers)
+    return (Axis(float(intercept), 0.0, float(1.0 / slope)), len(inliers), ordered[0][2], ordered[-1][2], misfit)
+
+
+def _consensus(labels, tol):
+    """The labels on the line through the pair of labels (of the first 60) that most labels
+    agree with, all pairs at once (a pairs × labels array), or None under three."""
+    import numpy as np
+
+    v = np.array([p[0] for p in labels])
+    c = np.array([p[1] for p in labels])
+    i, j = np.triu_indices(min(len(labels), 60), 1)
+    dc, dv = c[j] - c[i], v[j] - v[i]
+    keep = (np.abs(dc) > 1e-9) & (np.abs(dv) >= tol)
+    i, j, dc, dv = i[keep], j[keep], dc[keep], dv[keep]
+    slope = dv / dc
+    rising = slope > 0
+    if not rising.any():
+        return None
+    i, slope = i[rising], slope[rising]
+    agree = np.abs(v[None, :] - (v[i][:, None] + slope[:, None] * (c[None, :] - c[i][:, None]))) <= tol
+    best = agree[int(np.argmax(agree.sum(axis=1)))]
+    chosen = [p for p, ok in zip(labels, best.tolist()) if ok]
+    positions = {round(p[1], 9) for p in chosen}
+    return chosen if len(chosen) >= 3 and len(positions) >= 3 else None

@@ -1,0 +1,102 @@
+"""IfcOpenShell in a child process: a crash or a hang there is an InputError here."""
+
+from __future__ import annotations
+
+from ...errors import InputError
+from ...model import Issue, ReadResult
+from .profile import _read_model
+from .step import _CANDIDATES, _Log, _NO_VERTICAL, _RawStep, _SAME_AS_ADD2
+
+
+#: IfcOpenShell parses STEP in C++; a damaged file can crash it (a segmentation fault found by
+#: fuzzing: a broken FILE_SCHEMA line with a broken instance). So it runs in a child process:
+#: a crash or a hang there is an InputError here, not the end of the batch. Seconds allowed:
+_PARSE_SECONDS = 120.0
+
+
+def _isolated(path: str, text: str, schema: str, header_at: tuple[int, int]) -> ReadResult:
+    """:func:`_parse` in a child process (forked where the platform can: IfcOpenShell is imported
+    first, so the child starts at once); in this process only where it may have no children."""
+    import multiprocessing as mp
+
+    if mp.current_process().daemon:  # a multiprocessing.Pool worker: no children allowed
+        return _parse(path, text, schema, header_at)
+    import ifcopenshell  # noqa: F401  (loaded once, inherited by every forked child)
+
+    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+    receive, send = ctx.Pipe(duplex=False)
+    child = ctx.Process(target=_child, args=(send, path, text, schema, header_at), daemon=True)
+    child.start()
+    send.close()
+    try:
+        if not receive.poll(_PARSE_SECONDS):
+            raise InputError(path, f"IfcOpenShell did not finish within {_PARSE_SECONDS:g} s")
+        kind, value = receive.recv()
+    except EOFError:  # the child ended without answering: it crashed
+        child.join(5)
+        raise InputError(path, f"IfcOpenShell crashed reading the file (exit code {child.exitcode}): "
+                         "it is damaged beyond what it can parse") from None
+    finally:
+        receive.close()
+        if child.is_alive():
+            child.kill()
+        child.join(5)
+    if kind == "error":
+        raise InputError(path, value[0], value[1])
+    return value
+
+
+def _child(send, path: str, text: str, schema: str, header_at: tuple[int, int]) -> None:
+    import faulthandler
+
+    faulthandler.disable()  # a crash here is reported by the parent; no dump of this process's stack
+    try:
+        answer = ("ok", _parse(path, text, schema, header_at))
+    except InputError as exc:
+        answer = ("error", (exc.reason, exc.location))
+    except Exception as exc:  # a bug: reported as the pipeline reports a reader's bugs
+        answer = ("error", (f"internal error while reading ({type(exc).__name__}: {exc})", None))
+    send.send(answer)
+    send.close()
+
+
+def _parse(path: str, text: str, schema: str, header_at: tuple[int, int]) -> ReadResult:
+    issues: list[Issue] = []
+    model, raw, log = _open(text, schema, header_at, path, issues)
+    try:
+        profiles = _read_model(model, raw, path, issues)
+    except RuntimeError as exc:  # IfcOpenShell: an instance it cannot parse, when it is first used
+        problems = log.finish(raw=True)
+        raise InputError(path, f"IfcOpenShell cannot read it: {problems[-1] if problems else exc}") from None
+    finally:
+        # IfcOpenShell parses instances as they are first used: its log is complete only now.
+        logged = log.finish()
+    if not profiles:
+        raise InputError(path, "; ".join(f"{i.location}: {i.message}" for i in issues if i.code == "PROFILE-ERROR"))
+    return ReadResult(tuple(profiles), tuple(issues + logged))
+
+
+def _open(text: str, schema: str, at: tuple[int, int], path: str, issues: list[Issue]):
+    """The file opened with IfcOpenShell (as IFC4X3_ADD2), its log, and the raw text."""
+    if schema in _NO_VERTICAL or schema.startswith("IFC4X3_RC1"):
+        raise InputError(path, f"schema {schema} has no IfcAlignmentVertical (IFC 4.3 only; older "
+                         "files describe profiles as IfcAlignment2DVertical)", "HEADER/FILE_SCHEMA")
+    if schema not in _SAME_AS_ADD2 and not _CANDIDATES.match(schema):
+        raise InputError(path, f"schema {schema!r} is not IFC 4.3", "HEADER/FILE_SCHEMA")
+    level = _SAME_AS_ADD2.get(schema, "warning")
+    if level:
+        issues.append(Issue("IFC-SCHEMA", f"schema {schema} read as IFC4X3_ADD2 (IfcOpenShell has no "
+                            f"{schema}; the alignment segments' attributes are the same; what differs "
+                            "is reported below)", "HEADER/FILE_SCHEMA", level))
+    import ifcopenshell
+
+    source = text[:at[0]] + "IFC4X3_ADD2" + text[at[1]:]
+    log = _Log(text, at[1], len("IFC4X3_ADD2") - (at[1] - at[0]))
+    try:
+        model = ifcopenshell.file.from_string(source)
+        model.by_type("IfcProject")  # a header IfcOpenShell could not use leaves no schema loaded
+    except Exception as exc:  # IfcOpenShell raises RuntimeError and its own error classes
+        problems = log.finish(raw=True)
+        why = problems[0] if problems else str(exc)
+        raise InputError(path, f"IfcOpenShell cannot read it: {why}", "HEADER") from None
+    return model, _RawStep(text), log

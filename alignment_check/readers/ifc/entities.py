@@ -1,0 +1,66 @@
+"""Looking up IFC entities (by type, id, nesting), reading their numbers, and the joint
+tolerances the segments and the stationing share."""
+
+from __future__ import annotations
+
+import math
+
+from ...errors import InputError
+
+
+#: Joints between segments: a station or height gap beyond this [m], a gradient gap beyond
+#: _GRADE_TOL, is reported (the corpus's clean files agree to 1e-12).
+_GAP_TOL_M = 1e-3
+_GRADE_TOL = 1e-5
+
+
+def _is(value, kind: str) -> bool:
+    """``value`` is an entity of that type (a damaged file may put anything anywhere)."""
+    is_a = getattr(value, "is_a", None)
+    return callable(is_a) and bool(is_a(kind))
+
+
+def _name(entity) -> str:
+    name = getattr(entity, "Name", None)
+    return str(name) if name else f"{entity.is_a()} #{entity.id()}"
+
+
+def _where(entity) -> str:
+    return f"{entity.is_a()}#{entity.id()}"
+
+
+def _nested_parameters(layout, kind: str) -> list:
+    """The segment parameters a layout nests, in order: through IfcAlignmentSegment's
+    DesignParameters (ADD2), or nested directly (some RC2 exporters)."""
+    out = []
+    for rel in getattr(layout, "IsNestedBy", ()) or ():
+        for obj in getattr(rel, "RelatedObjects", None) or ():
+            seg = getattr(obj, "DesignParameters", None) if _is(obj, "IfcAlignmentSegment") else obj
+            if _is(seg, kind):
+                out.append(seg)
+    return out
+
+
+def _number(value, path: str, where: str, what: str, required: bool = True) -> float | None:
+    if value is None:
+        if required:
+            raise InputError(path, f"{what} is not set", where)
+        return None
+    value = getattr(value, "wrappedValue", value)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise InputError(path, f"{what} {value!r} is not a finite number", where)
+    return float(value)
+
+
+def _by_id(entity, ident: int):
+    try:
+        return entity.file.by_id(ident) if hasattr(entity, "file") else None
+    except RuntimeError:
+        return None
+
+
+def _children(alignment, kind: str) -> list:
+    out = []
+    for rel in tuple(getattr(alignment, "IsNestedBy", ()) or ()) + tuple(getattr(alignment, "IsDecomposedBy", ()) or ()):
+        out += [o for o in getattr(rel, "RelatedObjects", None) or () if _is(o, kind)]
+    return out

@@ -1,0 +1,260 @@
+"""An IFC vertical alignment's segments, read and repaired (zero-length, split curves, gradient
+gaps, joints), and turned into PVIs."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ...errors import InputError
+from ...model import PVI, Issue
+from .entities import _GAP_TOL_M, _GRADE_TOL, _is, _nested_parameters, _number, _where
+from .step import _RawStep
+
+
+#: Curve segments with radii within this fraction of each other count as one curve's pieces.
+_SAME_RADIUS = 1e-3
+_CURVES = ("PARABOLICARC", "CIRCULARARC")
+
+
+@dataclass
+class _Seg:
+    """One vertical segment in metres (start, length, height, gradients, radius, type)."""
+
+    start_m: float
+    length_m: float
+    height_m: float
+    g1: float
+    g2: float
+    radius_m: float | None
+    kind: str
+    where: str
+
+    @property
+    def end_m(self) -> float:
+        return self.start_m + self.length_m
+
+
+def _segment_entities(v, model, raw: _RawStep, path: str) -> list:
+    """The vertical's IfcAlignmentVerticalSegments in order: nested (ADD2: through
+    IfcAlignmentSegment.DesignParameters; some RC2 exporters nest them directly), or the RC2
+    attribute IfcOpenShell's schema lacks, read from the text."""
+    out = _nested_parameters(v, "IfcAlignmentVerticalSegment")
+    found = None if out else raw.args(v.id())
+    if found is None or len(found[1]) <= len(v):
+        return out
+    name, args, line = found
+    extra = args[len(v):]  # what IfcOpenShell's schema does not have: RC2's segment list
+    for ident in (r for arg in extra for r in raw.refs(arg)):
+        try:
+            seg = model.by_id(ident)
+        except RuntimeError:
+            raise InputError(path, f"{name} #{v.id()} lists #{ident}, which the file does not define",
+                             f"line {line}") from None
+        if not _is(seg, "IfcAlignmentVerticalSegment"):
+            raise InputError(path, f"{name} #{v.id()} lists #{ident}, a {seg.is_a()}, not an "
+                             "IfcAlignmentVerticalSegment", f"line {line}")
+        out.append(seg)
+    return out
+
+
+def _segments(entities, raw: _RawStep, f: float, path: str, issues: list[Issue]) -> list[_Seg]:
+    out = []
+    for e in entities:
+        where = _where(e)
+        start = _number(e.StartDistAlong, path, where, "StartDistAlong") * f
+        length = _number(e.HorizontalLength, path, where, "HorizontalLength") * f
+        height = _number(e.StartHeight, path, where, "StartHeight") * f
+        g1 = _number(e.StartGradient, path, where, "StartGradient")
+        g2 = _number(e.EndGradient, path, where, "EndGradient", required=False)
+        radius = _number(e.RadiusOfCurvature, path, where, "RadiusOfCurvature", required=False)
+        kind = e.PredefinedType
+        if kind is None:
+            kind = _unknown_type(e, raw, g1, g2, radius, issues)
+        if g2 is None:
+            if kind != "CONSTANTGRADIENT":
+                raise InputError(path, f"EndGradient of a {kind} segment is not set", where)
+            issues.append(Issue("IFC-GRADIENT-UNSET", f"EndGradient not set on a constant-gradient segment: "
+                                f"taken as its StartGradient {100 * g1:.4f} %", where, "info"))
+            g2 = g1
+        if length < 0:
+            raise InputError(path, f"HorizontalLength {length:g} m is negative", where)
+        out.append(_Seg(start, length, height, g1, g2, None if radius is None else abs(radius) * f, kind, where))
+    return out
+
+
+def _unknown_type(e, raw: _RawStep, g1, g2, radius, issues: list[Issue]) -> str:
+    """The type of a segment whose PredefinedType IfcOpenShell could not read (a literal the
+    schema lacks, e.g. VESTRA's .LINE.): constant gradient if the gradients say so."""
+    found = raw.args(e.id())
+    literal = found[1][-1] if found and found[1] else "$"
+    straight = radius is None and (g2 is None or abs(g2 - g1) <= _GRADE_TOL)
+    kind = "CONSTANTGRADIENT" if straight else "PARABOLICARC"
+    issues.append(Issue("IFC-TYPE-ASSUMED", f"PredefinedType {literal} is not an IfcAlignmentVerticalSegmentTypeEnum "
+                        f"value: read as {kind} ({'equal gradients, no radius' if straight else 'the gradients change'})",
+                        _where(e), "warning"))
+    return kind
+
+
+def _drop_zero(segs: list[_Seg], issues: list[Issue]) -> list[_Seg]:
+    out = []
+    for s in segs:
+        if s.length_m <= _GAP_TOL_M:
+            issues.append(Issue("IFC-ZERO-LENGTH", f"{s.kind} segment of length {s.length_m:.6f} m at "
+                                f"{s.start_m:.3f} m dropped", s.where, "info"))
+            continue
+        out.append(s)
+    return out
+
+
+def _same_curve(a: _Seg, b: _Seg) -> bool:
+    """Two adjacent curve segments that are pieces of one curve: the same type and radius,
+    grade changes that do not reverse (a crest and a sag of equal radius stay apart)."""
+    if a.kind != b.kind or a.kind not in _CURVES or a.radius_m is None or b.radius_m is None:
+        return False
+    if abs(a.radius_m - b.radius_m) > _SAME_RADIUS * max(a.radius_m, b.radius_m):
+        return False
+    da, db = a.g2 - a.g1, b.g2 - b.g1
+    return da * db >= 0 and abs(b.start_m - a.end_m) <= _GAP_TOL_M
+
+
+def _merge_split(segs: list[_Seg], issues: list[Issue]) -> list[_Seg]:
+    """Curves exported in pieces become one curve. Align_1 (TcpMDT) splits each curve in two
+    halves, the first carrying the whole curve's gradient change, the second none: each half on
+    its own misses the next start height, the two together are the curve the LandXML export of
+    the same road gives. The gradient out is fixed later from the segment after it."""
+    out: list[_Seg] = []
+    for s in segs:
+        if out and _same_curve(out[-1], s):
+            a = out[-1]
+            miss = _end_height(a) - s.height_m
+            own = [abs(abs(p.g2 - p.g1) - p.length_m / p.radius_m) for p in (a, s)]
+            sound = abs(s.g1 - a.g2) <= _GRADE_TOL and abs(miss) <= _GAP_TOL_M and max(own) <= 1e-4
+            g2 = s.g2 if abs(s.g1 - a.g2) <= _GRADE_TOL else (a.g2 if abs(a.g2 - a.g1) > abs(s.g2 - s.g1) else s.g2)
+            detail = "" if sound else (
+                f": their gradient changes ({100 * (a.g2 - a.g1):+.4f} %, then {100 * (s.g2 - s.g1):+.4f} %) do not "
+                f"match their lengths at that radius (each {100 * a.length_m / a.radius_m:.4f} %), and the first, "
+                f"worked out on its own, misses the second's start height by {miss:+.3f} m")
+            issues.append(Issue("IFC-CURVE-SPLIT", f"{a.kind} segments {a.where} and {s.where} (radius "
+                                f"{a.radius_m:g} m) read as one curve {a.start_m:.3f}–{s.end_m:.3f} m" + detail,
+                                s.where, "info" if sound else "warning"))
+            out[-1] = _Seg(a.start_m, s.end_m - a.start_m, a.height_m, a.g1, g2, a.radius_m, a.kind, a.where)
+            continue
+        out.append(s)
+    return out
+
+
+def _fix_gradients(segs: list[_Seg], issues: list[Issue]) -> list[_Seg]:
+    """A curve ends at the gradient the next segment starts with; a tangent keeps one gradient."""
+    out = []
+    for i, s in enumerate(segs):
+        if s.kind == "CONSTANTGRADIENT" and abs(s.g2 - s.g1) > _GRADE_TOL:
+            issues.append(Issue("IFC-GRADIENT", f"constant-gradient segment with gradients {100 * s.g1:.4f} % and "
+                                f"{100 * s.g2:.4f} %: its StartGradient is used", s.where, "warning"))
+            s = _Seg(s.start_m, s.length_m, s.height_m, s.g1, s.g1, s.radius_m, s.kind, s.where)
+        elif s.kind != "CONSTANTGRADIENT" and i + 1 < len(segs) and abs(segs[i + 1].g1 - s.g2) > _GRADE_TOL:
+            g2 = segs[i + 1].g1
+            note = ""
+            if s.radius_m:
+                implied = s.length_m / s.radius_m
+                note = (f"; the radius {s.radius_m:g} m over {s.length_m:.3f} m gives a change of "
+                        f"{100 * implied:.4f} %, {'agreeing' if abs(implied - abs(g2 - s.g1)) <= 1e-3 * max(implied, 1e-9) + 1e-6 else 'not agreeing'}")
+            issues.append(Issue("IFC-CURVE-GRADIENT", f"{s.kind} segment ends at gradient {100 * s.g2:.4f} % but "
+                                f"the next starts at {100 * g2:.4f} %: the curve is read as ending at "
+                                f"{100 * g2:.4f} %{note}", s.where, "warning"))
+            s = _Seg(s.start_m, s.length_m, s.height_m, s.g1, g2, s.radius_m, s.kind, s.where)
+        out.append(s)
+    return out
+
+
+def _end_height(s: _Seg) -> float:
+    """The height at the segment's end from its own attributes."""
+    if s.kind == "CONSTANTGRADIENT":
+        return s.height_m + s.g1 * s.length_m
+    if s.kind == "CIRCULARARC":
+        # A true circle from slope angle t1 to t2 over the horizontal length L: with curvature
+        # k = (sin t2 - sin t1) / L, the rise is (cos t1 - cos t2) / k.
+        t1, t2 = math.atan(s.g1), math.atan(s.g2)
+        if abs(t2 - t1) < 1e-12:
+            return s.height_m + s.g1 * s.length_m
+        return s.height_m + s.length_m * (math.cos(t1) - math.cos(t2)) / (math.sin(t2) - math.sin(t1))
+    return s.height_m + 0.5 * (s.g1 + s.g2) * s.length_m  # a parabola (and the approximation)
+
+
+def _joints(segs: list[_Seg], issues: list[Issue]) -> None:
+    """Report where a segment does not end where the next begins (station, height)."""
+    for a, b in zip(segs, segs[1:]):
+        gap = b.start_m - a.end_m
+        if abs(gap) > _GAP_TOL_M:
+            issues.append(Issue("IFC-STATION-GAP", f"{a.where} ends at {a.end_m:.3f} m, {b.where} starts at "
+                                f"{b.start_m:.3f} m ({'gap' if gap > 0 else 'overlap'} {abs(gap):.3f} m)",
+                                b.where, "warning"))
+        dz = _end_height(a) - b.height_m
+        if abs(dz) > _GAP_TOL_M and a.kind in ("CONSTANTGRADIENT", *_CURVES):
+            issues.append(Issue("IFC-HEIGHT-GAP", f"{a.where} ends at height {_end_height(a):.3f} m by its own "
+                                f"attributes, {b.where} starts at {b.height_m:.3f} m (gap {dz:+.3f} m); the PVIs "
+                                "follow each segment's own start", b.where, "warning"))
+
+
+def _approximated(segs: list[_Seg], issues: list[Issue]) -> None:
+    """Curve types other than parabolic and circular arcs (CLOTHOID, ...) become parabolas."""
+    for i, s in enumerate(segs):
+        if s.kind in ("CONSTANTGRADIENT", *_CURVES):
+            continue
+        if i + 1 < len(segs):
+            miss = f"its end height misses the next segment's start by {_end_height(s) - segs[i + 1].height_m:+.3f} m"
+        else:
+            miss = "the last segment: no next start height to measure the approximation against"
+        issues.append(Issue("IFC-APPROXIMATED", f"{s.kind} segment {s.start_m:.3f}–{s.end_m:.3f} m approximated "
+                            f"by the parabola from {100 * s.g1:.4f} % to {100 * s.g2:.4f} %: {miss}", s.where, "warning"))
+
+
+def _pvis(segs: list[_Seg]) -> list[PVI]:
+    """PVIs where the tangents meet: each curve's tangents intersect at its PVI (a parabola's
+    halfway along; a circular arc's where its end tangents cross), each joint of two tangents is
+    a PVI without a curve, and the ends of the profile are PVIs."""
+    first = segs[0]
+    pvis = [PVI(first.start_m, first.height_m, location=first.where)]
+    for i, s in enumerate(segs):
+        last = i == len(segs) - 1
+        if s.kind == "CONSTANTGRADIENT":
+            if last or segs[i + 1].kind == "CONSTANTGRADIENT":
+                pvis.append(PVI(s.end_m, _end_height(s), location=s.where))
+            continue
+        dg = s.g2 - s.g1
+        if abs(dg) <= _GRADE_TOL:  # no grade change left: a tangent
+            if last:
+                pvis.append(PVI(s.end_m, _end_height(s), location=s.where))
+            continue
+        x = (_end_height(s) - s.height_m - s.g2 * s.length_m) / (s.g1 - s.g2)
+        x = min(max(x, 0.0), s.length_m)
+        curve = "circular" if s.kind == "CIRCULARARC" else "parabolic"
+        radius = s.radius_m if curve == "circular" else None
+        pvis.append(PVI(s.start_m + x, s.height_m + s.g1 * x, x, s.length_m - x, radius, curve, s.where))
+        if last:
+            pvis.append(PVI(s.end_m, _end_height(s), location=s.where))
+    return pvis
+
+
+def _coverage(segs: list[_Seg], start: float | None, end: float | None, where: str) -> list[Issue]:
+    """The profile against the horizontal layout (before its start, past its end, off it)."""
+    if start is None:
+        return []
+    out = []
+    v0, v1 = segs[0].start_m, segs[-1].end_m
+    if end is not None and (v1 <= start or v0 >= end):
+        out.append(Issue("IFC-OFF-HORIZONTAL", f"the vertical ({v0:.3f}–{v1:.3f} m) does not overlap the horizontal "
+                         f"({start:.3f}–{end:.3f} m): its distances are read as the stations they say; an "
+                         f"exporter that measures them from the horizontal's start means {start:+.3f} m more",
+                         where, "warning"))
+        return out
+    if v0 < start - _GAP_TOL_M:
+        out.append(Issue("PROFILE-BEFORE-START", f"profile starts at {v0:.3f} m, before the horizontal's start "
+                         f"{start:.3f} m", where, "info"))
+    if end is not None and v1 > end + _GAP_TOL_M:
+        out.append(Issue("PROFILE-AFTER-END", f"profile ends at {v1:.3f} m, after the horizontal's end {end:.3f} m",
+                         where, "info"))
+    if end is not None and (v0 > start + _GAP_TOL_M or v1 < end - _GAP_TOL_M):
+        out.append(Issue("PROFILE-PARTIAL", f"profile covers {v0:.3f}–{v1:.3f} m of the horizontal's "
+                         f"{start:.3f}–{end:.3f} m", where, "info"))
+    return out

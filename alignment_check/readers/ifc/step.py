@@ -1,0 +1,152 @@
+"""STEP pre-checks of an IFC file before IfcOpenShell sees it: the FILE_SCHEMA line, the raw
+instances the reader looks up by id, and IfcOpenShell's log read back as issues."""
+
+from __future__ import annotations
+
+import json
+import re
+
+from ...errors import InputError
+from ...model import Issue
+
+
+#: Schemas read with IfcOpenShell's IFC4X3_ADD2, and whether the substitution is exact.
+_SAME_AS_ADD2 = {"IFC4X3_ADD2": None, "IFC4X3_ADD1": "info", "IFC4X3_TC1": "info", "IFC4X3": "info"}
+_CANDIDATES = re.compile(r"^IFC4X3_RC\d$")
+_NO_VERTICAL = ("IFC2X3", "IFC4", "IFC4X1", "IFC4X2")
+
+
+def _line(text: str, offset: int) -> int:
+    return text.count("\n", 0, max(0, offset)) + 1
+
+
+def _schema(text: str, path: str) -> tuple[str, tuple[int, int]]:
+    """The FILE_SCHEMA name and where it stands in the text."""
+    head = text[:min(len(text), 65536)]
+    m = re.search(r"FILE_SCHEMA\s*\(\s*\(\s*'([^']*)'", head, re.I)
+    if not m:
+        raise InputError(path, "no FILE_SCHEMA in the header", "HEADER")
+    if not re.match(r"\s*\)\s*\)\s*;", head[m.end():]):
+        raise InputError(path, "FILE_SCHEMA is not (('<name>'));", f"line {_line(text, m.start())}")
+    return m.group(1).strip().upper(), m.span(1)
+
+
+def _log_entries(log: str) -> list[dict]:
+    out = []
+    for line in log.splitlines():
+        try:
+            entry = json.loads(line)
+        except ValueError:
+            continue
+        if isinstance(entry, dict):
+            out.append({"level": str(entry.get("level", "")), "message": str(entry.get("message", ""))})
+    return out
+
+
+class _Log:
+    """What IfcOpenShell says while it parses (it parses an instance when it is first used):
+    instances with attributes its schema lacks, and problems (unknown entities, undefined
+    references, invalid enumeration literals), with their line in the file. The log is the
+    process's: emptied when reading starts, collected (in JSON form) when it ends."""
+
+    _EXTRA = re.compile(r"Expected (\d+) attribute values, found (\d+) for instance #(\d+)")
+    _OFFSET = re.compile(r" at offset (\d+)$")
+    _SHOWN = 12  # problems listed one by one; the rest counted
+
+    def __init__(self, text: str, header_end: int, shift: int):
+        import ifcopenshell
+
+        self.text, self.header_end, self.shift = text, header_end, shift
+        ifcopenshell.get_log()  # empties it
+        ifcopenshell.ifcopenshell_wrapper.set_log_format_json()
+
+    def finish(self, raw: bool = False):
+        """The issues (``raw``: the problem messages) of what was logged since the start."""
+        import ifcopenshell
+
+        entries = _log_entries(ifcopenshell.get_log())
+        ifcopenshell.ifcopenshell_wrapper.set_log_format_text()
+        extra: set[int] = set()
+        problems: list[str] = []
+        for e in entries:
+            m = self._EXTRA.search(e["message"])
+            if m:
+                extra.add(int(m.group(3)))
+            elif e["level"] == "error":
+                problems.append(self._placed(e["message"]))
+        if raw:
+            return problems
+        out = []
+        if extra:
+            ids = sorted(extra)
+            out.append(Issue("IFC-ATTRIBUTES", f"{len(ids)} instance(s) have more attributes than IFC4X3_ADD2 gives "
+                             f"them (#{', #'.join(map(str, ids[:10]))}{', ...' if len(ids) > 10 else ''}); those the "
+                             "vertical alignment needs are read from the file's text", "DATA", "info"))
+        return out + self._problem_issues(problems)
+
+    def _placed(self, msg: str) -> str:
+        off = self._OFFSET.search(msg)
+        if not off:
+            return msg
+        at = int(off.group(1))  # an offset into the text IfcOpenShell read (the schema name replaced)
+        at -= self.shift if at > self.header_end else 0
+        return msg[:off.start()] + f" (line {_line(self.text, at)})"
+
+    def _problem_issues(self, problems: list[str]) -> list[Issue]:
+        out = []
+        for msg in problems[:self._SHOWN]:
+            out.append(Issue("IFC-PARSE", f"IfcOpenShell: {msg}", "DATA", "info"))
+        if len(problems) > self._SHOWN:
+            out.append(Issue("IFC-PARSE", f"{len(problems) - self._SHOWN} more problems IfcOpenShell "
+                             "reported", "DATA", "info"))
+        return out
+
+
+class _RawStep:
+    """The arguments of one instance as written in the file, for the attributes IfcOpenShell's
+    schema does not have (RC2 and draft files). Only instances IfcOpenShell has read are looked
+    up, so the text is known to be well-formed there. The instances' offsets are indexed in one
+    pass over the text, the first time one is needed (ADD2 files never need it)."""
+
+    _MAX_ARGS = 1 << 20  # characters: no instance the reader looks at is longer
+    _START = re.compile(r"(?:^|;)[ \t\r\n]*#(\d+)[ \t\r\n]*=[ \t\r\n]*([A-Za-z0-9_]+)[ \t\r\n]*\(", re.M)
+
+    def __init__(self, text: str):
+        self.text = text
+        self._index: dict[int, re.Match] | None = None
+        self._cache: dict[int, tuple[str, list[str], int] | None] = {}
+
+    def args(self, ident: int) -> tuple[str, list[str], int] | None:
+        """(entity name, its top-level arguments, line) of ``#ident``, or None."""
+        if ident not in self._cache:
+            if self._index is None:
+                self._index = {}
+                for m in self._START.finditer(self.text):
+                    self._index.setdefault(int(m.group(1)), m)
+            m = self._index.get(ident)
+            self._cache[ident] = None if m is None else self._split(m)
+        return self._cache[ident]
+
+    def _split(self, m: re.Match) -> tuple[str, list[str], int] | None:
+        parts, depth, quote, start = [], 0, False, m.end()
+        for i in range(m.end(), min(len(self.text), m.end() + self._MAX_ARGS)):
+            c = self.text[i]
+            if quote:
+                quote = c != "'"  # '' inside a string: closes and reopens
+            elif c == "'":
+                quote = True
+            elif c == "(":
+                depth += 1
+            elif c == ")":
+                if depth == 0:
+                    parts.append(self.text[start:i].strip())
+                    return m.group(2).upper(), parts, _line(self.text, m.start(2))
+                depth -= 1
+            elif c == "," and depth == 0:
+                parts.append(self.text[start:i].strip())
+                start = i + 1
+        return None
+
+    @staticmethod
+    def refs(arg: str) -> list[int]:
+        return [int(r) for r in re.findall(r"#(\d+)", arg)]
