@@ -176,39 +176,63 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
     either; with a different elevation it is an error (a vertical step cannot be driven).
     """
     issues = CappedIssues()
-    out: list[PVI] = []
     _check_bounds(pvis, path, where)
+    # in range and strictly increasing: nothing to merge or flag point by point
+    out = list(pvis) if _in_range_and_increasing(pvis) else _ordered(pvis, path, where, issues)
+    _check_extent(out, path, where)
+    _flag_absurd_grades(out, issues)
+    return out, issues.result()
+
+
+def _in_range_and_increasing(pvis: list[PVI]) -> bool:
+    """Every elevation within ``ELEVATION_RANGE_M`` and every station more than 1 mm past the last."""
     xs, zs = [p[0] for p in pvis], [p[1] for p in pvis]
-    clean = bool(xs) and ELEVATION_RANGE_M[0] <= min(zs) and max(zs) <= ELEVATION_RANGE_M[1] and \
+    return bool(xs) and ELEVATION_RANGE_M[0] <= min(zs) and max(zs) <= ELEVATION_RANGE_M[1] and \
         all(b - a > 1e-3 for a, b in zip(xs, xs[1:]))
-    if clean:
-        pvis, out = [], list(pvis)  # in range and strictly increasing: nothing for the loop to do
+
+
+def _ordered(pvis: list[PVI], path: str, where: str, issues: CappedIssues) -> list[PVI]:
+    """The PVIs with elevations out of range flagged and duplicates merged; a station that goes
+    back, or a repeated station at another elevation, is an InputError."""
+    out: list[PVI] = []
     for p in pvis:
         if not (ELEVATION_RANGE_M[0] <= p.elevation_m <= ELEVATION_RANGE_M[1]):
             issues.append(Issue("ELEVATION-RANGE", f"elevation {p.elevation_m:.3f} m is outside "
                                 f"{ELEVATION_RANGE_M[0]:g}..{ELEVATION_RANGE_M[1]:g} m", p.location))
-        if out:
-            prev = out[-1]
-            if p.station_m < prev.station_m - 1e-6:
-                raise InputError(path, f"station {p.station_m:.3f} m comes after {prev.station_m:.3f} m "
-                                 f"({prev.location}): stations must increase", p.location or where)
-            if abs(p.station_m - prev.station_m) <= 1e-3:
-                if abs(p.elevation_m - prev.elevation_m) <= 1e-3:
-                    keep = prev if prev.curve_length_m or prev.radius_m else p
-                    out[-1] = keep
-                    issues.append(Issue("PVI-DUPLICATE", f"duplicate PVI at station {p.station_m:.3f} m "
-                                        "merged", p.location))
-                    continue
-                raise InputError(path, f"two PVIs at station {p.station_m:.3f} m with elevations "
-                                 f"{prev.elevation_m:.3f} and {p.elevation_m:.3f} m", p.location or where)
+        if out and _merged(out, p, path, where, issues):
+            continue
         out.append(p)
+    return out
+
+
+def _merged(out: list[PVI], p: PVI, path: str, where: str, issues: CappedIssues) -> bool:
+    """True where ``p`` repeats the last PVI kept (merged into it: the one with a curve kept)."""
+    prev = out[-1]
+    if p.station_m < prev.station_m - 1e-6:
+        raise InputError(path, f"station {p.station_m:.3f} m comes after {prev.station_m:.3f} m "
+                         f"({prev.location}): stations must increase", p.location or where)
+    if abs(p.station_m - prev.station_m) > 1e-3:
+        return False
+    if abs(p.elevation_m - prev.elevation_m) > 1e-3:
+        raise InputError(path, f"two PVIs at station {p.station_m:.3f} m with elevations "
+                         f"{prev.elevation_m:.3f} and {p.elevation_m:.3f} m", p.location or where)
+    out[-1] = prev if prev.curve_length_m or prev.radius_m else p
+    issues.append(Issue("PVI-DUPLICATE", f"duplicate PVI at station {p.station_m:.3f} m merged", p.location))
+    return True
+
+
+def _check_extent(out: list[PVI], path: str, where: str) -> None:
+    """At least two points, and no longer than any road."""
     if len(out) < 2:
         raise InputError(path, f"{len(out)} distinct point(s): a profile needs at least two", where)
     if abs(out[0].station_m) > MAX_PROFILE_LENGTH_M or out[-1].station_m - out[0].station_m > MAX_PROFILE_LENGTH_M:
         raise InputError(path, f"stations {out[0].station_m:.6g} to {out[-1].station_m:.6g} m: longer than any road "
                          f"({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the units and columns", where)
-    if not clean:  # the loop merged or dropped points
-        xs, zs = [p[0] for p in out], [p[1] for p in out]
+
+
+def _flag_absurd_grades(out: list[PVI], issues: CappedIssues) -> None:
+    """A warning for each grade steeper than 100 % (units or columns mixed up)."""
+    xs, zs = [p[0] for p in out], [p[1] for p in out]
     steep = [k for k in range(len(out) - 1) if abs(zs[k + 1] - zs[k]) > xs[k + 1] - xs[k]]
     for a, b in ((out[k], out[k + 1]) for k in steep):
         g = (b.elevation_m - a.elevation_m) / (b.station_m - a.station_m)
@@ -216,7 +240,6 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
             issues.append(Issue("GRADE-ABSURD", f"grade {100 * g:.1f} % between {a.station_m:.3f} and "
                                 f"{b.station_m:.3f} m is steeper than 100 %: check units and columns",
                                 b.location, "warning"))
-    return out, issues.result()
 
 
 def _check_bounds(pvis, path: str, where: str) -> None:

@@ -1,0 +1,215 @@
+"""The streaming parts of the LandXML reader: a byte scan that leaves the content of every
+``<Surfaces>`` out before parsing (:class:`_SkipSurfaces`) and the parser's target that keeps
+only the alignments and the units (:class:`_Keep`)."""
+
+from __future__ import annotations
+
+import re
+from xml.etree.ElementTree import Element
+
+from ..errors import InputError
+
+
+# Inside an Alignment these are never needed for the vertical check and can be huge.
+_DROP_IN_ALIGNMENT = {"CoordGeom", "CrossSects", "Superelevation", "PlanFeatures", "Cant"}
+
+
+def _local(tag: str) -> str:
+    return tag.rsplit("}", 1)[-1]
+
+
+# What the scan looks for: the start of a comment, CDATA section or processing instruction (a
+# tag name in one is text), or of a Surfaces element (with any namespace prefix).
+_TOKEN = re.compile(rb"<!--|<!\[CDATA\[|<\?|<([A-Za-z_][\w.\-]*:)?Surfaces(?=[\s/>])")
+_OPAQUE_END = {b"<!--": b"-->", b"<![CDATA[": b"]]>", b"<?": b"?>"}
+
+
+class _SkipSurfaces:
+    """A binary file that reads as the one it wraps with the content of every ``<Surfaces>``
+    element left out (an empty element stays): the TIN surfaces that make up most of many
+    LandXML files, never needed for the vertical alignment, are not parsed at all instead of
+    element by element (a million faces cost the parser seconds).
+
+    A plain byte scan, aware of comments, CDATA and processing instructions (a ``<Surfaces``
+    in one is text); ``skipped`` says whether anything was left out. Should the scan be
+    misled (the result does not parse), the caller parses the file as it is. It holds at most
+    a few bytes across reads whatever the input (an unclosed comment is passed on as it comes,
+    a Surfaces start tag longer than ``_LONGEST_TAG`` ends the skipping).
+    """
+
+    _KEEP = 64  # bytes held back across reads: a tag or delimiter may straddle two
+    _LONGEST_TAG = 1 << 16
+
+    def __init__(self, raw):
+        self._raw = raw
+        self._buf = b""
+        self._eof = False
+        self._until: bytes | None = None     # in a comment, CDATA or PI: what ends it
+        self._end: re.Pattern | None = None  # in a Surfaces element: its end tag
+        self._plain = False                  # skipping given up: the rest as it is
+        self.skipped = False
+
+    def read(self, n: int = -1) -> bytes:
+        """Some bytes (b"" only at the end)."""
+        size = max(n, 1 << 16)
+        if len(self._buf) < size:
+            self._fill(size)
+        while True:
+            piece = self._scan()
+            if piece or (self._eof and not self._buf):
+                return piece
+            if not self._eof:
+                self._fill(size)  # nothing to give yet (inside a surface, say): read on
+
+    def _fill(self, size: int) -> None:
+        if not self._eof:
+            chunk = self._raw.read(size)
+            self._eof = not chunk
+            self._buf += chunk
+
+    def _give(self, upto: int) -> bytes:
+        """The buffer up to ``upto`` given on, the rest kept."""
+        out, self._buf = self._buf[:upto], self._buf[upto:]
+        return out
+
+    def _scan(self) -> bytes:
+        buf, final = self._buf, self._eof
+        if self._plain:
+            return self._give(len(buf))
+        if self._until is not None:  # in a comment, CDATA or PI: on to its end, as it is
+            return self._opaque(self._until, buf, final)
+        if self._end is not None:  # inside Surfaces: look for its end tag, drop the rest
+            return self._surface(self._end, buf, final)
+        m = _TOKEN.search(buf)
+        if m is None:
+            return self._give(len(buf) if final else max(0, len(buf) - self._KEEP))
+        if m.group(0) in _OPAQUE_END:
+            self._until = _OPAQUE_END[m.group(0)]
+            return self._give(m.end())
+        close = _tag_end(buf, m.end())
+        if close < 0:
+            if final or len(buf) - m.start() > self._LONGEST_TAG:
+                self._plain = True
+                return self._give(len(buf))
+            return self._give(m.start())  # the start tag is not all here yet
+        if buf[close - 1:close] != b"/":  # not <Surfaces/>: its content goes
+            prefix = re.escape(m.group(1) or b"")
+            self._end = re.compile(rb"</" + prefix + rb"Surfaces\s*>")
+            self.skipped = True
+        return self._give(close + 1)
+
+    def _opaque(self, until: bytes, buf: bytes, final: bool) -> bytes:
+        """In a comment, CDATA section or PI: given on as it is, up to its end."""
+        j = buf.find(until)
+        if j < 0:
+            return self._give(len(buf) if final else max(0, len(buf) - len(until) + 1))
+        upto, self._until = j + len(until), None
+        return self._give(upto)
+
+    def _surface(self, end: re.Pattern, buf: bytes, final: bool) -> bytes:
+        """Inside a Surfaces element: dropped up to its end tag (kept for the next scan)."""
+        m = end.search(buf)
+        if m is None:
+            self._buf = b"" if final else buf[-self._KEEP:]
+            return b""
+        self._end = None
+        self._buf = buf[m.start():]
+        return b""
+
+
+def _tag_end(buf: bytes, at: int) -> int:
+    """The index of the ``>`` closing a start tag whose attributes begin at ``at`` (a ``>``
+    may stand in a quoted value), or -1 when the buffer ends first."""
+    quote = None
+    for i in range(at, len(buf)):
+        c = buf[i]
+        if quote is not None:
+            if c == quote:
+                quote = None
+        elif c in (34, 39):  # " or '
+            quote = c
+        elif c == 62:  # >
+            return i
+    return -1
+
+
+# Elements whose text is read (station and elevation); any other text is dropped as it comes.
+_TEXT_ELEMENTS = {"PVI", "ParaCurve", "UnsymParaCurve", "CircCurve"}
+# Text longer than this in one of them is no "station elevation" pair.
+_MAX_TEXT_CHARS = 1 << 20
+
+
+class _Keep:
+    """The parser's target: builds the ``<Alignment>`` elements (without their bulky parts) and
+    reads the units; everything else — elements outside the alignments, their text and the
+    whitespace between elements — is dropped as the parser reports it, so memory is bounded
+    by the alignments whatever lies outside them (400 MB of whitespace is never gathered).
+    Linear in the document: one call per tag and per piece of text."""
+
+    def __init__(self, path: str):
+        from xml.etree.ElementTree import TreeBuilder
+
+        self._builder_type = TreeBuilder
+        self.path = path
+        self.units: dict[str, str] = {}
+        self.alignments: list[Element] = []
+        self._names: list[str] = []             # local names of the open elements
+        self._local: dict[str, str] = {}         # tag -> local name (tags repeat)
+        self._builder = None                     # building an Alignment
+        self._alignment_depth = 0
+        self._skip_depth = 0                     # inside a dropped part of an alignment: its depth
+        self._text = 0                           # characters of the open text element so far
+
+    def start(self, tag: str, attrib: dict) -> None:
+        name = self._local.get(tag)
+        if name is None:
+            name = self._local[tag] = _local(tag)
+        if not self._names and name != "LandXML":
+            raise InputError(self.path, f"root element is <{name}>, not <LandXML>")
+        self._names.append(name)
+        self._text = 0
+        if self._skip_depth:
+            return
+        b = self._builder
+        if b is not None:
+            if name in _DROP_IN_ALIGNMENT:
+                self._skip_depth = len(self._names)
+            elif name == "ProfSurf":
+                # Keep only the fact that a ground line was there, not its points.
+                b.start(tag, {"name": attrib.get("name", "ground")})
+                self._skip_depth = len(self._names)
+            else:
+                b.start(tag, attrib)
+        elif name == "Alignment":
+            self._builder = self._builder_type()
+            self._builder.start(tag, attrib)
+            self._alignment_depth = len(self._names)
+        elif name in ("Metric", "Imperial") and len(self._names) > 1 and self._names[-2] == "Units":
+            self.units = {"system": name, **attrib}
+
+    def end(self, tag: str) -> None:
+        depth = len(self._names)
+        name = self._names.pop()
+        if self._skip_depth:
+            if depth == self._skip_depth:
+                self._skip_depth = 0
+                if name == "ProfSurf":
+                    self._builder.end(tag)
+            return
+        if self._builder is not None:
+            self._builder.end(tag)
+            if depth == self._alignment_depth:
+                self.alignments.append(self._builder.close())
+                self._builder = None
+
+    def data(self, text: str) -> None:
+        if self._builder is None or self._skip_depth or self._names[-1] not in _TEXT_ELEMENTS:
+            return
+        self._text += len(text)
+        if self._text > _MAX_TEXT_CHARS:
+            raise InputError(self.path, f"<{self._names[-1]}> holds more than {_MAX_TEXT_CHARS} characters of "
+                             "text: not a station and an elevation")
+        self._builder.data(text)
+
+    def close(self) -> None:
+        return None
