@@ -14,9 +14,11 @@ _PLUS = re.compile(r"^\s*([A-Za-z]{0,3})\s*(-?\d+)\s*\+\s*(\d+(?:\.\d*)?)\s*$")
 def parse_station(text: str, plus_unit: float = 1000.0) -> float:
     """Parse a station string into a number in the file's length unit.
 
-    ``K12+345.678`` and ``12+345.678`` are kilometre notation (12 345.678); a plain number is
-    returned as it is. ``plus_unit`` is what the part before ``+`` counts (1000 for K notation,
-    100 for US ``1131+00``). Raises ``ValueError`` for anything else.
+    ``K12+345.678`` is kilometre notation (12 345.678) whatever ``plus_unit`` says; without the
+    ``K`` the part before ``+`` counts ``plus_unit``: 1000 by default (``12+345.678`` is
+    12 345.678), 100 for US 100-ft stations (``1131+00`` is 113 100: the CSV reader passes it
+    for a table in feet, the DXF reader for labels in feet). The part after ``+`` must be below
+    that unit. A plain number is returned as it is. Raises ``ValueError`` for anything else.
     """
     if "+" not in text and "＋" not in text:  # a plain number (no exception raised for K notation)
         try:

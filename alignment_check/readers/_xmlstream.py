@@ -5,7 +5,8 @@ only the alignments and the units (:class:`_Keep`)."""
 from __future__ import annotations
 
 import re
-from xml.etree.ElementTree import Element
+from typing import IO
+from xml.etree.ElementTree import Element, TreeBuilder
 
 from ..errors import InputError
 
@@ -40,7 +41,7 @@ class _SkipSurfaces:
     _KEEP = 64  # bytes held back across reads: a tag or delimiter may straddle two
     _LONGEST_TAG = 1 << 16
 
-    def __init__(self, raw):
+    def __init__(self, raw: IO[bytes]) -> None:
         self._raw = raw
         self._buf = b""
         self._eof = False
@@ -147,15 +148,13 @@ class _Keep:
     Linear in the document: one call per tag and per piece of text."""
 
     def __init__(self, path: str):
-        from xml.etree.ElementTree import TreeBuilder
-
         self._builder_type = TreeBuilder
         self.path = path
         self.units: dict[str, str] = {}
         self.alignments: list[Element] = []
         self._names: list[str] = []             # local names of the open elements
         self._local: dict[str, str] = {}         # tag -> local name (tags repeat)
-        self._builder = None                     # building an Alignment
+        self._builder: TreeBuilder | None = None  # building an Alignment
         self._alignment_depth = 0
         self._skip_depth = 0                     # inside a dropped part of an alignment: its depth
         self._text = 0                           # characters of the open text element so far
@@ -181,8 +180,8 @@ class _Keep:
             else:
                 b.start(tag, attrib)
         elif name == "Alignment":
-            self._builder = self._builder_type()
-            self._builder.start(tag, attrib)
+            b = self._builder = self._builder_type()
+            b.start(tag, attrib)
             self._alignment_depth = len(self._names)
         elif name in ("Metric", "Imperial") and len(self._names) > 1 and self._names[-2] == "Units":
             self.units = {"system": name, **attrib}
@@ -193,7 +192,7 @@ class _Keep:
         if self._skip_depth:
             if depth == self._skip_depth:
                 self._skip_depth = 0
-                if name == "ProfSurf":
+                if name == "ProfSurf" and self._builder is not None:  # it always is (skipped in one)
                     self._builder.end(tag)
             return
         if self._builder is not None:

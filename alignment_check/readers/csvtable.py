@@ -28,6 +28,7 @@ from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation
 from ..stations import parse_station
 from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense, read_table_bytes
+from .options import CsvOptions
 
 # Header names as designers write them (compared lower-case, a unit in brackets removed).
 ALIASES = {
@@ -111,9 +112,11 @@ def _is_number(cell: str) -> bool:
 
 # --- the whole read -----------------------------------------------------------------------
 
-def read(path: str, units: str | None = None, **options) -> ReadResult:
-    """Read one PVI table. ``units``: ``m``, ``ft`` or ``usft`` where the file cannot say (default m)."""
+def read(path: str, options: CsvOptions | None = None) -> ReadResult:
+    """Read one PVI table. ``options.units``: ``m``, ``ft`` or ``usft`` where the file cannot say
+    (default m)."""
     path = str(path)
+    units = (options or CsvOptions()).units
     data = read_table_bytes(path)
     text, issues = decode_text(data, path)
     from . import ifctable

@@ -15,12 +15,13 @@ import io
 from dataclasses import replace
 from xml.etree.ElementTree import Element, ParseError
 
-from defusedxml import DefusedXmlException
+from defusedxml import DefusedXmlException  # type: ignore[import-untyped]
 
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation
 from ._common import CappedIssues, clean_pvis, open_regular, parse_number, unit_factor
 from ._xmlstream import _Keep, _local, _SkipSurfaces
+from .options import LandXmlOptions
 
 _KMH_PER_MPH = 1.609344  # exact: 1 mile = 1609.344 m
 
@@ -50,7 +51,7 @@ def _undeclared_non_utf8(path: str) -> bool:
 
 def _parse(fh, path: str):
     """Stream the document: the alignments (whole) and the units; everything else dropped."""
-    from defusedxml.ElementTree import DefusedXMLParser
+    from defusedxml.ElementTree import DefusedXMLParser  # type: ignore[import-untyped]
 
     keep = _Keep(path)
     parser = DefusedXMLParser(target=keep, forbid_dtd=True, forbid_entities=True, forbid_external=True)
@@ -60,8 +61,9 @@ def _parse(fh, path: str):
     return keep.units, keep.alignments
 
 
-def read(path: str, **options) -> ReadResult:
-    """Read every design profile (``ProfAlign``) of every alignment in a LandXML file."""
+def read(path: str, options: LandXmlOptions | None = None) -> ReadResult:
+    """Read every design profile (``ProfAlign``) of every alignment in a LandXML file (no option
+    applies: the file says its units)."""
     path = str(path)
     issues: list[Issue] = []
     units, raw_alignments = _parse_file(path, issues)
@@ -246,9 +248,10 @@ def _speed(al: Element, path: str, where: str, imperial: bool, issues: list[Issu
         if feat.get("name") != "SpeedStation":
             continue
         props = {p.get("label"): p.get("value") for p in _children(feat, "Property")}
-        if props.get("speed") is None:
+        speed_text = props.get("speed")
+        if speed_text is None:
             continue
-        speed = parse_number(props["speed"], path, where + "/Feature[SpeedStation]")
+        speed = parse_number(speed_text, path, where + "/Feature[SpeedStation]")
         if imperial:
             kmh = speed * _KMH_PER_MPH
             issues.append(Issue("SPEED-MPH", f"SpeedStation speed {speed:g} read as mph (Imperial file) = "

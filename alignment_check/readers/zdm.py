@@ -15,13 +15,15 @@ from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult
 from ..stations import parse_station
 from ._common import clean_pvis, decode_text, parse_number, read_table_bytes
+from .options import ZdmOptions
 
 # More PVIs than any .zdm holds (a 256 MB file of the shortest rows has fewer).
 MAX_PVIS = 100_000_000
 _MAGIC = re.compile(r"^HINTCAD[\w.]*_ZDM_SHUJU$", re.IGNORECASE)
 
 
-def read(path: str, **options) -> ReadResult:
+def read(path: str, options: ZdmOptions | None = None) -> ReadResult:
+    """Read the one profile of a 纬地 .zdm file (no option applies)."""
     path = str(path)
     data = read_table_bytes(path)
     text, issues = decode_text(data, path)

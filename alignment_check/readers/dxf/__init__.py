@@ -29,6 +29,7 @@ from __future__ import annotations
 
 from ...errors import InputError
 from ...model import Issue, ReadResult
+from ..options import DxfOptions
 from .centreline import _centrelines
 from .drawing import EXACT_M, JOIN_M, MAX_ELEVATION_M, _profile_drawing
 from .entities import Drawn, _collect
@@ -39,10 +40,12 @@ from .load import (
 from .scales import Axis, MAX_LABELS, _axes
 
 
-def read(path: str, dxf_mode: str = "auto", dxf_layer: str | None = None, dxf_origin=None,
-         dxf_station0: float | None = None, dxf_datum: float | None = None, dxf_hscale: float | None = None,
-         dxf_vscale: float | None = None, **options) -> ReadResult:
+def read(path: str, options: DxfOptions | None = None) -> ReadResult:
+    """Read the design line of a DXF drawing: one profile drawing or the 3D centrelines."""
     path = str(path)
+    o = options or DxfOptions()
+    dxf_mode, dxf_layer, dxf_origin, dxf_station0 = o.mode, o.layer, o.origin, o.station0
+    dxf_datum, dxf_hscale, dxf_vscale = o.datum, o.hscale, o.vscale
     _check_options(path, dxf_origin, dxf_station0, dxf_datum, dxf_hscale, dxf_vscale)
     doc, auditor = _load(path)
     issues = _audit_issues(auditor)

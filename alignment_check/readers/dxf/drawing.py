@@ -123,8 +123,8 @@ def _snap_ends(chains, layer, issues) -> None:
 def _join_pieces(chains, layer, issues):
     """Join centreline pieces whose ends meet, in either orientation (shapely's linemerge). Z is
     carried through."""
-    from shapely.geometry import MultiLineString
-    from shapely.ops import linemerge
+    from shapely.geometry import MultiLineString  # type: ignore[import-untyped]
+    from shapely.ops import linemerge  # type: ignore[import-untyped]
 
     if len(chains) == 1:
         return chains

@@ -46,6 +46,7 @@ import re
 
 from ...errors import InputError
 from ...model import ReadResult
+from ..options import IfcOptions
 from .child import _isolated
 from .step import _line, _schema
 
@@ -56,8 +57,8 @@ from .step import _line, _schema
 MAX_IFC_BYTES = 128 * 1024 * 1024
 
 
-def read(path: str, **options) -> ReadResult:
-    """Read every vertical alignment of an IFC 4.3 file."""
+def read(path: str, options: IfcOptions | None = None) -> ReadResult:
+    """Read every vertical alignment of an IFC 4.3 file (no option applies: the file says its units)."""
     path = str(path)
     text = _load(path)
     schema, header_at = _schema(text, path)

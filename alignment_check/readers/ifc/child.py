@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 from ...errors import InputError
 from ...model import Issue, ReadResult
 from .profile import _read_model
@@ -23,7 +25,7 @@ def _isolated(path: str, text: str, schema: str, header_at: tuple[int, int]) -> 
         return _parse(path, text, schema, header_at)
     import ifcopenshell  # noqa: F401  (loaded once, inherited by every forked child)
 
-    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+    ctx: Any = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
     receive, send = ctx.Pipe(duplex=False)
     child = ctx.Process(target=_child, args=(send, path, text, schema, header_at), daemon=True)
     child.start()
@@ -50,6 +52,7 @@ def _child(send, path: str, text: str, schema: str, header_at: tuple[int, int]) 
     import faulthandler
 
     faulthandler.disable()  # a crash here is reported by the parent; no dump of this process's stack
+    answer: tuple[str, ReadResult | tuple[str, str | None]]
     try:
         answer = ("ok", _parse(path, text, schema, header_at))
     except InputError as exc:

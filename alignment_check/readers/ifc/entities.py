@@ -4,6 +4,7 @@ tolerances the segments and the stationing share."""
 from __future__ import annotations
 
 import math
+from typing import Any, Literal, overload
 
 from ...errors import InputError
 
@@ -41,7 +42,15 @@ def _nested_parameters(layout, kind: str) -> list:
     return out
 
 
-def _number(value, path: str, where: str, what: str, required: bool = True) -> float | None:
+@overload
+def _number(value: Any, path: str, where: str, what: str, required: Literal[True] = True) -> float: ...
+@overload
+def _number(value: Any, path: str, where: str, what: str, required: bool) -> float | None: ...
+
+
+def _number(value: Any, path: str, where: str, what: str, required: bool = True) -> float | None:
+    """The IFC value as a float: an InputError where it is not a finite number, or is not set
+    and ``required``; None where it is not set and not required."""
     if value is None:
         if required:
             raise InputError(path, f"{what} is not set", where)

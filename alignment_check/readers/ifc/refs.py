@@ -4,6 +4,7 @@ alignment, the horizontal range, and the stationing (IfcReferent) with its stati
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from ...errors import InputError
 from ...model import Issue, StationEquation
@@ -17,7 +18,7 @@ def _length_unit(model, path: str, issues: list[Issue]) -> float:
     import ifcopenshell.util.unit as unit
 
     projects = model.by_type("IfcProject")
-    assignment = projects[0].UnitsInContext if projects else None
+    assignment: Any = projects[0].UnitsInContext if projects else None
     units = assignment.Units if _is(assignment, "IfcUnitAssignment") else ()
     lengths = [u for u in units or () if _is(u, "IfcNamedUnit") and u.UnitType == "LENGTHUNIT"]
     if not lengths:
@@ -95,7 +96,7 @@ def _horizontal_range(alignment, raw: _RawStep, f: float) -> tuple[float | None,
                 start = 0.0
             segments = {r: _by_id(h, r) for r in raw.refs(found[1][8])}
         segments.update((seg.id(), seg) for seg in _nested_parameters(h, "IfcAlignmentHorizontalSegment"))
-        values = [getattr(x, "wrappedValue", x) for x in (getattr(s, "SegmentLength", None) for s in segments.values())]
+        values: list[Any] = [getattr(x, "wrappedValue", x) for x in (getattr(s, "SegmentLength", None) for s in segments.values())]
         if not values or any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in values):
             return start * f, None
         return start * f, (start + sum(values)) * f
@@ -143,7 +144,7 @@ def _referent(ref, f: float, path: str):
     where = _where(ref)
     placement = getattr(ref, "ObjectPlacement", None)
     rel = getattr(placement, "RelativePlacement", None) if _is(placement, "IfcLinearPlacement") else None
-    location = getattr(rel, "Location", None)
+    location: Any = getattr(rel, "Location", None)
     if not _is(location, "IfcPointByDistanceExpression"):
         raise InputError(path, "a referent with a Station but no linear placement (IfcPointByDistanceExpression)", where)
     d = _number(location.DistanceAlong, path, where, "DistanceAlong") * f

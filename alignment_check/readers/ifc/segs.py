@@ -127,13 +127,15 @@ def _merge_split(segs: list[_Seg], issues: list[Issue]) -> list[_Seg]:
     for s in segs:
         if out and _same_curve(out[-1], s):
             a = out[-1]
+            ra, rs = a.radius_m, s.radius_m
+            assert ra is not None and rs is not None  # _same_curve: both curves have a radius
             miss = _end_height(a) - s.height_m
-            own = [abs(abs(p.g2 - p.g1) - p.length_m / p.radius_m) for p in (a, s)]
+            own = [abs(abs(a.g2 - a.g1) - a.length_m / ra), abs(abs(s.g2 - s.g1) - s.length_m / rs)]
             sound = abs(s.g1 - a.g2) <= _GRADE_TOL and abs(miss) <= _GAP_TOL_M and max(own) <= 1e-4
             g2 = s.g2 if abs(s.g1 - a.g2) <= _GRADE_TOL else (a.g2 if abs(a.g2 - a.g1) > abs(s.g2 - s.g1) else s.g2)
             detail = "" if sound else (
                 f": their gradient changes ({100 * (a.g2 - a.g1):+.4f} %, then {100 * (s.g2 - s.g1):+.4f} %) do not "
-                f"match their lengths at that radius (each {100 * a.length_m / a.radius_m:.4f} %), and the first, "
+                f"match their lengths at that radius (each {100 * a.length_m / ra:.4f} %), and the first, "
                 f"worked out on its own, misses the second's start height by {miss:+.3f} m")
             issues.append(Issue("IFC-CURVE-SPLIT", f"{a.kind} segments {a.where} and {s.where} (radius "
                                 f"{a.radius_m:g} m) read as one curve {a.start_m:.3f}–{s.end_m:.3f} m" + detail,

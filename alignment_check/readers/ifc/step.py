@@ -121,8 +121,8 @@ class _RawStep:
         if ident not in self._cache:
             if self._index is None:
                 self._index = {}
-                for m in self._START.finditer(self.text):
-                    self._index.setdefault(int(m.group(1)), m)
+                for start in self._START.finditer(self.text):
+                    self._index.setdefault(int(start.group(1)), start)
             m = self._index.get(ident)
             self._cache[ident] = None if m is None else self._split(m)
         return self._cache[ident]

@@ -1,0 +1,99 @@
+"""The readers' options, one frozen dataclass per format, and the protocol every reader meets.
+
+The CLI and the API pass one set of keyword options for a whole batch (``units``,
+``dxf_layer``, ...); :func:`options_for` turns them into the one format's options object, each
+field typed. ``KEYWORDS`` maps the keyword to the field: the CLI's ``--dxf-layer`` arrives as
+``dxf_layer`` and is ``DxfOptions.layer``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from collections.abc import Mapping
+from typing import Any, ClassVar, Protocol, TypeVar
+
+from ..model import ReadResult
+
+
+@dataclass(frozen=True)
+class CsvOptions:
+    """A PVI table (CSV/TXT, and the IFC segment tables written as CSV)."""
+
+    #: ``m``, ``ft`` or ``usft``: the length unit where the file cannot say (metres by default).
+    units: str | None = None
+
+    KEYWORDS: ClassVar[dict[str, str]] = {"units": "units"}
+
+
+@dataclass(frozen=True)
+class DxfOptions:
+    """A DXF drawing (see :mod:`alignment_check.readers.dxf` for what each does)."""
+
+    #: The layer of the design line; ``A,B`` joins the pieces of several layers.
+    layer: str | None = None
+    #: ``auto``, ``profile`` (a profile drawing) or ``3d`` (a 3D centreline).
+    mode: str = "auto"
+    #: The drawing point (x, y) of the origin station and datum elevation (profile drawings).
+    origin: tuple[float, float] | None = None
+    #: The station [m] at the origin (profile drawings) or at a centreline's start (3d).
+    station0: float | None = None
+    #: The elevation [m] at the origin (profile drawings).
+    datum: float | None = None
+    #: Drawing length per real length along the station (x) and the elevation (y).
+    hscale: float | None = None
+    vscale: float | None = None
+
+    KEYWORDS: ClassVar[dict[str, str]] = {
+        "dxf_layer": "layer", "dxf_mode": "mode", "dxf_origin": "origin", "dxf_station0": "station0",
+        "dxf_datum": "datum", "dxf_hscale": "hscale", "dxf_vscale": "vscale"}
+
+
+@dataclass(frozen=True)
+class LandXmlOptions:
+    """A LandXML file: it says its units itself; no option applies."""
+
+    KEYWORDS: ClassVar[dict[str, str]] = {}
+
+
+@dataclass(frozen=True)
+class ZdmOptions:
+    """A 纬地 .zdm file (metres by definition); no option applies."""
+
+    KEYWORDS: ClassVar[dict[str, str]] = {}
+
+
+@dataclass(frozen=True)
+class IfcOptions:
+    """An IFC 4.3 file: it says its units itself; no option applies."""
+
+    KEYWORDS: ClassVar[dict[str, str]] = {}
+
+
+Options = CsvOptions | DxfOptions | LandXmlOptions | ZdmOptions | IfcOptions
+OPTION_TYPES: tuple[type[Options], ...] = (CsvOptions, DxfOptions, LandXmlOptions, ZdmOptions, IfcOptions)
+#: Every keyword some format takes.
+KEYWORDS = frozenset(k for t in OPTION_TYPES for k in t.KEYWORDS)
+
+O_contra = TypeVar("O_contra", contravariant=True)
+
+
+class Reader(Protocol[O_contra]):
+    """What a reader module offers: ``read(path, options)``, the options of its format's type
+    (None: the defaults). ``readers.csvtable`` is a ``Reader[CsvOptions]``, and so on."""
+
+    def read(self, path: str, options: O_contra | None = None) -> ReadResult: ...
+
+
+def check_keywords(options: Mapping[str, Any]) -> None:
+    """A ``TypeError`` naming an option no format takes (a misspelt one, say)."""
+    unknown = sorted(set(options) - KEYWORDS)
+    if unknown:
+        raise TypeError(f"unknown reader option {unknown[0]!r} (the options are: {', '.join(sorted(KEYWORDS))})")
+
+
+def options_for(kind: type[Options], options: Mapping[str, Any]) -> Options:
+    """The format's options from the batch's keywords: those of other formats are left out, and
+    so is a keyword given as None (the format's default). The values are as given: the reader
+    checks them (a DXF scale that is not a positive number is an InputError naming the option)."""
+    check_keywords(options)
+    return kind(**{field: options[k] for k, field in kind.KEYWORDS.items() if options.get(k) is not None})
