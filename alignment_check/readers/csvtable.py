@@ -229,7 +229,7 @@ def _missing_columns(path, n, filled, r, cols) -> InputError:
                       f"names known for {known})", f"line {n}")
 
 
-def _headerless(path, numbered, issues, plus_unit=1000.0):
+def _headerless(path: str, numbered: list[tuple[int, list[str]]], issues: list[Issue], plus_unit: float = 1000.0):
     """No header: rows before the first full data row are a name, a station equation or a PVI
     whose optional columns are empty."""
     width = max(len(_filled(r)) for _, r in numbered)
@@ -265,7 +265,9 @@ def _short_row(path, n, r, filled):
     raise InputError(path, f"cannot read row {n}: {','.join(r)[:60]!r}", f"line {n}")
 
 
-def _leading_rows(path, leading, first_full, issues, plus_unit=1000.0):
+def _leading_rows(path: str, leading: list[tuple[int, list[str]]], first_full: tuple[int, list[str]],
+                  issues: list[Issue], plus_unit: float = 1000.0
+                  ) -> tuple[list[tuple[int, list[str]]], list[tuple[float, float, int]]]:
     """Short rows before the first full row: a PVI where its station comes before the first full
     row's (stations increase), else a station equation (back, ahead), applied where the stations
     restart."""
@@ -275,7 +277,8 @@ def _leading_rows(path, leading, first_full, issues, plus_unit=1000.0):
         first_sta = parse_station(first_full[1][0], plus_unit)
     except (ValueError, IndexError):
         return leading, []  # the first full row is bad: the row-by-row checks name it
-    pvi_rows, equations_raw = [], []
+    pvi_rows: list[tuple[int, list[str]]] = []
+    equations_raw: list[tuple[float, float, int]] = []
     for n, r in leading:
         back_text, ahead_text = [c for c in r if c]
         try:
@@ -410,7 +413,7 @@ def _num(text: str, path: str, line: int, col: int | None, what: str) -> float:
 
 # --- station equations --------------------------------------------------------------------
 
-def _apply_equations(pvis_raw, equations_raw, factor, issues):
+def _apply_equations(pvis_raw, equations_raw, factor: float, issues: list[Issue]):
     """PVIs in metres on the internal stationing: a station-equation row applies where the
     stations restart (internal = back + (station − ahead))."""
     if not equations_raw:  # no station equation: every row as it is

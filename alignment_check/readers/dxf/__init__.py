@@ -30,6 +30,9 @@ from __future__ import annotations
 from ...errors import InputError
 from ...model import Issue, ReadResult
 from ..options import DxfOptions
+
+# The bounds, tolerances and values of the submodules are importable from here as they were from
+# the one module this package replaced.
 from .centreline import _centrelines
 from .drawing import EXACT_M, JOIN_M, MAX_ELEVATION_M, _profile_drawing
 from .entities import Drawn, _collect
@@ -44,9 +47,7 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
     """Read the design line of a DXF drawing: one profile drawing or the 3D centrelines."""
     path = str(path)
     o = options or DxfOptions()
-    dxf_mode, dxf_layer, dxf_origin, dxf_station0 = o.mode, o.layer, o.origin, o.station0
-    dxf_datum, dxf_hscale, dxf_vscale = o.datum, o.hscale, o.vscale
-    _check_options(path, dxf_origin, dxf_station0, dxf_datum, dxf_hscale, dxf_vscale)
+    _check_options(path, o.origin, o.station0, o.datum, o.hscale, o.vscale)
     doc, auditor = _load(path)
     issues = _audit_issues(auditor)
     unit = _unit(doc, issues)
@@ -54,21 +55,20 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
     if not by_layer:
         raise InputError(path, "no LINE, ARC, LWPOLYLINE or POLYLINE entity in model space"
                          + ("; the file ends without the EOF marker: truncated?" if not _has_eof(path) else ""))
-    layers = _choose_layers(path, by_layer, dxf_layer, issues)
+    layers = _choose_layers(path, by_layer, o.layer, issues)
     layer = "+".join(layers)
     drawn = [d for name in layers for d in by_layer[name]]
     pieces = [d.points for d in drawn if len(d.points) >= 2]
     if not pieces:
         raise InputError(path, f"layer {layer!r} has no drawable line", f"layer {layer}")
-    mode = _mode(path, dxf_mode, layer, pieces, len(drawn), issues)
-    if mode == "profile":
-        axes = _axes(path, texts, unit, dxf_origin, dxf_station0, dxf_datum, dxf_hscale, dxf_vscale, issues)
+    if _mode(path, o.mode, layer, pieces, len(drawn), issues) == "profile":
+        axes = _axes(path, texts, unit, o.origin, o.station0, o.datum, o.hscale, o.vscale, issues)
         profiles = [_profile_drawing(path, layer, pieces, axes, issues)]
-    elif mode == "3d":
-        for name, val in (("--dxf-hscale", dxf_hscale), ("--dxf-vscale", dxf_vscale)):
+    else:  # 3d
+        for name, val in (("--dxf-hscale", o.hscale), ("--dxf-vscale", o.vscale)):
             if val not in (None, 1.0):
                 issues.append(Issue("DXF-OPTION-IGNORED", f"{name} applies to profile drawings only", "", "info"))
-        profiles = _centrelines(path, layer, pieces, dxf_station0 or 0.0, issues)
+        profiles = _centrelines(path, layer, pieces, o.station0 or 0.0, issues)
     return ReadResult(tuple(profiles), tuple(issues))
 
 

@@ -47,6 +47,8 @@ import re
 from ...errors import InputError
 from ...model import ReadResult
 from ..options import IfcOptions
+
+# _isolated (the child process) importable from here as it was from the one module this replaced.
 from .child import _isolated
 from .step import _line, _schema
 
