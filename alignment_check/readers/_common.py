@@ -177,16 +177,19 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
     """
     issues = CappedIssues()
     _check_bounds(pvis, path, where)
-    # in range and strictly increasing: nothing to merge or flag point by point
-    out = list(pvis) if _in_range_and_increasing(pvis) else _ordered(pvis, path, where, issues)
+    xs, zs = [p[0] for p in pvis], [p[1] for p in pvis]
+    if _in_range_and_increasing(xs, zs):  # nothing to merge or flag point by point
+        out = list(pvis)
+    else:
+        out = _ordered(pvis, path, where, issues)
+        xs, zs = [p[0] for p in out], [p[1] for p in out]
     _check_extent(out, path, where)
-    _flag_absurd_grades(out, issues)
+    _flag_absurd_grades(out, xs, zs, issues)
     return out, issues.result()
 
 
-def _in_range_and_increasing(pvis: list[PVI]) -> bool:
+def _in_range_and_increasing(xs: list[float], zs: list[float]) -> bool:
     """Every elevation within ``ELEVATION_RANGE_M`` and every station more than 1 mm past the last."""
-    xs, zs = [p[0] for p in pvis], [p[1] for p in pvis]
     return bool(xs) and ELEVATION_RANGE_M[0] <= min(zs) and max(zs) <= ELEVATION_RANGE_M[1] and \
         all(b - a > 1e-3 for a, b in zip(xs, xs[1:]))
 
@@ -230,9 +233,9 @@ def _check_extent(out: list[PVI], path: str, where: str) -> None:
                          f"({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the units and columns", where)
 
 
-def _flag_absurd_grades(out: list[PVI], issues: CappedIssues) -> None:
-    """A warning for each grade steeper than 100 % (units or columns mixed up)."""
-    xs, zs = [p[0] for p in out], [p[1] for p in out]
+def _flag_absurd_grades(out: list[PVI], xs: list[float], zs: list[float], issues: CappedIssues) -> None:
+    """A warning for each grade steeper than 100 % (units or columns mixed up); ``xs`` and ``zs``
+    are the PVIs' stations and elevations (made once per profile)."""
     steep = [k for k in range(len(out) - 1) if abs(zs[k + 1] - zs[k]) > xs[k + 1] - xs[k]]
     for a, b in ((out[k], out[k + 1]) for k in steep):
         g = (b.elevation_m - a.elevation_m) / (b.station_m - a.station_m)
