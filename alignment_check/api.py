@@ -13,9 +13,13 @@ from __future__ import annotations
 
 import os
 from dataclasses import dataclass
-from typing import Iterable, Union
+from typing import TYPE_CHECKING, Iterable, Union
 
 from .errors import UsageError
+
+if TYPE_CHECKING:  # for the annotations only: the API imports its stages where it runs them
+    from .pipeline import Options
+    from .ruleset import Ruleset
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -31,8 +35,8 @@ class Plan:
 
     files: tuple[str, ...]
     skipped: int
-    ruleset: object          # ruleset.Ruleset
-    options: object          # pipeline.Options
+    ruleset: "Ruleset"
+    options: "Options"
     manifest: tuple | None   # batch.ManifestRow per manifest line
     refused: tuple = ()      # (path, reason) of what a folder walk found but must not open
 
@@ -49,7 +53,7 @@ def collect(paths: Iterable[PathLike], refused: dict[str, str] | None = None) ->
 
     files, skipped = [], 0
     refused = {} if refused is None else refused
-    for p in map(os.fspath, paths):
+    for p in [os.fspath(q) for q in paths]:
         if not os.path.isdir(p):
             files.append(p)
             continue
@@ -408,7 +412,7 @@ class Report:
 
 def _data_frame(rows: list[dict], columns: list[str]):
     try:
-        import pandas as pd
+        import pandas as pd  # type: ignore[import-untyped]
     except ImportError:  # pragma: no cover - the frames extra
         raise ImportError("the report's DataFrames need pandas: pip install 'aligncheck[frames]'") from None
     return pd.DataFrame.from_records(rows, columns=columns)

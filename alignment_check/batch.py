@@ -76,7 +76,7 @@ def _xlsx_cells(path: str, data: bytes) -> list[list[str]]:
     if inflated > MAX_MANIFEST_INFLATED_BYTES:
         raise UsageError(f"--manifest {path}: its parts inflate to {inflated / 2**20:.0f} MB, more than a "
                          f"manifest's {MAX_MANIFEST_INFLATED_BYTES // 2**20} MB: not read")
-    from openpyxl import load_workbook
+    from openpyxl import load_workbook  # type: ignore[import-untyped]
     try:
         ws = load_workbook(io.BytesIO(data), read_only=True, data_only=True).active
         return [["" if c is None else str(c) for c in r] for r in ws.iter_rows(values_only=True)]
@@ -497,15 +497,15 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
         if meanwhile:
             meanwhile()
         for i in todo:
-            results[i] = _check_here(*per_file[i])
-            counter.add(1, results[i].status == "failed")
+            fr = results[i] = _check_here(*per_file[i])
+            counter.add(1, fr.status == "failed")
     else:
         for i, fr, parts in _in_workers([(i, *per_file[i]) for i in todo], jobs,
                                         (tuple(renderers), detail_sheets), meanwhile):
             results[i], rendered[i] = fr, parts
             counter.add(1, fr.status == "failed")
     if not parallel:
-        return Report(ruleset, tuple(results), skipped)
+        return Report(ruleset, tuple(r for r in results if r is not None), skipped)
     return _gathered(ruleset, results, rendered, per_file, skipped, renderers, detail_sheets)
 
 

@@ -3,8 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
+
 from .model import Finding, Geometry, Issue, SpeedTrace, StationEquation
 from .stations import shown_k
+
+if TYPE_CHECKING:  # the annotation only
+    from .ruleset import Ruleset
 
 
 @dataclass(frozen=True)
@@ -83,7 +88,7 @@ class FileReport:
 
 @dataclass(frozen=True)
 class Report:
-    ruleset: object                  # ruleset.Ruleset
+    ruleset: "Ruleset"
     files: tuple[FileReport, ...]
     skipped: int = 0
     notes: tuple[str, ...] = field(default_factory=tuple)

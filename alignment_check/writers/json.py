@@ -75,7 +75,7 @@ def profile_dict(p: ProfileReport) -> dict:
         [[v for s in segments for v in (s.start_m, s.end_m, s.length_m, s.start_elevation_m, s.end_elevation_m)],
          [v for c in curves for v in (c.pvi_m, c.start_m, c.end_m, c.length_m, c.radius_m)],
          [v for f in p.findings for v in (f.start_m, f.end_m)],
-         *(part for t in p.traces for part in (t.station_m, t.speed_kmh))], 3)
+         *(list(part) for t in p.traces for part in (t.station_m, t.speed_kmh))], 3)
     grades, find4 = rounded_parts([[100 * s.grade for s in segments],
                                    [v for f in p.findings for v in (f.value, f.limit)]], 4)
     return {
