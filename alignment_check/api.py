@@ -37,7 +37,7 @@ class Plan:
     skipped: int
     ruleset: "Ruleset"
     options: "Options"
-    manifest: tuple | None   # batch.ManifestRow per manifest line
+    manifest: tuple | None   # manifest.ManifestRow per manifest line
     refused: tuple = ()      # (path, reason) of what a folder walk found but must not open
 
 
@@ -48,7 +48,7 @@ def collect(paths: Iterable[PathLike], refused: dict[str, str] | None = None) ->
     a sub-folder that cannot be read, a file whose real path (symlinks resolved) leaves the
     folder given — a submission's symlink to a secret elsewhere is never opened. Both are put
     in the list so that they become failed rows."""
-    from .batch import inside
+    from .manifest import inside
     from .readers import WALKED_SUFFIXES
 
     files, skipped = [], 0
@@ -101,7 +101,7 @@ def prepare(paths: Iterable[PathLike], ruleset: str = "scenic", design_speed_kmh
     files, skipped = collect(paths, refused)
     rows = None
     if manifest:
-        from .batch import read_manifest
+        from .manifest import read_manifest
 
         rows = tuple(read_manifest(os.fspath(manifest)))
         files = [m.path for m in rows] + files

@@ -2,155 +2,22 @@
 
 from __future__ import annotations
 
-import csv
-import io
-import math
 import os
 import time
 import traceback
 from collections import deque
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Any, Sequence
 
-from .errors import AlignCheckError, InputError, UsageError
+from .errors import AlignCheckError
 from .pipeline import Options, check_file
 from .render import FileRenderer, findings_needed
 from .report import FileReport, Report
-from .ruleset import Ruleset
 from . import ruleset as ruleset_mod
-
-
-@dataclass(frozen=True)
-class ManifestRow:
-    path: str
-    design_speed_kmh: float | None
-    ruleset: str | None
-    alignment: str | None
-    #: what is wrong with the row (it becomes a failed row; the other rows are checked)
-    error: str | None = None
-    line: int = 0
-    manifest: str = ""  # the manifest's own path, for messages
-
-
-_MANIFEST_COLUMNS = {"path": "path", "file": "path", "文件": "path", "路径": "path",
-                     "design speed": "speed", "design_speed": "speed", "speed": "speed", "design_speed_kmh": "speed",
-                     "设计速度": "speed", "ruleset": "ruleset", "规则集": "ruleset",
-                     "alignment": "alignment", "路线": "alignment"}
-
-# A manifest is a list of files: kilobytes. Beyond these it is refused before it is read (an
-# .xlsx by the sizes its parts inflate to, as the zip directory states them: zipfile never
-# inflates a member past its stated size).
-MAX_MANIFEST_BYTES = 16 * 2**20
-MAX_MANIFEST_INFLATED_BYTES = 64 * 2**20
-
-
-def inside(path: str, folder: str) -> bool:
-    """True when ``path``, every symlink resolved, is inside ``folder`` (itself resolved)."""
-    real, base = os.path.realpath(path), os.path.realpath(folder)
-    return real == base or real.startswith(base.rstrip(os.sep) + os.sep)
-
-
-def _manifest_cells(path: str) -> list[list[str]]:
-    from .readers._common import read_bounded
-
-    try:
-        data = read_bounded(path, MAX_MANIFEST_BYTES, "manifest")
-    except InputError as exc:
-        raise UsageError(f"--manifest {path}: {exc.detail}") from None
-    if path.lower().endswith(".xlsx"):
-        return _xlsx_cells(path, data)
-    try:
-        return list(csv.reader(io.StringIO(data.decode("utf-8-sig"), newline="")))
-    except (UnicodeDecodeError, csv.Error) as exc:
-        raise UsageError(f"--manifest {path}: cannot read ({exc})") from None
-
-
-def _xlsx_cells(path: str, data: bytes) -> list[list[str]]:
-    import zipfile
-
-    try:
-        with zipfile.ZipFile(io.BytesIO(data)) as z:
-            inflated = sum(i.file_size for i in z.infolist())
-    except (zipfile.BadZipFile, OSError, ValueError) as exc:
-        raise UsageError(f"--manifest {path}: not a readable workbook ({exc})") from None
-    if inflated > MAX_MANIFEST_INFLATED_BYTES:
-        raise UsageError(f"--manifest {path}: its parts inflate to {inflated / 2**20:.0f} MB, more than a "
-                         f"manifest's {MAX_MANIFEST_INFLATED_BYTES // 2**20} MB: not read")
-    from openpyxl import load_workbook  # type: ignore[import-untyped]
-    try:
-        ws = load_workbook(io.BytesIO(data), read_only=True, data_only=True).active
-        return [["" if c is None else str(c) for c in r] for r in ws.iter_rows(values_only=True)]
-    except Exception as exc:
-        raise UsageError(f"--manifest {path}: cannot read the workbook ({type(exc).__name__})") from None
-
-
-def read_manifest(path: str) -> list[ManifestRow]:
-    """A CSV (or XLSX) manifest: path, design speed, ruleset, alignment; paths relative to it.
-
-    Every row is a check of its own (a file listed twice is checked twice, each time with its
-    row's settings). A row that is wrong — a path or ruleset file outside the manifest's folder
-    once symlinks are resolved, a speed that is no number — is a failed row naming its line;
-    the other rows are checked. Only an unreadable manifest or one without a path column is a
-    usage error."""
-    base = os.path.dirname(os.path.abspath(path))
-    rows = _manifest_cells(path)
-    if not rows:
-        raise UsageError(f"--manifest {path}: empty")
-    cols = {}
-    for i, h in enumerate(rows[0]):
-        key = _MANIFEST_COLUMNS.get(h.strip().lower())
-        if key:
-            cols[key] = i
-    if "path" not in cols:
-        raise UsageError(f"--manifest {path}: no 'path' column in the header {rows[0][:20]}")
-    out = []
-    for n, r in enumerate(rows[1:], start=2):
-        def cell(k):
-            i = cols.get(k)
-            return r[i].strip() if i is not None and i < len(r) else ""
-        p = cell("path")
-        if p:
-            out.append(_manifest_row(path, base, n, p, cell("speed"), cell("ruleset"), cell("alignment")))
-    return out
-
-
-def _manifest_row(manifest: str, base: str, n: int, p: str, speed: str, ruleset: str, alignment: str) -> ManifestRow:
-    full = os.path.join(base, p)
-    speed_v, speed_error = _row_speed(speed)
-    rs, rs_error = _row_ruleset(base, ruleset)
-    error = None
-    if "\0" in p or not inside(full, base):
-        # Entries must stay inside the manifest's folder: no ../, no absolute path, no symlink out.
-        error = f"path {p!r} leaves the manifest's folder (symlinks resolved)"
-    error = error or speed_error or rs_error
-    if error:
-        error = f"manifest {manifest}, line {n}: {error}"
-    return ManifestRow(full, speed_v, rs, alignment or None, error, n, manifest)
-
-
-def _row_speed(speed: str) -> tuple[float | None, str | None]:
-    if not speed:
-        return None, None
-    try:
-        value = float(speed)
-    except ValueError:
-        value = math.nan
-    if not (math.isfinite(value) and value > 0):
-        return None, f"design speed {speed[:40]!r} is not a positive number"
-    return value, None
-
-
-def _row_ruleset(base: str, ruleset: str) -> tuple[str | None, str | None]:
-    """A bundled name (scenic, jtg) as it is; anything else a ruleset file relative to the
-    manifest (not the working folder), which must stay inside its folder like the paths."""
-    if not ruleset:
-        return None, None
-    if ruleset in ruleset_mod.bundled("rulesets") and not os.path.exists(os.path.join(base, ruleset)):
-        return ruleset, None
-    rs = os.path.join(base, ruleset)
-    if "\0" in rs or not inside(rs, base):
-        return rs, f"ruleset {ruleset!r} leaves the manifest's folder (symlinks resolved)"
-    return rs, None
+from .ruleset import Ruleset
+# The manifest's names, where callers have always found them.
+from .manifest import (MAX_MANIFEST_BYTES, MAX_MANIFEST_INFLATED_BYTES, ManifestRow, inside,  # noqa: F401
+                       read_manifest)
 
 
 def shown(text: str) -> str:
