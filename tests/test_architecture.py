@@ -5,8 +5,11 @@
 - ``stations`` and ``numbers`` are value-level helpers (station notation, number formatting):
   they import only values, and whatever may import values may import them;
 - ``config`` imports only values;
-- readers, geometry (``segments``, ``geometry``), ``fit``, ``climb`` and ``rules`` import only
-  values, the value-level helpers, config and their own package (geometry may import fit);
+- readers, geometry (``segments``, ``geometry``), the fit (``fit``, ``fit_*``), ``climb`` and
+  ``rules`` import only values, the value-level helpers, config and their own package; geometry
+  may import the fit (for dense points), the fit geometry (it measures the grade line
+  ``geometry.build`` makes from its PVIs), and ``segments`` (their former home, now a re-export)
+  both;
 - only the CLI imports a concrete writer (``writers.text``, ``writers.json``, ...; the
   ``writers`` package itself only re-exports ``atomic_write``), besides the writers themselves;
   the front ends count as the CLI: ``cli``, ``api`` (the Python API, the CLI's engine: its
@@ -32,6 +35,9 @@ HELPERS = {"stations", "numbers"}
 STAGES = {"readers", "segments", "geometry", "fit", "climb", "rules"}
 NOT_FOR_WRITERS = {"readers", "pipeline", "batch", "climb", "cli"}
 FRONT_ENDS = {"cli", "api", "__main__"}
+#: (stage, stage it may import): geometry the fit (dense points), the fit geometry (the grade line
+#: it measures is build's), and ``segments`` (the former home, a re-export) both.
+BETWEEN_STAGES = {("geometry", "fit"), ("fit", "geometry"), ("segments", "geometry"), ("segments", "fit")}
 
 #: (module, imported module): why it is still so. Remove an entry when its xfail passes.
 KNOWN: dict[tuple[str, str], str] = {
@@ -84,7 +90,8 @@ GRAPH = {m: _imports(p) for m, p in MODULES.items()}
 
 
 def _top(name: str) -> str:
-    return name.split(".")[0]
+    top = name.split(".")[0]
+    return "fit" if top.startswith("fit_") else top  # fit_curves.py: the fit's numerics, one stage with fit
 
 
 def violations(module: str, imported: set[str]) -> list[tuple[str, str]]:
@@ -99,7 +106,7 @@ def violations(module: str, imported: set[str]) -> list[tuple[str, str]]:
         elif top == "config" and imp not in VALUES and t != "config":
             out.append((imp, "config imports only values"))
         elif top in STAGES and not (imp in VALUES or imp in HELPERS or t in ("config", top)
-                                    or (top in ("segments", "geometry") and t == "fit")):
+                                    or (top, t) in BETWEEN_STAGES):
             out.append((imp, f"{top} imports only values, the value-level helpers and config"))
         if imp.startswith("writers.") and module not in FRONT_ENDS and top != "writers":
             out.append((imp, "only the CLI imports a concrete writer"))
@@ -118,6 +125,19 @@ def test_the_graph_is_read():
     assert violations("readers.x", {"rules"}) and violations("pipeline", {"writers.json"})
     assert violations("writers.text", {"pipeline"}) and violations("model", {"errors"})
     assert not violations("climb.table3", {"model", "climb.equations"})
+    assert "fit" in GRAPH["geometry"] and {"geometry", "fit_curves"} <= GRAPH["fit"]
+    assert not violations("fit_curves", {"model"}) and violations("fit_curves", {"pipeline"})
+    assert violations("geometry", {"readers"}) and violations("fit", {"climb"})
+
+
+def test_geometry_imports_the_fit_only_inside_a_function():
+    """numpy and the fit load only for dense points: ``geometry`` (and so ``segments``) imports
+    ``fit`` inside ``build``, never at module level."""
+    for module in ("geometry", "segments"):
+        body = ast.parse(MODULES[module].read_text(encoding="utf-8")).body
+        names = {a.name for n in body if isinstance(n, (ast.Import, ast.ImportFrom)) for a in n.names}
+        names |= {n.module or "" for n in body if isinstance(n, ast.ImportFrom)}
+        assert not {"numpy", "fit", "fit_curves", "fit_points"} & names, (module, names)
 
 
 @pytest.mark.parametrize("module", sorted(MODULES))

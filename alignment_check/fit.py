@@ -1,0 +1,396 @@
+"""Dense points → PVIs: tangents joined by symmetric parabolic curves (the driver, the
+refinements and the joint polish; the run and curve-length numerics are in :mod:`.fit_curves`).
+
+The grade line a fit is measured by is the one :func:`.geometry.build` makes from its PVIs
+(the same merge, curve sides and pieces), so the deviation stated is the one ``build`` reports.
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+
+import numpy as np
+
+from .fit_curves import (_at, _fit_lengths, _gap_residuals, _line, _median, _merge_tangents,
+                         _pvi_between, _runs, _straight_runs)
+from .geometry import MERGE_TOLERANCE, MIN_TANGENT_M, _curve_sides, _merge, _pieces
+from .model import PVI, GradeSegment, Issue
+
+
+def fit_points(x, z, tol: float = MERGE_TOLERANCE,
+               min_tangent_m: float = MIN_TANGENT_M) -> tuple[list[PVI], list[Issue]]:
+    """Fit dense (sampled or surveyed) points as tangents joined by symmetric parabolic curves.
+
+    1. The elevation noise is estimated from second differences (robust: median absolute
+       deviation), and a line tolerance ``eps`` set at four times it (at least 2 mm).
+    2. Greedy maximal runs of points that a least-squares line fits within ``eps``.
+    3. A run may be a tangent if it has five points, is at least ``min_tangent_m`` long and a
+       parabola fitted to it bows less than ``0.75·eps`` (a run inside a curve bows about
+       1.5·eps by construction). The long ones are taken first; a shorter one is added only
+       where the tangents-and-curve model of a gap misses its points by more than 2·eps.
+    4. Adjacent tangents whose grades differ by less than ``tol`` are one tangent.
+    5. Each PVI is the intersection of adjacent tangent lines; the curve length is the
+       least-squares fit of a symmetric parabola to the points between them.
+    6. The grade line is built from the PVIs as ``build`` builds it, and its largest vertical
+       distance from the points measured as ``build`` measures ``fit_deviation_m``. Where it
+       misses by more than 2·eps, the fit refines: at the ends, the longest straight stretch
+       ending there becomes a tangent (a short end tangent beyond a curve near the end has too
+       few points for step 3: a 12 m tangent sampled every 5 m); elsewhere, the best of the
+       straight runs of three or more points in the gap around the worst miss (a small grade
+       change, a short tangent between curves). A refinement is kept only where it brings the
+       grade line closer to the points. The FITTED issue states the true deviation.
+    """
+    issues: list[Issue] = []
+    if len(x) < 3:
+        return [PVI(float(a), float(b)) for a, b in zip(x, z)], issues
+    x0, z0 = x, z  # the points as given: the deviation is measured on them, as build does
+    x, z = _resampled(x, z, issues)
+    n = len(x)
+    d2 = z[2:] - 2 * z[1:-1] + z[:-2]
+    sigma = 1.4826 * _median(np.abs(d2 - _median(d2))) / math.sqrt(6.0)
+    eps = max(4.0 * sigma, 0.002)
+    runs = _runs(x, z, eps)
+    candidates = [run for run in _straight_runs(x, z, runs, eps, min_tangent_m) if run is not None]
+    if not candidates:
+        issues.append(Issue("FIT-NO-TANGENT", "no straight stretch found in the points: kept as a polyline",
+                            "", "warning"))
+        return [PVI(float(x[i]), float(z[i])) for i in [r[0] for r in runs] + [n - 1]], issues
+    fit = _Fit(x, z, eps, tol, candidates)
+    # Coarse to fine: start from the long tangents (the gaps filled as step 3 says).
+    long_m = max(6 * min_tangent_m, 60.0)
+    chosen = [c for c in candidates if x[c[1]] - x[c[0]] >= long_m] or [max(candidates, key=lambda c: x[c[1]] - x[c[0]])]
+    pvis, merged, miss, refined = _refine(fit, chosen, x0, z0, runs)
+    worst = int(np.argmax(miss))
+    deviation = float(miss[worst])
+    issues.append(Issue("FITTED", f"{n} points fitted as {len(merged)} tangents and {len(pvis) - 2} vertical "
+                        f"curves (line tolerance {1000 * eps:.1f} mm; the fitted grade line is within "
+                        f"{1000 * deviation:.1f} mm of the points"
+                        + (f" after {refined} refinement(s)" if refined else "") + ")", "", "info"))
+    if deviation > 2 * eps:
+        issues.append(Issue("FIT-DEVIATION", f"the fitted grade line misses the points by up to {1000 * deviation:.1f} mm "
+                            f"(more than twice the line tolerance) near station {float(x0[worst]):.1f} m: values "
+                            "fitted there are uncertain", "", "warning"))
+    return pvis, issues
+
+
+#: Rounds of refitting the tangents on the points between the curves found (a tangent refitted
+#: on points reaching into a curve tilts; each round moves the curve ends closer to the truth).
+#: One round, as before the refinements came: three cost the 20 000-point benchmark 15 % more
+#: instructions (2.86 → 3.28 G) for no test or benchmark the first round does not already pass;
+#: where the line still misses the points, the refinements below (and the uncertainty bands of
+#: the values fitted) take over.
+REFITS = 1
+#: Refinement rounds at most (each adds one tangent where the grade line misses the points).
+MAX_REFINEMENTS = 12
+#: A refinement is kept where it brings the largest miss below this fraction of what it was.
+REFINE_GAIN = 0.8
+
+
+def _resampled(x, z, issues):
+    """Drawn lines mix long straight spans (two vertices) with finely sampled arcs: resampled
+    uniformly, so that tangents carry points the line fit can count."""
+    spacing = np.diff(x)
+    median = _median(spacing)
+    if spacing.max() <= 3 * median:
+        return x, z
+    step = min(max(median, 0.5), 5.0)
+    xr = np.arange(x[0], x[-1], step)
+    xr = np.append(xr, x[-1]) if x[-1] - xr[-1] > 1e-9 else xr
+    issues.append(Issue("RESAMPLED", f"unevenly spaced points resampled every {step:.2f} m before fitting", "", "info"))
+    return xr, np.interp(xr, x, z)
+
+
+def _refine(fit, chosen, x0, z0, runs):
+    """(PVIs, merged tangent runs, misses [m], refinements made): the fit of ``chosen``, refined
+    while the grade line misses a point by more than 2·eps (step 6 of ``fit_points``)."""
+    chosen, pvis, merged = fit.solve(chosen)
+    pvis = _polish(pvis, x0, z0, fit.eps)
+    miss = _misses(pvis, x0, z0, fit.tol)
+    refined = 0
+    for _ in range(MAX_REFINEMENTS):
+        worst = int(np.argmax(miss))
+        if miss[worst] <= 2 * fit.eps:
+            break
+        for extra in fit.refinements(chosen, merged, float(x0[worst]), runs):
+            chosen2, pvis2, merged2 = fit.solve(chosen + [extra])
+            pvis2 = _polish(pvis2, x0, z0, fit.eps)
+            miss2 = _misses(pvis2, x0, z0, fit.tol)
+            # Kept where the worst point comes clearly closer and no point goes farther than
+            # the worst was (the other end of the profile may miss as much, refined next).
+            if miss2[worst] <= REFINE_GAIN * miss[worst] and miss2.max() <= miss[worst]:
+                chosen, pvis, merged, miss = chosen2, pvis2, merged2, miss2
+                refined += 1
+                break
+        else:
+            break  # nothing brings the grade line closer
+    return pvis, merged, miss, refined
+
+
+#: The joint polish (``_polish``) runs on fits of at most this many PVIs, on at most this many
+#: of the points (evenly chosen): its Jacobian has a column per parameter and a row per point.
+POLISH_MAX_PVIS = 60
+POLISH_POINTS = 4000
+
+
+def _polish(pvis, x, z, eps, iterations: int = 8):
+    """The PVIs (stations, elevations, curve lengths; the end elevations) adjusted together by
+    damped Gauss-Newton on the least-squares misses of the grade line, where it misses a point
+    by more than 2·eps. The fit finds each tangent from a run of points and each curve length
+    given those lines; a run reaching into a flat curve tilts its line, and that error no
+    curve length undoes (a 276 m curve missed by 5 mm). Steps that would reorder the PVIs or
+    not lower the squared misses are refused, and the result is kept only where it brings
+    every (chosen) point within 2·eps."""
+    if len(pvis) < 3 or len(pvis) > POLISH_MAX_PVIS:
+        return pvis
+    every = max(1, -(-len(x) // POLISH_POINTS))  # (np.unique would import numpy.ma: 15 ms)
+    idx = np.append(np.arange(0, len(x) - 1, every), len(x) - 1)
+    xs, zs = x[idx], z[idx]
+
+    def misses(p):
+        pv = _from_params(p, pvis)
+        if pv is None:
+            return None
+        segs = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
+                     for a, b in zip(pv, pv[1:]))
+        return zs - _grade_line(_pieces(pv, segs, _curve_sides(pv, segs, [])), xs)
+
+    p = np.array([pvis[0].elevation_m] + [v for q in pvis[1:-1] for v in (q.station_m, q.elevation_m,
+                                                                           q.curve_length_m)] + [pvis[-1].elevation_m])
+    r = misses(p)
+    if r is None or np.abs(r).max() <= 2 * eps:
+        return pvis
+    for _ in range(iterations):
+        step = np.linalg.lstsq(_jacobian(misses, p, r), -r, rcond=None)[0]
+        for damp in (1.0, 0.5, 0.25, 0.125):
+            r2 = misses(p + damp * step)
+            if r2 is not None and float(r2 @ r2) < float(r @ r):
+                p, r = p + damp * step, r2
+                break
+        else:
+            break  # no step lowers the misses: as good as it gets
+        if np.abs(r).max() <= eps / 2:
+            break
+    # Kept only where the polished grade line lies on the points (within 2·eps): a drawn curve
+    # that is no parabola would otherwise tilt the tangents around it to spread its misses.
+    return _from_params(p, pvis) if np.abs(r).max() <= 2 * eps else pvis
+
+
+def _jacobian(misses, p, r):
+    """Forward differences of the misses in each parameter (a column of zeros where a step would
+    reorder the PVIs)."""
+    jac = np.empty((len(r), len(p)))
+    for j in range(len(p)):
+        h = 1e-6 * max(1.0, abs(p[j]))
+        q = p.copy()
+        q[j] += h
+        rq = misses(q)
+        jac[:, j] = 0.0 if rq is None else (rq - r) / h
+    return jac
+
+
+def _from_params(p, pvis):
+    """PVIs from the polish's parameters, or None where the stations would not increase (or a
+    curve length turn negative)."""
+    out = [pvis[0]._replace(elevation_m=float(p[0]))]
+    for k, q in enumerate(pvis[1:-1]):
+        s, zp, length = (float(v) for v in p[1 + 3 * k:4 + 3 * k])
+        if length < 0 or s <= out[-1].station_m + 1e-3:
+            return None
+        out.append(q._replace(station_m=s, elevation_m=zp, length_in_m=length / 2, length_out_m=length / 2))
+    if pvis[-1].station_m <= out[-1].station_m + 1e-3:
+        return None
+    out.append(pvis[-1]._replace(elevation_m=float(p[-1])))
+    return out
+
+
+def _misses(pvis, x, z, tol):
+    """The vertical distances [m] of the points (x, z) from the grade line ``build`` makes from
+    ``pvis`` (its own merge, curve sides and pieces; their largest is ``fit_deviation_m``)."""
+    kept = _merge(list(pvis), tol, [])
+    segs = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
+                 for a, b in zip(kept, kept[1:]))
+    pieces = _pieces(kept, segs, _curve_sides(kept, segs, []))
+    return np.abs(z - _grade_line(pieces, x))
+
+
+def _grade_line(pieces, x):
+    """Elevations of the grade line at stations x (as ``grade_line_deviation_m`` evaluates it)."""
+    starts = np.array([p.start_m for p in pieces])
+    j = np.clip(np.searchsorted(starts, x, side="right") - 1, 0, len(pieces) - 1)
+    d = x - starts[j]
+    z0 = np.array([p.z0_m for p in pieces])[j]
+    g0 = np.array([p.g0 for p in pieces])[j]
+    k = np.array([p.k_per_m for p in pieces])[j]
+    return z0 + g0 * d + 0.5 * k * d * d
+
+
+class _Fit:
+    """The state of one dense-point fit: the points, the tolerance, the tangent candidates and
+    the caches of lines and gap residuals (a run meets many neighbours)."""
+
+    def __init__(self, x, z, eps, tol, candidates):
+        self.x, self.z, self.eps, self.tol = x, z, eps, tol
+        self.candidates = sorted(candidates)
+        self.starts = [c[0] for c in self.candidates]
+        self.memo: dict = {}
+        self.line_memo: dict = {}
+
+    def line(self, i0, i1):
+        """The least-squares line of points i0..i1 (cached)."""
+        ln = self.line_memo.get((i0, i1))
+        if ln is None:
+            ln = self.line_memo[(i0, i1)] = _line(self.x, self.z, i0, i1)
+        return ln
+
+    @staticmethod
+    def key(a, b):
+        return (a[0], a[1], b[0], b[1])
+
+    def gaps(self, pairs):
+        """Worst misses [m] of the tangents-and-curve model between tangent runs (a, b), for
+        every pair not yet known, in one pass (cached)."""
+        todo = list({self.key(a, b): (a, b) for a, b in pairs if self.key(a, b) not in self.memo}.items())
+        for k, value in zip([k for k, _ in todo], _gap_residuals(self.x, self.z, [ab for _, ab in todo], self.line)):
+            self.memo[k] = value
+
+    def inside(self, a, b, chosen_set, pool=None):
+        """The candidates between tangent runs a and b, not chosen."""
+        if pool is None:
+            lo_k = bisect.bisect_left(self.starts, a[1])
+            pool = self.candidates[lo_k:bisect.bisect_right(self.starts, b[0])]
+        return [c for c in pool if c[0] >= a[1] and c[1] <= b[0] and tuple(c) not in chosen_set]
+
+    def fill_gaps(self, chosen):
+        """Where the model of a gap misses its points by more than 2·eps, add the candidate
+        inside that best explains it (the smaller worst residual either side); until none."""
+        while True:
+            chosen = sorted(set(map(tuple, chosen)))
+            chosen_set = set(chosen)
+            merged, merged_lines = _merge_tangents(chosen, self.tol, self.line, self.x, 2 * self.eps)
+            open_gaps = [(a, b, ins) for a, b in zip(merged, merged[1:]) if (ins := self.inside(a, b, chosen_set))]
+            self.gaps([(a, b) for a, b, _ in open_gaps])
+            missing = [(a, b, ins) for a, b, ins in open_gaps if self.memo[self.key(a, b)] > 2 * self.eps]
+            self.gaps([pair for a, b, ins in missing for c in ins for pair in ((a, c), (c, b))])
+            for a, b, ins in missing:
+                chosen.append(tuple(min(ins, key=lambda c: max(self.memo[self.key(a, c)], self.memo[self.key(c, b)]))))
+            ends = self.end_candidates(merged, merged_lines, chosen_set)
+            chosen += ends
+            if not missing and not ends:
+                return chosen, merged, merged_lines
+
+    def end_candidates(self, merged, merged_lines, chosen_set):
+        """The candidate nearest each end of the profile where the first (last) tangent, extended
+        to that end, misses the points beyond it by more than 2·eps: a profile's ends are gaps
+        too (a curve may run from the last long tangent almost to the end)."""
+        x, z, out = self.x, self.z, []
+        for first in (True, False):
+            run, (g, c, xm) = (merged[0], merged_lines[0]) if first else (merged[-1], merged_lines[-1])
+            sl = slice(0, run[0] + 1) if first else slice(run[1], len(x))
+            if len(x[sl]) < 2 or float(np.abs(z[sl] - c - g * (x[sl] - xm)).max()) <= 2 * self.eps:
+                continue
+            pool = [t for t in self.candidates if (t[1] <= run[0] if first else t[0] >= run[1])
+                    and tuple(t) not in chosen_set]
+            if pool:
+                out.append(tuple(pool[0] if first else pool[-1]))
+        return out
+
+    def solve(self, chosen):
+        """(chosen runs, PVIs, merged tangent runs) of a set of tangent runs."""
+        chosen, merged, merged_lines = self.fill_gaps(list(chosen))
+        return chosen, _assemble(self.x, self.z, merged, merged_lines), merged
+
+    def refinements(self, chosen, merged, worst_x, runs):
+        """Tangent runs to try where the grade line misses the points most (at ``worst_x``):
+        the straight run that best explains the gap around the worst point, then the longest
+        straight stretch ending at each end of the profile, the nearer end first (a single
+        tangent fitted over a whole profile misses most at an end far from its problem)."""
+        x = self.x
+        chosen_set = set(map(tuple, chosen))
+        out = []
+        for a, b in zip(merged, merged[1:]):
+            if x[a[1]] <= worst_x <= x[b[0]]:
+                best = self.split(a, b, chosen_set, runs)
+                out += [best] if best is not None else []
+        ends = sorted((True, False), key=lambda first: abs(worst_x - (x[0] if first else x[-1])))
+        for first in ends:
+            end = _end_run(x, self.z, self.eps, first=first)
+            if end not in chosen_set and end not in out:
+                out.append(end)
+        return out
+
+    def split(self, a, b, chosen_set, runs):
+        """The straight run that best explains the gap between tangent runs a and b, or None."""
+        # Straight runs (five points, bowing less than 0.75·eps) at least MIN_TANGENT_M long: a
+        # shorter one near the bottom of a drawn circular arc is a chord of the curve, and taking
+        # it splits one curve into two with a false tangent between (a sag drawn as a 3-point
+        # arc at 10x exaggeration is no parabola by a few mm).
+        pool = [r for r in runs if a[1] <= r[0] and r[1] <= b[0]]
+        short = [r for r in _straight_runs(self.x, self.z, pool, self.eps, MIN_TANGENT_M) if r is not None]
+        ins = self.inside(a, b, chosen_set, pool=short)
+        if not ins:
+            return None
+        self.gaps([pair for c in ins for pair in ((a, c), (c, b))])
+        best = min(ins, key=lambda c: max(self.memo[self.key(a, c)], self.memo[self.key(c, b)]))
+        # Kept only where it explains the gap (its model within 2·eps either side): a drawn
+        # curve that is no parabola is not split into two curves and a false tangent.
+        if max(self.memo[self.key(a, best)], self.memo[self.key(best, b)]) > 2 * self.eps:
+            return None
+        return tuple(best)
+
+
+def _end_run(x, z, eps, first: bool):
+    """The longest stretch at one end of the profile that a line fits within eps, as (i0, i1).
+    Two points are enough here (a 12 m end tangent sampled every 20 m): the refinement is kept
+    only where it brings the grade line closer to the points."""
+    n = len(x)
+    m = min(n, 4096)
+    if first:
+        r = _runs(x[:m], z[:m], eps)[0]
+        return (r[0], r[1])
+    xs, zs = x[n - m:][::-1].copy(), z[n - m:][::-1].copy()
+    r = _runs(xs, zs, eps)[0]
+    return (n - 1 - r[1], n - 1 - r[0])
+
+
+def _assemble(x, z, merged, merged_lines) -> list[PVI]:
+    """The PVIs of merged tangent runs: their lines' intersections with the least-squares curves,
+    refined once (each tangent refitted on the points between the curves either side of it: a
+    run reaches a little way into a curve and tilts the line)."""
+    def solve(lines, before=None):
+        """Each PVI (the tangents' intersection) with its curve length, all curves in one pass."""
+        joints = []
+        for k in range(len(merged) - 1):
+            s, zp = _pvi_between(x, lines[k], lines[k + 1], merged[k], merged[k + 1])
+            left = x[(merged[k][0] + merged[k][1]) // 2]
+            right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
+            joints.append((s, zp, lines[k][0], lines[k + 1][0], left, right, before[k][2] if before else None))
+        lengths = _fit_lengths(x, z, joints)
+        return [(s, zp, float(length)) for (s, zp, *_), length in zip(joints, lengths)]
+
+    joints = solve(merged_lines)
+    lines = merged_lines
+    for _ in range(REFITS):
+        refit = []
+        for k in range(len(merged)):
+            lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
+            hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
+            i0, i1 = int(np.searchsorted(x, lo, side="left")), int(np.searchsorted(x, hi, side="right")) - 1
+            # Five points refit a tangent; an end tangent (a refinement) may have only three.
+            enough = 5 if 0 < k < len(merged) - 1 else 3
+            refit.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= enough else lines[k])
+        lines, before = refit, joints
+        joints = solve(lines, joints)
+        if max((max(abs(a[0] - b[0]), abs(a[2] - b[2])) for a, b in zip(joints, before)), default=0.0) < 0.01:
+            break  # the PVIs and the curve lengths no longer move (by 1 cm): converged
+    pvis = [PVI(float(x[0]), _at(lines[0], x[0]))]
+    for k, (s, zp, length) in enumerate(joints):
+        pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
+                        f"fitted PVI {k + 1}"))
+    pvis.append(PVI(float(x[-1]), _at(lines[-1], x[-1])))
+    # Keep the PVIs strictly increasing even when two fitted PVIs land close together.
+    clean = [pvis[0]]
+    for p in pvis[1:]:
+        if p.station_m > clean[-1].station_m + 1e-3:
+            clean.append(p)
+    return clean
