@@ -136,10 +136,11 @@ def _parabola_model(xs, s, zp, ga, gb, length):
 def _line(x, z, i0, i1):
     """Least-squares line of points i0..i1: (grade, elevation at the mean station, mean station)."""
     xs, zs = x[i0:i1 + 1], z[i0:i1 + 1]
-    xm = float(xs.mean())
+    m = i1 - i0 + 1
+    xm = float(xs.sum()) / m  # the mean: the sum over the count, as ndarray.mean (without its per-call cost)
     u = xs - xm
     den = float(u @ u)
-    zm = float(zs.mean())
+    zm = float(zs.sum()) / m
     g = float(u @ (zs - zm)) / den if den > 0 else 0.0
     return g, zm, xm
 
@@ -165,23 +166,28 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
 
     ul, zl = u.tolist(), z.tolist()
 
-    def miss(i0, i1) -> float:
+    def fits(i0, i1) -> bool:
+        """Whether the least-squares line of points i0..i1 misses none of them by more than eps."""
         m = i1 - i0 + 1
         su, sz = cu[i1 + 1] - cu[i0], cz[i1 + 1] - cz[i0]
         um, zm = su / m, sz / m
         suu = cuu[i1 + 1] - cuu[i0] - su * um
         if suu <= 0:
-            return 0.0
+            return 0.0 <= eps
         g = (cuz[i1 + 1] - cuz[i0] - su * zm) / suu
+        # The two ends first: a line fitted into a curve misses most there, and one point beyond
+        # eps decides (the same arithmetic as the full pass below, so the same answer).
+        if abs(zl[i1] - zm - g * (ul[i1] - um)) > eps or abs(zl[i0] - zm - g * (ul[i0] - um)) > eps:
+            return False
         if m <= 24:  # a short window: plain floats beat numpy's per-call cost (the same numbers)
-            return max(abs(zl[t] - zm - g * (ul[t] - um)) for t in range(i0, i1 + 1))
-        return float(np.abs(z[i0:i1 + 1] - zm - g * (u[i0:i1 + 1] - um)).max())
+            return max([abs(zt - zm - g * (ut - um)) for zt, ut in zip(zl[i0:i1 + 1], ul[i0:i1 + 1])]) <= eps
+        return float(np.abs(z[i0:i1 + 1] - zm - g * (u[i0:i1 + 1] - um)).max()) <= eps
 
     runs = []
     i = 0
     while i < n - 1:
         lo = min(i + 2, n - 1)  # three points always form a run candidate
-        if miss(i, lo) > eps:
+        if not fits(i, lo):
             runs.append((i, i + 1))
             i += 1
             continue
@@ -189,7 +195,7 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
         hi = lo
         while hi < n - 1:
             cand = min(i + step, n - 1)
-            if miss(i, cand) <= eps:
+            if fits(i, cand):
                 hi = cand
                 if cand == n - 1:
                     break
@@ -201,7 +207,7 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
             a, b = hi, bad  # hi fits, bad does not
             while b - a > 1:
                 m = (a + b) // 2
-                if miss(i, m) <= eps:
+                if fits(i, m):
                     a = m
                 else:
                     b = m
@@ -245,29 +251,36 @@ def _fit_block(x, z, joints):
     dz = np.where(valid, zs - _tangent_lines(xs, S, zp[:, None], ga[:, None], gb[:, None]), 0.0)
     dist = np.where(valid, np.abs(xs - S), np.inf)  # from the PVI; inf beyond the window
     order = np.argsort(dist, axis=1, kind="stable")
-    ukey = np.take_along_axis(dist, order, axis=1)
-    d = np.take_along_axis(dz, order, axis=1)
+    rows = np.arange(len(joints))
+    ukey = dist[rows[:, None], order]  # each row in the order of its distances
+    d = dz[rows[:, None], order]
+    total = (d * d).sum(axis=1)
+    safe = np.where(ok, lmax, 1.0)
+    # No curve tried is longer than ``safe`` (h ≤ safe/2): the prefix sums are needed only over the
+    # points nearer the PVI than that, the first ``width`` of each row (the prefix sums and counts
+    # of those points are the same numbers whether the farther ones follow or not).
+    width = max(int(row.searchsorted(half, side="right")) for row, half in zip(ukey, safe / 2))
+    ukey, d = ukey[:, :width], d[:, :width]
     inside = np.isfinite(ukey)
     u = np.where(inside, ukey, 0.0)
     u2 = u * u
-    pre = np.zeros((8, len(joints), idx.shape[1] + 1))
+    pre = np.zeros((8, len(joints), width + 1))
     for q, values in enumerate((d, d * u, d * u2, inside.astype(float), u, u2, u2 * u, u2 * u2)):
         np.cumsum(values, axis=1, out=pre[q, :, 1:])
-    total = (d * d).sum(axis=1)
     dg = (gb - ga)[:, None]
 
     def sse(lengths):
         """Sum of squared misses for each PVI (row) and candidate length (column) [m²]."""
         h = lengths / 2
-        k = (ukey[:, None, :] < h[:, :, None]).sum(axis=2)  # points strictly inside each curve
+        # The points strictly inside each curve (u < h): each row of ukey is sorted, so a binary
+        # search per row counts them (a comparison of every point with every length cost more).
+        k = np.array([row.searchsorted(hr, side="left") for row, hr in zip(ukey, h)])
         sd, sdu, sdu2, s0, s1, s2, s3, s4 = pre[:, rows[:, None], k]
         a = dg / (2 * lengths)
         cross = a * (h * h * sd - 2 * h * sdu + sdu2)
         square = a * a * (h ** 4 * s0 - 4 * h ** 3 * s1 + 6 * h * h * s2 - 4 * h * s3 + s4)
         return total[:, None] - 2 * cross + square
 
-    rows = np.arange(len(joints))
-    safe = np.where(ok, lmax, 1.0)
     refine = ok & np.isfinite(around) & (around > 0) & (around < safe)
     lo = hi = np.zeros(len(joints))
     if not refine.all():
