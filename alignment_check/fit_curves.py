@@ -98,7 +98,7 @@ def _pvi_between(x, la, lb, a, b):
     return s, za + ga * (s - xa)
 
 
-def _gap_residuals(x, z, pairs, line) -> list[float]:
+def _gap_residuals(x, z, pairs, line, block: int = 64) -> list[float]:
     """For each pair of tangent runs (a, b): the worst miss [m] of the model (their lines, the
     PVI where they meet, the least-squares curve) over the points between them."""
     joints = []
@@ -107,11 +107,28 @@ def _gap_residuals(x, z, pairs, line) -> list[float]:
         s, zp = _pvi_between(x, la, lb, a, b)
         joints.append((s, zp, la[0], lb[0], x[(a[0] + a[1]) // 2], x[(b[0] + b[1]) // 2], None))
     lengths = _fit_lengths(x, z, joints)
-    out = []
-    for (a, b), (s, zp, ga, gb, *_), length in zip(pairs, joints, lengths):
-        xs, zs = x[a[1]:b[0] + 1], z[a[1]:b[0] + 1]  # x is sorted: the points from a's end to b's start
-        out.append(float(np.abs(zs - _parabola_model(xs, s, zp, ga, gb, length)).max()) if len(xs) else 0.0)
-    return out
+    # x is sorted: the points from a's end to b's start, in blocks of windows of similar length
+    # (padded): the same elementwise arithmetic as _parabola_model, one array pass per block.
+    starts = np.array([a[1] for a, _ in pairs], dtype=int)
+    counts = np.array([b[0] + 1 - a[1] for a, b in pairs], dtype=int)
+    out = np.zeros(len(pairs))
+    order = np.argsort(counts, kind="stable")
+    for b0 in range(0, len(pairs), block):
+        ks = order[b0:b0 + block]
+        if counts[ks].max() > 0:
+            out[ks] = _block_residuals(x, z, starts[ks], counts[ks], [joints[k] for k in ks], lengths[ks])
+    return out.tolist()
+
+
+def _block_residuals(x, z, starts, counts, joints, lengths):
+    """The worst miss [m] of each joint's model (``_parabola_model``) over its window of points."""
+    idx, valid = _padded(len(x), starts, np.maximum(counts, 0))
+    s, zp, ga, gb = (np.array([j[q] for j in joints], dtype=float)[:, None] for q in range(4))
+    length = lengths[:, None]
+    xs = x[idx]
+    model = _tangent_lines(xs, s, zp, ga, gb)
+    model = np.where(length > 0, model + _curve_offset(abs(xs - s), gb - ga, length), model)
+    return np.where(valid, np.abs(z[idx] - model), 0.0).max(axis=1)
 
 
 def _tangent_lines(xs, s, zp, ga, gb):
@@ -278,7 +295,9 @@ def _fit_block(x, z, joints):
         sd, sdu, sdu2, s0, s1, s2, s3, s4 = pre[:, rows[:, None], k]
         a = dg / (2 * lengths)
         cross = a * (h * h * sd - 2 * h * sdu + sdu2)
-        square = a * a * (h ** 4 * s0 - 4 * h ** 3 * s1 + 6 * h * h * s2 - 4 * h * s3 + s4)
+        hh = h * h  # h⁴ and h³ as products (numpy's power costs a libm call each): the sums differ in
+        # their last bits, the lengths chosen did not on 103 synthetic roads (nor in any test)
+        square = a * a * (hh * hh * s0 - 4 * hh * h * s1 + 6 * h * h * s2 - 4 * h * s3 + s4)
         return total[:, None] - 2 * cross + square
 
     refine = ok & np.isfinite(around) & (around > 0) & (around < safe)
