@@ -189,6 +189,10 @@ def _full_power(road: _Road, run: _Run) -> str:
                     # reached, then the interpolant places the point within that short step.
                     h *= theta * (1.0 + 1e-6)
                     continue
+                if (k1 < 0.0) != (k4 < 0.0):
+                    # The bottom of a dip can lie in the very step that recovers the operating
+                    # speed (a short crest between two held stretches): sampled too.
+                    _turn_sample(road, run, s, V, V_next, k1, k4, h, upto=theta)
                 s, V, k1 = s + theta * h, target, None
             else:
                 if (k1 < 0.0) != (k4 < 0.0):
@@ -216,12 +220,14 @@ def _next_step(h: float, h_asked: float, err: float, atol: float) -> float:
     return max(grown, h_asked) if h < h_asked and err <= atol else grown
 
 
-def _turn_sample(road: _Road, run: _Run, s: float, V: float, V_next: float, k0: float, k1: float, h: float) -> None:
+def _turn_sample(road: _Road, run: _Run, s: float, V: float, V_next: float, k0: float, k1: float, h: float,
+                 upto: float = 1.0) -> None:
     """Where the speed turns within an accepted step (the bottom of a dip on a crest curve, say),
     a sample there: else the trace, the rules and the lowest speed would see only the step's
-    ends, up to tenths of a km/h off. Called where the end slopes differ in sign."""
+    ends, up to tenths of a km/h off. Called where the end slopes differ in sign; ``upto``: the
+    fraction of the step the run keeps (a step that ends where the operating speed is reached)."""
     theta, v_turn = _extremum(V, V_next, k0, k1, h)
-    if 1e-6 < theta < 1.0 - 1e-6:
+    if 1e-6 < theta < min(upto, 1.0) - 1e-6:
         run.stations.append(run.x0 + road.sign * (s + theta * h))
         run.speeds.append(min(v_turn, road.target_kmh))
 
