@@ -24,9 +24,13 @@ def default_losses(ivl_kmh: float | None, mvl_fraction: float | None) -> tuple[f
     if ivl_kmh is None or mvl_fraction is None:
         from . import ruleset as ruleset_mod
 
+        from .rules import code_with_param
+
         rs = ruleset_mod.load("scenic")
-        ivl_kmh = rs.rules["IVL"].params["ivl_kmh"] if ivl_kmh is None else ivl_kmh
-        mvl_fraction = rs.rules["MVL"].params["mvl_fraction"] if mvl_fraction is None else mvl_fraction
+        if ivl_kmh is None:
+            ivl_kmh = rs.rules[code_with_param("ivl_kmh")].params["ivl_kmh"]
+        if mvl_fraction is None:
+            mvl_fraction = rs.rules[code_with_param("mvl_fraction")].params["mvl_fraction"]
     return float(ivl_kmh), float(mvl_fraction)
 
 
@@ -115,15 +119,17 @@ def ruleset_data(table: dict, vehicle_ref: str, jtg_speeds_kmh: tuple[int, ...])
                   "free grade one percent below the first limited row",
         "max_length_m": {s: {g: int(d) for g, d in r["lsl_m"].items() if d is not None} for s, r in by_speed.items()},
         "free_grade_percent": {s: r["free_grade_percent"] for s, r in by_speed.items()}}
+    from .rules import code_with_param as code  # the rules' codes from their specs
+
     return {"ruleset": head, "rules": {
-        "MLS": {"clause": "derived (paper Table 3 method, MLS)",
+        code("max_grade_percent"): {"clause": "derived (paper Table 3 method, MLS)",
                 "source": "aligncheck derive: equilibrium speed of eq. (5) equals the MVL bound; floored to 0.01 %",
                 "max_grade_percent": {s: r["mls_percent"] for s, r in by_speed.items()},
                 "reconstruction_speeds_kmh": []},
-        "LSL": lsl,
-        "IVL": {"severity": "warning", "clause": "derived (IVL)", "source": "aligncheck derive --ivl",
+        code("max_length_m"): lsl,
+        code("ivl_kmh"): {"severity": "warning", "clause": "derived (IVL)", "source": "aligncheck derive --ivl",
                 "ivl_kmh": table["ivl_kmh"]},
-        "MVL": {"severity": "error", "clause": "derived (MVL)", "source": "aligncheck derive --mvl-fraction",
+        code("mvl_fraction"): {"severity": "error", "clause": "derived (MVL)", "source": "aligncheck derive --mvl-fraction",
                 "mvl_fraction": table["mvl_fraction"]}}}
 
 

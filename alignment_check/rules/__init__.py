@@ -39,6 +39,17 @@ def with_summary(summary: str) -> tuple[str, ...]:
     return tuple(s.code for s in SPECS if summary in s.summaries)
 
 
+def about_curves() -> tuple[str, ...]:
+    """The codes of the rules whose findings are about a PVI's vertical curve."""
+    return tuple(s.code for s in SPECS if s.about == "curve")
+
+
+def code_with_param(name: str) -> str:
+    """The code of the first rule that declares the parameter ``name`` (``max_grade_percent``:
+    MLS), for code that builds a ruleset's tables (``derive``)."""
+    return next(s.code for s in SPECS if name in s.params)
+
+
 def simulation_codes() -> tuple[str, ...]:
     return tuple(s.code for s in SPECS if s.needs_simulation)
 

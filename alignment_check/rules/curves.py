@@ -35,7 +35,7 @@ VC_R = RuleSpec(
     {"crest_general_m": SPEED_TABLE, "crest_limit_m": SPEED_TABLE, "sag_general_m": SPEED_TABLE,
      "sag_limit_m": SPEED_TABLE, "general_severity": STR},
     {"": "{kind} curve at {at}: radius {value} m below the {word} {limit} m at {speed} km/h"},
-    lookup="the speed's column, crest or sag by the grades either side", decimals=1, precision=1.0)
+    lookup="the speed's column, crest or sag by the grades either side", decimals=1, precision=1.0, about="curve")
 
 
 def measure_vc_length(ctx: Context, p: dict) -> Iterator[Measurement]:
@@ -62,7 +62,7 @@ VC_L = RuleSpec(
     {"length_general_m": SPEED_TABLE, "length_limit_m": SPEED_TABLE, "general_severity": STR},
     {"": "{kind} curve at {at}: length {value} m below the {word} {limit} m at {speed} km/h",
      "none": "grade change {change} % at {at} has no vertical curve (the minimum length is {limit} m at {speed} km/h)"},
-    lookup="the speed's column", decimals=1, precision=1.0)
+    lookup="the speed's column", decimals=1, precision=1.0, about="curve")
 
 
 def measure_overlap(ctx: Context, p: dict) -> Iterator[Measurement]:

@@ -120,6 +120,9 @@ class RuleSpec:
     #: parameters taken from another rule of the same ruleset when the rule's table lacks them
     shared: dict[str, str] = field(default_factory=dict)
     summaries: tuple[str, ...] = ()
+    #: what a finding is about: ``stretch`` (a segment, a climb, a stretch of a run) or ``curve``
+    #: (a PVI's vertical curve: the grades table shows it on that PVI)
+    about: str = "stretch"
 
     def slack(self, bound: float, tolerance: float) -> float:
         """How far a value may pass ``bound`` and still be at it [the rule's unit]."""

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 
 from ...report import Report
-from ...rules import catalogue
+from ...rules import about_curves, catalogue
 from .book import A3, Book, rounded as _r
 from .words import SHEETS, text as _t, word as _w
 
@@ -16,7 +16,7 @@ G_COLS = [("no", 5, "int"),
           ("external", 8, "num3"), ("vc_start", 12, "text"), ("vc_end", 12, "text"), ("on_pvi", 44, "wrap")]
 
 
-CURVE_CODES = ("VC-R", "VC-L")  # findings on a PVI's curve; the others are on the slopes they cover
+CURVE_CODES = about_curves()  # findings on a PVI's curve; the others are on the slopes they cover
 
 
 def grades_sheet(book: Book, report: Report, detailed: list[int]) -> None:
