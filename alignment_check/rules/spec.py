@@ -80,10 +80,6 @@ class Context:
     options: dict = field(default_factory=dict)
     k: Callable[[float], str] = format_k
 
-    def within(self, value: float, limit: float) -> bool:
-        """``value`` equals ``limit`` at the ruleset's tolerance (a fraction of the limit)."""
-        return abs(value - limit) <= self.tolerance * abs(limit)
-
 
 @dataclass(frozen=True)
 class RuleSpec:
