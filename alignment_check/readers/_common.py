@@ -63,15 +63,17 @@ def unit_factor(name: str, path: str, location: str) -> float:
     return UNIT_TO_M[key]
 
 
-def parse_number(text: str, path: str, location: str) -> float:
-    """A finite float from text such as ``0.``, ``\\n 12.5``; InputError naming the place otherwise."""
+def parse_number(text: str, path: str, location: str, what: str = "") -> float:
+    """A finite float from text such as ``0.``, ``\\n 12.5``; InputError naming the place (and
+    ``what`` the number is, where given) otherwise."""
     s = text.strip()
+    named = f"{what} {s[:40]!r}" if what else repr(s[:40])
     try:
         value = float(s)
     except ValueError:
-        raise InputError(path, f"{s[:40]!r} is not a number", location) from None
+        raise InputError(path, f"{named} is not a number", location) from None
     if not math.isfinite(value):
-        raise InputError(path, f"{s[:40]!r} is not a finite number", location)
+        raise InputError(path, f"{named} is not a finite number", location)
     return value
 
 

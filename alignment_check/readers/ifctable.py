@@ -28,7 +28,7 @@ import re
 
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult
-from ._common import UNIT_TO_M, clean_pvis
+from ._common import UNIT_TO_M, clean_pvis, parse_number
 
 _FIELDS = {"entity": "entity", "predefinedtype": "type", "startdistalong": "start", "horizontallength": "length",
            "startheight": "height", "startgradient": "g1", "endgradient": "g2", "radiusofcurvature": "radius"}
@@ -107,14 +107,7 @@ def _number(path, n, r, cols, field, required=True) -> float | None:
             raise InputError(path, f"no {field} value", f"line {n}")
         return None
     m = re.fullmatch(r"[A-Za-z]+\((.*)\)", text)  # IFCPOSITIVELENGTHMEASURE(500.)
-    text = m.group(1) if m else text
-    try:
-        value = float(text)
-    except ValueError:
-        raise InputError(path, f"{field} {text[:30]!r} is not a number", f"line {n}") from None
-    if not math.isfinite(value):
-        raise InputError(path, f"{field} {text[:30]!r} is not a finite number", f"line {n}")
-    return value
+    return parse_number(m.group(1) if m else text, path, f"line {n}", field)
 
 
 def _segment(path, n, r, cols, factor):
