@@ -17,6 +17,23 @@ def landxml(pvis: str, units: str = '<Units><Metric linearUnit="meter"/></Units>
             f"{pvis}</ProfAlign></Profile></Alignment></Alignments></LandXML>")
 
 
+def submission_folder(tmp_path, stray: bool = False):
+    """A review agency's folder: two institutes' submissions in three formats, a broken file,
+    and (``stray``) a cover letter the walk skips."""
+    import shutil
+
+    root = tmp_path / "subs"
+    (root / "institute-a" / "road1").mkdir(parents=True)
+    (root / "institute-b").mkdir()
+    shutil.copy(SAMPLES / "huashan-scenic.xml", root / "institute-a" / "road1" / "a.xml")
+    shutil.copy(SAMPLES / "scenic-pvi-gbk.csv", root / "institute-a" / "b.csv")
+    shutil.copy(SAMPLES / "scenic.zdm", root / "institute-b" / "c.ZDM")
+    (root / "institute-b" / "broken.xml").write_text("<LandXML><Alignments>")
+    if stray:
+        (root / "institute-b" / "readme.txt").write_text("cover letter")
+    return root
+
+
 @pytest.fixture
 def write(tmp_path):
     def _write(name: str, content, encoding="utf-8"):

@@ -4,20 +4,12 @@ import shutil
 
 import pytest
 
-from conftest import SAMPLES
+from conftest import SAMPLES, submission_folder
 
 
 @pytest.fixture
 def submissions(tmp_path):
-    root = tmp_path / "subs"
-    (root / "institute-a" / "road1").mkdir(parents=True)
-    (root / "institute-b").mkdir()
-    shutil.copy(SAMPLES / "huashan-scenic.xml", root / "institute-a" / "road1" / "a.xml")
-    shutil.copy(SAMPLES / "scenic-pvi-gbk.csv", root / "institute-a" / "b.csv")
-    shutil.copy(SAMPLES / "scenic.zdm", root / "institute-b" / "c.ZDM")
-    (root / "institute-b" / "broken.xml").write_text("<LandXML><Alignments>")
-    (root / "institute-b" / "readme.txt").write_text("cover letter")
-    return root
+    return submission_folder(tmp_path, stray=True)
 
 
 def test_folder_batch_parallel_stable_order(run_json, submissions):

@@ -6,12 +6,11 @@ the inputs' SHA-256 from hashlib, the IVL/MVL lines from the paper (10 km/h, 50 
 
 import hashlib
 import re
-import shutil
 import zipfile
 
 import pytest
 
-from conftest import SAMPLES, landxml
+from conftest import SAMPLES, landxml, submission_folder
 from alignment_check.model import Finding
 from alignment_check.rules import catalogue
 
@@ -21,14 +20,7 @@ ZH_SHEETS = ["报告信息", "汇总", "问题清单", "纵坡竖曲线表", "�
 
 @pytest.fixture
 def submissions(tmp_path):
-    root = tmp_path / "subs"
-    (root / "institute-a" / "road1").mkdir(parents=True)
-    (root / "institute-b").mkdir()
-    shutil.copy(SAMPLES / "huashan-scenic.xml", root / "institute-a" / "road1" / "a.xml")
-    shutil.copy(SAMPLES / "scenic-pvi-gbk.csv", root / "institute-a" / "b.csv")
-    shutil.copy(SAMPLES / "scenic.zdm", root / "institute-b" / "c.ZDM")
-    (root / "institute-b" / "broken.xml").write_text("<LandXML><Alignments>")
-    return root
+    return submission_folder(tmp_path)
 
 
 def cells(ws):
