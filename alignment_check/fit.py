@@ -214,8 +214,14 @@ def _misses(pvis, x, z, tol):
     return np.abs(z - _grade_line(pieces, x))
 
 
+def grade_line_deviation_m(pieces, x, z) -> float:
+    """The largest vertical distance [m] between the grade line (``pieces``) and points (x, z):
+    ``Geometry.fit_deviation_m``, measured as the fit measures its misses."""
+    return float(np.max(np.abs(z - _grade_line(pieces, x)))) if len(x) else 0.0
+
+
 def _grade_line(pieces, x):
-    """Elevations of the grade line at stations x (as ``grade_line_deviation_m`` evaluates it)."""
+    """Elevations of the grade line at stations x."""
     starts = np.array([p.start_m for p in pieces])
     j = np.clip(np.searchsorted(starts, x, side="right") - 1, 0, len(pieces) - 1)
     d = x - starts[j]

@@ -38,7 +38,7 @@ def build(profile: Profile, merge_tolerance: float | None = None) -> Geometry:
     if profile.kind == "points":
         import numpy as np
 
-        from .fit import fit_points  # only dense points need the fit (and numpy)
+        from .fit import fit_points, grade_line_deviation_m  # only dense points need the fit (and numpy)
 
         xz = np.array(list(map(itemgetter(0, 1), pvis)))  # (station, elevation) of each point
         pvis, fit_issues = fit_points(xz[:, 0].copy(), xz[:, 1].copy(), merge_tolerance or MERGE_TOLERANCE)
@@ -57,20 +57,6 @@ def build(profile: Profile, merge_tolerance: float | None = None) -> Geometry:
     pieces = _pieces(pvis, segments, sides)
     deviation = None if xz is None else grade_line_deviation_m(pieces, xz[:, 0], xz[:, 1])
     return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues), deviation, tuple(drawn))
-
-
-def grade_line_deviation_m(pieces, x, z) -> float:
-    """The largest vertical distance [m] between the grade line (``pieces``) and points (x, z)."""
-    import numpy as np
-
-    starts = np.array([p.start_m for p in pieces])
-    j = np.clip(np.searchsorted(starts, x, side="right") - 1, 0, len(pieces) - 1)
-    s0 = starts[j]
-    z0 = np.array([p.z0_m for p in pieces])[j]
-    g0 = np.array([p.g0 for p in pieces])[j]
-    k = np.array([p.k_per_m for p in pieces])[j]
-    d = x - s0
-    return float(np.max(np.abs(z - (z0 + g0 * d + 0.5 * k * d * d)))) if len(x) else 0.0
 
 
 def _merge(pvis: list[PVI], tol: float, issues: list[Issue], k=format_k) -> list[PVI]:

@@ -12,12 +12,12 @@ from importlib import import_module
 
 from .geometry import (  # noqa: F401 (re-exported, the private ones for the tests)
     CURVE_AGREEMENT, CURVE_AGREEMENT_M, MERGE_TOLERANCE, MIN_TANGENT_M, PVI_MERGE_TOLERANCE,
-    _clip, _curve_sides, _curves, _merge, _pieces, _radius_agrees, _with_radius, build, grade_line_deviation_m)
+    _clip, _curve_sides, _curves, _merge, _pieces, _radius_agrees, _with_radius, build)
 
 #: The fit's names, with the module that holds each (imported on first use).
 _LAZY = {
     **dict.fromkeys(("fit_points", "REFITS", "MAX_REFINEMENTS", "REFINE_GAIN", "POLISH_MAX_PVIS", "POLISH_POINTS",
-                     "_assemble", "_end_run", "_from_params", "_grade_line", "_jacobian", "_misses", "_polish",
+                     "grade_line_deviation_m", "_assemble", "_end_run", "_from_params", "_grade_line", "_jacobian", "_misses", "_polish",
                      "_refine", "_resampled", "_Fit"), ".fit"),
     **dict.fromkeys(("_at", "_curve_offset", "_fit_block", "_fit_lengths", "_gap_residuals", "_line", "_median",
                      "_merge_tangents", "_padded", "_parabola_model", "_pvi_between", "_runs", "_straight_runs",
