@@ -122,8 +122,8 @@ class Report:
 
     def exit_code(self) -> int:
         s = self.summary()
-        unreadable = s["failed"] or any(p.error for _, p in self.profiles) or any(
-            i.severity == "error" for f in self.files for i in f.issues)
+        # "failed" counts the profiles that could not be checked as well as the files.
+        unreadable = s["failed"] or any(i.severity == "error" for f in self.files for i in f.issues)
         if unreadable:
             return 2
         return 1 if s["errors"] else 0
