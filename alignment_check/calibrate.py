@@ -34,8 +34,7 @@ import numpy as np
 
 from . import climb
 from .errors import InputError, UsageError
-from .model import Piece
-from .stations import parse_station
+from .model import Piece, Stationing
 from .model import VEHICLE_NUMERIC as _NUMERIC
 from .model import Vehicle
 
@@ -101,7 +100,7 @@ def read_trace(path: str) -> Trace:
     xs, vs = [], []
     for n, row in enumerate(rows[1:], start=2):
         try:
-            x = parse_station(row[si])
+            x = Stationing().parse(row[si])
             v = float(row[vi])
         except (ValueError, IndexError):
             raise InputError(path, f"station and speed must be numbers, not {row!r}", f"row {n}") from None

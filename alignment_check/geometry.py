@@ -17,8 +17,7 @@ from __future__ import annotations
 import math
 from operator import itemgetter
 
-from .model import PVI, Geometry, GradeSegment, Issue, Piece, Profile, VerticalCurve
-from .stations import format_k, shown_k
+from .model import PVI, Geometry, GradeSegment, Issue, Piece, Profile, Stationing, VerticalCurve
 
 #: Default grade tolerance [fraction] for merging PVIs and for the dense-point fit (0.05 %).
 MERGE_TOLERANCE = 0.0005
@@ -43,15 +42,12 @@ def build(profile: Profile, merge_tolerance: float | None = None) -> Geometry:
         xz = np.array(list(map(itemgetter(0, 1), pvis)))  # (station, elevation) of each point
         pvis, fit_issues = fit_points(xz[:, 0].copy(), xz[:, 1].copy(), merge_tolerance or MERGE_TOLERANCE)
         issues += fit_issues
-    def k(station_m: float) -> str:  # messages show the stations the drawings show
-        return shown_k(station_m, profile.station_equations)
-
     if merge_tolerance is None:
         merge_tolerance = MERGE_TOLERANCE if profile.kind == "points" else PVI_MERGE_TOLERANCE
-    pvis = _merge(pvis, merge_tolerance, issues, k)
+    pvis = _merge(pvis, merge_tolerance, issues, profile.stationing.show)
     segments = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
                      for a, b in zip(pvis, pvis[1:]))
-    drawn = _curve_sides(pvis, segments, issues, k)
+    drawn = _curve_sides(pvis, segments, issues, profile.stationing.show)
     sides = _clip(pvis, drawn)  # overlapping curves: as the grade line has them (VC-OVERLAP: as drawn)
     curves = _curves(pvis, segments, sides)
     pieces = _pieces(pvis, segments, sides)
@@ -59,7 +55,7 @@ def build(profile: Profile, merge_tolerance: float | None = None) -> Geometry:
     return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues), deviation, tuple(drawn))
 
 
-def _merge(pvis: list[PVI], tol: float, issues: list[Issue], k=format_k) -> list[PVI]:
+def _merge(pvis: list[PVI], tol: float, issues: list[Issue], k=Stationing().show) -> list[PVI]:
     kept = [pvis[0]]
     for i in range(1, len(pvis) - 1):
         a, p, b = kept[-1], pvis[i], pvis[i + 1]
@@ -83,7 +79,7 @@ CURVE_AGREEMENT_M = 0.5
 
 
 def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[Issue],
-                 k=format_k) -> list[tuple[float, float]]:
+                 k=Stationing().show) -> list[tuple[float, float]]:
     """Curve lengths before/after each PVI [m], the curves the grade line is built from.
 
     JTG's curve length is L = R·ω (ω = |Δg|). A radius alone gives that length. A length and a

@@ -12,7 +12,10 @@ batch processes, and is just as immutable.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import math
+import re
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from typing import NamedTuple
 
 
@@ -63,6 +66,115 @@ class StationEquation:
     ahead_m: float
 
 
+_PLUS = re.compile(r"^\s*(-?)\s*([A-Za-z]{0,3})\s*(-?\d+)\s*\+\s*(\d+(?:\.\d*)?)\s*$")
+
+
+@dataclass(frozen=True)
+class Stationing:
+    """How a profile writes its stations: its station equations and its notation.
+
+    The one place that parses and shows stations. ``notation`` is ``"K"`` (kilometre stations,
+    ``K12+345.678``: metric files, the Chinese drawings) or ``"100ft"`` (US 100-ft stations,
+    ``1131+00.00``: files in feet, their stations shown in feet as their drawings show them).
+    ``unit_m`` is the metres of one unit of the file's stations (1 for metres, 0.3048 for
+    international feet, 1200/3937 for US survey feet). Internal stations are metres; shown
+    stations have the station equations applied (:meth:`shown_m`) and are written in the
+    notation (:meth:`show`).
+    """
+
+    equations: tuple[StationEquation, ...] = ()
+    notation: str = "K"
+    unit_m: float = 1.0
+
+    def __post_init__(self) -> None:
+        if self.notation not in ("K", "100ft"):
+            raise ValueError(f"station notation {self.notation!r}: K or 100ft")
+
+    @classmethod
+    def for_unit(cls, unit_m: float, equations: tuple[StationEquation, ...] = ()) -> Stationing:
+        """The stationing of a file in ``unit_m`` metres: K notation in metres, else 100-ft stations."""
+        return cls(tuple(equations), "K" if unit_m == 1.0 else "100ft", unit_m)
+
+    def with_equations(self, equations: tuple[StationEquation, ...] | list[StationEquation]) -> Stationing:
+        return replace(self, equations=tuple(equations))
+
+    @property
+    def plus_unit(self) -> float:
+        """What the part before ``+`` counts in the file's unit: 1000 (K notation), 100 (100-ft stations)."""
+        return 1000.0 if self.notation == "K" else 100.0
+
+    def parse(self, text: str) -> float:
+        """A station as written in the file, in the file's length unit (not yet metres).
+
+        ``K12+345.678`` is kilometre notation (12 345.678) in either notation; without the
+        ``K`` the part before ``+`` counts :attr:`plus_unit` (``12+345.678`` is 12 345.678 in
+        K notation, ``1131+00`` is 113 100 ft in 100-ft stations) and the part after it must be
+        below that. ``-K0+001.545`` and ``-0+01.55`` (what :meth:`show` writes below zero) and
+        plain numbers read too. Raises ``ValueError`` for anything else.
+        """
+        if "+" not in text and "\uff0b" not in text:  # a plain number: the common case, no regex
+            return _finite(float(text), text)
+        m = _PLUS.match(text.replace("\u3000", "").replace("\uff0b", "+"))
+        if m is None:  # "1e+3", "+12.5": a number after all, or a ValueError
+            return _finite(float(text.replace("\u3000", "").replace("\uff0b", "+")), text)
+        minus, prefix, major, minor = m.groups()
+        unit = 1000.0 if prefix.upper().startswith("K") else self.plus_unit
+        if float(minor) >= unit:
+            raise ValueError(f"station {text!r}: the part after '+' must be below {unit:g}")
+        sign = -1.0 if minus or major.startswith("-") else 1.0
+        return sign * (abs(int(major)) * unit + float(minor))
+
+    def shown_m(self, station_m: float) -> float:
+        """The station a drawing shows for an internal station [m]: station equations applied."""
+        shown = station_m
+        for eq in sorted(self.equations, key=lambda e: e.internal_m):
+            if station_m >= eq.internal_m:
+                shown = eq.ahead_m + (station_m - eq.internal_m)
+        return shown
+
+    def show(self, station_m: float) -> str:
+        """An internal station [m] as the drawings write it: ``K1+234.567`` or ``40+48.56``."""
+        if self.notation == "K" and not self.equations:
+            return _format_k(station_m)
+        return _shown(self, station_m)
+
+
+def _finite(value: float, text: str) -> float:
+    if not math.isfinite(value):
+        raise ValueError(f"station {text!r} is not a finite number")
+    return value
+
+
+@lru_cache(maxsize=4096)
+def _shown(stationing: Stationing, station_m: float) -> str:
+    # Cached: the rules' messages, the JSON and the workbook rows show the same stations of a
+    # profile (segment ends, curve ends, findings) over and over.
+    shown = stationing.shown_m(station_m)
+    if stationing.notation == "K":
+        return _format_k(shown)
+    return _plus(shown / stationing.unit_m, 2, 100)
+
+
+@lru_cache(maxsize=4096)
+def _format_k(station_m: float) -> str:
+    """``K0+600.000`` for 600 m; negative stations as ``-K0+001.545`` (K notation, no equations)."""
+    return _plus(station_m, 3, 1000, "K")
+
+
+def _plus(value: float, decimals: int, unit: int, prefix: str = "") -> str:
+    """``value`` as ``[prefix]major+minor``, ``minor`` below ``unit`` with ``decimals`` (> 0) decimals."""
+    # One correctly rounded formatting, then split where the unit's digits start (999.9996 ->
+    # "1000.000" -> K1+000.000): no separate round, floor division and second formatting.
+    text = "%.*f" % (decimals, abs(value))  # abs: -0.0 prints "-0.000"
+    digits = len(str(unit)) - 1  # 3 for K notation, 2 for 100-ft stations
+    width = digits + 1 + decimals
+    if len(text) > width:
+        major, minor = text[:-width], text[-width:]
+    else:
+        major, minor = "0", text.rjust(width, "0")
+    return ("-" if value < 0 else "") + prefix + major + "+" + minor
+
+
 @dataclass(frozen=True)
 class Profile:
     """One design vertical profile (a LandXML ProfAlign, a CSV table, a drawn grade line).
@@ -79,7 +191,7 @@ class Profile:
     design_speed_kmh: float | None = None
     alignment_start_m: float | None = None
     alignment_end_m: float | None = None
-    station_equations: tuple[StationEquation, ...] = ()
+    stationing: Stationing = Stationing()
     issues: tuple[Issue, ...] = ()
 
 

@@ -16,7 +16,6 @@ from .model import Issue, Profile, SpeedTrace, Vehicle
 from .report import FileReport, ProfileReport
 from .rules import Context
 from .ruleset import Ruleset
-from .stations import shown_k
 
 
 @dataclass(frozen=True)
@@ -91,9 +90,8 @@ def context(prof: Profile, geometry, ruleset: Ruleset, speed_kmh: float, options
     """What the rules see of a profile at one speed."""
     opts = {"reconstruction": options.reconstruction, "justified": options.justified,
             "road_class": options.road_class}
-    equations = prof.station_equations
     return Context(geometry, speed_kmh, ruleset.between_rows, ruleset.beyond_last_row, ruleset.tolerance,
-                   tuple(traces), opts, lambda station_m: shown_k(station_m, equations))
+                   tuple(traces), opts, prof.stationing)
 
 
 def passing_speed(prof: Profile, geometry, ruleset: Ruleset, options: Options, speed: float,
@@ -136,7 +134,7 @@ def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileR
     return ProfileReport(prof.alignment, prof.name, speed, source, issues, geometry, tuple(findings), traces,
                          vehicle.params() if vehicle is not None and traces else None,
                          passing_speed(prof, geometry, ruleset, options, speed, findings, tabulated),
-                         prof.station_equations,
+                         prof.stationing,
                          longest_steep_m=rules.longest_steep_m(ruleset, ctx) if tabulated else None,
                          segment_count=len(geometry.segments),
                          steepest_percent=max(abs(100 * s.grade) for s in geometry.segments),

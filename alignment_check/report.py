@@ -5,8 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
-from .model import Finding, Geometry, Issue, SpeedTrace, StationEquation
-from .stations import shown_k
+from .model import Finding, Geometry, Issue, SpeedTrace, Stationing
 
 if TYPE_CHECKING:  # the annotation only
     from .ruleset import Ruleset
@@ -24,7 +23,7 @@ class ProfileReport:
     traces: tuple[SpeedTrace, ...] = ()
     vehicle: dict | None = None
     max_passing_speed_kmh: float | None = None
-    station_equations: tuple[StationEquation, ...] = ()
+    stationing: Stationing = Stationing()  # how the profile's drawings write its stations
     error: str | None = None         # the profile could not be checked (e.g. speed not tabulated)
     longest_steep_m: float | None = None  # longest segment that has a slope-length limit (LSL)
     # Read off the geometry and the traces when the report is made, so that a report without
@@ -36,9 +35,6 @@ class ProfileReport:
     counts: tuple[int, int] | None = None
     #: disagreements of a light report that left its findings behind (see :meth:`light`)
     disagreement_count: int | None = None
-
-    def display(self, station_m: float) -> str:
-        return shown_k(station_m, self.station_equations)
 
     @property
     def errors(self) -> int:

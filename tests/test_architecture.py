@@ -2,8 +2,9 @@
 (every import statement, at module level or inside a function, counts):
 
 - values (``model``, ``units``, ``errors``) import nothing of the package;
-- ``stations`` and ``numbers`` are value-level helpers (station notation, number formatting):
-  they import only values, and whatever may import values may import them;
+- ``numbers`` is a value-level helper (number formatting; station notation is the
+  ``Stationing`` value in ``model``): it imports only values, and whatever may import values
+  may import it;
 - ``config`` imports only values;
 - readers, geometry (``segments``, ``geometry``), the fit (``fit``, ``fit_*``), ``climb`` and
   ``rules`` import only values, the value-level helpers, config and their own package; geometry
@@ -31,7 +32,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "alignment_check"
 
 VALUES = {"model", "units", "errors"}
-HELPERS = {"stations", "numbers"}
+HELPERS = {"numbers"}
 STAGES = {"readers", "segments", "geometry", "fit", "climb", "rules"}
 NOT_FOR_WRITERS = {"readers", "pipeline", "batch", "climb", "cli"}
 FRONT_ENDS = {"cli", "api", "__main__"}

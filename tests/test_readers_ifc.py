@@ -308,10 +308,10 @@ def test_referents_give_the_start_station_and_equations(write):
     """Station 1000 at distance 0; at distance 200 the stationing jumps from 1200 to 1500."""
     (prof,) = read(write("r.ifc", _add2(ROAD, referents=[(0.0, 1000.0, None), (200.0, 1500.0, 1200.0)]))).profiles
     assert [p.station_m for p in prof.pvis] == pytest.approx([1000.0, 1150.0, 1300.0])
-    (eq,) = prof.station_equations
+    (eq,) = prof.stationing.equations
     assert (eq.internal_m, eq.back_m, eq.ahead_m) == pytest.approx((1200.0, 1200.0, 1500.0))
-    from alignment_check.stations import display_station_m
-    assert display_station_m(1300.0, prof.station_equations) == pytest.approx(1600.0)
+    assert prof.stationing.shown_m(1300.0) == pytest.approx(1600.0)
+    assert prof.stationing.show(1300.0) == "K1+600.000"
 
 
 def test_clothoid_is_approximated_by_how_much(write):

@@ -239,7 +239,7 @@ def test_station_equation_is_for_display_only(run_json, run, write):
     eq = '<StaEquation staInternal="1000" staBack="1000" staAhead="5000"/>'
     path = write("eq.xml", lx("<PVI>0 100</PVI><PVI>1000 110</PVI><PVI>1400 142</PVI>", extra=eq))
     (p,) = read(path).profiles
-    assert p.station_equations[0].ahead_m == 5000
+    assert p.stationing.equations[0].ahead_m == 5000
     code, rep, _ = run_json(path, "--ruleset", "jtg", "--design-speed", "40")
     seg = rep["files"][0]["profiles"][0]["segments"][1]
     assert (seg["start_m"], seg["end_m"], seg["length_m"]) == (1000.0, 1400.0, 400.0)  # lengths from internal stations

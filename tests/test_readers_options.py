@@ -10,7 +10,6 @@ from alignment_check import readers
 from alignment_check.readers import CsvOptions, DxfOptions, LandXmlOptions, read
 from alignment_check.readers import csvtable, landxml
 from alignment_check.readers.options import options_for
-from alignment_check.stations import parse_station
 
 from conftest import SAMPLES
 
@@ -63,19 +62,7 @@ def test_every_suffix_has_a_reader_and_an_options_type():
     assert set(readers.WALKED_SUFFIXES) <= set(readers.FORMATS)
 
 
-@pytest.mark.parametrize("text, plus_unit, expected", [
-    ("1131+00", 100.0, 113100.0),      # US 100-ft stations
-    ("12+345.678", 1000.0, 12345.678),  # km + m
-    ("K1+131", 100.0, 1131.0),          # a K prefix is km + m whatever plus_unit says
-    ("-2+50", 100.0, -250.0),
-])
-def test_parse_station_plus_unit(text, plus_unit, expected):
-    assert parse_station(text, plus_unit) == pytest.approx(expected)
-
-
-def test_parse_station_part_after_plus_below_the_unit():
-    with pytest.raises(ValueError, match="below 100"):
-        parse_station("11+150", 100.0)
+# Station notations (K, 100-ft) are tested with the Stationing value in test_stations.py.
 
 
 def test_no_reader_module_is_over_450_lines():

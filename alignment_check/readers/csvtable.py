@@ -25,10 +25,11 @@ import os
 import re
 
 from ..errors import InputError
-from ..model import PVI, Issue, Profile, ReadResult, StationEquation
-from ..stations import parse_station
+from ..model import PVI, Issue, Profile, ReadResult, StationEquation, Stationing
 from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense, read_table_bytes
 from .options import CsvOptions
+
+_METRIC = Stationing()  # K notation in metres: what a table is read as unless --units says feet
 
 # Header names as designers write them (compared lower-case, a unit in brackets removed).
 ALIASES = {
@@ -104,7 +105,7 @@ def _whitespace_rows(lines: list[str]) -> list[list[str]]:
 
 def _is_number(cell: str) -> bool:
     try:
-        parse_station(cell)
+        _METRIC.parse(cell)
         return True
     except ValueError:
         return False
@@ -132,9 +133,9 @@ def read(path: str, options: CsvOptions | None = None) -> ReadResult:
         # Refused before any per-cell work (10⁷ header cells took 97 s to match against names).
         raise InputError(path, f"{wide[1]:,} cells: no PVI table is this wide (at most {MAX_COLUMNS} columns)",
                          f"line {wide[0]}")
-    factor, plus_unit = _units(path, units, issues)
-    name, cols, data_rows, equations_raw = _locate(path, numbered, issues, plus_unit)
-    pvis_raw = _parse_rows(path, data_rows, cols, plus_unit, issues)
+    factor, stationing = _units(path, units, issues)
+    name, cols, data_rows, equations_raw = _locate(path, numbered, issues, stationing)
+    pvis_raw = _parse_rows(path, data_rows, cols, stationing, issues)
     pvis, equations = _apply_equations(pvis_raw, equations_raw, factor, issues)
     pvis, more = clean_pvis(pvis, path, "table")
     issues.extend(more)
@@ -144,30 +145,30 @@ def read(path: str, options: CsvOptions | None = None) -> ReadResult:
         issues.append(Issue("DENSE-POINTS", f"{len(pvis)} closely spaced points with no curves: read as a sampled "
                             "grade line and fitted into tangents and vertical curves", "", "info"))
     return ReadResult((Profile(source=path, alignment=alignment, name="design", pvis=tuple(pvis), kind=kind,
-                               station_equations=tuple(equations)),), tuple(issues))
+                               stationing=stationing.with_equations(equations)),), tuple(issues))
 
 
-def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, float]:
-    """The length unit in metres and what the part before '+' of a station counts (100 for the
-    US 100-ft stations ``1131+00`` where the table is in feet, 1000 for K notation)."""
+def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, Stationing]:
+    """The length unit in metres and the table's stationing (US 100-ft stations ``1131+00``
+    where the table is in feet, K notation in metres)."""
     if not units:
         issues.append(Issue("UNITS-ASSUMED", "a table cannot state its units: read as metres "
                             "(use --units ft|usft otherwise)", "", "info"))
-        return 1.0, 1000.0
+        return 1.0, _METRIC
     key = {"m": "m", "ft": "ft", "usft": "usft"}.get(units)
     if key is None:
         raise InputError(path, f"--units must be m, ft or usft, not {units!r}")
-    return UNIT_TO_M[key], (100.0 if key != "m" else 1000.0)
+    return UNIT_TO_M[key], Stationing.for_unit(UNIT_TO_M[key])
 
 
 # --- locate columns -----------------------------------------------------------------------
 
-def _locate(path, numbered, issues, plus_unit=1000.0):
+def _locate(path, numbered, issues, stationing):
     """(name, columns, data rows, station-equation rows) of the table, header or not."""
     header_line, cols = _find_header(numbered)
     if cols is None:
         _refuse_unmatched_header(path, numbered)
-        return _headerless(path, numbered, issues, plus_unit)
+        return _headerless(path, numbered, issues, stationing)
     name = None
     for n, r in numbered:
         if n < header_line and r and r[0] and not _is_number(r[0]):
@@ -229,7 +230,7 @@ def _missing_columns(path, n, filled, r, cols) -> InputError:
                       f"names known for {known})", f"line {n}")
 
 
-def _headerless(path: str, numbered: list[tuple[int, list[str]]], issues: list[Issue], plus_unit: float = 1000.0):
+def _headerless(path: str, numbered: list[tuple[int, list[str]]], issues: list[Issue], stationing: Stationing):
     """No header: rows before the first full data row are a name, a station equation or a PVI
     whose optional columns are empty."""
     width = max(len(_filled(r)) for _, r in numbered)
@@ -249,7 +250,7 @@ def _headerless(path: str, numbered: list[tuple[int, list[str]]], issues: list[I
         data_rows, leading = leading, []
     if not data_rows:
         raise InputError(path, "no data rows")
-    pvi_rows, equations_raw = _leading_rows(path, leading, data_rows[0], issues, plus_unit)
+    pvi_rows, equations_raw = _leading_rows(path, leading, data_rows[0], issues, stationing)
     data_rows = pvi_rows + data_rows
     cols, layout = _guess_layout(data_rows, path)
     issues.append(Issue("NO-HEADER", f"no header row: columns read as {layout}", "", "info"))
@@ -266,7 +267,7 @@ def _short_row(path, n, r, filled):
 
 
 def _leading_rows(path: str, leading: list[tuple[int, list[str]]], first_full: tuple[int, list[str]],
-                  issues: list[Issue], plus_unit: float = 1000.0
+                  issues: list[Issue], stationing: Stationing
                   ) -> tuple[list[tuple[int, list[str]]], list[tuple[float, float, int]]]:
     """Short rows before the first full row: a PVI where its station comes before the first full
     row's (stations increase), else a station equation (back, ahead), applied where the stations
@@ -274,7 +275,7 @@ def _leading_rows(path: str, leading: list[tuple[int, list[str]]], first_full: t
     if not leading:
         return [], []
     try:
-        first_sta = parse_station(first_full[1][0], plus_unit)
+        first_sta = stationing.parse(first_full[1][0])
     except (ValueError, IndexError):
         return leading, []  # the first full row is bad: the row-by-row checks name it
     pvi_rows: list[tuple[int, list[str]]] = []
@@ -282,7 +283,7 @@ def _leading_rows(path: str, leading: list[tuple[int, list[str]]], first_full: t
     for n, r in leading:
         back_text, ahead_text = [c for c in r if c]
         try:
-            back, ahead = parse_station(back_text, plus_unit), parse_station(ahead_text, plus_unit)
+            back, ahead = stationing.parse(back_text), stationing.parse(ahead_text)
         except ValueError as exc:
             raise InputError(path, str(exc), f"line {n}") from None
         if back < first_sta - 1e-9 and not equations_raw:
@@ -334,23 +335,23 @@ def _trails_grades_agree(rows, width) -> bool:
 
 # --- parse rows ---------------------------------------------------------------------------
 
-def _parse_rows(path, data_rows, cols, plus_unit, issues):
+def _parse_rows(path, data_rows, cols, stationing, issues):
     """(station, elevation, curve length, radius, line) of each data row, in the file's unit."""
     if cols.get("length") is None and cols.get("radius") is None:
         fast = _plain_rows(data_rows, cols["station"], cols["elevation"])
         if fast is not None:
             return fast
-    out = [_row(path, n, r, cols, plus_unit) for n, r in data_rows if any(r)]
+    out = [_row(path, n, r, cols, stationing) for n, r in data_rows if any(r)]
     if not out:
         raise InputError(path, "no data rows")
     notation = next((_cell(r, cols["station"]) for _, r in data_rows
                      if "+" in _cell(r, cols["station"]) or "＋" in _cell(r, cols["station"])), None)
     if notation is not None:
-        _note_notation(notation, plus_unit, issues)
+        _note_notation(notation, stationing, issues)
     return out
 
 
-def _row(path, n, r, cols, plus_unit):
+def _row(path, n, r, cols, stationing):
     """One data row; a missing station or elevation is named by the row's own line."""
     i_sta, i_z = cols["station"], cols["elevation"]
     sta_text, z_text = _cell(r, i_sta), _cell(r, i_z)
@@ -359,7 +360,7 @@ def _row(path, n, r, cols, plus_unit):
             raise InputError(path, f"no {what} (column {i + 1}): the row has {len([c for c in r if c])} cell(s)",
                              f"line {n}")
     try:
-        sta = parse_station(sta_text, plus_unit)
+        sta = stationing.parse(sta_text)
     except ValueError as exc:
         why = str(exc) if "+" in sta_text else f"station {sta_text[:30]!r} is not a station"
         raise InputError(path, why, f"line {n}, column {i_sta + 1}") from None
@@ -390,8 +391,8 @@ def _plain_rows(data_rows, i_sta, i_z):
     return [(sta, z, 0.0, None, n) for sta, z, (n, _) in zip(stas, zs, data_rows)]
 
 
-def _note_notation(example: str, plus_unit: float, issues: list[Issue]) -> None:
-    if plus_unit == 100.0:
+def _note_notation(example: str, stationing: Stationing, issues: list[Issue]) -> None:
+    if stationing.notation == "100ft":
         issues.append(Issue("STATION-NOTATION", f"stations such as {example!r} read as 100-ft stations "
                             "(the table is in feet: 1131+00 = 113 100 ft; K-prefixed stations stay km+m)", "",
                             "info"))

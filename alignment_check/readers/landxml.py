@@ -18,7 +18,7 @@ from xml.etree.ElementTree import Element, ParseError
 from defusedxml import DefusedXmlException  # type: ignore[import-untyped]
 
 from ..errors import InputError
-from ..model import PVI, Issue, Profile, ReadResult, StationEquation
+from ..model import PVI, Issue, Profile, ReadResult, StationEquation, Stationing
 from ._common import CappedIssues, clean_pvis, open_regular, parse_number, unit_factor
 from ._xmlstream import _Keep, _local, _SkipSurfaces
 from .options import LandXmlOptions
@@ -170,7 +170,8 @@ def _alignment(al: Element, index: int, path: str, f: float, fz: float, imperial
     speed = _speed(al, path, where, imperial, issues)
     # what the alignment's profiles share; each ProfAlign adds its name, PVIs and issues
     base = Profile(source=path, alignment=al_name, name="", pvis=(), design_speed_kmh=speed,
-                   alignment_start_m=start_m, alignment_end_m=end_m, station_equations=equations)
+                   alignment_start_m=start_m, alignment_end_m=end_m,
+                   stationing=Stationing.for_unit(f, equations))
     out: list[Profile] = []
     grounds: list[str] = []
     for p_index, prof in enumerate(_children(al, "Profile"), start=1):

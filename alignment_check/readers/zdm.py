@@ -12,8 +12,7 @@ import os
 import re
 
 from ..errors import InputError
-from ..model import PVI, Issue, Profile, ReadResult
-from ..stations import parse_station
+from ..model import PVI, Issue, Profile, ReadResult, Stationing
 from ._common import clean_pvis, decode_text, parse_number, read_table_bytes
 from .options import ZdmOptions
 
@@ -48,7 +47,7 @@ def read(path: str, options: ZdmOptions | None = None) -> ReadResult:
         if len(parts) < 3:
             raise InputError(path, "expected station, elevation, radius", f"line {n}")
         try:
-            sta = parse_station(parts[0])
+            sta = Stationing().parse(parts[0])  # 纬地 writes metres (K notation where it writes K)
         except ValueError:
             raise InputError(path, f"station {parts[0][:30]!r} is not a station", f"line {n}") from None
         z = parse_number(parts[1], path, f"line {n}, column 2")

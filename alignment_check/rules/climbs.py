@@ -86,9 +86,9 @@ def measure_lsl_sum(ctx: Context, p: dict) -> Iterator[Measurement]:
                     if run > 1:
                         at = i
                         break
-                return {"direction": Phrase(direction), "from": ctx.k(lo), "to": ctx.k(hi),
+                return {"direction": Phrase(direction), "from": ctx.stationing.show(lo), "to": ctx.stationing.show(hi),
                         "parts": " + ".join(f"{g:.2f} %×{segs[i].length_m:.1f} m→{s:.{d}f}" for i, g, s, _ in shares),
-                        "at_from": ctx.k(segs[at].start_m), "at_to": ctx.k(segs[at].end_m),
+                        "at_from": ctx.stationing.show(segs[at].start_m), "at_to": ctx.stationing.show(segs[at].end_m),
                         "speed": f"{ctx.speed_kmh:g}"}
 
             yield Measurement(lo, hi, total, (Tier(1.0),), words, direction, sum(us) if us else None)
@@ -170,7 +170,7 @@ def _window(segs, run, w):
 def _counter_words(ctx: Context, segs, counter):
     if not counter:
         return ""
-    return Phrase("counter", (", ".join(f"{ctx.k(segs[i].start_m)}–{ctx.k(segs[i].end_m)} {100 * segs[i].grade:+.2f} %"
+    return Phrase("counter", (", ".join(f"{ctx.stationing.show(segs[i].start_m)}–{ctx.stationing.show(segs[i].end_m)} {100 * segs[i].grade:+.2f} %"
                                         for i in counter),))
 
 
@@ -210,7 +210,7 @@ def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
         if length >= w * (1 - ctx.tolerance) and height > p["window_min_height_m"]:
             start, avg = _window(segs, run, min(w, length))
             yield Measurement(start, start + w, avg, (Tier(p["window_max_percent"]),),
-                              {**words, "window": f"{w:g}", "from": ctx.k(start)},
+                              {**words, "window": f"{w:g}", "from": ctx.stationing.show(start)},
                               uncertainty=None if e is None else 100 * fitted.SAFETY * 2 * e / w, template="window")
 
 

@@ -25,7 +25,7 @@ def measure_vc_radius(ctx: Context, p: dict) -> Iterator[Measurement]:
     tiers = {side: _tiers(p, ctx, side) for side in ("crest", "sag")}
     for c in ctx.geometry.curves:
         yield Measurement(c.start_m, c.end_m, c.radius_m, tiers[c.kind],
-                          {"kind": Phrase(c.kind), "at": ctx.k(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
+                          {"kind": Phrase(c.kind), "at": ctx.stationing.show(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
                           uncertainty=fitted.curve_radius(ctx.geometry, c))
 
 
@@ -44,14 +44,14 @@ def measure_vc_length(ctx: Context, p: dict) -> Iterator[Measurement]:
     with_curve = {round(c.pvi_m, 6) for c in geometry.curves}
     for c in geometry.curves:
         yield Measurement(c.start_m, c.end_m, c.length_m, tiers,
-                          {"kind": Phrase(c.kind), "at": ctx.k(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
+                          {"kind": Phrase(c.kind), "at": ctx.stationing.show(c.pvi_m), "speed": f"{ctx.speed_kmh:g}"},
                           uncertainty=fitted.curve_length(geometry, c))
     segs = geometry.segments
     for i in range(1, len(segs)):
         pvi = segs[i].start_m
         dg = segs[i].grade - segs[i - 1].grade
         if round(pvi, 6) not in with_curve and dg != 0:
-            yield Measurement(pvi, pvi, 0.0, tiers[:1], {"change": f"{100 * dg:+.2f}", "at": ctx.k(pvi),
+            yield Measurement(pvi, pvi, 0.0, tiers[:1], {"change": f"{100 * dg:+.2f}", "at": ctx.stationing.show(pvi),
                                                          "speed": f"{ctx.speed_kmh:g}"}, template="none")
 
 
@@ -77,10 +77,10 @@ def measure_overlap(ctx: Context, p: dict) -> Iterator[Measurement]:
         if out_m == 0 and in_m == 0:
             continue
         names = [a for j in (i, i + 1) if sum(drawn[j]) > 0
-                 for a in (ctx.k(geometry.pvis[j].station_m), f"{sum(drawn[j]):.1f}")]
+                 for a in (ctx.stationing.show(geometry.pvis[j].station_m), f"{sum(drawn[j]):.1f}")]
         yield Measurement(seg.start_m, seg.end_m, out_m + in_m, (Tier(seg.length_m),),
                           {"what": Phrase("overlap" if len(names) == 4 else "too_long", tuple(names)),
-                           "from": ctx.k(seg.start_m), "to": ctx.k(seg.end_m)})
+                           "from": ctx.stationing.show(seg.start_m), "to": ctx.stationing.show(seg.end_m)})
 
 
 VC_OVERLAP = RuleSpec(

@@ -170,7 +170,7 @@ def measure_min_len(ctx: Context, p: dict) -> Iterator[Measurement]:
 
 
 def _min_len_words(ctx: Context, seg) -> dict:
-    return {"grade": f"{100 * seg.grade:+.2f}", "from": ctx.k(seg.start_m), "to": ctx.k(seg.end_m),
+    return {"grade": f"{100 * seg.grade:+.2f}", "from": ctx.stationing.show(seg.start_m), "to": ctx.stationing.show(seg.end_m),
             "speed": f"{ctx.speed_kmh:g}"}
 
 

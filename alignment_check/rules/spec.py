@@ -13,8 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable, Iterable, NamedTuple
 
-from ..model import Geometry, SpeedTrace
-from ..stations import format_k
+from ..model import Geometry, SpeedTrace, Stationing
 from .phrases import Phrase
 
 # Parameter types a rule may declare.
@@ -68,7 +67,7 @@ class Context:
     """What a rule sees of one profile.
 
     ``tolerance`` is the ruleset's ``limit_tolerance_fraction``: a value within that fraction
-    of its limit is at the limit (the file's own rounding). ``k`` shows a station as drawn.
+    of its limit is at the limit (the file's own rounding). ``stationing`` shows a station as drawn.
     """
 
     geometry: Geometry
@@ -78,7 +77,7 @@ class Context:
     tolerance: float
     traces: tuple[SpeedTrace, ...] = ()
     options: dict = field(default_factory=dict)
-    k: Callable[[float], str] = format_k
+    stationing: Stationing = Stationing()
 
 
 @dataclass(frozen=True)

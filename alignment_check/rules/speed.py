@@ -57,10 +57,10 @@ def _losses(spec: RuleSpec, ctx: Context, p: dict, what: Phrase) -> Iterator[Mea
         # its precision is not one.
         threshold = t.entry_speed_kmh - allowed - spec.slack(allowed, ctx.tolerance)
         for a, b, vmin, at in stretches_below(t, threshold):
-            stall = Phrase("stall", (ctx.k(t.stalled_at_m),)) if t.stalled_at_m is not None else ""
+            stall = Phrase("stall", (ctx.stationing.show(t.stalled_at_m),)) if t.stalled_at_m is not None else ""
             yield Measurement(min(a, b), max(a, b), t.entry_speed_kmh - vmin, (Tier(allowed),),
                               {"vehicle": t.vehicle, "direction": Phrase(t.direction), "min_speed": f"{vmin:.1f}",
-                               "at": ctx.k(a if at is None else at), "what": what, "stall": stall}, t.direction)
+                               "at": ctx.stationing.show(a if at is None else at), "what": what, "stall": stall}, t.direction)
 
 
 def measure_ivl(ctx: Context, p: dict) -> Iterator[Measurement]:

@@ -68,7 +68,7 @@ def profile_dict(p: ProfileReport) -> dict:
     g = p.geometry
     segments = g.segments if g else ()
     curves = g.curves if g else ()
-    k = p.display
+    k = p.stationing.show
     # Every number of the profile rounded in two passes: to 3 decimals (stations, lengths,
     # elevations, radii, speeds) and to 4 (grades, finding values).
     seg3, curve3, find3, *samples = rounded_parts(

@@ -67,7 +67,7 @@ def _finding(at: str, pr, f, lang: str) -> str:
     unit = " %" if unit == "%" else f" {unit}"
     value, limit = apart(f.value, f.limit)
     side = f"; {evidence.describe(f, lang)}" if f.simulated else ""
-    return (f"{at}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} {catalogue.severity(f.severity, lang)} "
+    return (f"{at}:{pr.stationing.show(f.start_m)}–{pr.stationing.show(f.end_m)}: {f.code} {catalogue.severity(f.severity, lang)} "
             f"{value}{unit} {symbol(f.code)} {limit}{unit} ({f.clause}): {catalogue.message(f, lang)}{side}")
 
 
@@ -110,12 +110,11 @@ def summary_line(report: Report, lang: str = "en") -> str:
 
 
 def _trace_line(at: str, pr, t, vehicle: Vehicle) -> str:
-    from ..stations import format_k
 
     low_m = t.station_m[t.speed_kmh.index(t.min_speed_kmh)]
     return (f"{at}: {t.direction}: {vehicle.name} enters at {t.entry_speed_kmh:g} km/h, "
-            f"minimum {t.min_speed_kmh:.2f} km/h at {pr.display(low_m)}, largest loss {t.max_drop_kmh:.2f} km/h"
-            + (f", stalls at {format_k(t.stalled_at_m)}" if t.stalled_at_m is not None else ""))
+            f"minimum {t.min_speed_kmh:.2f} km/h at {pr.stationing.show(low_m)}, largest loss {t.max_drop_kmh:.2f} km/h"
+            + (f", stalls at {pr.stationing.show(t.stalled_at_m)}" if t.stalled_at_m is not None else ""))
 
 
 def _simulated_profile(at: str, pr, vehicle: Vehicle, verbose: bool, lang: str, codes: tuple[str, ...]) -> list[str]:
@@ -124,7 +123,7 @@ def _simulated_profile(at: str, pr, vehicle: Vehicle, verbose: bool, lang: str, 
         lines.append(_trace_line(at, pr, t, vehicle))
         if verbose:
             lines += [f"  {x:12.3f} {v:8.3f}" for x, v in zip(t.station_m, t.speed_kmh)]
-    lines += [f"{at}:{pr.display(f.start_m)}–{pr.display(f.end_m)}: {f.code} "
+    lines += [f"{at}:{pr.stationing.show(f.start_m)}–{pr.stationing.show(f.end_m)}: {f.code} "
               f"{catalogue.severity(f.severity, lang)}: {catalogue.message(f, lang)}"
               for f in pr.findings if f.code in codes]
     return lines

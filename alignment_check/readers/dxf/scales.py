@@ -7,8 +7,7 @@ import math
 from typing import NamedTuple
 
 from ...errors import InputError
-from ...model import Issue
-from ...stations import parse_station
+from ...model import Issue, Stationing
 from .._common import ELEVATION_RANGE_M
 from .load import INSUNITS_M
 
@@ -80,7 +79,7 @@ def _label_values(texts, what, label_m=1.0):
             if "+" not in t and "＋" not in t:
                 continue
             try:
-                out.append((parse_station(t, 1000.0 if label_m == 1.0 else 100.0) * label_m, x, text))
+                out.append((Stationing.for_unit(label_m).parse(t) * label_m, x, text))
             except ValueError:
                 continue
         else:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ...errors import InputError
-from ...model import Issue, Profile
+from ...model import Issue, Profile, Stationing
 from .._common import clean_pvis
 from .entities import _name, _where
 from .refs import _horizontal_range, _length_unit, _owners, _stationing
@@ -56,5 +56,5 @@ def _profile(v, alignment, model, raw: _RawStep, f: float, path: str) -> Profile
     if start is not None and offset:
         start, end = start + offset, (None if end is None else end + offset)
     return Profile(source=path, alignment=name, name=getattr(v, "Name", None) or "Vertical", pvis=tuple(pvis),
-                   alignment_start_m=start, alignment_end_m=end, station_equations=tuple(equations),
+                   alignment_start_m=start, alignment_end_m=end, stationing=Stationing.for_unit(f, tuple(equations)),
                    issues=tuple(issues))

@@ -63,7 +63,7 @@ def grade_rows(pr, lang: str) -> tuple[list[list], bool]:
         g1 = g.segments[k - 1].grade if k > 0 else None
         g2 = g.segments[k].grade if k < len(g.segments) else None
         c = curves.get(round(p.station_m, 6))
-        row = [k + 1, pr.display(p.station_m), round(p.elevation_m, 3),
+        row = [k + 1, pr.stationing.show(p.station_m), round(p.elevation_m, 3),
                _r(100 * g1, 3) if g1 is not None else None, _r(100 * g2, 3) if g2 is not None else None,
                round(100 * (g2 - g1), 3) if g1 is not None and g2 is not None else None,
                round(g.segments[k].length_m, 3) if g2 is not None else None]
@@ -85,7 +85,7 @@ def _curve_cells(pr, c, lang: str) -> list:
         t = c.length_m / 2
         tangent = round(t, 3)
         external = t * t / (2 * c.radius_m) if c.radius_m else None
-    return [kind, round(c.radius_m, 1), tangent, _r(external, 3), pr.display(c.start_m), pr.display(c.end_m)]
+    return [kind, round(c.radius_m, 1), tangent, _r(external, 3), pr.stationing.show(c.start_m), pr.stationing.show(c.end_m)]
 
 
 def _findings_by_pvi(g, findings, lang: str) -> dict[int, str]:

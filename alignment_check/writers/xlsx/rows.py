@@ -67,7 +67,7 @@ def _agrees(f):
 def finding_row(fr, pr, f, lang: str) -> list:
     """The cells of the finding's Findings row, and (not a cell) its unit last."""
     agrees = _agrees(f)
-    a, b = pr.display(f.start_m), pr.display(f.end_m)
+    a, b = pr.stationing.show(f.start_m), pr.stationing.show(f.end_m)
     return [fr.path, f"{pr.alignment} / {pr.profile}", a if a == b else f"{a}–{b}", f.code,
             catalogue.severity(f.severity, lang), catalogue.word("direction", f.direction, lang),
             round(f.value, 3), round(f.limit, 3), f.clause,
