@@ -42,6 +42,9 @@ from .load import (
     _has_eof, _load, _unit)
 from .scales import Axis, MAX_LABELS, _axes
 
+__all__ = ["read", "Axis", "Drawn", "EXACT_M", "INSUNITS_M", "JOIN_M", "MAX_COORD_M", "MAX_DEPTH", "MAX_DXF_BYTES",
+           "MAX_ELEVATION_M", "MAX_EXPLODED", "MAX_LABELS", "RANK_MARGIN"]
+
 
 def read(path: str, options: DxfOptions | None = None) -> ReadResult:
     """Read the design line of a DXF drawing: one profile drawing or the 3D centrelines."""
@@ -56,30 +59,47 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
         raise InputError(path, "no LINE, ARC, LWPOLYLINE or POLYLINE entity in model space"
                          + ("; the file ends without the EOF marker: truncated?" if not _has_eof(path) else ""))
     layers = _choose_layers(path, by_layer, o.layer, issues)
+    layer, pieces, n_entities = _layer_pieces(path, by_layer, layers)
+    if _mode(path, o.mode, layer, pieces, n_entities, issues) == "profile":
+        axes = _axes(path, texts, unit, o.origin, o.station0, o.datum, o.hscale, o.vscale, issues)
+        profiles = [_profile_drawing(path, layer, pieces, axes, issues)]
+    else:  # 3d
+        profiles = _centreline_profiles(path, layer, pieces, o, issues)
+    return ReadResult(tuple(profiles), tuple(issues))
+
+
+def _layer_pieces(path, by_layer, layers) -> tuple[str, list, int]:
+    """The chosen layers' name (``A+B``), their drawable lines (two points or more) and their
+    number of entities."""
     layer = "+".join(layers)
     drawn = [d for name in layers for d in by_layer[name]]
     pieces = [d.points for d in drawn if len(d.points) >= 2]
     if not pieces:
         raise InputError(path, f"layer {layer!r} has no drawable line", f"layer {layer}")
-    if _mode(path, o.mode, layer, pieces, len(drawn), issues) == "profile":
-        axes = _axes(path, texts, unit, o.origin, o.station0, o.datum, o.hscale, o.vscale, issues)
-        profiles = [_profile_drawing(path, layer, pieces, axes, issues)]
-    else:  # 3d
-        for name, val in (("--dxf-hscale", o.hscale), ("--dxf-vscale", o.vscale)):
-            if val not in (None, 1.0):
-                issues.append(Issue("DXF-OPTION-IGNORED", f"{name} applies to profile drawings only", "", "info"))
-        profiles = _centrelines(path, layer, pieces, o.station0 or 0.0, issues)
-    return ReadResult(tuple(profiles), tuple(issues))
+    return layer, pieces, len(drawn)
+
+
+def _centreline_profiles(path, layer, pieces, o: DxfOptions, issues) -> list:
+    """The 3D centrelines; the profile drawings' scales, if given, noted as not applying."""
+    for name, val in (("--dxf-hscale", o.hscale), ("--dxf-vscale", o.vscale)):
+        if val not in (None, 1.0):
+            issues.append(Issue("DXF-OPTION-IGNORED", f"{name} applies to profile drawings only", "", "info"))
+    return _centrelines(path, layer, pieces, o.station0 or 0.0, issues)
 
 
 def _mode(path, dxf_mode, layer, pieces, n_entities, issues) -> str:
     """``profile`` or ``3d``: as asked, or ``3d`` where the chosen lines vary in z."""
     mode = dxf_mode or "auto"
     if mode == "auto":
-        zs = [pt[2] for p in pieces for pt in p]
-        mode = "3d" if (max(zs) - min(zs)) > 1e-9 else "profile"
+        mode = _auto_mode(pieces)
         issues.append(Issue("DXF-MODE", f"read as a {'3D centreline' if mode == '3d' else 'profile drawing'} "
                             f"(layer {layer!r}, {n_entities} entities)", f"layer {layer}", "info"))
     if mode not in ("profile", "3d"):
         raise InputError(path, f"dxf mode must be auto, profile or 3d, not {mode!r}")
     return mode
+
+
+def _auto_mode(pieces) -> str:
+    """``3d`` where the lines vary in z, ``profile`` where they are flat."""
+    zs = [pt[2] for p in pieces for pt in p]
+    return "3d" if (max(zs) - min(zs)) > 1e-9 else "profile"

@@ -14,14 +14,17 @@ def _centrelines(path, layer, pieces, station0, issues) -> list[Profile]:
     if len(chains) > 1:
         issues.append(Issue("DXF-PIECES", f"the centreline on layer {layer!r} is in {len(chains)} pieces that do "
                             "not meet: each is its own profile", f"layer {layer}", "warning"))
-    out = []
-    for k, c in enumerate(chains, start=1):
-        s = station0
-        pts = [(s, c[0][2])]
-        for a, b in zip(c, c[1:]):
-            s += math.hypot(b[0] - a[0], b[1] - a[1])
-            pts.append((s, b[2]))
-        # A centreline's vertices sample the road (plan curves too), never its PVIs: always fitted.
-        out.append(_as_profile(path, layer, "centreline" if len(chains) == 1 else f"piece {k}", pts, issues,
-                               sampled=True))
-    return out
+    # A centreline's vertices sample the road (plan curves too), never its PVIs: always fitted.
+    return [_as_profile(path, layer, "centreline" if len(chains) == 1 else f"piece {k}", _plan_stations(c, station0),
+                        issues, sampled=True) for k, c in enumerate(chains, start=1)]
+
+
+def _plan_stations(chain, station0: float) -> list[tuple[float, float]]:
+    """(station, elevation) of a chain's vertices: the station is ``station0`` plus the plan
+    length along the chain so far."""
+    s = station0
+    pts = [(s, chain[0][2])]
+    for a, b in zip(chain, chain[1:]):
+        s += math.hypot(b[0] - a[0], b[1] - a[1])
+        pts.append((s, b[2]))
+    return pts

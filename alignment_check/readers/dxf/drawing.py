@@ -29,18 +29,21 @@ def _profile_drawing(path, layer, pieces, axes, issues) -> Profile:
     def el(y):
         return ya.offset + (y - ya.origin_m) / ya.scale
 
-    chains = []
-    for p in pieces:
-        q = [(st(x), el(y)) for x, y, _ in p]
-        if q[-1][0] < q[0][0]:
-            q.reverse()
-        for a, b in zip(q, q[1:]):
-            if b[0] < a[0] - 1e-6:
-                raise InputError(path, f"the line on layer {layer!r} runs backwards near station {a[0]:.3f} m: "
-                                 "a grade line must advance along the station", f"layer {layer}")
-        chains.append(q)
+    chains = [_advancing(path, layer, [(st(x), el(y)) for x, y, _ in p]) for p in pieces]
     chains.sort(key=lambda c: c[0][0])
     return _as_profile(path, layer, "design", _chain(path, layer, chains, issues), issues)
+
+
+def _advancing(path, layer, q):
+    """A piece's (station, elevation) points in the order of the station (reversed where drawn
+    the other way); one that runs backwards is refused."""
+    if q[-1][0] < q[0][0]:
+        q.reverse()
+    for a, b in zip(q, q[1:]):
+        if b[0] < a[0] - 1e-6:
+            raise InputError(path, f"the line on layer {layer!r} runs backwards near station {a[0]:.3f} m: "
+                             "a grade line must advance along the station", f"layer {layer}")
+    return q
 
 
 def _chain(path, layer, chains, issues):
@@ -52,20 +55,25 @@ def _chain(path, layer, chains, issues):
         if abs(gap) <= EXACT_M and abs(dz) <= EXACT_M:
             pts.extend(c[1:])
             continue
-        if -JOIN_M <= gap <= JOIN_M and abs(dz) <= JOIN_M / 10:
-            issues.append(Issue("DXF-JOINED", f"{'gap' if gap > 0 else 'overlap'} of {abs(gap):.3f} m "
-                                f"(elevation {dz:+.3f} m) between pieces closed at station {pts[-1][0]:.3f} m",
-                                f"layer {layer}", "warning"))
-            if gap < 0:
-                c = [q for q in c if q[0] > pts[-1][0] + 1e-6] or c[-1:]
-            else:
-                c = c[1:] if gap <= EXACT_M else c
-            pts.extend(c)
-            continue
-        raise InputError(path, f"the grade line on layer {layer!r} is broken at station {pts[-1][0]:.3f} m: "
-                         f"{'gap' if gap > 0 else 'overlap'} of {abs(gap):.3f} m, elevation step {dz:+.3f} m "
-                         f"(more than the {JOIN_M} m the reader closes)", f"layer {layer}")
+        kind = "gap" if gap > 0 else "overlap"
+        if not (-JOIN_M <= gap <= JOIN_M and abs(dz) <= JOIN_M / 10):
+            raise InputError(path, f"the grade line on layer {layer!r} is broken at station {pts[-1][0]:.3f} m: "
+                             f"{kind} of {abs(gap):.3f} m, elevation step {dz:+.3f} m "
+                             f"(more than the {JOIN_M} m the reader closes)", f"layer {layer}")
+        issues.append(Issue("DXF-JOINED", f"{kind} of {abs(gap):.3f} m "
+                            f"(elevation {dz:+.3f} m) between pieces closed at station {pts[-1][0]:.3f} m",
+                            f"layer {layer}", "warning"))
+        pts.extend(_trimmed(c, gap, pts[-1][0]))
     return pts
+
+
+def _trimmed(c, gap: float, end_station: float):
+    """The next piece as it joins a line ending at ``end_station``: over an overlap, without
+    the points it overlaps (its last point at least); over a gap, without its first point
+    where that is within EXACT_M of the end's station."""
+    if gap < 0:
+        return [q for q in c if q[0] > end_station + 1e-6] or c[-1:]
+    return c[1:] if gap <= EXACT_M else c
 
 
 def _check_extent(path, layer, pts, issues) -> None:
@@ -74,6 +82,11 @@ def _check_extent(path, layer, pts, issues) -> None:
     if abs(pts[0][0]) > MAX_PROFILE_LENGTH_M or pts[-1][0] - pts[0][0] > MAX_PROFILE_LENGTH_M:
         raise InputError(path, f"stations {pts[0][0]:.6g} to {pts[-1][0]:.6g} m: longer than any road "
                          f"({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the scales and units", f"layer {layer}")
+    _check_elevations(path, layer, pts, issues)
+
+
+def _check_elevations(path, layer, pts, issues) -> None:
+    """Elevations within 10⁵ m (refused) and flagged outside −500…9000 m."""
     z_lo, z_hi = min(p[1] for p in pts), max(p[1] for p in pts)
     if not (-MAX_ELEVATION_M <= z_lo and z_hi <= MAX_ELEVATION_M):
         raise InputError(path, f"elevations {z_lo:.6g} to {z_hi:.6g} m: no road is there; check the scales, the "
@@ -84,13 +97,18 @@ def _check_extent(path, layer, pts, issues) -> None:
 
 
 def _as_profile(path, layer, name, pts, issues, sampled: bool = False) -> Profile:
-    pts = [p for i, p in enumerate(pts) if i == 0 or p[0] > pts[i - 1][0] + 1e-6]
+    pts = _distinct_stations(pts)
     if len(pts) < 2:
         raise InputError(path, f"the line on layer {layer!r} has fewer than two distinct stations", f"layer {layer}")
     _check_extent(path, layer, pts, issues)
     pvis = tuple(PVI(float(s), float(z), location=f"layer {layer}, vertex {i + 1}") for i, (s, z) in enumerate(pts))
     return Profile(source=path, alignment=layer if name == "design" else f"{layer} {name}", name=name, pvis=pvis,
                    kind="points" if (sampled and len(pvis) > 3) or looks_dense(pvis) else "pvi")
+
+
+def _distinct_stations(pts):
+    """The points each more than a micrometre further along the station than the point before."""
+    return [p for i, p in enumerate(pts) if i == 0 or p[0] > pts[i - 1][0] + 1e-6]
 
 
 def _snap_ends(chains, layer, issues) -> None:
@@ -104,13 +122,7 @@ def _snap_ends(chains, layer, issues) -> None:
         for e in (0, -1):
             a = chain[e]
             cx, cy = math.floor(a[0] / JOIN_M), math.floor(a[1] / JOIN_M)
-            hit = None
-            for dx in (-1, 0, 1):
-                for dy in (-1, 0, 1):
-                    for other in grid.get((cx + dx, cy + dy), ()):
-                        if other[0] != k and math.dist(other[1], a) <= JOIN_M:
-                            hit = other[1]
-                            break
+            hit = _end_near(grid, k, a, cx, cy)
             if hit is not None:
                 joined += math.dist(hit, a) > EXACT_M
                 chain[e] = hit
@@ -118,6 +130,19 @@ def _snap_ends(chains, layer, issues) -> None:
     if joined:
         issues.append(Issue("DXF-JOINED", f"{joined} centreline piece end(s) up to {JOIN_M} m apart snapped together",
                             f"layer {layer}", "warning"))
+
+
+def _end_near(grid: dict, k: int, a, cx: int, cy: int):
+    """An end of another piece than ``k`` within JOIN_M of ``a``, from the cells around ``a``'s
+    cell (cx, cy), or None: the first such end of a cell, of the last cell that has one."""
+    hit = None
+    for dx in (-1, 0, 1):
+        for dy in (-1, 0, 1):
+            for other in grid.get((cx + dx, cy + dy), ()):
+                if other[0] != k and math.dist(other[1], a) <= JOIN_M:
+                    hit = other[1]
+                    break
+    return hit
 
 
 def _join_pieces(chains, layer, issues):

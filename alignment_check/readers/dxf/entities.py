@@ -24,10 +24,7 @@ class Drawn(NamedTuple):
 def _collect(path: str, doc, unit: float):
     """The line entities by layer (as points) and the texts (value, x, y [m]) of model space."""
     msp = doc.modelspace()
-    size = _exploded_size(path, doc, msp)
-    if size > MAX_EXPLODED:
-        raise InputError(path, f"more than {MAX_EXPLODED:,} entities once its blocks are exploded (nested inserts "
-                         "that multiply): not a profile drawing or a centreline")
+    _check_size(path, doc, msp)
     by_layer: dict[str, list[Drawn]] = {}
     texts: list[tuple[str, float, float]] = []
     for k, (e, in_block) in enumerate(_explode(msp)):
@@ -44,6 +41,13 @@ def _collect(path: str, doc, unit: float):
     return by_layer, texts
 
 
+def _check_size(path: str, doc, msp) -> None:
+    """At most MAX_EXPLODED entities once the blocks are exploded, counted before exploding any."""
+    if _exploded_size(path, doc, msp) > MAX_EXPLODED:
+        raise InputError(path, f"more than {MAX_EXPLODED:,} entities once its blocks are exploded (nested inserts "
+                         "that multiply): not a profile drawing or a centreline")
+
+
 def _entity_where(e, k: int) -> str:
     handle = e.dxf.get("handle", None)
     return f"{e.dxftype()} handle {handle}" if handle else f"{e.dxftype()} (entity {k + 1}, inside a block)"
@@ -54,9 +58,14 @@ def _check_points(path, pts, where) -> None:
     (never dropped with its neighbour)."""
     for i, p in enumerate(pts):
         if not all(math.isfinite(c) and abs(c) <= MAX_COORD_M for c in p):
-            raise InputError(path, f"vertex {i + 1} ({', '.join(f'{c:.6g}' for c in p)}) is "
-                             f"{'not finite' if not all(map(math.isfinite, p)) else 'farther than any drawing reaches'}"
-                             f" (limit {MAX_COORD_M:.0e} m from the origin)", where)
+            raise _bad_vertex(path, i, p, where)
+
+
+def _bad_vertex(path, i: int, p, where) -> InputError:
+    """The refusal of vertex ``i`` (from 0), not finite or beyond MAX_COORD_M."""
+    return InputError(path, f"vertex {i + 1} ({', '.join(f'{c:.6g}' for c in p)}) is "
+                      f"{'not finite' if not all(map(math.isfinite, p)) else 'farther than any drawing reaches'}"
+                      f" (limit {MAX_COORD_M:.0e} m from the origin)", where)
 
 
 def _is_closed(e) -> bool:
@@ -68,8 +77,10 @@ def _is_closed(e) -> bool:
 
 def _text(e, unit: float):
     try:
-        value = e.plain_text() if e.dxftype() == "MTEXT" else e.dxf.text
-        point = e.dxf.insert if e.dxftype() == "MTEXT" else e.get_placement()[1]
+        if e.dxftype() == "MTEXT":
+            value, point = e.plain_text(), e.dxf.insert
+        else:
+            value, point = e.dxf.text, e.get_placement()[1]
     except Exception:
         return None
     value = value.strip()
@@ -80,16 +91,26 @@ def _text(e, unit: float):
 
 def _points(e, unit: float) -> list[tuple[float, float, float]]:
     """Sample an entity into WCS points [m]; arcs every ~1/64 of their sweep (at least)."""
-    from ezdxf import path as ezpath
-
     kind = e.dxftype()
     if kind == "LINE":
         s, t = e.dxf.start, e.dxf.end
         return [(s.x * unit, s.y * unit, s.z * unit), (t.x * unit, t.y * unit, t.z * unit)]
-    if kind == "POLYLINE" and (e.is_3d_polyline or not any(v.dxf.hasattr("bulge") and v.dxf.bulge for v in e.vertices)):
+    if kind == "POLYLINE" and (e.is_3d_polyline or not _has_bulges(e)):
         return _polyline_vertices(e, unit)
+    return _curve_points(e, unit)
+
+
+def _has_bulges(e) -> bool:
+    """Whether a POLYLINE has a bulged vertex (an arc between it and the next)."""
+    return any(v.dxf.hasattr("bulge") and v.dxf.bulge for v in e.vertices)
+
+
+def _curve_points(e, unit: float) -> list[tuple[float, float, float]]:
+    """An ARC, an LWPOLYLINE or a bulged POLYLINE flattened into WCS points [m] by ezdxf's path."""
+    from ezdxf import path as ezpath
+
     raw = _defining_points(e)
-    if any(not all(math.isfinite(c) and abs(c) * unit <= MAX_COORD_M for c in v) for v in raw):
+    if not all(math.isfinite(c) and abs(c) * unit <= MAX_COORD_M for v in raw for c in v):
         # A NaN drops out of ezdxf's path (or fails it) and a huge arc flattens into millions of
         # points: the defining points as they are, for _check_points to refuse.
         return [(x * unit, y * unit, 0.0) for x, y in raw]

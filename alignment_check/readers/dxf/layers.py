@@ -24,17 +24,10 @@ _NOT_DESIGN = re.compile(r"ground|(^|[^a-z])(eg|og|exist\w*|terrain|survey)([^a-
 def _choose_layers(path: str, by_layer: dict, wanted: str | None, issues: list[Issue]) -> list[str]:
     if wanted is not None:
         return _named_layers(path, by_layer, wanted, issues)
-    if len(by_layer) == 1:
-        return [next(iter(by_layer))]
-    marked = [n for n in by_layer if _DESIGN.search(n) and not _NOT_DESIGN.search(n)]
-    if len(marked) == 1:
-        return marked
-    # Otherwise the one layer left once grids, ground lines, frames and annotation are set aside,
-    # or the one whose content stands out.
-    rest = [n for n in by_layer if not _NOT_DESIGN.search(n)]
-    if len(rest) == 1 and not marked:
-        return rest
-    ranked = _rank(marked or rest or list(by_layer), by_layer)
+    candidates = _candidates(by_layer)
+    if len(candidates) == 1:
+        return candidates
+    ranked = _rank(candidates, by_layer)
     if ranked is not None:
         issues.append(Issue("DXF-LAYER-RANKED", f"layer {ranked[0]!r} chosen by what it holds: {ranked[1]}",
                             f"layer {ranked[0]}", "info"))
@@ -43,13 +36,19 @@ def _choose_layers(path: str, by_layer: dict, wanted: str | None, issues: list[I
                      "choose one with --dxf-layer (A,B joins several)")
 
 
+def _candidates(by_layer: dict) -> list[str]:
+    """The layers named like a design line (and not like anything else); failing those, the
+    layers left once grids, ground lines, frames and annotation are set aside; failing those,
+    all. One of them is the design line; among several, the one whose content stands out."""
+    marked = [n for n in by_layer if _DESIGN.search(n) and not _NOT_DESIGN.search(n)]
+    return marked or [n for n in by_layer if not _NOT_DESIGN.search(n)] or list(by_layer)
+
+
 def _named_layers(path: str, by_layer: dict, wanted: str, issues: list[Issue]) -> list[str]:
     """The layers ``--dxf-layer A,B`` names (case-insensitive), their pieces read as one line."""
     out: list[str] = []
-    whole = [n for n in by_layer if n.casefold() == wanted.strip().casefold()]
-    parts = [wanted.strip()] if whole else [w.strip() for w in wanted.split(",") if w.strip()]
-    for part in parts:  # a layer whose own name has a comma is taken whole
-        hit = [n for n in by_layer if n.casefold() == part.casefold()]
+    for part in _wanted_names(by_layer, wanted):
+        hit = _layers_named(by_layer, part)
         if not hit:
             raise InputError(path, f"no line entities on layer {part!r}; layers with lines: {_listing(by_layer)}")
         out += [h for h in hit if h not in out]
@@ -59,6 +58,19 @@ def _named_layers(path: str, by_layer: dict, wanted: str, issues: list[Issue]) -
         issues.append(Issue("DXF-LAYERS-JOINED", f"the pieces of layers {', '.join(map(repr, out))} read as one "
                             "line", "", "info"))
     return out
+
+
+def _wanted_names(by_layer: dict, wanted: str) -> list[str]:
+    """The names ``--dxf-layer`` gives: a layer whose own name has a comma is taken whole, any
+    other value is split at its commas."""
+    if _layers_named(by_layer, wanted.strip()):
+        return [wanted.strip()]
+    return [w.strip() for w in wanted.split(",") if w.strip()]
+
+
+def _layers_named(by_layer: dict, name: str) -> list[str]:
+    """The layers called ``name``, ignoring case."""
+    return [n for n in by_layer if n.casefold() == name.casefold()]
 
 
 #: The best layer's line length must exceed every other's this many times to be chosen unasked.
@@ -76,8 +88,13 @@ def _varies_in_z(drawn: list[Drawn]) -> bool:
 def _open_line(drawn: list[Drawn]) -> tuple[float, int]:
     """Length [m] and vertex count of what can be a design line: open lines, not small symbols
     inserted from blocks (closed shapes and block symbols are markers, not the line)."""
-    lines = [d for d in drawn if not d.closed and not (d.in_block and len(d.points) <= 5)]
+    lines = [d for d in drawn if not _is_marker(d)]
     return sum(_line_length(d) for d in lines), sum(len(d.points) for d in lines)
+
+
+def _is_marker(d: Drawn) -> bool:
+    """A closed shape, or a small symbol (five vertices at most) inserted from a block."""
+    return d.closed or (d.in_block and len(d.points) <= 5)
 
 
 def _rank(names: list[str], by_layer: dict):
@@ -91,10 +108,14 @@ def _rank(names: list[str], by_layer: dict):
     second = score[order[1]][0] if len(order) > 1 else 0.0
     if score[best][0] <= 0 or score[best][0] < RANK_MARGIN * second:
         return None
-    why = (f"{score[best][0]:.0f} m of open line in {score[best][1]} vertices"
-           + (", varying in z" if varies[best] else "")
-           + (f", against at most {second:.0f} m on any other candidate layer" if len(order) > 1 else ""))
-    return best, why
+    return best, _why(score[best], varies[best], second, len(order) > 1)
+
+
+def _why(score: tuple[float, int], varies_in_z: bool, second_m: float, others: bool) -> str:
+    """What the chosen layer holds, against the longest line of the others (if there are others)."""
+    return (f"{score[0]:.0f} m of open line in {score[1]} vertices"
+            + (", varying in z" if varies_in_z else "")
+            + (f", against at most {second_m:.0f} m on any other candidate layer" if others else ""))
 
 
 def _listing(by_layer: dict) -> str:

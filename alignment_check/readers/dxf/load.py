@@ -34,23 +34,44 @@ MAX_COORD_M = 1e8
 
 def _check_options(path, origin, station0, datum, hscale, vscale) -> None:
     """Every number from an option finite, the scales positive: never silently 1.0."""
+    _check_scales(path, hscale, vscale)
+    for name, value in (("--dxf-station0", station0), ("--dxf-datum", datum)):
+        if value is not None and not _finite_within(value, MAX_PROFILE_LENGTH_M):
+            raise InputError(path, f"{name} {value!r}: must be a finite number of metres")
+    if origin is not None and not all(_finite_within(v, MAX_COORD_M) for v in origin):
+        raise InputError(path, f"--dxf-origin {origin!r}: must be two finite drawing coordinates")
+
+
+def _check_scales(path, hscale, vscale) -> None:
     for name, value in (("--dxf-hscale", hscale), ("--dxf-vscale", vscale)):
         if value is not None and not (math.isfinite(value) and value > 0):
             raise InputError(path, f"{name} {value!r}: a scale must be a positive finite number "
                              "(drawing length per real length, e.g. 0.0005 for 1:2000 in metres)")
-    for name, value in (("--dxf-station0", station0), ("--dxf-datum", datum)):
-        if value is not None and not (math.isfinite(value) and abs(value) <= MAX_PROFILE_LENGTH_M):
-            raise InputError(path, f"{name} {value!r}: must be a finite number of metres")
-    if origin is not None and not all(math.isfinite(v) and abs(v) <= MAX_COORD_M for v in origin):
-        raise InputError(path, f"--dxf-origin {origin!r}: must be two finite drawing coordinates")
+
+
+def _finite_within(value: float, bound: float) -> bool:
+    """Finite and within ±``bound``."""
+    return math.isfinite(value) and abs(value) <= bound
 
 
 def _load(path: str):
-    import os
-
     import ezdxf
     from ezdxf import recover
 
+    _check_file(path)
+    try:
+        return recover.readfile(path)
+    except IOError as exc:
+        raise InputError(path, f"cannot read: {exc}") from None
+    except ezdxf.DXFStructureError as exc:
+        raise InputError(path, f"not a readable DXF file ({exc})") from None
+    except Exception as exc:  # ezdxf may raise others on garbage; the batch must go on
+        raise InputError(path, f"not a readable DXF file ({type(exc).__name__}: {str(exc)[:120]})") from None
+
+
+def _check_file(path: str) -> None:
+    """A regular file within MAX_DXF_BYTES: checked before ezdxf reads it."""
+    import os
     import stat
 
     try:
@@ -66,14 +87,6 @@ def _load(path: str):
         # profile drawing rather than exhaust the machine.
         raise InputError(path, f"{size / 2**20:.0f} MB: larger than the {MAX_DXF_BYTES // 2**20} MB a profile "
                          "drawing is allowed")
-    try:
-        return recover.readfile(path)
-    except IOError as exc:
-        raise InputError(path, f"cannot read: {exc}") from None
-    except ezdxf.DXFStructureError as exc:
-        raise InputError(path, f"not a readable DXF file ({exc})") from None
-    except Exception as exc:  # ezdxf may raise others on garbage; the batch must go on
-        raise InputError(path, f"not a readable DXF file ({type(exc).__name__}: {str(exc)[:120]})") from None
 
 
 def _audit_issues(auditor) -> list[Issue]:
@@ -142,19 +155,30 @@ def _exploded_size(path: str, doc, container, chain: tuple = (), memo: dict | No
             total += 1
             continue
         name = e.dxf.get("name", "")
-        if name in chain:
-            cycle = " → ".join(chain[chain.index(name):] + (name,))
-            raise InputError(path, f"block {name!r} inserts itself ({cycle}): a drawing without end", f"block {name}")
-        if len(chain) >= MAX_DEPTH:
-            raise InputError(path, f"blocks nested more than {MAX_DEPTH} deep ({' → '.join(chain[:4])} → …)",
-                             f"block {name}")
-        if name not in memo:
-            block = doc.blocks.get(name)
-            memo[name] = 0 if block is None else _exploded_size(path, doc, block, chain + (name,), memo)
-        total += _repeats(e) * memo[name]
+        _check_nesting(path, name, chain)
+        total += _repeats(e) * _block_size(path, doc, name, chain, memo)
         if total > MAX_EXPLODED:
             break  # enough to refuse; no need to count the rest
     return total
+
+
+def _check_nesting(path: str, name: str, chain: tuple) -> None:
+    """Block ``name`` inserted inside the blocks ``chain``: refused where it is one of them (a
+    cycle) or the chain is MAX_DEPTH deep."""
+    if name in chain:
+        cycle = " → ".join(chain[chain.index(name):] + (name,))
+        raise InputError(path, f"block {name!r} inserts itself ({cycle}): a drawing without end", f"block {name}")
+    if len(chain) >= MAX_DEPTH:
+        raise InputError(path, f"blocks nested more than {MAX_DEPTH} deep ({' → '.join(chain[:4])} → …)",
+                         f"block {name}")
+
+
+def _block_size(path: str, doc, name: str, chain: tuple, memo: dict) -> int:
+    """The exploded size of block ``name`` (0 for a block the drawing lacks), counted once."""
+    if name not in memo:
+        block = doc.blocks.get(name)
+        memo[name] = 0 if block is None else _exploded_size(path, doc, block, chain + (name,), memo)
+    return memo[name]
 
 
 def _explode(container, depth=0):
