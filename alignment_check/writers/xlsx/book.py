@@ -81,17 +81,22 @@ class Book:
         filled by the word in the ``status_key`` column; ``special``: the formats of some rows."""
         ws = self.sheet(name, paper)
         self.header(ws, cols)
-        formats = [self.fmt[kind] for _, _, kind in cols]
         wraps = [(c, w) for c, (_, w, kind) in enumerate(cols) if kind == "wrap"]
-        write_rows(ws, 1, rows, formats, special, wraps, sparse, (units, self.unit_format) if units else None)
+        self._body(ws, cols, rows, special, wraps, sparse, units, filter)
         last = len(rows)
-        if rows and filter:
-            ws.autofilter(0, 0, last, len(cols) - 1)
         if totals is not None:
             write_rows(ws, last + 1, [totals], [self.total[kind] for _, _, kind in cols], wraps=wraps)
         if status_key is not None and rows:
             self.status_fills(ws, [k for k, _, _ in cols].index(status_key), last, len(cols))
         return ws
+
+    def _body(self, ws, cols, rows, special, wraps, sparse: bool, units, filter: bool) -> None:
+        """The table's rows from row 1 in the columns' formats (``units``: the columns whose
+        unit each row ends in), with an autofilter over them (``filter``)."""
+        formats = [self.fmt[kind] for _, _, kind in cols]
+        write_rows(ws, 1, rows, formats, special, wraps, sparse, (units, self.unit_format) if units else None)
+        if rows and filter:
+            ws.autofilter(0, 0, len(rows), len(cols) - 1)
 
     def header(self, ws, cols) -> None:
         """The header row (its height for the wrapped words), frozen."""

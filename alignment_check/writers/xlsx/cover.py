@@ -30,9 +30,7 @@ def cover_sheet(book: Book, report: Report, command, per_file) -> None:
     r = 2
     for key, value in _facts(report, command, per_file, lang):
         ws.write_string(r, 0, _w(key, lang), book.label)
-        _merged(ws, r, value, book.fmt["wrap"] if isinstance(value, str) else book.left)
-        if isinstance(value, str) and lines(value, 146) > 1:
-            ws.set_row(r, lines(value, 146) * LINE_PT + 2)
+        _merged(book, ws, r, value)
         r += 1
     r = _review(book, ws, r + 1)
     _input_table(book, ws, r + 2, report)
@@ -78,22 +76,34 @@ def _input_table(book: Book, ws, r: int, report: Report) -> None:
     ws.repeat_rows(r, r)
     failed = {fr.path for fr in report.files if fr.status == "failed"}
     for n, path in enumerate(_inputs(report), start=1):
-        r += 1
-        size, digest = _digest(path, read=path not in failed)
-        ws.write_number(r, 0, n, book.left)
-        ws.write_string(r, 1, path, book.fmt["wrap"])
-        if lines(path, 64) > 1:
-            ws.set_row(r, lines(path, 64) * LINE_PT + 2)
-        ws.write(r, 2, size if size is not None else _w("unreadable", lang), book.fmt["int"])
-        ws.write_string(r, 3, digest, book.mono)
+        _input_row(book, ws, r + n, n, path, read=path not in failed)
 
 
-def _merged(ws, r: int, value, fmt) -> None:
+def _input_row(book: Book, ws, r: int, n: int, path: str, read: bool) -> None:
+    """Input ``n`` in row ``r``: its number, path, size and SHA-256 (``read``: a file to open)."""
+    size, digest = _digest(path, read=read)
+    ws.write_number(r, 0, n, book.left)
+    ws.write_string(r, 1, path, book.fmt["wrap"])
+    _fit_height(ws, r, path, 64)
+    ws.write(r, 2, size if size is not None else _w("unreadable", book.lang), book.fmt["int"])
+    ws.write_string(r, 3, digest, book.mono)
+
+
+def _merged(book: Book, ws, r: int, value) -> None:
+    """A fact's value across columns B to D: a text wrapped, a count as a number."""
     if isinstance(value, str):
-        ws.merge_range(r, 1, r, 3, value, fmt)
+        ws.merge_range(r, 1, r, 3, value, book.fmt["wrap"])
+        _fit_height(ws, r, value, 146)
     else:
-        ws.merge_range(r, 1, r, 3, "", fmt)
-        ws.write_number(r, 1, value, fmt)
+        ws.merge_range(r, 1, r, 3, "", book.left)
+        ws.write_number(r, 1, value, book.left)
+
+
+def _fit_height(ws, r: int, text: str, width: float) -> None:
+    """Row ``r`` as tall as ``text`` wrapped in ``width`` characters, where it takes more than a line."""
+    n = lines(text, width)
+    if n > 1:
+        ws.set_row(r, n * LINE_PT + 2)
 
 
 def _inputs(report: Report) -> list[str]:
@@ -134,5 +144,10 @@ def _vehicles(report: Report, lang: str) -> str:
             seen.setdefault(pr.vehicle.get("name"), pr.vehicle)
     if not seen:
         return _w("none", lang)
-    return "\n".join(f"{name}: " + ", ".join(f"{k} {v:g}" for k, v in v.items() if k != "name" and isinstance(v, (int, float)))
-                     for name, v in seen.items())
+    return "\n".join(_vehicle(name, v) for name, v in seen.items())
+
+
+def _vehicle(name, vehicle: dict) -> str:
+    """A vehicle's name and its numbers (``design-truck-120: mass_kg 36000, power_kw 300, …``)."""
+    return f"{name}: " + ", ".join(f"{k} {v:g}" for k, v in vehicle.items()
+                                   if k != "name" and isinstance(v, (int, float)))

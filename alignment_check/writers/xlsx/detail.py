@@ -45,18 +45,22 @@ def _detail_sheet(book: Book, name: str, d: DetailData) -> None:
     # Profiles carry no ground line (the readers skip ProfSurf): the sheet says so.
     ws.write_string(TABLE_ROW - 1, 0, _w("ground", lang))
     ws.set_h_pagebreaks([TABLE_ROW])
+    _numbers_table(book, ws, d)
+    ws.freeze_panes(TABLE_ROW + 1, 0)
+
+
+def _numbers_table(book: Book, ws, d: DetailData) -> None:
+    """The charts' numbers from row TABLE_ROW: a header row, then a column of numbers a column
+    of ``d`` (the charts' series refer to these cells)."""
     ws.set_row(TABLE_ROW, 45)
     for c, (head, _) in enumerate(d.columns):
         ws.write_string(TABLE_ROW, c, head, book.head)
-    depth = max(len(v) for _, v in d.columns)
-    data = [[v[r] if r < len(v) else None for _, v in d.columns] for r in range(depth)]
     # Only the cells there are: a shorter column ends (no empty bordered cells below it).
     n, f = ws.write_number, book.fmt["num3"]
-    for r, row in enumerate(data, TABLE_ROW + 1):
-        for c, v in enumerate(row):
+    for c, (_, values) in enumerate(d.columns):
+        for r, v in enumerate(values, TABLE_ROW + 1):
             if v is not None:
                 n(r, c, v, f)
-    ws.freeze_panes(TABLE_ROW + 1, 0)
 
 
 def _ref(name: str, col: int, first: int, n: int) -> list:

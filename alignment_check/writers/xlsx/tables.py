@@ -45,16 +45,26 @@ FAIL_COLS = [("file", 40, "wrap"), ("reason", 100, "wrap")]
 def table_sheets(book: Book, report: Report, per_file, detailed: list[int]) -> None:
     """Findings, the grades table, Issues, Failed files and the Ruleset."""
     lang = book.lang
-    rows = [r for rows in per_file for r in rows["findings"]]
+    rows = _every(per_file, "findings")
     book.table(_t("findings", lang, SHEETS), F_COLS, rows, status_key="severity",
                totals=_count_totals(rows, 4, len(F_COLS), lang), sparse=True, units=UNIT_COLS)
     grades_sheet(book, report, detailed)
-    rows = [r for rows in per_file for r in rows["issues"]]
+    rows = _every(per_file, "issues")
     book.table(_t("issues", lang, SHEETS), I_COLS, rows, status_key="severity", sparse=True,
-               totals=[_w("total", lang), _w("rows", lang, n=len(rows))] + [None] * (len(I_COLS) - 2))
+               totals=_rows_total(len(rows), len(I_COLS), lang))
     rows = [[fr.path, fr.error] for fr in report.files if fr.status == "failed"]
-    book.table(_t("failed", lang, SHEETS), FAIL_COLS, rows, totals=[_w("total", lang), _w("rows", lang, n=len(rows))])
+    book.table(_t("failed", lang, SHEETS), FAIL_COLS, rows, totals=_rows_total(len(rows), len(FAIL_COLS), lang))
     book.table(_t("ruleset", lang, SHEETS), R_COLS, _ruleset_rows(report.ruleset, lang))
+
+
+def _every(per_file, kind: str) -> list:
+    """The rows of one kind (``findings``, ``issues``) of every file, file after file."""
+    return [r for rows in per_file for r in rows[kind]]
+
+
+def _rows_total(n: int, width: int, lang: str) -> list:
+    """A totals row of ``width`` cells: how many rows (the other cells empty)."""
+    return [_w("total", lang), _w("rows", lang, n=n)] + [None] * (width - 2)
 
 
 def _count_totals(rows, sev_col: int, width: int, lang: str) -> list:
@@ -64,28 +74,29 @@ def _count_totals(rows, sev_col: int, width: int, lang: str) -> list:
         counts[r[sev_col]] = counts.get(r[sev_col], 0) + 1
     text = "；".join(f"{catalogue.severity(s, lang)} {counts[catalogue.severity(s, lang)]}"
                     for s in ("error", "warning", "info") if catalogue.severity(s, lang) in counts)
-    out = [_w("total", lang), _w("rows", lang, n=len(rows))] + [None] * (width - 2)
+    out = _rows_total(len(rows), width, lang)
     out[[k for k, _, _ in F_COLS].index("message")] = text
     return out
 
 
 def summary_sheet(book: Book, report: Report, names: dict, detail_sheets: int) -> None:
-    lang, rs = book.lang, cast("Ruleset", report.ruleset)
-    rows: list[list] = []
-    links: dict[int, str] = {}
-    for i, (fr, pr) in enumerate(report.profiles):
-        if i in names:
-            links[len(rows)] = names[i]
-        # A manifest row's own ruleset; a profile that could not be checked: why, in its row.
-        rows.append(_summary_row(fr, pr, fr.ruleset or rs.name, lang, pr.error[:200] if pr.error else
-                                 names.get(i) or _w("not_written", lang, n=detail_sheets)))
-    rows += [[fr.path, "", "", None, "", fr.ruleset or rs.name, None, None, None, None, None, None, None,
-              catalogue.status("failed", lang), (fr.error or "")[:200]] for fr in report.files if fr.status == "failed"]
+    lang, rs, profiles = book.lang, cast("Ruleset", report.ruleset), report.profiles
+    # A manifest row's own ruleset; a profile that could not be checked: why, in its row.
+    rows = [_summary_row(fr, pr, fr.ruleset or rs.name, lang, _detail_text(pr, names.get(i), lang, detail_sheets))
+            for i, (fr, pr) in enumerate(profiles)]
+    rows += [_failed_row(fr, fr.ruleset or rs.name, lang) for fr in report.files if fr.status == "failed"]
     ws = book.table(_t("summary", lang, SHEETS), S_COLS, rows, status_key="status",
-                    totals=_summary_totals([p for _, p in report.profiles], lang))
+                    totals=_summary_totals([p for _, p in profiles], lang))
+    _link_details(book, ws, names, len(profiles))
+
+
+def _link_details(book: Book, ws, names: dict, n_profiles: int) -> None:
+    """A profile's detail cell links to its detail sheet, if it has one (the profiles' rows come
+    first, in their order)."""
     col = len(S_COLS) - 1
-    for r, name in links.items():
-        ws.write_url(r + 1, col, "internal:" + _quote(name) + "!A1", book.link, string=name)
+    for r in range(n_profiles):
+        if r in names:
+            ws.write_url(r + 1, col, "internal:" + _quote(names[r]) + "!A1", book.link, string=names[r])
 
 
 def _summary_row(fr, pr, ruleset_name: str, lang: str, detail: str) -> list:
@@ -94,13 +105,27 @@ def _summary_row(fr, pr, ruleset_name: str, lang: str, detail: str) -> list:
             pr.warnings, _r(pr.min_speed_kmh, 2), pr.max_passing_speed_kmh, catalogue.status(pr.status, lang), detail]
 
 
+def _detail_text(pr, sheet: str | None, lang: str, detail_sheets: int) -> str:
+    """The Summary's detail cell: why a profile could not be checked, or its detail sheet's
+    name, or that it has none (beyond the limit of ``detail_sheets``)."""
+    if pr.error:
+        return pr.error[:200]
+    return sheet or _w("not_written", lang, n=detail_sheets)
+
+
+def _failed_row(fr, ruleset_name: str, lang: str) -> list:
+    """The Summary's row of a file that failed: its path, ruleset, status and why."""
+    return [fr.path, "", "", None, "", ruleset_name, None, None, None, None, None, None, None,
+            catalogue.status("failed", lang), (fr.error or "")[:200]]
+
+
 def _summary_totals(profs, lang: str) -> list:
     """How many profiles, their segments, the steepest grade, the errors and warnings, the lowest speed."""
-    mins = [p.min_speed_kmh for p in profs if p.min_speed_kmh is not None]
-    steepest = [p.steepest_percent for p in profs if p.steepest_percent is not None]
+    steepest = max((p.steepest_percent for p in profs if p.steepest_percent is not None), default=None)
+    lowest = min((p.min_speed_kmh for p in profs if p.min_speed_kmh is not None), default=None)
     return [_w("total", lang), _w("profiles_n", lang, n=len(profs)), None, None, None, None,
-            sum(p.segment_count or 0 for p in profs), _r(max(steepest), 3) if steepest else None, None,
-            sum(p.errors for p in profs), sum(p.warnings for p in profs), _r(min(mins), 2) if mins else None,
+            sum(p.segment_count or 0 for p in profs), _r(steepest, 3), None,
+            sum(p.errors for p in profs), sum(p.warnings for p in profs), _r(lowest, 2),
             None, None, None]
 
 
@@ -109,29 +134,50 @@ def _quote(name: str) -> str:
 
 
 def _ruleset_rows(rs, lang: str) -> list[list]:
-    def pname(key):
-        return PARAM_ZH.get(key, key) if lang == "zh" else key
-
-    rows = [["", _t("ruleset", lang), pname("name"), None, rs.name, rs.title, rs.source],
-            ["", _t("ruleset", lang), pname("between_rows"), None, rs.between_rows, "", rs.between_rows_reason]]
-    rows += [["", _t("ruleset", lang), pname("notes"), None, n, "", ""] for n in rs.notes]
+    rows = [["", _t("ruleset", lang), _param_name("name", lang), None, rs.name, rs.title, rs.source],
+            ["", _t("ruleset", lang), _param_name("between_rows", lang), None, rs.between_rows, "",
+             rs.between_rows_reason]]
+    rows += [["", _t("ruleset", lang), _param_name("notes", lang), None, n, "", ""] for n in rs.notes]
     for code, rc in rs.rules.items():
-        name, clause, source = catalogue.rule_name(code, lang), rc.params["clause"], rc.params["source"]
-        for key, val in rc.params.items():
-            if key in ("clause", "source", "severity"):
-                continue
-            if isinstance(val, dict):
-                for sp, v in val.items():
-                    text = ", ".join(f"{g} %: {x:g} m" for g, x in v.items()) if isinstance(v, dict) else v
-                    rows.append([code, name, pname(key), int(sp), text, clause, source])
-            else:
-                shown = (catalogue.severity(val, lang) if key == "general_severity" else
-                         _w("yes" if val else "no", lang) if isinstance(val, bool) else str(val))
-                rows.append([code, name, pname(key), None, shown, clause, source])
-        rows.append([code, name, pname("severity"), None, catalogue.severity(rc.params["severity"], lang), clause, source])
-    # A rule's clause and source on its first row only: the printed table would repeat them
-    # on every speed and grade.
+        rows += _rule_rows(code, rc, lang)
+    _clauses_once(rows)
+    return rows
+
+
+def _param_name(key: str, lang: str) -> str:
+    return PARAM_ZH.get(key, key) if lang == "zh" else key
+
+
+def _rule_rows(code: str, rc, lang: str) -> list[list]:
+    """A rule's rows: a parameter a row (one a speed where it is given by speed), its severity last."""
+    name, clause, source = catalogue.rule_name(code, lang), rc.params["clause"], rc.params["source"]
+    rows = []
+    for key, val in rc.params.items():
+        if key in ("clause", "source", "severity"):
+            continue
+        if isinstance(val, dict):
+            rows += [[code, name, _param_name(key, lang), int(sp), _by_grade(v), clause, source] for sp, v in val.items()]
+        else:
+            rows.append([code, name, _param_name(key, lang), None, _setting(key, val, lang), clause, source])
+    rows.append([code, name, _param_name("severity", lang), None, catalogue.severity(rc.params["severity"], lang),
+                 clause, source])
+    return rows
+
+
+def _by_grade(v):
+    """A speed's value: lengths by grade listed (``4 %: 700 m, …``), anything else as it is."""
+    return ", ".join(f"{g} %: {x:g} m" for g, x in v.items()) if isinstance(v, dict) else v
+
+
+def _setting(key: str, val, lang: str) -> str:
+    """A parameter's value as text: a severity and yes / no in the sheet's language."""
+    return (catalogue.severity(val, lang) if key == "general_severity" else
+            _w("yes" if val else "no", lang) if isinstance(val, bool) else str(val))
+
+
+def _clauses_once(rows: list[list]) -> None:
+    """A rule's clause and source on its first row only: the printed table would repeat them
+    on every speed and grade."""
     for k in range(len(rows) - 1, 0, -1):
         if rows[k][0] and rows[k][0] == rows[k - 1][0]:
             rows[k][5:7] = ["", ""]
-    return rows
