@@ -173,6 +173,8 @@ def test_labelled_profile_drawing_round_trip(tmp_path, design, step, feet):
     assert sum(i.code == "DXF-SCALE-DERIVED" for i in r.issues) == 2
     (p,) = r.profiles
     _same_fitted(p, _truth(design, f))  # ...and in metres for the comparison
+    assert p.stationing.notation == ("100ft" if feet else "K")  # shown as the drawing labels them
+    assert p.stationing.show(first * f) == ("%d+00.00" % (first // 100) if feet else "K%d+%03d.000" % divmod(first, 1000))
 
 
 @PROPERTY

@@ -27,8 +27,10 @@ curves) and dense vertices are sampled into points and fitted by ``segments.fit_
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from ...errors import InputError
-from ...model import Issue, ReadResult
+from ...model import Issue, ReadResult, Stationing
 from ..options import DxfOptions
 
 # The bounds, tolerances and values of the submodules are importable from here as they were from
@@ -65,6 +67,8 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
         profiles = [_profile_drawing(path, layer, pieces, axes, issues)]
     else:  # 3d
         profiles = _centreline_profiles(path, layer, pieces, o, issues)
+    if unit in (INSUNITS_M[2], INSUNITS_M[21]):  # a drawing in feet writes 100-ft stations
+        profiles = [replace(p, stationing=Stationing.for_unit(unit)) for p in profiles]
     return ReadResult(tuple(profiles), tuple(issues))
 
 
