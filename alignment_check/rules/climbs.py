@@ -8,6 +8,9 @@ from __future__ import annotations
 
 from bisect import bisect_left
 from collections.abc import Iterator
+from functools import partial
+from itertools import groupby
+from operator import itemgetter
 
 from ..numbers import apart
 from . import fitted
@@ -27,8 +30,8 @@ def climbs(segments, relief_max: float, relief_min_m: float, direction: str, tol
     ruleset's ``tolerance`` (3.0000000001 % is 3 %; 99.99999999999994 m is 100 m). A gentler
     but too-short grade does not end it.
     """
-    order = range(len(segments)) if direction == "forward" else range(len(segments) - 1, -1, -1)
-    sign = 1.0 if direction == "forward" else -1.0
+    n = len(segments)
+    order, sign = (range(n), 1.0) if direction == "forward" else (range(n - 1, -1, -1), -1.0)
     g_max = relief_max * (1 + tolerance)
     l_min = relief_min_m * (1 - tolerance)
     out: list[list[int]] = []
@@ -63,6 +66,35 @@ def _climb_shares(ctx: Context, rows, climb, sign):
     return out
 
 
+def _lsl_sum_words(ctx: Context, shares, lo: float, hi: float, direction: str, total: float) -> dict:
+    """The words of a climb's LSL-SUM finding: its parts, and the segment where the sum passes 1."""
+    segs = ctx.geometry.segments
+    run, at = 0.0, shares[-1][0]
+    # one decimal more than the total shows, so that the parts visibly add up to it
+    d = len(apart(total, 1.0, 2, 5)[0].split(".")[1]) + 1
+    for i, _, s, _ in shares:
+        run += s
+        if run > 1:
+            at = i
+            break
+    return {"direction": Phrase(direction), "from": ctx.stationing.show(lo), "to": ctx.stationing.show(hi),
+            "parts": " + ".join(f"{g:.2f} %×{segs[i].length_m:.1f} m→{s:.{d}f}" for i, g, s, _ in shares),
+            "at_from": ctx.stationing.show(segs[at].start_m), "at_to": ctx.stationing.show(segs[at].end_m),
+            "speed": f"{ctx.speed_kmh:g}"}
+
+
+def _lsl_sum(ctx: Context, climb: list[int], shares, direction: str) -> Measurement:
+    """One climb's sum of shares, over the stations the climb spans (worded only if it fails)."""
+    segs = ctx.geometry.segments
+    total = sum(s for _, _, s, _ in shares)
+    lo = min(segs[i].start_m for i in climb)
+    hi = max(segs[i].end_m for i in climb)
+    # The shares' uncertainties are all known (fitted values) or all None (a PVI file).
+    u = None if ctx.geometry.fit_deviation_m is None else sum(u for *_, u in shares)
+    return Measurement(lo, hi, total, (Tier(1.0),), partial(_lsl_sum_words, ctx, shares, lo, hi, direction, total),
+                       direction, u)
+
+
 def measure_lsl_sum(ctx: Context, p: dict) -> Iterator[Measurement]:
     rows = lsl_grid(ctx, p)
     relief_min = float(speed_value(p["relief_min_length_m"], ctx.speed_kmh))
@@ -70,28 +102,8 @@ def measure_lsl_sum(ctx: Context, p: dict) -> Iterator[Measurement]:
     for direction, sign in DIRECTIONS:
         for climb in climbs(segs, p["relief_max_grade_percent"] / 100, relief_min, direction, ctx.tolerance):
             shares = _climb_shares(ctx, rows, climb, sign)
-            if len(shares) < 2:  # a single grade over its own limit is LSL's
-                continue
-            total = sum(s for _, _, s, _ in shares)
-            us = [u for *_, u in shares if u is not None]
-            lo = min(segs[i].start_m for i in climb)
-            hi = max(segs[i].end_m for i in climb)
-
-            def words(shares=shares, lo=lo, hi=hi, direction=direction, total=total):
-                run, at = 0.0, shares[-1][0]
-                # one decimal more than the total shows, so that the parts visibly add up to it
-                d = len(apart(total, 1.0, 2, 5)[0].split(".")[1]) + 1
-                for i, _, s, _ in shares:
-                    run += s
-                    if run > 1:
-                        at = i
-                        break
-                return {"direction": Phrase(direction), "from": ctx.stationing.show(lo), "to": ctx.stationing.show(hi),
-                        "parts": " + ".join(f"{g:.2f} %×{segs[i].length_m:.1f} m→{s:.{d}f}" for i, g, s, _ in shares),
-                        "at_from": ctx.stationing.show(segs[at].start_m), "at_to": ctx.stationing.show(segs[at].end_m),
-                        "speed": f"{ctx.speed_kmh:g}"}
-
-            yield Measurement(lo, hi, total, (Tier(1.0),), words, direction, sum(us) if us else None)
+            if len(shares) >= 2:  # a single grade over its own limit is LSL's
+                yield _lsl_sum(ctx, climb, shares, direction)
 
 
 LSL_SUM = RuleSpec(
@@ -106,6 +118,37 @@ LSL_SUM = RuleSpec(
            "together pass 1", precision=0.01, shared={"max_length_m": "LSL", "free_grade_percent": "LSL"})
 
 
+def _sign_blocks(segments) -> list[tuple[int, list[int]]]:
+    """(sign, indexes) of the maximal stretches of segments of one grade sign (+1, -1; 0 flat)."""
+    signs = [(s.grade > 0) - (s.grade < 0) for s in segments]
+    return [(sign, [i for i, _ in block]) for sign, block in groupby(enumerate(signs), key=itemgetter(1))]
+
+
+def _next_of_sign(blocks, k: int, sign: int) -> tuple[int, list[int]]:
+    """The next block of ``sign`` after block ``k`` (``len(blocks)``: none), and the segment
+    indexes between them."""
+    j, gap = k + 1, []
+    while j < len(blocks) and blocks[j][0] != sign:
+        gap += blocks[j][1]
+        j += 1
+    return j, gap
+
+
+def _run_from(segments, blocks, k: int, short_m: float) -> tuple[int, list[int], list[int]]:
+    """The run that starts at block ``k``, joined across gaps no longer than ``short_m``: (its
+    last block, its segment indexes, its counter-grade indexes)."""
+    sign = blocks[k][0]
+    members: list[int] = list(blocks[k][1])
+    counter: list[int] = []
+    while True:
+        j, gap = _next_of_sign(blocks, k, sign)
+        if j == len(blocks) or sum(segments[i].length_m for i in gap) > short_m:
+            return k, members, counter
+        counter += gap
+        members += gap + blocks[j][1]
+        k = j
+
+
 def runs(segments, min_length_m: float, tolerance: float) -> list[tuple[list[int], list[int]]]:
     """Continuous climbs and descents: (segment indexes, counter-grade indexes) of each.
 
@@ -115,40 +158,28 @@ def runs(segments, min_length_m: float, tolerance: float) -> list[tuple[list[int
     at the least length the standard allows a slope, it relieves no long climb (JTG 40 km/h:
     120 m at -0.3 % inside a 5 km climb).
     """
-    blocks: list[tuple[int, list[int]]] = []  # (sign, indexes) of maximal one-sign stretches
-    for i, s in enumerate(segments):
-        sign = (s.grade > 0) - (s.grade < 0)
-        if blocks and blocks[-1][0] == sign:
-            blocks[-1][1].append(i)
-        else:
-            blocks.append((sign, [i]))
+    blocks = _sign_blocks(segments)
     short = min_length_m * (1 + tolerance)
     out: list[tuple[list[int], list[int]]] = []
     k = 0
     while k < len(blocks):
-        sign, idx = blocks[k]
-        if sign == 0:
-            k += 1
-            continue
-        members, counter = list(idx), []
-        while True:
-            j, gap = k + 1, []
-            while j < len(blocks) and blocks[j][0] != sign:
-                gap += blocks[j][1]
-                j += 1
-            if j == len(blocks) or sum(segments[i].length_m for i in gap) > short:
-                break
-            counter += gap
-            members += gap + blocks[j][1]
-            k = j
-        out.append((members, counter))
+        if blocks[k][0] != 0:
+            k, members, counter = _run_from(segments, blocks, k, short)
+            out.append((members, counter))
         k += 1
     return out
 
 
+def _window_starts(xs: list[float], w: float) -> list[float]:
+    """The starts [m] of the ``w`` m windows over the stations ``xs`` that begin or end at one of
+    them, in order: the largest difference over a window of a piecewise-linear line starts or
+    ends at a vertex."""
+    return sorted({x for x in xs if x + w <= xs[-1]} | {x - w for x in xs if x - w >= xs[0]})
+
+
 def _window(segs, run, w):
     """The ``w`` m window of a run with the largest height difference: (start [m], average %)."""
-    a, b = segs[run[0]], segs[run[-1]]
+    b = segs[run[-1]]
     xs = [segs[i].start_m for i in run] + [b.end_m]
     zs = [segs[i].start_elevation_m for i in run] + [b.end_elevation_m]
 
@@ -157,8 +188,7 @@ def _window(segs, run, w):
         x0, x1 = xs[j - 1], xs[j]
         return zs[j - 1] + (zs[j] - zs[j - 1]) * (x - x0) / (x1 - x0)
 
-    # The largest difference over a window of a piecewise-linear line starts or ends at a vertex.
-    starts = sorted({x for x in xs if x + w <= b.end_m} | {x - w for x in xs if x - w >= a.start_m})
+    starts = _window_starts(xs, w)
     rise = [abs(z(s0 + w) - z(s0)) for s0 in starts]
     top = max(rise)
     # Among windows that rise alike (a constant grade: all of them) the first in stationing,
@@ -186,32 +216,51 @@ def _avg_limit(p: dict, height_m: float, tolerance: float) -> float | None:
     return limit
 
 
-def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
+def _class_note(ctx: Context, p: dict) -> tuple[bool, str | Phrase]:
+    """Whether AVG applies to the road class asked for, and the note where none was asked for
+    (the rule is then applied, for the classes it names)."""
     road_class = ctx.options.get("road_class")
     classes = [int(c) for c in p["road_classes"]]
-    if road_class is not None and road_class not in classes:
-        return
-    note = "" if road_class is not None else Phrase("no_class", (", ".join(map(str, classes)),))
+    if road_class is None:
+        return True, Phrase("no_class", (", ".join(map(str, classes)),))
+    return road_class in classes, ""
+
+
+def _average_band(e: float | None, length_m: float) -> float | None:
+    """Uncertainty [%] of an average grade over ``length_m`` for the fit's deviation ``e`` [m]
+    (None: not fitted): both ends moved by e in opposite senses, taken twice (fitted.SAFETY)."""
+    return None if e is None else 100 * fitted.SAFETY * 2 * e / length_m
+
+
+def _run_averages(ctx: Context, p: dict, run: list[int], counter: list[int], note) -> Iterator[Measurement]:
+    """A run's average grade against its height difference's step, and its steepest window."""
     segs = ctx.geometry.segments
-    min_len = float(speed_value(p["min_length_m"], ctx.speed_kmh))
     e = ctx.geometry.fit_deviation_m
     w = p["window_m"]
-    for run, counter in runs(segs, min_len, ctx.tolerance):
-        a, b = segs[run[0]], segs[run[-1]]
-        height = abs(b.end_elevation_m - a.start_elevation_m)
-        length = b.end_m - a.start_m
-        words = {"kind": Phrase("climb" if a.grade > 0 else "descent"), "counter": _counter_words(ctx, segs, counter),
-                 "note": note}
-        limit = _avg_limit(p, height, ctx.tolerance)
-        if limit is not None:
-            yield Measurement(a.start_m, b.end_m, 100 * height / length, (Tier(limit),),
-                              {**words, "height": f"{height:.0f}", "length": f"{length:.0f}"},
-                              uncertainty=None if e is None else 100 * fitted.SAFETY * 2 * e / length)
-        if length >= w * (1 - ctx.tolerance) and height > p["window_min_height_m"]:
-            start, avg = _window(segs, run, min(w, length))
-            yield Measurement(start, start + w, avg, (Tier(p["window_max_percent"]),),
-                              {**words, "window": f"{w:g}", "from": ctx.stationing.show(start)},
-                              uncertainty=None if e is None else 100 * fitted.SAFETY * 2 * e / w, template="window")
+    a, b = segs[run[0]], segs[run[-1]]
+    height = abs(b.end_elevation_m - a.start_elevation_m)
+    length = b.end_m - a.start_m
+    words = {"kind": Phrase("climb" if a.grade > 0 else "descent"), "counter": _counter_words(ctx, segs, counter),
+             "note": note}
+    limit = _avg_limit(p, height, ctx.tolerance)
+    if limit is not None:
+        yield Measurement(a.start_m, b.end_m, 100 * height / length, (Tier(limit),),
+                          {**words, "height": f"{height:.0f}", "length": f"{length:.0f}"},
+                          uncertainty=_average_band(e, length))
+    if length >= w * (1 - ctx.tolerance) and height > p["window_min_height_m"]:
+        start, avg = _window(segs, run, min(w, length))
+        yield Measurement(start, start + w, avg, (Tier(p["window_max_percent"]),),
+                          {**words, "window": f"{w:g}", "from": ctx.stationing.show(start)},
+                          uncertainty=_average_band(e, w), template="window")
+
+
+def measure_avg(ctx: Context, p: dict) -> Iterator[Measurement]:
+    applies, note = _class_note(ctx, p)
+    if not applies:
+        return
+    min_len = float(speed_value(p["min_length_m"], ctx.speed_kmh))
+    for run, counter in runs(ctx.geometry.segments, min_len, ctx.tolerance):
+        yield from _run_averages(ctx, p, run, counter, note)
 
 
 AVG = RuleSpec(
