@@ -32,27 +32,41 @@ MIN_TANGENT_M = 10.0
 def build(profile: Profile, merge_tolerance: float | None = None) -> Geometry:
     """The geometry of a profile: merge near-collinear PVIs, derive curves, build the grade line."""
     issues: list[Issue] = []
-    pvis = list(profile.pvis)
-    xz = None
-    if profile.kind == "points":
-        import numpy as np
-
-        from .fit import fit_points, grade_line_deviation_m  # only dense points need the fit (and numpy)
-
-        xz = np.array(list(map(itemgetter(0, 1), pvis)))  # (station, elevation) of each point
-        pvis, fit_issues = fit_points(xz[:, 0].copy(), xz[:, 1].copy(), merge_tolerance or MERGE_TOLERANCE)
-        issues += fit_issues
+    points = profile.kind == "points"
+    pvis, xz = _fitted(profile, merge_tolerance, issues) if points else (list(profile.pvis), None)
     if merge_tolerance is None:
-        merge_tolerance = MERGE_TOLERANCE if profile.kind == "points" else PVI_MERGE_TOLERANCE
+        merge_tolerance = MERGE_TOLERANCE if points else PVI_MERGE_TOLERANCE
     pvis = _merge(pvis, merge_tolerance, issues, profile.stationing.show)
-    segments = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
-                     for a, b in zip(pvis, pvis[1:]))
+    segments = _segments(pvis)
     drawn = _curve_sides(pvis, segments, issues, profile.stationing.show)
     sides = _clip(pvis, drawn)  # overlapping curves: as the grade line has them (VC-OVERLAP: as drawn)
     curves = _curves(pvis, segments, sides)
     pieces = _pieces(pvis, segments, sides)
-    deviation = None if xz is None else grade_line_deviation_m(pieces, xz[:, 0], xz[:, 1])
+    deviation = None
+    if xz is not None:
+        from .fit import grade_line_deviation_m
+
+        deviation = grade_line_deviation_m(pieces, xz[:, 0], xz[:, 1])
     return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues), deviation, tuple(drawn))
+
+
+def _fitted(profile: Profile, merge_tolerance: float | None, issues: list[Issue]):
+    """Dense points fitted into PVIs (the fit's issues added to ``issues``), and the points as an
+    array of (station, elevation) rows."""
+    import numpy as np
+
+    from .fit import fit_points  # only dense points need the fit (and numpy)
+
+    xz = np.array(list(map(itemgetter(0, 1), profile.pvis)))  # (station, elevation) of each point
+    pvis, fit_issues = fit_points(xz[:, 0].copy(), xz[:, 1].copy(), merge_tolerance or MERGE_TOLERANCE)
+    issues += fit_issues
+    return pvis, xz
+
+
+def _segments(pvis: list[PVI]) -> tuple[GradeSegment, ...]:
+    """The grade segments PVI to PVI."""
+    return tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
+                 for a, b in zip(pvis, pvis[1:]))
 
 
 def _merge(pvis: list[PVI], tol: float, issues: list[Issue], k=Stationing().show) -> list[PVI]:
@@ -91,18 +105,22 @@ def _curve_sides(pvis: list[PVI], segs: tuple[GradeSegment, ...], issues: list[I
     and an issue names the curve, the values and the radius that follows.
     """
     sides = []
+    last = len(pvis) - 1
     for i, p in enumerate(pvis):
-        lin, lout = p.length_in_m, p.length_out_m
-        if i == 0 or i == len(pvis) - 1:
-            if lin + lout > 0 or p.radius_m:
-                issues.append(Issue("CURVE-AT-END", f"vertical curve at the profile end {k(p.station_m)} "
-                                    "ignored (no grade on its other side)", p.location, "info"))
+        if 0 < i < last:
+            sides.append(_with_radius(p, segs[i - 1].grade, segs[i].grade, issues, k) if p.radius_m
+                         else (p.length_in_m, p.length_out_m))
+        else:
+            _end_curve(p, issues, k)
             sides.append((0.0, 0.0))
-            continue
-        if p.radius_m:
-            lin, lout = _with_radius(p, segs[i - 1].grade, segs[i].grade, issues, k)
-        sides.append((lin, lout))
     return sides
+
+
+def _end_curve(p: PVI, issues: list[Issue], k) -> None:
+    """A curve at a profile end has no grade on its other side: it is ignored, and said so."""
+    if p.length_in_m + p.length_out_m > 0 or p.radius_m:
+        issues.append(Issue("CURVE-AT-END", f"vertical curve at the profile end {k(p.station_m)} "
+                            "ignored (no grade on its other side)", p.location, "info"))
 
 
 def _radius_agrees(p: PVI, g1: float, g2: float) -> bool:
@@ -128,11 +146,18 @@ def _with_radius(p: PVI, g1: float, g2: float, issues: list[Issue], k) -> tuple[
         if p.length_in_m != p.length_out_m:  # a circle's tangents meet off its middle: as drawn
             return p.length_in_m, p.length_out_m
         return standard / 2, standard / 2
-    issues.append(Issue("CURVE-INCONSISTENT", f"vertical curve at {k(p.station_m)}: length {given:.3f} m, radius "
-                        f"{p.radius_m:g} m and grade change {100 * dg:.3f} % disagree (R·|Δg| = {standard:.3f} m): "
-                        f"the length is used, so the curve checked and simulated has R = "
-                        f"{given / dg if dg else float('inf'):.1f} m", p.location or k(p.station_m), "warning"))
+    issues.append(_inconsistent(p, dg, standard, k))
     return p.length_in_m, p.length_out_m
+
+
+def _inconsistent(p: PVI, dg: float, standard_m: float, k) -> Issue:
+    """The issue for a curve whose length disagrees with its radius and grade change ``dg``
+    (R·|Δg| = ``standard_m``): the length is used."""
+    given = p.length_in_m + p.length_out_m
+    return Issue("CURVE-INCONSISTENT", f"vertical curve at {k(p.station_m)}: length {given:.3f} m, radius "
+                 f"{p.radius_m:g} m and grade change {100 * dg:.3f} % disagree (R·|Δg| = {standard_m:.3f} m): "
+                 f"the length is used, so the curve checked and simulated has R = "
+                 f"{given / dg if dg else float('inf'):.1f} m", p.location or k(p.station_m), "warning")
 
 
 def _curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:
@@ -148,17 +173,23 @@ def _curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:
         dg = g2 - g1
         if dg == 0:
             continue
-        if p.radius_m and p.curve_type == "circular" and _radius_agrees(p, g1, g2):
-            radius = p.radius_m  # the circle as designed (its length agrees; the grade line follows it)
-        elif lin != lout and lin > 0 and lout > 0:
-            k1 = abs(dg) * lout / (lin * (lin + lout))
-            k2 = abs(dg) * lin / (lout * (lin + lout))
-            radius = 1.0 / max(k1, k2)
-        else:
-            radius = (lin + lout) / abs(dg)
         out.append(VerticalCurve(p.station_m, p.elevation_m, p.station_m - lin, p.station_m + lout,
-                                 g1, g2, radius, p.curve_type or "parabolic", "crest" if dg < 0 else "sag"))
+                                 g1, g2, _built_radius(p, g1, g2, lin, lout), p.curve_type or "parabolic",
+                                 "crest" if dg < 0 else "sag"))
     return tuple(out)
+
+
+def _built_radius(p: PVI, g1: float, g2: float, lin: float, lout: float) -> float:
+    """The radius [m] of the curve at ``p`` as the grade line has it (sides ``lin``, ``lout`` [m];
+    grades g1 → g2, which differ)."""
+    dg = abs(g2 - g1)
+    if p.radius_m and p.curve_type == "circular" and _radius_agrees(p, g1, g2):
+        return p.radius_m  # the circle as designed (its length agrees; the grade line follows it)
+    if lin != lout and lin > 0 and lout > 0:  # unsymmetric: its sharper side
+        k1 = dg * lout / (lin * (lin + lout))
+        k2 = dg * lin / (lout * (lin + lout))
+        return 1.0 / max(k1, k2)
+    return (lin + lout) / dg
 
 
 def _clip(pvis, sides) -> list[tuple[float, float]]:
@@ -182,18 +213,18 @@ def _pieces(pvis, segs, sides) -> tuple[Piece, ...]:
     pieces: list[Piece] = []
     x = pvis[0].station_m
     z = pvis[0].elevation_m
-    for i in range(len(pvis)):
+    last = len(pvis) - 1
+    for i in range(1, len(pvis)):  # the first PVI has no tangent before it and no curve
         p = pvis[i]
-        if i > 0:
-            g1 = segs[i - 1].grade
-            bvc = p.station_m - lin[i]
-            if bvc > x:
-                pieces.append(Piece(x, bvc, z, g1, 0.0))
-                z = p.elevation_m - g1 * lin[i]
-                x = bvc
-        if 0 < i < len(pvis) - 1 and lin[i] + lout[i] > 0:
+        g1 = segs[i - 1].grade
+        bvc = p.station_m - lin[i]
+        if bvc > x:
+            pieces.append(Piece(x, bvc, z, g1, 0.0))
+            z = p.elevation_m - g1 * lin[i]
+            x = bvc
+        if i < last and lin[i] + lout[i] > 0:
             g2 = segs[i].grade
-            pieces += _curve_pieces(x, p, segs[i - 1].grade, g2, lin[i], lout[i])
+            pieces += _curve_pieces(x, p, g1, g2, lin[i], lout[i])
             x = p.station_m + lout[i]
             z = p.elevation_m + g2 * lout[i]
     if pvis[-1].station_m > x:
@@ -208,13 +239,13 @@ def _curve_pieces(x: float, p: PVI, g1: float, g2: float, l1: float, l2: float) 
     if l1 > 0 and l2 > 0:
         k1 = dg * l2 / (l1 * (l1 + l2))
         k2 = dg * l1 / (l2 * (l1 + l2))
+        if k1 == k2:
+            # A symmetric parabola is one arc through the PVI (the same curvature on both
+            # sides): one piece, and the integrator's steps need not stop at the PVI.
+            return [Piece(x, p.station_m + l2, p.elevation_m - g1 * l1, g1, k1)]
     else:  # a one-sided curve (only after clipping): one arc taking the whole change
         k1 = dg / l1 if l1 > 0 else 0.0
         k2 = dg / l2 if l2 > 0 else 0.0
-    if l1 > 0 and l2 > 0 and k1 == k2:
-        # A symmetric parabola is one arc through the PVI (the same curvature on both
-        # sides): one piece, and the integrator's steps need not stop at the PVI.
-        return [Piece(x, p.station_m + l2, p.elevation_m - g1 * l1, g1, k1)]
     out = []
     if l1 > 0:
         out.append(Piece(x, p.station_m, p.elevation_m - g1 * l1, g1, k1))
