@@ -42,33 +42,44 @@ def check_file(path: str, ruleset: Ruleset, options: Options) -> FileReport:
     except AlignCheckError as exc:
         return FileReport(str(path), "failed", str(exc))
     except Exception as exc:  # a reader bug must not stop a batch
-        detail = traceback.format_exc() if options.verbose else f"{type(exc).__name__}: {exc}"
-        return FileReport(str(path), "failed", f"internal error while reading ({detail})")
-    profiles = list(result.profiles)
-    issues = list(result.issues)
-    if options.alignment is not None:
-        chosen = [p for p in profiles if p.alignment == options.alignment or
-                  f"{p.alignment}/{p.name}" == options.alignment]
-        if not chosen:
-            names = sorted({p.alignment for p in profiles})
-            return FileReport(str(path), "failed", f"no alignment named {options.alignment!r} "
-                              f"(the file has: {', '.join(names)})", tuple(issues))
-        profiles = chosen
-    reports = []
-    for prof in profiles:
-        try:
-            reports.append(check_profile(prof, ruleset, options))
-        except InputError as exc:
-            reports.append(ProfileReport(prof.alignment, prof.name, None, "", prof.issues, None, (),
-                                         error=exc.reason))
-        except AlignCheckError as exc:
-            reports.append(ProfileReport(prof.alignment, prof.name, None, "", prof.issues, None, (),
-                                         error=str(exc)))
-        except Exception as exc:
-            detail = traceback.format_exc() if options.verbose else f"{type(exc).__name__}: {exc}"
-            reports.append(ProfileReport(prof.alignment, prof.name, None, "", prof.issues, None, (),
-                                         error=f"internal error ({detail})"))
-    return FileReport(str(path), "ok", None, tuple(issues), tuple(reports))
+        return FileReport(str(path), "failed", f"internal error while reading ({_internal_error(exc, options)})")
+    issues = tuple(result.issues)
+    profiles, error = _chosen(result.profiles, options.alignment)
+    if error is not None:
+        return FileReport(str(path), "failed", error, issues)
+    return FileReport(str(path), "ok", None, issues, tuple(_profile_report(prof, ruleset, options) for prof in profiles))
+
+
+def _internal_error(exc: Exception, options: Options) -> str:
+    """A bug's words in a report (called in its ``except`` block): its type and message, or under
+    --verbose its traceback."""
+    return traceback.format_exc() if options.verbose else f"{type(exc).__name__}: {exc}"
+
+
+def _chosen(profiles, alignment: str | None) -> tuple[list[Profile], str | None]:
+    """The profiles of the alignment asked for (by its name, or as ``alignment/profile``; None:
+    every profile), or the error that the file has no such alignment."""
+    if alignment is None:
+        return list(profiles), None
+    chosen = [p for p in profiles if p.alignment == alignment or f"{p.alignment}/{p.name}" == alignment]
+    if chosen:
+        return chosen, None
+    names = sorted({p.alignment for p in profiles})
+    return [], f"no alignment named {alignment!r} (the file has: {', '.join(names)})"
+
+
+def _profile_report(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileReport:
+    """:func:`check_profile`, or the profile's failure as its report: one profile's error does
+    not stop the file's other profiles."""
+    try:
+        return check_profile(prof, ruleset, options)
+    except InputError as exc:
+        error = exc.reason
+    except AlignCheckError as exc:
+        error = str(exc)
+    except Exception as exc:
+        error = f"internal error ({_internal_error(exc, options)})"
+    return ProfileReport(prof.alignment, prof.name, None, "", prof.issues, None, (), error=error)
 
 
 def resolve_speed(prof: Profile, ruleset: Ruleset, options: Options) -> tuple[float, str, list[Issue]]:
@@ -110,24 +121,34 @@ def passing_speed(prof: Profile, geometry, ruleset: Ruleset, options: Options, s
     return None
 
 
+def _simulate(geometry, speed: float, options: Options) -> tuple[SpeedTrace, ...]:
+    """The vehicle's speed traces in the directions asked for (none without a vehicle, or under
+    --no-simulation)."""
+    if options.vehicle is None or not options.simulate:
+        return ()
+    return tuple(climb.simulate(geometry.pieces, options.vehicle, speed, d) for d in options.directions)
+
+
+def _rule_scope(ruleset: Ruleset, ctx: Context, speed: float, tabulated: bool) -> tuple[tuple[str, ...] | None, tuple[Issue, ...]]:
+    """The rules that apply (None: all the ruleset's) and the issues that say so: at a tabulated
+    speed the rules' notes; at another only the simulation rules."""
+    if tabulated:
+        return None, tuple(Issue("RULE-NOTE", n, "", "info") for n in rules.notes(ruleset, ctx))
+    # Only `simulate` lets an untabulated speed through: the table rules cannot apply.
+    codes = rules.simulation_codes()
+    return codes, (Issue("SPEED-NOT-TABULATED", f"{speed:g} km/h is not in ruleset {ruleset.name!r}: only the "
+                         f"simulation rules ({', '.join(codes)}) are applied", "", "info"),)
+
+
 def check_profile(prof: Profile, ruleset: Ruleset, options: Options) -> ProfileReport:
     speed, source, speed_issues = resolve_speed(prof, ruleset, options)
     geometry = segments.build(prof)
-    issues = tuple(prof.issues) + tuple(speed_issues) + tuple(geometry.issues)
-    traces: tuple[SpeedTrace, ...] = ()
+    traces = _simulate(geometry, speed, options)
     vehicle = options.vehicle
-    if vehicle is not None and options.simulate:
-        traces = tuple(climb.simulate(geometry.pieces, vehicle, speed, d) for d in options.directions)
     ctx = context(prof, geometry, ruleset, speed, options, traces)
-    codes = None
     tabulated = ruleset.has_speed(speed)
-    if not tabulated:
-        # Only `simulate` lets an untabulated speed through: the table rules cannot apply.
-        codes = rules.simulation_codes()
-        issues += (Issue("SPEED-NOT-TABULATED", f"{speed:g} km/h is not in ruleset {ruleset.name!r}: only the "
-                         f"simulation rules ({', '.join(codes)}) are applied", "", "info"),)
-    else:
-        issues += tuple(Issue("RULE-NOTE", n, "", "info") for n in rules.notes(ruleset, ctx))
+    codes, scope_issues = _rule_scope(ruleset, ctx, speed, tabulated)
+    issues = tuple(prof.issues) + tuple(speed_issues) + tuple(geometry.issues) + scope_issues
     findings = rules.run(ruleset, ctx, codes, speed_rules=options.vehicle_requested)
     # Both lines of evidence on the table and simulation findings (the `simulated` block).
     findings = rules.evidence.attach(findings, traces, ruleset, speed, geometry)
