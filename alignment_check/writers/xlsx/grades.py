@@ -59,33 +59,39 @@ def grade_rows(pr, lang: str) -> tuple[list[list], bool]:
     curves = {round(c.pvi_m, 6): c for c in g.curves}
     on = _findings_by_pvi(g, pr.findings, lang)
     rows, unsym = [], False
-    for k, p in enumerate(g.pvis):
-        g1 = g.segments[k - 1].grade if k > 0 else None
-        g2 = g.segments[k].grade if k < len(g.segments) else None
+    # The slope before and after each PVI (None before the first, after the last).
+    for k, (p, before, after) in enumerate(zip(g.pvis, (None, *g.segments), (*g.segments, None))):
         c = curves.get(round(p.station_m, 6))
-        row = [k + 1, pr.stationing.show(p.station_m), round(p.elevation_m, 3),
-               _r(100 * g1, 3) if g1 is not None else None, _r(100 * g2, 3) if g2 is not None else None,
-               round(100 * (g2 - g1), 3) if g1 is not None and g2 is not None else None,
-               round(g.segments[k].length_m, 3) if g2 is not None else None]
-        row += _curve_cells(pr, c, lang) + [on.get(k, "")]
+        rows.append([k + 1, pr.stationing.show(p.station_m), round(p.elevation_m, 3), *_slope_cells(before, after),
+                     *_curve_cells(pr, c, lang), on.get(k, "")])
         unsym |= c is not None and c.curve_type == "unsymmetric"
-        rows.append(row)
     return rows, unsym
+
+
+def _slope_cells(before, after) -> list:
+    """A PVI's i₁, i₂, Δi [%] and slope length to the next PVI [m], from the segments before and
+    after it (None at a profile end: the cells it has not)."""
+    return [_r(100 * before.grade, 3) if before is not None else None,
+            _r(100 * after.grade, 3) if after is not None else None,
+            round(100 * (after.grade - before.grade), 3) if before is not None and after is not None else None,
+            round(after.length_m, 3) if after is not None else None]
 
 
 def _curve_cells(pr, c, lang: str) -> list:
     if c is None:
         return [None] * 6
-    t1, t2 = c.pvi_m - c.start_m, c.end_m - c.pvi_m
     kind = ("凸" if c.kind == "crest" else "凹") if lang == "zh" else c.kind
-    if c.curve_type == "unsymmetric" and abs(t1 - t2) > 1e-6:
-        tangent = f"{t1:.3f} / {t2:.3f}"
-        external = t1 * t2 * abs(c.grade_out - c.grade_in) / (2 * (t1 + t2))
-    else:
-        t = c.length_m / 2
-        tangent = round(t, 3)
-        external = t * t / (2 * c.radius_m) if c.radius_m else None
+    tangent, external = _tangent_external(c)
     return [kind, round(c.radius_m, 1), tangent, _r(external, 3), pr.stationing.show(c.start_m), pr.stationing.show(c.end_m)]
+
+
+def _tangent_external(c) -> tuple:
+    """A curve's T [m] (T₁ / T₂ as text for an unsymmetric one) and E [m] (None: no radius)."""
+    t1, t2 = c.pvi_m - c.start_m, c.end_m - c.pvi_m
+    if c.curve_type == "unsymmetric" and abs(t1 - t2) > 1e-6:
+        return f"{t1:.3f} / {t2:.3f}", t1 * t2 * abs(c.grade_out - c.grade_in) / (2 * (t1 + t2))
+    t = c.length_m / 2
+    return round(t, 3), t * t / (2 * c.radius_m) if c.radius_m else None
 
 
 def _findings_by_pvi(g, findings, lang: str) -> dict[int, str]:
@@ -94,12 +100,17 @@ def _findings_by_pvi(g, findings, lang: str) -> dict[int, str]:
     xs = [p.station_m for p in g.pvis]
     out: dict[int, list[str]] = {}
     for f in findings:
-        if f.code in CURVE_CODES:
-            ks = [min(range(len(xs)), key=lambda k: abs(xs[k] - 0.5 * (f.start_m + f.end_m)))]
-        else:
-            ks = [k for k in range(len(xs) - 1) if min(f.end_m, xs[k + 1]) - max(f.start_m, xs[k]) > 1e-6]
         text = f"{f.code} {catalogue.severity(f.severity, lang)}"
-        for k in ks:
+        for k in _finding_rows(f, xs):
             if text not in out.setdefault(k, []):
                 out[k].append(text)
     return {k: "；".join(v) if lang == "zh" else "; ".join(v) for k, v in out.items()}
+
+
+def _finding_rows(f, xs: list[float]) -> list[int]:
+    """The rows (PVIs at stations ``xs``) a finding is listed on: a curve's, the PVI nearest its
+    middle; another, every slope its stretch overlaps."""
+    if f.code in CURVE_CODES:
+        middle_m = 0.5 * (f.start_m + f.end_m)
+        return [min(range(len(xs)), key=lambda k: abs(xs[k] - middle_m))]
+    return [k for k in range(len(xs) - 1) if min(f.end_m, xs[k + 1]) - max(f.start_m, xs[k]) > 1e-6]

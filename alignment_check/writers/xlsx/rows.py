@@ -114,26 +114,41 @@ def detail_data(fr, pr, rs, lang: str) -> DetailData:
     # the curves themselves are in the 纵坡竖曲线表.
     add("pvi", _t("pvi_x", lang), [round(p.station_m, 3) for p in g.pvis], _t("pvi_z", lang),
         [round(p.elevation_m, 3) for p in g.pvis])
-    for sev in ("error", "warning", "info"):
-        xs, zs = _stretches(g, [f for f in pr.findings if f.severity == sev])
-        if xs:
-            word = _w("stretch", lang, s=catalogue.severity(sev, lang))
-            add(sev, f"{word} {_t('station', lang)}", xs, f"{word} {_t('grade_z', lang)}", zs)
+    _finding_columns(pr, lang, add)
     zs = [p.elevation_m for p in g.pvis]
     speed = pr.design_speed_kmh if pr.traces else None
     return DetailData(f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", columns, series,
                       (float(g.start_m), float(g.end_m)), (min(zs), max(zs)), speed)
 
 
-def _speed_columns(pr, rs, lang, columns, series, add) -> None:
-    from ...rules import speed_thresholds_kmh
+def _finding_columns(pr, lang, add) -> None:
+    """The grade line over the stretches with findings, a line per severity that has any."""
+    for sev in ("error", "warning", "info"):
+        xs, zs = _stretches(pr.geometry, [f for f in pr.findings if f.severity == sev])
+        if xs:
+            word = _w("stretch", lang, s=catalogue.severity(sev, lang))
+            add(sev, f"{word} {_t('station', lang)}", xs, f"{word} {_t('grade_z', lang)}", zs)
 
+
+def _speed_columns(pr, rs, lang, columns, series, add) -> None:
     for direction, k1, k2 in (("forward", "station", "fwd"), ("reverse", "rev_station", "rev")):
         t = next((t for t in pr.traces if t.direction == direction), None)
-        if t is None:
-            continue
-        pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS)
-        add(k2, _t(k1, lang), [round(x, 2) for x, _ in pts], _t(k2, lang), [round(v, 3) for _, v in pts])
+        if t is not None:
+            xs, vs = _chart_samples(t)
+            add(k2, _t(k1, lang), xs, _t(k2, lang), vs)
+    _threshold_columns(pr, rs, lang, columns, series)
+
+
+def _chart_samples(t) -> tuple[list, list]:
+    """A trace's stations [m, to the cm] and speeds [km/h] as the chart draws them (decimated)."""
+    pts = _decimate(t.station_m, t.speed_kmh, CHART_POINTS)
+    return [round(x, 2) for x, _ in pts], [round(v, 3) for _, v in pts]
+
+
+def _threshold_columns(pr, rs, lang, columns, series) -> None:
+    """The IVL/MVL lines of a simulated profile: a column of stations and one per line."""
+    from ...rules import speed_thresholds_kmh
+
     lines = list(speed_thresholds_kmh(rs, pr.design_speed_kmh).items())
     if not pr.traces or not lines:
         return
@@ -152,24 +167,34 @@ def _tangent_elevation(g, starts, x: float) -> float:
     return s.start_elevation_m + s.grade * (x - s.start_m)
 
 
-def _stretches(g, findings) -> tuple[list, list]:
-    """The grade line through the PVIs over the stretches with findings, overlapping stretches
-    joined, apart by a gap (None). A finding at one station (a grade change with no curve) is
-    drawn 1 % of the profile long, to be seen."""
-    starts = [s.start_m for s in g.segments]
+def _spans(g, findings) -> list[tuple[float, float]]:
+    """The findings' stretches [m] within the profile, in order; a finding at one station drawn
+    1 % of the profile long (at least 10 m)."""
     half = max(5.0, 0.005 * (g.end_m - g.start_m))
-    spans = sorted((max(a, g.start_m), min(b, g.end_m)) for a, b in
-                   ((f.start_m, f.end_m) if f.end_m - f.start_m > 1e-6 else (f.start_m - half, f.end_m + half)
-                    for f in findings))
+    return sorted((max(a, g.start_m), min(b, g.end_m)) for a, b in
+                  ((f.start_m, f.end_m) if f.end_m - f.start_m > 1e-6 else (f.start_m - half, f.end_m + half)
+                   for f in findings))
+
+
+def _joined(spans) -> list[list[float]]:
+    """Ordered spans with the overlapping ones joined."""
     joined: list[list[float]] = []
     for a, b in spans:
         if joined and a <= joined[-1][1]:
             joined[-1][1] = max(joined[-1][1], b)
         else:
             joined.append([a, b])
+    return joined
+
+
+def _stretches(g, findings) -> tuple[list, list]:
+    """The grade line through the PVIs over the stretches with findings, overlapping stretches
+    joined, apart by a gap (None). A finding at one station (a grade change with no curve) is
+    drawn 1 % of the profile long, to be seen."""
+    starts = [s.start_m for s in g.segments]
     xs: list = []
     zs: list = []
-    for a, b in joined:
+    for a, b in _joined(_spans(g, findings)):
         for x in [a, *(x for x in starts if a < x < b), b]:
             xs.append(round(x, 2))
             zs.append(round(_tangent_elevation(g, starts, x), 3))
