@@ -9,6 +9,7 @@ safe for a terminal (:func:`safe`).
 from __future__ import annotations
 
 import re
+from collections import Counter
 
 from ..model import Vehicle
 from ..numbers import apart
@@ -78,25 +79,35 @@ def _checked(fr, pr, report: Report, lang: str) -> str:
               own=own, n=pr.segment_count, steep=pr.steepest_percent, passing=passing)
 
 
+def _shared_alignments(fr) -> set[str]:
+    """The alignments of a file with more than one profile (their lines name the profile too)."""
+    return {a for a, n in Counter(pr.alignment for pr in fr.profiles).items() if n > 1}
+
+
+def _issue_lines(at: str, issues, verbose: bool, lang: str) -> list[str]:
+    """The issues' lines: every one under ``verbose``, else the warnings and errors."""
+    return [_issue(at, i, lang) for i in issues if verbose or i.severity != "info"]
+
+
+def _profile_lines(at: str, fr, pr, report: Report, verbose: bool, lang: str) -> list[str]:
+    if pr.error:
+        return [f"{at}: {_w('failed', lang)}: {pr.error}"]
+    lines = [f"{at}: {_checked(fr, pr, report, lang)}"] if verbose else []
+    return lines + _issue_lines(at, pr.issues, verbose, lang) + [_finding(at, pr, f, lang) for f in pr.findings]
+
+
+def _file_lines(fr, report: Report, verbose: bool, lang: str) -> list[str]:
+    if fr.status == "failed":
+        return [f"{fr.path}: {_w('failed', lang)}: {fr.error}"]
+    shared = _shared_alignments(fr)
+    lines = _issue_lines(fr.path, fr.issues, verbose, lang)
+    for pr in fr.profiles:
+        lines += _profile_lines(where(fr, pr, pr.alignment in shared), fr, pr, report, verbose, lang)
+    return lines
+
+
 def render(report: Report, verbose: bool = False, lang: str = "en") -> list[str]:
-    lines: list[str] = []
-    for fr in report.files:
-        if fr.status == "failed":
-            lines.append(f"{fr.path}: {_w('failed', lang)}: {fr.error}")
-            continue
-        counts: dict[str, int] = {}
-        for pr in fr.profiles:
-            counts[pr.alignment] = counts.get(pr.alignment, 0) + 1
-        lines += [_issue(fr.path, i, lang) for i in fr.issues if verbose or i.severity != "info"]
-        for pr in fr.profiles:
-            at = where(fr, pr, counts[pr.alignment] > 1)
-            if pr.error:
-                lines.append(f"{at}: {_w('failed', lang)}: {pr.error}")
-                continue
-            if verbose:
-                lines.append(f"{at}: {_checked(fr, pr, report, lang)}")
-            lines += [_issue(at, i, lang) for i in pr.issues if verbose or i.severity != "info"]
-            lines += [_finding(at, pr, f, lang) for f in pr.findings]
+    lines = [line for fr in report.files for line in _file_lines(fr, report, verbose, lang)]
     lines.append(summary_line(report, lang))
     return [safe(line) for line in lines]
 
@@ -143,8 +154,7 @@ def render_simulation(report: Report, vehicle: Vehicle, verbose: bool = False, l
     for fr in report.files:
         if fr.status == "failed":
             lines.append(f"{fr.path}: failed: {fr.error}")
-        names = [p.alignment for p in fr.profiles]
+        shared = _shared_alignments(fr)
         for pr in fr.profiles:
-            at = where(fr, pr, names.count(pr.alignment) > 1)
-            lines += _simulated_profile(at, pr, vehicle, verbose, lang, codes)
+            lines += _simulated_profile(where(fr, pr, pr.alignment in shared), pr, vehicle, verbose, lang, codes)
     return [safe(line) for line in lines]
