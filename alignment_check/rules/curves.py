@@ -76,11 +76,16 @@ def measure_overlap(ctx: Context, p: dict) -> Iterator[Measurement]:
         out_m, in_m = drawn[i][1], drawn[i + 1][0]
         if out_m == 0 and in_m == 0:
             continue
-        names = [a for j in (i, i + 1) if sum(drawn[j]) > 0
-                 for a in (ctx.stationing.show(geometry.pvis[j].station_m), f"{sum(drawn[j]):.1f}")]
+        names = _curve_names(ctx, drawn, i)
         yield Measurement(seg.start_m, seg.end_m, out_m + in_m, (Tier(seg.length_m),),
                           {"what": Phrase("overlap" if len(names) == 4 else "too_long", tuple(names)),
                            "from": ctx.stationing.show(seg.start_m), "to": ctx.stationing.show(seg.end_m)})
+
+
+def _curve_names(ctx: Context, drawn, i: int) -> list[str]:
+    """Station and drawn length [m] of each curve at tangent ``i``'s ends (one or both)."""
+    return [a for j in (i, i + 1) if sum(drawn[j]) > 0
+            for a in (ctx.stationing.show(ctx.geometry.pvis[j].station_m), f"{sum(drawn[j]):.1f}")]
 
 
 VC_OVERLAP = RuleSpec(

@@ -77,10 +77,10 @@ def enabled(spec: RuleSpec, p: dict, ctx: Context, speed_rules: bool) -> bool:
 def run(specs: dict[str, RuleSpec], ruleset, ctx: Context, codes: Iterable[str] | None = None,
         speed_rules: bool = False) -> Iterator[Finding]:
     """The findings of every enabled rule of ``ruleset`` (or of ``codes``), rule after rule."""
-    wanted = None if codes is None else set(codes)
+    wanted = ruleset.rules.keys() if codes is None else set(codes)
     for code, rc in ruleset.rules.items():
         spec = specs[code]
-        if wanted is not None and code not in wanted:
+        if code not in wanted:
             continue
         if enabled(spec, rc.params, ctx, speed_rules):
             yield from findings(spec, rc.params, ctx, spec.func(ctx, rc.params))
@@ -130,18 +130,26 @@ def _values_lines(rc, ruleset) -> list[str]:
              f"{rc.params['severity']}, {rc.params['clause']}"]
     speeds = {str(v) for v in ruleset.speeds_kmh}
     for key, value in rc.params.items():
-        if isinstance(value, dict) and set(value) >= speeds:  # a speed table: this ruleset's speeds
-            value = {k: v for k, v in value.items() if k in speeds}
         if key not in ("severity", "clause", "enabled"):
-            lines.append(f"    {key} = {_value_text(value)}")
+            lines.append(f"    {key} = {_value_text(_at_speeds(value, speeds))}")
     return lines
 
 
+def _at_speeds(value, speeds: set[str]):
+    """A parameter's value as shown: a speed table only at the ruleset's ``speeds``."""
+    if isinstance(value, dict) and set(value) >= speeds:
+        return {k: v for k, v in value.items() if k in speeds}
+    return value
+
+
 def describe_lines(specs, ruleset=None) -> list[str]:
-    lines = list(PRINCIPLES) + (_ruleset_lines(ruleset) if ruleset is not None else [])
+    """Every rule's lines after the principles; with a ruleset, its policies and the values of
+    the rules it has (those it has not are left out)."""
+    if ruleset is None:
+        return list(PRINCIPLES) + [line for spec in specs for line in _spec_lines(spec)]
+    lines = list(PRINCIPLES) + _ruleset_lines(ruleset)
     for spec in specs:
-        rc = ruleset.rules.get(spec.code) if ruleset is not None else None
-        if ruleset is not None and rc is None:
-            continue
-        lines += _spec_lines(spec) + (_values_lines(rc, ruleset) if rc is not None else [])
+        rc = ruleset.rules.get(spec.code)
+        if rc is not None:
+            lines += _spec_lines(spec) + _values_lines(rc, ruleset)
     return lines

@@ -156,13 +156,18 @@ def attach(findings, traces, ruleset, speed_kmh: float, geometry: Geometry | Non
     table = [(f, climb_direction(f, geometry)) for f in findings if f.code in TABLE_CODES]
     out = []
     for f in findings:
-        sim = None
-        if f.code in TABLE_CODES:
-            sim = table_evidence(f, runs, bounds, geometry)
-        elif f.code in SPEED_CODES:
-            sim = speed_evidence(f, runs, table)
+        sim = _evidence(f, runs, bounds, table, geometry)
         out.append(f._replace(simulated=sim) if sim is not None else f)
     return out
+
+
+def _evidence(f: Finding, runs: dict[str, SpeedTrace], bounds, table, geometry: Geometry | None) -> dict | None:
+    """A finding's ``simulated`` block: a table finding's or a simulation finding's (None: neither)."""
+    if f.code in TABLE_CODES:
+        return table_evidence(f, runs, bounds, geometry)
+    if f.code in SPEED_CODES:
+        return speed_evidence(f, runs, table)
+    return None
 
 
 def disagrees(f: Finding) -> bool:

@@ -59,20 +59,31 @@ def mls_limit(ctx: Context, p: dict, elevation_m: float,
               base: tuple[float, Phrases] | None = None) -> tuple[float, Phrases]:
     """The maximum grade [%] at one place: the base with the class-4 cap and the altitude reduction."""
     limit, why = base if base is not None else mls_base(ctx, p)
+    limit, why = _class4_cap(ctx, p, elevation_m, limit, why)
+    return _altitude_cut(p, elevation_m, limit, why)
+
+
+def _class4_cap(ctx: Context, p: dict, elevation_m: float, limit: float, why: Phrases) -> tuple[float, Phrases]:
+    """A class-4 road above ``class4_altitude_m``: the maximum grade at most ``class4_max_grade_percent``."""
     if ctx.options.get("road_class") == 4 and "class4_altitude_m" in p and elevation_m > p["class4_altitude_m"]:
         if limit > p["class4_max_grade_percent"]:
             limit = p["class4_max_grade_percent"]
             why = Phrases(why.parts + (Phrase("class4", (p["class4_altitude_m"], limit)),))
+    return limit, why
+
+
+def _altitude_cut(p: dict, elevation_m: float, limit: float, why: Phrases) -> tuple[float, Phrases]:
+    """Above an altitude step: the maximum grade less the highest passed step's reduction, but
+    not below ``altitude_floor_percent`` (nor raised to it)."""
     steps = p.get("altitude_steps_m") or []
     above = [(h, r) for h, r in zip(steps, p.get("altitude_reduction_percent", [])) if elevation_m > h]
-    if above:
-        h, reduction = above[-1]
-        floor = p["altitude_floor_percent"]
-        reduced = max(limit - reduction, min(limit, floor))
-        cut = (Phrase("altitude", (reduction, elevation_m, h)),)
-        why = Phrases(why.parts + cut + ((Phrase("altitude_floor", (floor,)),) if reduced > limit - reduction else ()))
-        limit = reduced
-    return limit, why
+    if not above:
+        return limit, why
+    h, reduction = above[-1]
+    floor = p["altitude_floor_percent"]
+    reduced = max(limit - reduction, min(limit, floor))
+    cut = (Phrase("altitude", (reduction, elevation_m, h)),)
+    return reduced, Phrases(why.parts + cut + ((Phrase("altitude_floor", (floor,)),) if reduced > limit - reduction else ()))
 
 
 def plain_below_m(ctx: Context, p: dict) -> float:

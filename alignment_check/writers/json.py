@@ -64,20 +64,29 @@ def simulated_dict(s: dict) -> dict:
             "loss_kmh": round(s["loss_kmh"], 3), "agrees": bool(s["agrees"])}
 
 
-def profile_dict(p: ProfileReport) -> dict:
-    g = p.geometry
-    segments = g.segments if g else ()
-    curves = g.curves if g else ()
-    k = p.stationing.show
-    # Every number of the profile rounded in two passes: to 3 decimals (stations, lengths,
-    # elevations, radii, speeds) and to 4 (grades, finding values).
-    seg3, curve3, find3, *samples = rounded_parts(
+def _to_3_decimals(p: ProfileReport, segments, curves) -> list[list[float]]:
+    """The first pass: the stations, lengths, elevations and radii of the segments and curves
+    (five a row), the findings' stations (two a row), then each trace's stations and speeds."""
+    return rounded_parts(
         [[v for s in segments for v in (s.start_m, s.end_m, s.length_m, s.start_elevation_m, s.end_elevation_m)],
          [v for c in curves for v in (c.pvi_m, c.start_m, c.end_m, c.length_m, c.radius_m)],
          [v for f in p.findings for v in (f.start_m, f.end_m)],
          *(list(part) for t in p.traces for part in (t.station_m, t.speed_kmh))], 3)
-    grades, find4 = rounded_parts([[100 * s.grade for s in segments],
-                                   [v for f in p.findings for v in (f.value, f.limit)]], 4)
+
+
+def _to_4_decimals(p: ProfileReport, segments) -> list[list[float]]:
+    """The second pass: the segments' grades [%] and the findings' values and limits (two a row)."""
+    return rounded_parts([[100 * s.grade for s in segments], [v for f in p.findings for v in (f.value, f.limit)]], 4)
+
+
+def profile_dict(p: ProfileReport) -> dict:
+    g = p.geometry
+    segments, curves = (g.segments, g.curves) if g else ((), ())
+    k = p.stationing.show
+    # Every number of the profile rounded in two passes: to 3 decimals (stations, lengths,
+    # elevations, radii, speeds) and to 4 (grades, finding values).
+    seg3, curve3, find3, *samples = _to_3_decimals(p, segments, curves)
+    grades, find4 = _to_4_decimals(p, segments)
     return {
         "alignment": p.alignment, "profile": p.profile, "design_speed_kmh": p.design_speed_kmh,
         "speed_source": p.speed_source, "status": p.status, "error": p.error,
