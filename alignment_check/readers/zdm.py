@@ -29,16 +29,38 @@ def read(path: str, options: ZdmOptions | None = None) -> ReadResult:
     # Lines one at a time (a list of them would hold one object per line: 256 MB of blank
     # lines would be gigabytes), and no more than the columns used split off a line.
     lines = io.StringIO(text)
+    count = _header(lines, path)
+    pvis = _pvi_rows(lines, path)
+    if len(pvis) != count:
+        issues.append(Issue("ZDM-COUNT", f"line 2 announces {count} PVIs, the file has {len(pvis)}", "line 2"))
+    pvis, more = clean_pvis(pvis, path, "zdm")
+    issues.extend(more)
+    name = os.path.splitext(os.path.basename(path))[0]
+    return ReadResult((Profile(source=path, alignment=name, name="design", pvis=tuple(pvis)),), tuple(issues))
+
+
+def _header(lines: io.StringIO, path: str) -> int:
+    """The PVI count the first two lines announce (the first names the format)."""
     first = lines.readline()
     if not first or not _MAGIC.match(first[:200].strip()):
         raise InputError(path, "first line is not HINTCAD<version>_ZDM_SHUJU", "line 1")
-    count_text = lines.readline()[:200].replace(",", " ").split()
+    return _count(lines.readline(), path)
+
+
+def _count(line: str, path: str) -> int:
+    """Line 2: the PVI count, a whole number from 0 to MAX_PVIS."""
+    count_text = line[:200].replace(",", " ").split()
     if not count_text:
         raise InputError(path, "missing the PVI count", "line 2")
     count = parse_number(count_text[0], path, "line 2")
     if count != int(count) or not 0 <= count <= MAX_PVIS:
         raise InputError(path, f"PVI count {count_text[0][:20]!r} is not a whole number from 0 to {MAX_PVIS}", "line 2")
-    count = int(count)
+    return int(count)
+
+
+def _pvi_rows(lines: io.StringIO, path: str) -> list[PVI]:
+    """One PVI per row from line 3 on (blank lines skipped); radius 0 is no curve."""
+    stationing = Stationing()  # 纬地 writes metres (K notation where it writes K)
     pvis = []
     for n, line in enumerate(lines, start=3):
         parts = line.replace(",", " ").split(None, 3)
@@ -47,15 +69,10 @@ def read(path: str, options: ZdmOptions | None = None) -> ReadResult:
         if len(parts) < 3:
             raise InputError(path, "expected station, elevation, radius", f"line {n}")
         try:
-            sta = Stationing().parse(parts[0])  # 纬地 writes metres (K notation where it writes K)
+            sta = stationing.parse(parts[0])
         except ValueError:
             raise InputError(path, f"station {parts[0][:30]!r} is not a station", f"line {n}") from None
         z = parse_number(parts[1], path, f"line {n}, column 2")
         r = abs(parse_number(parts[2], path, f"line {n}, column 3"))
         pvis.append(PVI(sta, z, 0.0, 0.0, r if r > 0 else None, "circular" if r > 0 else None, f"line {n}"))
-    if len(pvis) != count:
-        issues.append(Issue("ZDM-COUNT", f"line 2 announces {count} PVIs, the file has {len(pvis)}", "line 2"))
-    pvis, more = clean_pvis(pvis, path, "zdm")
-    issues.extend(more)
-    name = os.path.splitext(os.path.basename(path))[0]
-    return ReadResult((Profile(source=path, alignment=name, name="design", pvis=tuple(pvis)),), tuple(issues))
+    return pvis
