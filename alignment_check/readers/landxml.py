@@ -177,10 +177,7 @@ def _alignment(al: Element, index: int, path: str, f: float, fz: float, imperial
     for p_index, prof in enumerate(_children(al, "Profile"), start=1):
         prof_where = f"{where}/Profile[{prof.get('name') or p_index}]"
         grounds += [g.get("name", "ground") for g in _children(prof, "ProfSurf")]
-        for a_index, pa in enumerate(_children(prof, "ProfAlign"), start=1):
-            profile = _design_profile(pa, a_index, prof_where, base, f, fz, issues)
-            if profile is not None:
-                out.append(profile)
+        out += _design_profiles(prof, prof_where, base, f, fz, issues)
     if not out:
         _nothing_checked(al_name, where, grounds, issues, first_issue)
     return out
@@ -212,6 +209,14 @@ def _equations(al: Element, path: str, where: str, f: float, issues: list[Issue]
     return equations
 
 
+def _design_profiles(prof: Element, prof_where: str, base: Profile, f: float, fz: float,
+                     issues: list[Issue]) -> list[Profile]:
+    """The design profiles (``ProfAlign``) of one ``Profile`` that can be read."""
+    profiles = [_design_profile(pa, a_index, prof_where, base, f, fz, issues)
+                for a_index, pa in enumerate(_children(prof, "ProfAlign"), start=1)]
+    return [p for p in profiles if p is not None]
+
+
 def _design_profile(pa: Element, a_index: int, prof_where: str, base: Profile, f: float, fz: float,
                     issues: list[Issue]) -> Profile | None:
     """One ``ProfAlign`` as a Profile (the alignment's values from ``base``); None, with a
@@ -223,15 +228,21 @@ def _design_profile(pa: Element, a_index: int, prof_where: str, base: Profile, f
     except InputError as exc:
         issues.append(Issue("PROFILE-ERROR", exc.reason, exc.location or pa_where, "error"))
         return None
-    prof_issues = list(pvi_issues)
+    prof_issues = list(pvi_issues) + _outside_alignment(pvis, base, pa_where)
+    return replace(base, name=pa_name, pvis=tuple(pvis), issues=tuple(prof_issues))
+
+
+def _outside_alignment(pvis: list[PVI], base: Profile, where: str) -> list[Issue]:
+    """Notes where the profile starts before its alignment's start or ends after its end."""
+    out = []
     start_m, end_m = base.alignment_start_m, base.alignment_end_m
     if start_m is not None and pvis[0].station_m < start_m - 1e-3:
-        prof_issues.append(Issue("PROFILE-BEFORE-START", f"profile starts at {pvis[0].station_m:.3f} m, "
-                                 f"before the alignment start {start_m:.3f} m", pa_where, "info"))
+        out.append(Issue("PROFILE-BEFORE-START", f"profile starts at {pvis[0].station_m:.3f} m, "
+                         f"before the alignment start {start_m:.3f} m", where, "info"))
     if end_m is not None and pvis[-1].station_m > end_m + 1e-3:
-        prof_issues.append(Issue("PROFILE-AFTER-END", f"profile ends at {pvis[-1].station_m:.3f} m, "
-                                 f"after the alignment end {end_m:.3f} m", pa_where, "info"))
-    return replace(base, name=pa_name, pvis=tuple(pvis), issues=tuple(prof_issues))
+        out.append(Issue("PROFILE-AFTER-END", f"profile ends at {pvis[-1].station_m:.3f} m, "
+                         f"after the alignment end {end_m:.3f} m", where, "info"))
+    return out
 
 
 def _nothing_checked(al_name: str, where: str, grounds: list[str], issues: list[Issue], first_issue: int) -> None:
@@ -253,47 +264,71 @@ def _speed(al: Element, path: str, where: str, imperial: bool, issues: list[Issu
         if speed_text is None:
             continue
         speed = parse_number(speed_text, path, where + "/Feature[SpeedStation]")
-        if imperial:
-            kmh = speed * _KMH_PER_MPH
-            issues.append(Issue("SPEED-MPH", f"SpeedStation speed {speed:g} read as mph (Imperial file) = "
-                                f"{kmh:.1f} km/h", where + "/Feature[SpeedStation]", "info"))
-            return round(kmh, 3)
-        return speed
+        return _mph_to_kmh(speed, where, issues) if imperial else speed
     return None
 
 
+def _mph_to_kmh(speed_mph: float, where: str, issues: list[Issue]) -> float:
+    """An Imperial file's speed (mph) in km/h, said."""
+    kmh = speed_mph * _KMH_PER_MPH
+    issues.append(Issue("SPEED-MPH", f"SpeedStation speed {speed_mph:g} read as mph (Imperial file) = "
+                        f"{kmh:.1f} km/h", where + "/Feature[SpeedStation]", "info"))
+    return round(kmh, 3)
+
+
 def _prof_align(pa: Element, path: str, where: str, f: float, fz: float) -> tuple[list[PVI], list[Issue]]:
+    """The PVIs of one ``ProfAlign`` [m], cleaned, and what cleaning them said."""
     pvis: list[PVI] = []
     counts: dict[str, int] = {}
     for child in pa:
         name = _local(child.tag)
-        if name not in ("PVI", "ParaCurve", "UnsymParaCurve", "CircCurve"):
+        curve = _CURVES.get(name)
+        if curve is None:
             continue
         counts[name] = counts.get(name, 0) + 1
         loc = f"{where}/{name}[{counts[name]}]"
-        parts = (child.text or "").split()
-        if len(parts) < 2:
-            raise InputError(path, f"expected 'station elevation', got {(child.text or '').strip()[:40]!r}", loc)
-        sta = parse_number(parts[0], path, loc) * f
-        z = parse_number(parts[1], path, loc) * fz
-        if name == "PVI":
-            pvis.append(PVI(sta, z, location=loc))
-        elif name == "ParaCurve":
-            length = _length(child, "length", path, loc) * f
-            pvis.append(PVI(sta, z, length / 2, length / 2, None, "parabolic" if length else None, loc))
-        elif name == "UnsymParaCurve":
-            lin = _length(child, "lengthIn", path, loc) * f
-            lout = _length(child, "lengthOut", path, loc) * f
-            pvis.append(PVI(sta, z, lin, lout, None, "unsymmetric" if lin + lout else None, loc))
-        else:
-            length = _length(child, "length", path, loc, required=False) * f
-            r_text = child.get("radius")
-            radius = abs(parse_number(r_text, path, loc + "@radius")) * f if r_text else None
-            # Radius sign conventions differ between exporters: crest/sag comes from the grades.
-            pvis.append(PVI(sta, z, length / 2, length / 2, radius, "circular", loc))
+        sta, z = _station_elevation(child, path, loc)
+        pvis.append(curve(child, sta * f, z * fz, path, loc, f))
     if not pvis:
         raise InputError(path, "ProfAlign has no PVI or curve", where)
     return clean_pvis(pvis, path, where)
+
+
+def _station_elevation(child: Element, path: str, loc: str) -> tuple[float, float]:
+    """The element's text, ``station elevation``, in the file's units."""
+    text = child.text or ""
+    parts = text.split()
+    if len(parts) < 2:
+        raise InputError(path, f"expected 'station elevation', got {text.strip()[:40]!r}", loc)
+    return parse_number(parts[0], path, loc), parse_number(parts[1], path, loc)
+
+
+# The PVI of each element of a ProfAlign at station sta and elevation z [m] (f: metres per
+# file length unit, for the curve's lengths).
+def _pvi(child: Element, sta: float, z: float, path: str, loc: str, f: float) -> PVI:
+    return PVI(sta, z, location=loc)
+
+
+def _para_curve(child: Element, sta: float, z: float, path: str, loc: str, f: float) -> PVI:
+    length = _length(child, "length", path, loc) * f
+    return PVI(sta, z, length / 2, length / 2, None, "parabolic" if length else None, loc)
+
+
+def _unsym_para_curve(child: Element, sta: float, z: float, path: str, loc: str, f: float) -> PVI:
+    lin = _length(child, "lengthIn", path, loc) * f
+    lout = _length(child, "lengthOut", path, loc) * f
+    return PVI(sta, z, lin, lout, None, "unsymmetric" if lin + lout else None, loc)
+
+
+def _circ_curve(child: Element, sta: float, z: float, path: str, loc: str, f: float) -> PVI:
+    length = _length(child, "length", path, loc, required=False) * f
+    r_text = child.get("radius")
+    radius = abs(parse_number(r_text, path, loc + "@radius")) * f if r_text else None
+    # Radius sign conventions differ between exporters: crest/sag comes from the grades.
+    return PVI(sta, z, length / 2, length / 2, radius, "circular", loc)
+
+
+_CURVES = {"PVI": _pvi, "ParaCurve": _para_curve, "UnsymParaCurve": _unsym_para_curve, "CircCurve": _circ_curve}
 
 
 def _length(elem: Element, attr: str, path: str, loc: str, required: bool = True) -> float:
