@@ -30,25 +30,34 @@ def _axes(path, texts, unit, origin, station0, datum, hscale, vscale, issues) ->
     return x_axis, y_axis
 
 
-_OPTIONS = {"station": ("--dxf-hscale", "--dxf-station0"), "elevation": ("--dxf-vscale", "--dxf-datum")}
+# Per axis: its scale option, its offset option and labels as a drawing writes them.
+_OPTIONS = {"station": ("--dxf-hscale", "--dxf-station0", "K0+100, …"),
+            "elevation": ("--dxf-vscale", "--dxf-datum", "1180, 1190, …")}
 
 
 def _axis(path, what, texts, k, scale, origin, offset, unit, issues, label_m=1.0) -> Axis:
+    """The axis ``k`` (0: x, 1: y) from its options where its scale is given, else from its labels."""
     fitted = _label_axis(texts, what, label_m)
-    scale_opt, offset_opt = _OPTIONS[what]
     if scale is not None:
         return _option_axis(what, k, fitted, scale, origin, offset, unit, issues)
     if fitted is None:
+        scale_opt, offset_opt, example = _OPTIONS[what]
         raise InputError(path, f"profile drawing without a {what} scale: no {scale_opt} given and no {what} labels "
-                         f"({'K0+100, …' if k == 0 else '1180, 1190, …'}) to read it from; give {scale_opt}, "
+                         f"({example}) to read it from; give {scale_opt}, "
                          f"--dxf-origin and {offset_opt} (findings are never made in drawing units)")
+    return _fitted_axis(what, k, fitted, origin is not None or offset is not None, unit, issues, label_m)
+
+
+def _fitted_axis(what, k, fitted, options_given, unit, issues, label_m) -> Axis:
+    """The axis fitted to its labels, said (with the origin options it ignores, where given)."""
+    scale_opt, offset_opt, _ = _OPTIONS[what]
     axis, n, lo, hi, misfit = fitted
-    if origin is not None or offset is not None:
+    if options_given:
         issues.append(Issue("DXF-OPTION-IGNORED", f"{what} axis read from its labels: --dxf-origin / {offset_opt} "
                             f"apply with {scale_opt} only", "", "info"))
     issues.append(Issue("DXF-SCALE-DERIVED", f"{what} axis read from {n} labels ({lo} … {hi}): 1 drawing unit = "
                         f"{unit / axis.scale:.6g} m ({scale_opt} {axis.scale:.6g}), "
-                        f"{'x' if k == 0 else 'y'} = 0 is {what} {axis.offset:.3f} m, largest label misfit "
+                        f"{'xy'[k]} = 0 is {what} {axis.offset:.3f} m, largest label misfit "
                         f"{misfit:.3f} m" + (" (labels in feet, stations as 100-ft stations)" if label_m != 1.0 else ""),
                         "", "info"))
     return axis
@@ -56,39 +65,56 @@ def _axis(path, what, texts, k, scale, origin, offset, unit, issues, label_m=1.0
 
 def _option_axis(what, k, fitted, scale, origin, offset, unit, issues) -> Axis:
     """An axis from the options; what was not given (origin, station0, datum) is 0, stated."""
-    scale_opt, offset_opt = _OPTIONS[what]
-    if fitted is not None and abs(fitted[0].scale - scale) > 0.01 * scale:
-        issues.append(Issue("DXF-SCALE-DISAGREES", f"{scale_opt} {scale:g} differs from the {what} labels' "
-                            f"{fitted[0].scale:g}; the option is used", "", "warning"))
+    offset_opt = _OPTIONS[what][1]
+    _check_option_scale(what, scale, fitted, issues)
+    at = (origin or (0.0, 0.0))[k]  # drawing units
+    offset_m = offset or 0.0
     missing = [name for name, value in (("--dxf-origin", origin), (offset_opt, offset)) if value is None]
     if missing:
         issues.append(Issue("DXF-ORIGIN-ASSUMED", f"{what} axis: {' and '.join(missing)} not given: "
-                            f"{'x' if k == 0 else 'y'} = {(origin or (0.0, 0.0))[k]:g} read as {what} "
-                            f"{offset or 0.0:g} m", "", "info"))
-    return Axis(offset or 0.0, (origin or (0.0, 0.0))[k] * unit, scale)
+                            f"{'xy'[k]} = {at:g} read as {what} {offset_m:g} m", "", "info"))
+    return Axis(offset_m, at * unit, scale)
+
+
+def _check_option_scale(what, scale, fitted, issues) -> None:
+    """A warning where the axis's labels give a scale more than 1 % off the option's (which is used)."""
+    if fitted is not None and abs(fitted[0].scale - scale) > 0.01 * scale:
+        issues.append(Issue("DXF-SCALE-DISAGREES", f"{_OPTIONS[what][0]} {scale:g} differs from the {what} labels' "
+                            f"{fitted[0].scale:g}; the option is used", "", "warning"))
 
 
 def _label_values(texts, what, label_m=1.0):
     """(value [m], coordinate [m], text) of the labels of one axis: stations (K notation, or
     100-ft stations where the labels are in feet: ``label_m`` ≠ 1) along x, plain numbers in
     the elevation range along y."""
+    return _station_labels(texts, label_m) if what == "station" else _elevation_labels(texts, label_m)
+
+
+def _station_labels(texts, label_m):
+    """(station [m], x [m], text) of the texts that are stations (written with a '+')."""
+    stationing = Stationing.for_unit(label_m)
     out = []
-    for text, x, y in texts:
+    for text, x, _ in texts:
         t = text.replace(" ", "")
-        if what == "station":
-            if "+" not in t and "＋" not in t:
-                continue
-            try:
-                out.append((Stationing.for_unit(label_m).parse(t) * label_m, x, text))
-            except ValueError:
-                continue
-        else:
-            try:
-                value = float(t) * label_m
-            except ValueError:
-                continue
-            if math.isfinite(value) and ELEVATION_RANGE_M[0] <= value <= ELEVATION_RANGE_M[1]:
-                out.append((value, y, text))
+        if "+" not in t and "＋" not in t:
+            continue
+        try:
+            out.append((stationing.parse(t) * label_m, x, text))
+        except ValueError:
+            continue
+    return out
+
+
+def _elevation_labels(texts, label_m):
+    """(elevation [m], y [m], text) of the texts that are numbers in the elevation range."""
+    out = []
+    for text, _, y in texts:
+        try:
+            value = float(text.replace(" ", "")) * label_m
+        except ValueError:
+            continue
+        if math.isfinite(value) and ELEVATION_RANGE_M[0] <= value <= ELEVATION_RANGE_M[1]:
+            out.append((value, y, text))
     return out
 
 
@@ -115,8 +141,7 @@ def _label_axis(texts, what, label_m=1.0):
         return None
     import numpy as np
 
-    v = np.array([p[0] for p in inliers])
-    c = np.array([p[1] for p in inliers])
+    v, c = _arrays(inliers)
     slope, intercept = np.polyfit(c, v, 1)
     if not slope > 0:
         return None
@@ -130,8 +155,7 @@ def _consensus(labels, tol):
     agree with, all pairs at once (a pairs × labels array), or None under three."""
     import numpy as np
 
-    v = np.array([p[0] for p in labels])
-    c = np.array([p[1] for p in labels])
+    v, c = _arrays(labels)
     i, j = np.triu_indices(min(len(labels), 60), 1)
     dc, dv = c[j] - c[i], v[j] - v[i]
     keep = (np.abs(dc) > 1e-9) & (np.abs(dv) >= tol)
@@ -146,3 +170,10 @@ def _consensus(labels, tol):
     chosen = [p for p, ok in zip(labels, best.tolist()) if ok]
     positions = {round(p[1], 9) for p in chosen}
     return chosen if len(chosen) >= 3 and len(positions) >= 3 else None
+
+
+def _arrays(labels):
+    """The labels' values and positions [m] as two arrays."""
+    import numpy as np
+
+    return np.array([p[0] for p in labels]), np.array([p[1] for p in labels])
