@@ -2,7 +2,7 @@
 
 The reader runs in named stages, each small enough to read at once:
 
-decode (``_common.decode_text``) → tokenize (``_split_rows``) → locate columns (``_locate``:
+decode (``_common.decode_text``) → tokenize (``_tokenize``) → locate columns (``_locate``:
 a header by its aliases, else the header-less layout) → parse rows (``_parse_rows``) →
 station equations (``_apply_equations``) → clean (``_common.clean_pvis``).
 
@@ -54,6 +54,7 @@ _OTHER = ("地面", "原地", "ground", "existing", "坡度", "grade", "备注",
 _CONTAINS = {"station": ("桩号", "里程", "station", "chainage"),
              "elevation": ("设计高程", "高程", "标高", "elev", "level", "height"),
              "length": ("曲线长", "curve length"), "radius": ("半径", "radius")}
+_Rows = list[tuple[int, list[str]]]  # (line number, cells) of the rows that have a cell
 
 
 def _norm(h: str) -> str:
@@ -62,7 +63,21 @@ def _norm(h: str) -> str:
 
 # --- tokenize -----------------------------------------------------------------------------
 
-def _split_rows(text: str, path: str) -> tuple[list[list[str]], str]:
+def _tokenize(text: str, path: str) -> _Rows:
+    """The rows that have a cell; a table too wide to be one is refused."""
+    numbered = [(i + 1, r) for i, r in enumerate(_split_rows(text, path)) if any(r)]
+    if not numbered:
+        raise InputError(path, "empty table")
+    wide = next(((n, len(r)) for n, r in numbered if len(r) > MAX_COLUMNS), None)
+    if wide is not None:
+        # Refused before any per-cell work (10⁷ header cells took 97 s to match against names).
+        raise InputError(path, f"{wide[1]:,} cells: no PVI table is this wide (at most {MAX_COLUMNS} columns)",
+                         f"line {wide[0]}")
+    return numbered
+
+
+def _split_rows(text: str, path: str) -> list[list[str]]:
+    """The cells of each line: split on the delimiter of the sampled lines, else on whitespace."""
     text = text.replace("\r\n", "\n").replace("\r", "\n")
     lines = text.split("\n")
     sample = "\n".join(ln for ln in lines[:50] if ln.strip())
@@ -70,14 +85,14 @@ def _split_rows(text: str, path: str) -> tuple[list[list[str]], str]:
         raise InputError(path, "empty table")
     delim, name = _delimiter(sample)
     if delim is None:
-        return _whitespace_rows(lines), "whitespace"
+        return _whitespace_rows(lines)
     try:
         rows = list(csv.reader(io.StringIO(text), delimiter=delim))
     except csv.Error as exc:
         raise InputError(path, f"not a readable {name}-separated table ({exc})") from None
     if not _SPACE.search(text):  # no whitespace but line breaks: no cell to strip
-        return rows, name
-    return [[c.strip() for c in r] for r in rows], name
+        return rows
+    return [[c.strip() for c in r] for r in rows]
 
 
 def _delimiter(sample: str) -> tuple[str | None, str]:
@@ -111,39 +126,34 @@ def _is_number(cell: str) -> bool:
         return False
 
 
+def _filled(r: list[str]) -> list[str]:
+    return [c for c in r if c]
+
+
 # --- the whole read -----------------------------------------------------------------------
 
 def read(path: str, options: CsvOptions | None = None) -> ReadResult:
-    """Read one PVI table. ``options.units``: ``m``, ``ft`` or ``usft`` where the file cannot say
-    (default m)."""
+    """Read one PVI table. ``options.units``: ``m``, ``ft`` or ``usft`` where the file cannot say (default m)."""
     path = str(path)
     units = (options or CsvOptions()).units
-    data = read_table_bytes(path)
-    text, issues = decode_text(data, path)
+    text, issues = decode_text(read_table_bytes(path), path)
     from . import ifctable
 
     if ifctable.matches(text):
         return ifctable.read_text(path, text, issues, units)
-    rows, _ = _split_rows(text, path)
-    numbered = [(i + 1, r) for i, r in enumerate(rows) if any(r)]
-    if not numbered:
-        raise InputError(path, "empty table")
-    wide = next(((n, len(r)) for n, r in numbered if len(r) > MAX_COLUMNS), None)
-    if wide is not None:
-        # Refused before any per-cell work (10⁷ header cells took 97 s to match against names).
-        raise InputError(path, f"{wide[1]:,} cells: no PVI table is this wide (at most {MAX_COLUMNS} columns)",
-                         f"line {wide[0]}")
+    numbered = _tokenize(text, path)
     factor, stationing = _units(path, units, issues)
     name, cols, data_rows, equations_raw = _locate(path, numbered, issues, stationing)
     pvis_raw = _parse_rows(path, data_rows, cols, stationing, issues)
     pvis, equations = _apply_equations(pvis_raw, equations_raw, factor, issues)
     pvis, more = clean_pvis(pvis, path, "table")
     issues.extend(more)
-    alignment = name or os.path.splitext(os.path.basename(path))[0]
-    kind = "points" if looks_dense(pvis) else "pvi"
-    if kind == "points":
+    kind = "pvi"
+    if looks_dense(pvis):
+        kind = "points"
         issues.append(Issue("DENSE-POINTS", f"{len(pvis)} closely spaced points with no curves: read as a sampled "
                             "grade line and fitted into tangents and vertical curves", "", "info"))
+    alignment = name or os.path.splitext(os.path.basename(path))[0]
     return ReadResult((Profile(source=path, alignment=alignment, name="design", pvis=tuple(pvis), kind=kind,
                                stationing=stationing.with_equations(equations)),), tuple(issues))
 
@@ -155,70 +165,73 @@ def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, St
         issues.append(Issue("UNITS-ASSUMED", "a table cannot state its units: read as metres "
                             "(use --units ft|usft otherwise)", "", "info"))
         return 1.0, _METRIC
-    key = {"m": "m", "ft": "ft", "usft": "usft"}.get(units)
-    if key is None:
+    if units not in ("m", "ft", "usft"):
         raise InputError(path, f"--units must be m, ft or usft, not {units!r}")
-    return UNIT_TO_M[key], Stationing.for_unit(UNIT_TO_M[key])
+    return UNIT_TO_M[units], Stationing.for_unit(UNIT_TO_M[units])
 
 
 # --- locate columns -----------------------------------------------------------------------
 
 def _locate(path, numbered, issues, stationing):
     """(name, columns, data rows, station-equation rows) of the table, header or not."""
-    header_line, cols = _find_header(numbered)
-    if cols is None:
+    header = _find_header(numbered)
+    if header is None:
         _refuse_unmatched_header(path, numbered)
         return _headerless(path, numbered, issues, stationing)
+    at, cols = header
     name = None
-    for n, r in numbered:
-        if n < header_line and r and r[0] and not _is_number(r[0]):
+    for _, r in numbered[:at]:  # the name: the last row above the header that starts with a word
+        if r[0] and not _is_number(r[0]):
             name = r[0]
-    return name, cols, [(n, r) for n, r in numbered if n > header_line], []
+    return name, cols, numbered[at + 1:], []
+
+
+def _find_header(numbered: _Rows) -> tuple[int, dict[str, int]] | None:
+    """(index, columns) of the first of the first ten rows that names a station and an elevation."""
+    for at, (_, r) in enumerate(numbered[:10]):
+        cols = _match_columns(r)
+        if "station" in cols and "elevation" in cols:
+            return at, cols
+    return None
 
 
 def _match_columns(r: list[str]) -> dict[str, int]:
-    cols: dict[str, int] = {}
+    """The column of each field a row of names gives: by an alias, else by a word its name contains."""
     normed = [_norm(h) for h in r]
+    cols: dict[str, int] = {}
     for i, key in enumerate(normed):
         for field, names in ALIASES.items():
-            if key in names and field not in cols:
-                cols[field] = i
+            if key in names:
+                cols.setdefault(field, i)
     for field, parts in _CONTAINS.items():
-        if field in cols:
-            continue
-        for part in parts:
-            hit = [i for i, h in enumerate(normed) if i not in cols.values() and part in h
-                   and not any(o in h for o in _OTHER)]
-            if hit:
-                cols[field] = hit[0]
-                break
+        if field not in cols:
+            hit = _column_containing(normed, parts, cols.values())
+            if hit is not None:
+                cols[field] = hit
     return cols
 
 
-def _find_header(numbered: list[tuple[int, list[str]]]) -> tuple[int, dict[str, int] | None]:
-    for n, r in numbered[:10]:
-        cols = _match_columns(r)
-        if "station" in cols and "elevation" in cols:
-            return n, cols
-    return 0, None
+def _column_containing(normed: list[str], parts, taken) -> int | None:
+    """The first column not ``taken`` whose name contains one of ``parts`` (in turn) and no ``_OTHER``."""
+    for part in parts:
+        for i, h in enumerate(normed):
+            if part in h and i not in taken and not any(o in h for o in _OTHER):
+                return i
+    return None
 
 
 def _refuse_unmatched_header(path, numbered) -> None:
     """A row of names before the data that gives no station or no elevation column: say which
     column is missing (never read the names as data). A row of names is a header where it
     names one of the columns or has as many cells as the first data row (else a title)."""
-    data_width = next((len(_filled(r)) for _, r in numbered if any(_is_number(c) for c in _filled(r))), 0)
+    data_width = next((len(_filled(r)) for _, r in numbered if any(map(_is_number, _filled(r)))), 0)
     for n, r in numbered[:10]:
         filled = _filled(r)
-        if any(_is_number(c) for c in filled):
+        if any(map(_is_number, filled)):
             return  # the data has begun: no header
         cols = _match_columns(r)
         if len(filled) >= 2 and (cols or len(filled) == data_width):
             raise _missing_columns(path, n, filled, r, cols)
-
-
-def _filled(r: list[str]) -> list[str]:
-    return [c for c in r if c]
 
 
 def _missing_columns(path, n, filled, r, cols) -> InputError:
@@ -230,31 +243,28 @@ def _missing_columns(path, n, filled, r, cols) -> InputError:
                       f"names known for {known})", f"line {n}")
 
 
-def _headerless(path: str, numbered: list[tuple[int, list[str]]], issues: list[Issue], stationing: Stationing):
+def _headerless(path: str, numbered: _Rows, issues: list[Issue], stationing: Stationing):
     """No header: rows before the first full data row are a name, a station equation or a PVI
     whose optional columns are empty."""
-    width = max(len(_filled(r)) for _, r in numbered)
-    data_rows: list = []
-    leading: list = []  # (line, cells) of short numeric rows before the first full row
-    name = None
-    for n, r in numbered:
-        filled = _filled(r)
-        if data_rows or len(filled) >= min(width, 3):
-            data_rows.append((n, r))
-        elif not _is_number(filled[0]) and name is None and not leading:
-            name = filled[0]
-            issues.append(Issue("TABLE-NAME", f"row {n} read as the alignment name {name!r}", f"line {n}", "info"))
-        else:
-            leading.append(_short_row(path, n, r, filled))
-    if not data_rows:  # only short rows: they are the data
-        data_rows, leading = leading, []
-    if not data_rows:
-        raise InputError(path, "no data rows")
-    pvi_rows, equations_raw = _leading_rows(path, leading, data_rows[0], issues, stationing)
-    data_rows = pvi_rows + data_rows
+    # The data begins with the first full row: the widest row's cells, or three (there is one).
+    full = min(max(len(_filled(r)) for _, r in numbered), 3)
+    first = next(k for k, (_, r) in enumerate(numbered) if len(_filled(r)) >= full)
+    name, leading = _name_and_short_rows(path, numbered[:first], issues)
+    pvi_rows, equations_raw = _leading_rows(path, leading, numbered[first], issues, stationing)
+    data_rows = pvi_rows + numbered[first:]
     cols, layout = _guess_layout(data_rows, path)
     issues.append(Issue("NO-HEADER", f"no header row: columns read as {layout}", "", "info"))
     return name, cols, data_rows, equations_raw
+
+
+def _name_and_short_rows(path: str, rows: _Rows, issues: list[Issue]) -> tuple[str | None, _Rows]:
+    """The rows before the first full row: the name (the first, if it starts with a word), short rows."""
+    name = None
+    if rows and not _is_number(_filled(rows[0][1])[0]):
+        (n, r), rows = rows[0], rows[1:]
+        name = _filled(r)[0]
+        issues.append(Issue("TABLE-NAME", f"row {n} read as the alignment name {name!r}", f"line {n}", "info"))
+    return name, [_short_row(path, n, r, _filled(r)) for n, r in rows]
 
 
 def _short_row(path, n, r, filled):
@@ -266,22 +276,18 @@ def _short_row(path, n, r, filled):
     raise InputError(path, f"cannot read row {n}: {','.join(r)[:60]!r}", f"line {n}")
 
 
-def _leading_rows(path: str, leading: list[tuple[int, list[str]]], first_full: tuple[int, list[str]],
-                  issues: list[Issue], stationing: Stationing
-                  ) -> tuple[list[tuple[int, list[str]]], list[tuple[float, float, int]]]:
-    """Short rows before the first full row: a PVI where its station comes before the first full
-    row's (stations increase), else a station equation (back, ahead), applied where the stations
-    restart."""
-    if not leading:
-        return [], []
+def _leading_rows(path: str, leading: _Rows, first_full: tuple[int, list[str]], issues: list[Issue],
+                  stationing: Stationing) -> tuple[_Rows, list[tuple[float, float, int]]]:
+    """Short rows before the first full row: a PVI where its station comes before the first full row's
+    (stations increase), else a station equation (back, ahead), applied where the stations restart."""
     try:
         first_sta = stationing.parse(first_full[1][0])
     except (ValueError, IndexError):
         return leading, []  # the first full row is bad: the row-by-row checks name it
-    pvi_rows: list[tuple[int, list[str]]] = []
+    pvi_rows: _Rows = []
     equations_raw: list[tuple[float, float, int]] = []
     for n, r in leading:
-        back_text, ahead_text = [c for c in r if c]
+        back_text, ahead_text = _filled(r)
         try:
             back, ahead = stationing.parse(back_text), stationing.parse(ahead_text)
         except ValueError as exc:
@@ -290,30 +296,25 @@ def _leading_rows(path: str, leading: list[tuple[int, list[str]]], first_full: t
             pvi_rows.append((n, r))
             continue
         equations_raw.append((back, ahead, n))
-        issues.append(Issue("STATION-EQUATION", f"row {n} read as a station equation: back "
-                            f"{back_text}, ahead {ahead_text} (its station is not before the first "
-                            f"data row's)", f"line {n}", "info"))
+        issues.append(Issue("STATION-EQUATION", f"row {n} read as a station equation: back {back_text}, ahead "
+                            f"{ahead_text} (its station is not before the first data row's)", f"line {n}", "info"))
     return pvi_rows, equations_raw
 
 
-def _guess_layout(rows: list[tuple[int, list[str]]], path: str) -> tuple[dict[str, int], str]:
+def _guess_layout(rows: _Rows, path: str) -> tuple[dict[str, int], str]:
     """Headerless columns: (station, elevation[, curve length]) unless the Trails layout proves itself.
 
     The width is the widest row's: a row without the optional columns (any row, the first and
     the last included) must not take a column away from the others."""
-    if not rows:
-        raise InputError(path, "no data rows")
-    width = max(len([c for c in r if c]) for _, r in rows)
+    width = max(len(_filled(r)) for _, r in rows)
     if width < 2:
         raise InputError(path, "a PVI table needs at least station and elevation columns", f"line {rows[0][0]}")
     if width >= 5 and _trails_grades_agree(rows, width):
         return {"station": 0, "length": 1, "elevation": 2}, \
             "station, curve length, elevation, grade in %, grade out % (grades agree with the elevations)"
-    cols = {"station": 0, "elevation": 1}
     if width >= 3:
-        cols["length"] = 2
-        return cols, "station, elevation, curve length"
-    return cols, "station, elevation"
+        return {"station": 0, "elevation": 1, "length": 2}, "station, elevation, curve length"
+    return {"station": 0, "elevation": 1}, "station, elevation"
 
 
 def _trails_grades_agree(rows, width) -> bool:
@@ -337,45 +338,15 @@ def _trails_grades_agree(rows, width) -> bool:
 
 def _parse_rows(path, data_rows, cols, stationing, issues):
     """(station, elevation, curve length, radius, line) of each data row, in the file's unit."""
-    if cols.get("length") is None and cols.get("radius") is None:
+    if not data_rows:
+        raise InputError(path, "no data rows")
+    if "length" not in cols and "radius" not in cols:
         fast = _plain_rows(data_rows, cols["station"], cols["elevation"])
         if fast is not None:
             return fast
-    out = [_row(path, n, r, cols, stationing) for n, r in data_rows if any(r)]
-    if not out:
-        raise InputError(path, "no data rows")
-    notation = next((_cell(r, cols["station"]) for _, r in data_rows
-                     if "+" in _cell(r, cols["station"]) or "＋" in _cell(r, cols["station"])), None)
-    if notation is not None:
-        _note_notation(notation, stationing, issues)
+    out = [_row(path, n, r, cols, stationing) for n, r in data_rows]
+    _note_notation(data_rows, cols["station"], stationing, issues)
     return out
-
-
-def _row(path, n, r, cols, stationing):
-    """One data row; a missing station or elevation is named by the row's own line."""
-    i_sta, i_z = cols["station"], cols["elevation"]
-    sta_text, z_text = _cell(r, i_sta), _cell(r, i_z)
-    for text, what, i in ((sta_text, "station", i_sta), (z_text, "elevation", i_z)):
-        if not text:
-            raise InputError(path, f"no {what} (column {i + 1}): the row has {len([c for c in r if c])} cell(s)",
-                             f"line {n}")
-    try:
-        sta = stationing.parse(sta_text)
-    except ValueError as exc:
-        why = str(exc) if "+" in sta_text else f"station {sta_text[:30]!r} is not a station"
-        raise InputError(path, why, f"line {n}, column {i_sta + 1}") from None
-    z = _num(z_text, path, n, i_z, "elevation")
-    i_len, i_rad = cols.get("length"), cols.get("radius")
-    len_text, rad_text = _cell(r, i_len), _cell(r, i_rad)
-    length = _num(len_text, path, n, i_len, "curve length") if len_text else 0.0
-    radius = _num(rad_text, path, n, i_rad, "radius") if rad_text else None
-    if length < 0:
-        raise InputError(path, f"negative curve length {length:g}", f"line {n}")
-    return sta, z, length, abs(radius) if radius else None, n
-
-
-def _cell(r: list[str], i: int | None) -> str:
-    return r[i] if i is not None and i < len(r) else ""
 
 
 def _plain_rows(data_rows, i_sta, i_z):
@@ -386,30 +357,57 @@ def _plain_rows(data_rows, i_sta, i_z):
         zs = [float(r[i_z]) for _, r in data_rows]
     except (ValueError, IndexError):
         return None
-    if not stas or not (all(map(math.isfinite, stas)) and all(map(math.isfinite, zs))):
+    if not (all(map(math.isfinite, stas)) and all(map(math.isfinite, zs))):
         return None
     return [(sta, z, 0.0, None, n) for sta, z, (n, _) in zip(stas, zs, data_rows)]
 
 
-def _note_notation(example: str, stationing: Stationing, issues: list[Issue]) -> None:
-    if stationing.notation == "100ft":
-        issues.append(Issue("STATION-NOTATION", f"stations such as {example!r} read as 100-ft stations "
-                            "(the table is in feet: 1131+00 = 113 100 ft; K-prefixed stations stay km+m)", "",
-                            "info"))
-    else:
-        issues.append(Issue("STATION-NOTATION", f"stations such as {example!r} read as K notation "
-                            "(kilometres + metres: 12+345 = 12 345 m; for 100-ft stations give --units ft|usft)",
-                            "", "info"))
+def _row(path, n, r, cols, stationing):
+    """One data row; a missing station or elevation is named by the row's own line."""
+    i_sta, i_z = cols["station"], cols["elevation"]
+    sta_text, z_text = _cell(r, i_sta), _cell(r, i_z)
+    for text, what, i in ((sta_text, "station", i_sta), (z_text, "elevation", i_z)):
+        if not text:
+            raise InputError(path, f"no {what} (column {i + 1}): the row has {len(_filled(r))} cell(s)", f"line {n}")
+    try:
+        sta = stationing.parse(sta_text)
+    except ValueError as exc:
+        why = str(exc) if "+" in sta_text else f"station {sta_text[:30]!r} is not a station"
+        raise InputError(path, why, f"line {n}, column {i_sta + 1}") from None
+    z = _num(z_text, path, n, i_z, "elevation")
+    len_text, rad_text = _cell(r, cols.get("length")), _cell(r, cols.get("radius"))
+    length = _num(len_text, path, n, cols["length"], "curve length") if len_text else 0.0
+    radius = _num(rad_text, path, n, cols["radius"], "radius") if rad_text else None
+    if length < 0:
+        raise InputError(path, f"negative curve length {length:g}", f"line {n}")
+    return sta, z, length, abs(radius) if radius else None, n
 
 
-def _num(text: str, path: str, line: int, col: int | None, what: str) -> float:
+def _cell(r: list[str], i: int | None) -> str:
+    return r[i] if i is not None and i < len(r) else ""
+
+
+def _num(text: str, path: str, line: int, col: int, what: str) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise InputError(path, f"{what} {text[:30]!r} is not a number", f"line {line}, column {(col or 0) + 1}") from None
+        raise InputError(path, f"{what} {text[:30]!r} is not a number", f"line {line}, column {col + 1}") from None
     if not math.isfinite(value):
-        raise InputError(path, f"{what} {text[:30]!r} is not a finite number", f"line {line}, column {(col or 0) + 1}")
+        raise InputError(path, f"{what} {text[:30]!r} is not a finite number", f"line {line}, column {col + 1}")
     return value
+
+
+def _note_notation(data_rows, i_sta: int, stationing: Stationing, issues: list[Issue]) -> None:
+    """How the stations written with a '+' are read, where the table has one."""
+    stations = (_cell(r, i_sta) for _, r in data_rows)
+    example = next((s for s in stations if "+" in s or "＋" in s), None)
+    if example is None:
+        return
+    if stationing.notation == "100ft":
+        read_as = "100-ft stations (the table is in feet: 1131+00 = 113 100 ft; K-prefixed stations stay km+m)"
+    else:
+        read_as = "K notation (kilometres + metres: 12+345 = 12 345 m; for 100-ft stations give --units ft|usft)"
+    issues.append(Issue("STATION-NOTATION", f"stations such as {example!r} read as {read_as}", "", "info"))
 
 
 # --- station equations --------------------------------------------------------------------
@@ -417,30 +415,34 @@ def _num(text: str, path: str, line: int, col: int | None, what: str) -> float:
 def _apply_equations(pvis_raw, equations_raw, factor: float, issues: list[Issue]):
     """PVIs in metres on the internal stationing: a station-equation row applies where the
     stations restart (internal = back + (station − ahead))."""
-    if not equations_raw:  # no station equation: every row as it is
-        # tuple.__new__ with all seven fields: a PVI without the Python-level constructor (a
-        # dense survey has tens of thousands of rows).
-        new = tuple.__new__
-        return [new(PVI, (sta * factor, z * factor, length * factor / 2, length * factor / 2,
-                          radius * factor if radius else None,
-                          "parabolic" if length else ("circular" if radius else None), f"line {n}"))
-                for sta, z, length, radius, n in pvis_raw], []
     equations: list[StationEquation] = []
-    pvis: list[PVI] = []
+    if equations_raw:  # else every row as it is
+        pvis_raw, equations = _internal_stations(pvis_raw, equations_raw, factor, issues)
+    # tuple.__new__ with all seven fields: a PVI without the Python-level constructor (a
+    # dense survey has tens of thousands of rows).
+    new = tuple.__new__
+    return [new(PVI, (sta * factor, z * factor, length * factor / 2, length * factor / 2,
+                      radius * factor if radius else None,
+                      "parabolic" if length else ("circular" if radius else None), f"line {n}"))
+            for sta, z, length, radius, n in pvis_raw], equations
+
+
+def _internal_stations(pvis_raw, equations_raw, factor: float, issues: list[Issue]):
+    """The rows on internal stations (the file's unit) and the equations applied (metres)."""
+    equations: list[StationEquation] = []
+    rows = []
     offset = 0.0
     eq_iter = list(equations_raw)
-    prev_display = None
+    prev_display = -math.inf  # the first row restarts nothing
     for sta, z, length, radius, n in pvis_raw:
-        if prev_display is not None and sta < prev_display - 1e-9 and eq_iter:
+        if sta < prev_display - 1e-9 and eq_iter:
             back, ahead, eq_row = eq_iter.pop(0)
             if sta >= ahead:
                 equations.append(StationEquation((back + offset) * factor, back * factor, ahead * factor))
                 offset += back - ahead
-                issues.append(Issue("STATION-EQUATION-APPLIED", f"stations restart at row {n}: station "
-                                    f"equation of row {eq_row} applied (internal = {back:g} + (station − {ahead:g}))",
+                issues.append(Issue("STATION-EQUATION-APPLIED", f"stations restart at row {n}: station equation "
+                                    f"of row {eq_row} applied (internal = {back:g} + (station − {ahead:g}))",
                                     f"line {n}", "info"))
         prev_display = sta
-        kind = "parabolic" if length else ("circular" if radius else None)
-        pvis.append(PVI((sta + offset) * factor, z * factor, length * factor / 2, length * factor / 2,
-                        radius * factor if radius else None, kind, f"line {n}"))
-    return pvis, equations
+        rows.append((sta + offset, z, length, radius, n))
+    return rows, equations
