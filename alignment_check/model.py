@@ -115,14 +115,19 @@ class Stationing:
         if "+" not in text and "\uff0b" not in text:  # a plain number: the common case, no regex
             return _finite(float(text), text)
         m = _PLUS.match(text.replace("\u3000", "").replace("\uff0b", "+"))
-        if m is None:  # "1e+3", "+12.5": a number after all, or a ValueError
-            return _finite(float(text.replace("\u3000", "").replace("\uff0b", "+")), text)
+        if m is None:  # "1e+3", "+12.5": a number after all, or no station
+            try:
+                value = float(text.replace("\u3000", "").replace("\uff0b", "+"))
+            except ValueError:
+                raise ValueError(f"station {_quoted(text)} is not a station") from None
+            return _finite(value, text)
         minus, prefix, major, minor = m.groups()
         unit = 1000.0 if prefix.upper().startswith("K") else self.plus_unit
         if float(minor) >= unit:
-            raise ValueError(f"station {text!r}: the part after '+' must be below {unit:g}")
+            raise ValueError(f"station {_quoted(text)}: the part after '+' must be below {unit:g}")
         sign = -1.0 if minus or major.startswith("-") else 1.0
-        return sign * (abs(int(major)) * unit + float(minor))
+        # float, not int: a 400-digit kilometre count is an infinite station (refused), not an OverflowError
+        return _finite(sign * (abs(float(major)) * unit + float(minor)), text)
 
     def shown_m(self, station_m: float) -> float:
         """The station a drawing shows for an internal station [m]: station equations applied."""
@@ -139,9 +144,14 @@ class Stationing:
         return _shown(self, station_m)
 
 
+def _quoted(text: str, most: int = 30) -> str:
+    """A station as quoted in a message: its first ``most`` characters (a cell may be huge)."""
+    return repr(text[:most]) + ("…" if len(text) > most else "")
+
+
 def _finite(value: float, text: str) -> float:
     if not math.isfinite(value):
-        raise ValueError(f"station {text!r} is not a finite number")
+        raise ValueError(f"station {_quoted(text)} is not a finite number")
     return value
 
 

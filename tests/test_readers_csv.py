@@ -62,10 +62,17 @@ def test_no_header_default_layout_and_units(write):
     ("station,elevation\n0,1\n", "at least two"),
     ("", "empty"),
     ("station,elevation\n0,1\n100,2\n100,3\n", "two PVIs at station 100.000"),
+    ("station,elevation\n" + "1" * 400 + "+100,5\n1+200,6\n", "is not a finite number"),  # was an OverflowError
 ])
 def test_bad_tables(write, text, match):
     with pytest.raises(InputError, match=match):
         read(write("bad.csv", text))
+
+
+def test_a_table_after_many_blank_lines_is_read(write):
+    """The delimiter is guessed from the first lines that hold anything, not the first 50 lines."""
+    (p,) = read(write("b.csv", "\n" * 60 + "station;elevation\n0;100\n100;101\n200;103\n")).profiles
+    assert [(v.station_m, v.elevation_m) for v in p.pvis] == [(0, 100), (100, 101), (200, 103)]
 
 
 def test_duplicate_station_same_elevation_merged(write):

@@ -24,7 +24,7 @@ def test_parse(text, expected):
     assert K.parse(text) == pytest.approx(expected)
 
 
-@pytest.mark.parametrize("bad", ["K1+1000", "abc", "nan", "inf", "K+1", "1+2+3"])
+@pytest.mark.parametrize("bad", ["K1+1000", "abc", "nan", "inf", "K+1", "1+2+3", "1" * 400 + "+100", "1" * 400])
 def test_parse_rejects(bad):
     with pytest.raises(ValueError):
         K.parse(bad)

@@ -23,6 +23,7 @@ import io
 import math
 import os
 import re
+from itertools import islice
 
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation, Stationing
@@ -80,7 +81,7 @@ def _split_rows(text: str, path: str) -> list[list[str]]:
     """The cells of each line: split on the delimiter of the sampled lines, else on whitespace."""
     text = text.replace("\r\n", "\n").replace("\r", "\n")
     lines = text.split("\n")
-    sample = "\n".join(ln for ln in lines[:50] if ln.strip())
+    sample = "\n".join(islice((ln for ln in lines if ln.strip()), 50))  # the first 50 that hold anything
     if not sample:
         raise InputError(path, "empty table")
     delim, name = _delimiter(sample)
