@@ -241,6 +241,7 @@ class _Fit:
         self.starts = [c[0] for c in self.candidates]
         self.memo: dict = {}
         self.line_memo: dict = {}
+        self.lengths: dict = {}  # curve lengths by joint (see _fit_lengths): a gap's, then a PVI's
 
     def line(self, i0, i1):
         """The least-squares line of points i0..i1 (cached)."""
@@ -257,7 +258,8 @@ class _Fit:
         """Worst misses [m] of the tangents-and-curve model between tangent runs (a, b), for
         every pair not yet known, in one pass (cached)."""
         todo = list({self.key(a, b): (a, b) for a, b in pairs if self.key(a, b) not in self.memo}.items())
-        for k, value in zip([k for k, _ in todo], _gap_residuals(self.x, self.z, [ab for _, ab in todo], self.line)):
+        residuals = _gap_residuals(self.x, self.z, [ab for _, ab in todo], self.line, known=self.lengths)
+        for k, value in zip([k for k, _ in todo], residuals):
             self.memo[k] = value
 
     def inside(self, a, b, chosen_set, pool=None):
@@ -304,7 +306,7 @@ class _Fit:
     def solve(self, chosen):
         """(chosen runs, PVIs, merged tangent runs) of a set of tangent runs."""
         chosen, merged, merged_lines = self.fill_gaps(list(chosen))
-        return chosen, _assemble(self.x, self.z, merged, merged_lines), merged
+        return chosen, _assemble(self.x, self.z, merged, merged_lines, self.lengths), merged
 
     def refinements(self, chosen, merged, worst_x, runs):
         """Tangent runs to try where the grade line misses the points most (at ``worst_x``):
@@ -359,7 +361,7 @@ def _end_run(x, z, eps, first: bool):
     return (n - 1 - r[1], n - 1 - r[0])
 
 
-def _assemble(x, z, merged, merged_lines) -> list[PVI]:
+def _assemble(x, z, merged, merged_lines, known=None) -> list[PVI]:
     """The PVIs of merged tangent runs: their lines' intersections with the least-squares curves,
     refined once (each tangent refitted on the points between the curves either side of it: a
     run reaches a little way into a curve and tilts the line)."""
@@ -371,7 +373,7 @@ def _assemble(x, z, merged, merged_lines) -> list[PVI]:
             left = x[(merged[k][0] + merged[k][1]) // 2]
             right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
             joints.append((s, zp, lines[k][0], lines[k + 1][0], left, right, before[k][2] if before else None))
-        lengths = _fit_lengths(x, z, joints)
+        lengths = _fit_lengths(x, z, joints, known=known)
         return [(s, zp, float(length)) for (s, zp, *_), length in zip(joints, lengths)]
 
     joints = solve(merged_lines)

@@ -98,15 +98,16 @@ def _pvi_between(x, la, lb, a, b):
     return s, za + ga * (s - xa)
 
 
-def _gap_residuals(x, z, pairs, line, block: int = 64) -> list[float]:
+def _gap_residuals(x, z, pairs, line, block: int = 64, known=None) -> list[float]:
     """For each pair of tangent runs (a, b): the worst miss [m] of the model (their lines, the
-    PVI where they meet, the least-squares curve) over the points between them."""
+    PVI where they meet, the least-squares curve) over the points between them. ``known``: as
+    for ``_fit_lengths``."""
     joints = []
     for a, b in pairs:
         la, lb = line(*a), line(*b)
         s, zp = _pvi_between(x, la, lb, a, b)
         joints.append((s, zp, la[0], lb[0], x[(a[0] + a[1]) // 2], x[(b[0] + b[1]) // 2], None))
-    lengths = _fit_lengths(x, z, joints)
+    lengths = _fit_lengths(x, z, joints, known=known)
     # x is sorted: the points from a's end to b's start, in blocks of windows of similar length
     # (padded): the same elementwise arithmetic as _parabola_model, one array pass per block.
     starts = np.array([a[1] for a, _ in pairs], dtype=int)
@@ -234,7 +235,7 @@ def _runs(x, z, eps) -> list[tuple[int, int]]:
     return runs
 
 
-def _fit_lengths(x, z, joints, block: int = 64):
+def _fit_lengths(x, z, joints, block: int = 64, known=None):
     """Least-squares lengths of the symmetric parabolas joining two tangents at PVIs (s, zp),
     for many PVIs at once, ``joints`` = [(s, zp, ga, gb, left, right,
     around)]: the points from ``left`` to ``right`` [m] are fitted; ``around`` is a length found
@@ -246,7 +247,22 @@ def _fit_lengths(x, z, joints, block: int = 64):
     in powers of u, both sums come from prefix sums over the points sorted by u: every
     candidate length costs O(1). A grid of 65 lengths from 0 to the largest that fits, then
     65 between the best one's neighbours (about 0.1 m); a refinement needs only the finer grid.
+
+    ``known``, if given, maps joints (the tuples) to lengths fitted before: those are not fitted
+    again, and the ones fitted here are added. The fit asks for most curves twice (a gap's model,
+    then the PVIs of the tangents chosen: 274 of 377 on the 100 km dense road). A length is the
+    same whichever joints share its block, up to the last bits of the row's Σdz² (numpy's
+    pairwise sum groups a row by its padded width); the lengths chosen were the same on the
+    benchmark roads and the tests.
     """
+    if known is None:
+        return _fit_blocks(x, z, joints, block)
+    todo = [j for j in dict.fromkeys(joints) if j not in known]
+    known.update(zip(todo, _fit_blocks(x, z, todo, block).tolist()))
+    return np.array([known[j] for j in joints], dtype=float)
+
+
+def _fit_blocks(x, z, joints, block):
     out = np.zeros(len(joints))
     for b0 in range(0, len(joints), block):
         out[b0:b0 + block] = _fit_block(x, z, joints[b0:b0 + block])
@@ -284,6 +300,7 @@ def _fit_block(x, z, joints):
     pre = np.zeros((8, len(joints), width + 1))
     for q, values in enumerate((d, d * u, d * u2, inside.astype(float), u, u2, u2 * u, u2 * u2)):
         np.cumsum(values, axis=1, out=pre[q, :, 1:])
+    flat, offsets = pre.reshape(8, -1), (rows * (width + 1))[:, None]
     dg = (gb - ga)[:, None]
 
     def sse(lengths):
@@ -292,7 +309,7 @@ def _fit_block(x, z, joints):
         # The points strictly inside each curve (u < h): each row of ukey is sorted, so a binary
         # search per row counts them (a comparison of every point with every length cost more).
         k = np.array([row.searchsorted(hr, side="left") for row, hr in zip(ukey, h)])
-        sd, sdu, sdu2, s0, s1, s2, s3, s4 = pre[:, rows[:, None], k]
+        sd, sdu, sdu2, s0, s1, s2, s3, s4 = flat.take(k + offsets, axis=1)  # pre[:, rows[:, None], k]
         a = dg / (2 * lengths)
         cross = a * (h * h * sd - 2 * h * sdu + sdu2)
         hh = h * h  # h⁴ and h³ as products (numpy's power costs a libm call each): the sums differ in
@@ -315,9 +332,10 @@ def _fit_block(x, z, joints):
     j = np.argmin(f, axis=1)
     # Once more between the best one's neighbours: a refinement's window (0.7 to 1.3 times a
     # 400 m curve) leaves 4 m between lengths, 4.5 mm of height on a 2.4 % curve.
-    finest = np.linspace(fine[rows, np.maximum(j - 1, 0)], fine[rows, np.minimum(j + 1, 64)], 65, axis=1)
+    finest = np.empty((len(joints), 66))
+    finest[:, :65] = np.linspace(fine[rows, np.maximum(j - 1, 0)], fine[rows, np.minimum(j + 1, 64)], 65, axis=1)
+    finest[:, 65] = 1e-9  # no curve, in the same pass (each length's sum is its own)
     f = sse(finest)
-    j = np.argmin(f, axis=1)
+    j = np.argmin(f[:, :65], axis=1)
     best = finest[rows, j]
-    none = sse(np.full((len(joints), 1), 1e-9))[:, 0]
-    return np.where(ok & (f[rows, j] < none) & (best > 1e-6), best, 0.0)
+    return np.where(ok & (f[rows, j] < f[:, 65]) & (best > 1e-6), best, 0.0)
