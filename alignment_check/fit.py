@@ -8,6 +8,7 @@ The grade line a fit is measured by is the one :func:`.geometry.build` makes fro
 from __future__ import annotations
 
 import bisect
+import gc
 import math
 
 import numpy as np
@@ -44,6 +45,20 @@ def fit_points(x, z, tol: float = MERGE_TOLERANCE,
     issues: list[Issue] = []
     if len(x) < 3:
         return [PVI(float(a), float(b)) for a, b in zip(x, z)], issues
+    # The cyclic collector off while fitting (restored after): the fit makes tens of thousands of
+    # small tuples and no cycles, and each collection walked the profile's 20 000 point tuples
+    # again (1 % of a dense run's instructions).
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        return _fit(x, z, tol, min_tangent_m, issues)
+    finally:
+        if collecting:
+            gc.enable()
+
+
+def _fit(x, z, tol, min_tangent_m, issues):
+    """``fit_points`` (its steps) on three points or more."""
     x0, z0 = x, z  # the points as given: the deviation is measured on them, as build does
     x, z = _resampled(x, z, issues)
     n = len(x)

@@ -33,10 +33,11 @@ def _straight_runs(x, z, runs, eps, min_tangent_m, block: int = 256):
     similar length, padded): one array pass instead of a dozen small array operations each.
     """
     windows = []  # (run, a, b), in the order they are tried
+    xl = x.tolist()  # (Python floats: the same differences, without numpy's per-scalar cost)
     for r, (i0, i1) in enumerate(runs):
         n = i1 - i0
         for a, b in ((i0, i1), (i0 + n // 4, i1), (i0, i1 - n // 4), (i0 + n // 4, i1 - n // 4)):
-            if b - a + 1 >= 5 and x[b] - x[a] >= min_tangent_m:
+            if b - a + 1 >= 5 and xl[b] - xl[a] >= min_tangent_m:
                 windows.append((r, a, b))
     straight = np.zeros(len(windows), dtype=bool)
     order = sorted(range(len(windows)), key=lambda k: windows[k][2] - windows[k][1])
