@@ -62,9 +62,7 @@ def _fit(x, z, tol, min_tangent_m, issues):
     x0, z0 = x, z  # the points as given: the deviation is measured on them, as build does
     x, z = _resampled(x, z, issues)
     n = len(x)
-    d2 = z[2:] - 2 * z[1:-1] + z[:-2]
-    sigma = 1.4826 * _median(np.abs(d2 - _median(d2))) / math.sqrt(6.0)
-    eps = max(4.0 * sigma, 0.002)
+    eps = _line_tolerance(z)
     runs = _runs(x, z, eps)
     candidates = [run for run in _straight_runs(x, z, runs, eps, min_tangent_m) if run is not None]
     if not candidates:
@@ -76,9 +74,24 @@ def _fit(x, z, tol, min_tangent_m, issues):
     long_m = max(6 * min_tangent_m, 60.0)
     chosen = [c for c in candidates if x[c[1]] - x[c[0]] >= long_m] or [max(candidates, key=lambda c: x[c[1]] - x[c[0]])]
     pvis, merged, miss, refined = _refine(fit, chosen, x0, z0, runs)
+    _report_fit(issues, n, len(merged), pvis, eps, miss, refined, x0)
+    return pvis, issues
+
+
+def _line_tolerance(z) -> float:
+    """Step 1 of ``fit_points``: four times the elevation noise estimated from the second
+    differences (median absolute deviation), at least 2 mm."""
+    d2 = z[2:] - 2 * z[1:-1] + z[:-2]
+    sigma = 1.4826 * _median(np.abs(d2 - _median(d2))) / math.sqrt(6.0)
+    return max(4.0 * sigma, 0.002)
+
+
+def _report_fit(issues, n, tangents, pvis, eps, miss, refined, x0):
+    """The FITTED issue (and FIT-DEVIATION where the grade line misses a point by more than
+    2·eps): what was fitted, and its true deviation from the points given."""
     worst = int(np.argmax(miss))
     deviation = float(miss[worst])
-    issues.append(Issue("FITTED", f"{n} points fitted as {len(merged)} tangents and {len(pvis) - 2} vertical "
+    issues.append(Issue("FITTED", f"{n} points fitted as {tangents} tangents and {len(pvis) - 2} vertical "
                         f"curves (line tolerance {1000 * eps:.1f} mm; the fitted grade line is within "
                         f"{1000 * deviation:.1f} mm of the points"
                         + (f" after {refined} refinement(s)" if refined else "") + ")", "", "info"))
@@ -86,7 +99,6 @@ def _fit(x, z, tol, min_tangent_m, issues):
         issues.append(Issue("FIT-DEVIATION", f"the fitted grade line misses the points by up to {1000 * deviation:.1f} mm "
                             f"(more than twice the line tolerance) near station {float(x0[worst]):.1f} m: values "
                             "fitted there are uncertain", "", "warning"))
-    return pvis, issues
 
 
 #: Rounds of refitting the tangents on the points between the curves found (a tangent refitted
@@ -175,6 +187,15 @@ def _polish(pvis, x, z, eps, iterations: int = 8):
     r = misses(p)
     if r is None or np.abs(r).max() <= 2 * eps:
         return pvis
+    p, r = _gauss_newton(misses, p, r, eps / 2, iterations)
+    # Kept only where the polished grade line lies on the points (within 2·eps): a drawn curve
+    # that is no parabola would otherwise tilt the tangents around it to spread its misses.
+    return _from_params(p, pvis) if np.abs(r).max() <= 2 * eps else pvis
+
+
+def _gauss_newton(misses, p, r, good, iterations):
+    """(parameters, misses) after damped Gauss-Newton steps from p (misses r), until no step
+    lowers the squared misses or every miss is within ``good``."""
     for _ in range(iterations):
         step = np.linalg.lstsq(_jacobian(misses, p, r), -r, rcond=None)[0]
         for damp in (1.0, 0.5, 0.25, 0.125):
@@ -184,11 +205,9 @@ def _polish(pvis, x, z, eps, iterations: int = 8):
                 break
         else:
             break  # no step lowers the misses: as good as it gets
-        if np.abs(r).max() <= eps / 2:
+        if np.abs(r).max() <= good:
             break
-    # Kept only where the polished grade line lies on the points (within 2·eps): a drawn curve
-    # that is no parabola would otherwise tilt the tangents around it to spread its misses.
-    return _from_params(p, pvis) if np.abs(r).max() <= 2 * eps else pvis
+    return p, r
 
 
 def _jacobian(misses, p, r):
@@ -284,6 +303,16 @@ class _Fit:
             pool = self.candidates[lo_k:bisect.bisect_right(self.starts, b[0])]
         return [c for c in pool if c[0] >= a[1] and c[1] <= b[0] and tuple(c) not in chosen_set]
 
+    def miss_with(self, a, b, c):
+        """The worst miss [m] of the gap between tangent runs a and b with c taken as a tangent
+        (the gaps a-c and c-b known)."""
+        return max(self.memo[self.key(a, c)], self.memo[self.key(c, b)])
+
+    def best_inside(self, a, b, ins):
+        """The candidate of ``ins`` that best explains the gap between a and b (the first of the
+        smallest ``miss_with``)."""
+        return min(ins, key=lambda c: self.miss_with(a, b, c))
+
     def fill_gaps(self, chosen):
         """Where the model of a gap misses its points by more than 2·eps, add the candidate
         inside that best explains it (the smaller worst residual either side); until none."""
@@ -291,32 +320,41 @@ class _Fit:
             chosen = sorted(set(map(tuple, chosen)))
             chosen_set = set(chosen)
             merged, merged_lines = _merge_tangents(chosen, self.tol, self.line, self.x, 2 * self.eps)
-            open_gaps = [(a, b, ins) for a, b in zip(merged, merged[1:]) if (ins := self.inside(a, b, chosen_set))]
-            self.gaps([(a, b) for a, b, _ in open_gaps])
-            missing = [(a, b, ins) for a, b, ins in open_gaps if self.memo[self.key(a, b)] > 2 * self.eps]
-            self.gaps([pair for a, b, ins in missing for c in ins for pair in ((a, c), (c, b))])
-            for a, b, ins in missing:
-                chosen.append(tuple(min(ins, key=lambda c: max(self.memo[self.key(a, c)], self.memo[self.key(c, b)]))))
+            missing = self.missing_gaps(merged, chosen_set)
+            chosen += [tuple(self.best_inside(a, b, ins)) for a, b, ins in missing]
             ends = self.end_candidates(merged, merged_lines, chosen_set)
             chosen += ends
             if not missing and not ends:
                 return chosen, merged, merged_lines
 
+    def missing_gaps(self, merged, chosen_set):
+        """(a, b, the candidates inside) of each gap between adjacent merged tangent runs a and b
+        whose model misses its points by more than 2·eps (the gaps either side of each of those
+        candidates fitted too)."""
+        open_gaps = [(a, b, ins) for a, b in zip(merged, merged[1:]) if (ins := self.inside(a, b, chosen_set))]
+        self.gaps([(a, b) for a, b, _ in open_gaps])
+        missing = [(a, b, ins) for a, b, ins in open_gaps if self.memo[self.key(a, b)] > 2 * self.eps]
+        self.gaps([pair for a, b, ins in missing for c in ins for pair in ((a, c), (c, b))])
+        return missing
+
     def end_candidates(self, merged, merged_lines, chosen_set):
         """The candidate nearest each end of the profile where the first (last) tangent, extended
         to that end, misses the points beyond it by more than 2·eps: a profile's ends are gaps
         too (a curve may run from the last long tangent almost to the end)."""
-        x, z, out = self.x, self.z, []
-        for first in (True, False):
-            run, (g, c, xm) = (merged[0], merged_lines[0]) if first else (merged[-1], merged_lines[-1])
-            sl = slice(0, run[0] + 1) if first else slice(run[1], len(x))
-            if len(x[sl]) < 2 or float(np.abs(z[sl] - c - g * (x[sl] - xm)).max()) <= 2 * self.eps:
-                continue
-            pool = [t for t in self.candidates if (t[1] <= run[0] if first else t[0] >= run[1])
-                    and tuple(t) not in chosen_set]
-            if pool:
-                out.append(tuple(pool[0] if first else pool[-1]))
+        out = []
+        if self.end_misses(slice(0, merged[0][0] + 1), merged_lines[0]):
+            pool = [t for t in self.candidates if t[1] <= merged[0][0] and tuple(t) not in chosen_set]
+            out += [tuple(pool[0])] if pool else []
+        if self.end_misses(slice(merged[-1][1], len(self.x)), merged_lines[-1]):
+            pool = [t for t in self.candidates if t[0] >= merged[-1][1] and tuple(t) not in chosen_set]
+            out += [tuple(pool[-1])] if pool else []
         return out
+
+    def end_misses(self, sl, line) -> bool:
+        """Whether the tangent ``line``, extended over the points ``sl`` (two or more) at an end
+        of the profile, misses them by more than 2·eps."""
+        (g, c, xm), x, z = line, self.x[sl], self.z[sl]
+        return len(x) >= 2 and float(np.abs(z - c - g * (x - xm)).max()) > 2 * self.eps
 
     def solve(self, chosen):
         """(chosen runs, PVIs, merged tangent runs) of a set of tangent runs."""
@@ -354,12 +392,10 @@ class _Fit:
         if not ins:
             return None
         self.gaps([pair for c in ins for pair in ((a, c), (c, b))])
-        best = min(ins, key=lambda c: max(self.memo[self.key(a, c)], self.memo[self.key(c, b)]))
+        best = self.best_inside(a, b, ins)
         # Kept only where it explains the gap (its model within 2·eps either side): a drawn
         # curve that is no parabola is not split into two curves and a false tangent.
-        if max(self.memo[self.key(a, best)], self.memo[self.key(best, b)]) > 2 * self.eps:
-            return None
-        return tuple(best)
+        return tuple(best) if self.miss_with(a, b, best) <= 2 * self.eps else None
 
 
 def _end_run(x, z, eps, first: bool):
@@ -380,32 +416,19 @@ def _assemble(x, z, merged, merged_lines, known=None) -> list[PVI]:
     """The PVIs of merged tangent runs: their lines' intersections with the least-squares curves,
     refined once (each tangent refitted on the points between the curves either side of it: a
     run reaches a little way into a curve and tilts the line)."""
-    def solve(lines, before=None):
-        """Each PVI (the tangents' intersection) with its curve length, all curves in one pass."""
-        joints = []
-        for k in range(len(merged) - 1):
-            s, zp = _pvi_between(x, lines[k], lines[k + 1], merged[k], merged[k + 1])
-            left = x[(merged[k][0] + merged[k][1]) // 2]
-            right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
-            joints.append((s, zp, lines[k][0], lines[k + 1][0], left, right, before[k][2] if before else None))
-        lengths = _fit_lengths(x, z, joints, known=known)
-        return [(s, zp, float(length)) for (s, zp, *_), length in zip(joints, lengths)]
-
-    joints = solve(merged_lines)
+    joints = _joints(x, z, merged, merged_lines, None, known)
     lines = merged_lines
     for _ in range(REFITS):
-        refit = []
-        for k in range(len(merged)):
-            lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
-            hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
-            i0, i1 = int(np.searchsorted(x, lo, side="left")), int(np.searchsorted(x, hi, side="right")) - 1
-            # Five points refit a tangent; an end tangent (a refinement) may have only three.
-            enough = 5 if 0 < k < len(merged) - 1 else 3
-            refit.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= enough else lines[k])
-        lines, before = refit, joints
-        joints = solve(lines, joints)
+        lines, before = _refit_lines(x, z, merged, lines, joints), joints
+        joints = _joints(x, z, merged, lines, before, known)
         if max((max(abs(a[0] - b[0]), abs(a[2] - b[2])) for a, b in zip(joints, before)), default=0.0) < 0.01:
             break  # the PVIs and the curve lengths no longer move (by 1 cm): converged
+    return _fitted_pvis(x, lines, joints)
+
+
+def _fitted_pvis(x, lines, joints) -> list[PVI]:
+    """The PVIs: the profile's ends on the end tangents' lines, and each joint's PVI with its
+    symmetric curve (strictly increasing)."""
     pvis = [PVI(float(x[0]), _at(lines[0], x[0]))]
     for k, (s, zp, length) in enumerate(joints):
         pvis.append(PVI(float(s), float(zp), length / 2, length / 2, None, "parabolic" if length > 0 else None,
@@ -417,3 +440,31 @@ def _assemble(x, z, merged, merged_lines, known=None) -> list[PVI]:
         if p.station_m > clean[-1].station_m + 1e-3:
             clean.append(p)
     return clean
+
+
+def _joints(x, z, merged, lines, before, known):
+    """(station, elevation, curve length) of each PVI of the tangent runs ``merged`` with their
+    ``lines``: the tangents' intersection, all curves in one pass (``before``: the joints of a
+    previous round, whose lengths the search starts from; ``known``: as for ``_fit_lengths``)."""
+    joints = []
+    for k in range(len(merged) - 1):
+        s, zp = _pvi_between(x, lines[k], lines[k + 1], merged[k], merged[k + 1])
+        left = x[(merged[k][0] + merged[k][1]) // 2]
+        right = x[(merged[k + 1][0] + merged[k + 1][1]) // 2]
+        joints.append((s, zp, lines[k][0], lines[k + 1][0], left, right, before[k][2] if before else None))
+    lengths = _fit_lengths(x, z, joints, known=known)
+    return [(s, zp, float(length)) for (s, zp, *_), length in zip(joints, lengths)]
+
+
+def _refit_lines(x, z, merged, lines, joints):
+    """Each tangent's line refitted on the points between the curves either side of it (of the
+    ``joints``), where there are enough of them (else its line as it was)."""
+    refit = []
+    for k in range(len(merged)):
+        lo = joints[k - 1][0] + joints[k - 1][2] / 2 if k > 0 else x[0]
+        hi = joints[k][0] - joints[k][2] / 2 if k < len(joints) else x[-1]
+        i0, i1 = int(np.searchsorted(x, lo, side="left")), int(np.searchsorted(x, hi, side="right")) - 1
+        # Five points refit a tangent; an end tangent (a refinement) may have only three.
+        enough = 5 if 0 < k < len(merged) - 1 else 3
+        refit.append(_line(x, z, i0, i1) if i1 - i0 + 1 >= enough else lines[k])
+    return refit

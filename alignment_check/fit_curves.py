@@ -293,7 +293,7 @@ def _fit_block(x, z, joints):
     # No curve tried is longer than ``safe`` (h ≤ safe/2): the prefix sums are needed only over the
     # points nearer the PVI than that, the first ``width`` of each row (the prefix sums and counts
     # of those points are the same numbers whether the farther ones follow or not).
-    width = max(int(row.searchsorted(half, side="right")) for row, half in zip(ukey, safe / 2))
+    width = int((ukey <= (safe / 2)[:, None]).sum(axis=1).max())  # each row sorted: its searchsorted
     ukey, d = ukey[:, :width], d[:, :width]
     inside = np.isfinite(ukey)
     u = np.where(inside, ukey, 0.0)
