@@ -9,6 +9,7 @@ child's max RSS.
 """
 
 import argparse
+import os
 import subprocess
 import sys
 import tempfile
@@ -24,15 +25,21 @@ _RSS = ("import resource, subprocess, sys; subprocess.run(sys.argv[1:], stdout=s
         "stderr=subprocess.DEVNULL); print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
 
 
+#: The children's environment: bytecode written and read as an installed package has it (pip
+#: compiles at install). With PYTHONDONTWRITEBYTECODE set (as in some shells) every run would
+#: compile the whole package again, about 0.1 s that no user pays.
+ENV = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+
+
 def wall(cmd) -> float:
     t = time.perf_counter()
-    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=ENV)
     return time.perf_counter() - t
 
 
 def peak_rss_mb(cmd) -> float:
     """Peak RSS [MB] of one run of the command alone."""
-    out = subprocess.run([sys.executable, "-c", _RSS, *cmd], capture_output=True, text=True).stdout
+    out = subprocess.run([sys.executable, "-c", _RSS, *cmd], capture_output=True, text=True, env=ENV).stdout
     return int(out.strip() or 0) / 1024
 
 
@@ -42,6 +49,8 @@ def main():
     a = ap.parse_args()
     py = sys.executable
     check = [py, "-m", "alignment_check.cli"]
+    subprocess.run([py, "-c", "import alignment_check, compileall, os; "
+                    "compileall.compile_dir(os.path.dirname(alignment_check.__file__), quiet=1)"], env=ENV, check=True)
     with tempfile.TemporaryDirectory() as d:
         d = Path(d)
         cases = [("python -c 'import numpy'", [py, "-c", "import numpy"], False)]
