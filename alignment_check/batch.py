@@ -33,11 +33,9 @@ def shown(text: str) -> str:
 def _has_surrogates(fr: FileReport) -> bool:
     """Whether any string of the report holds a lone surrogate: the bytes of a name that is not
     UTF-8, or of a text a library decoded with ``surrogateescape`` (one encode per file)."""
-    texts = [fr.path, fr.error or ""]
-    texts += [t for i in fr.issues for t in (i.message, i.location)]
+    texts = [fr.path, fr.error or "", *_issue_texts(fr.issues)]
     for p in fr.profiles:
-        texts += [p.alignment, p.profile, p.error or ""]
-        texts += [t for i in p.issues for t in (i.message, i.location)]
+        texts += [p.alignment, p.profile, p.error or "", *_issue_texts(p.issues)]
         texts += [f.message for f in p.findings]
     try:
         "".join(texts).encode("utf-8")
@@ -46,22 +44,28 @@ def _has_surrogates(fr: FileReport) -> bool:
         return True
 
 
+def _issue_texts(issues) -> list[str]:
+    """The strings of reader or stage issues: each one's message and location."""
+    return [t for i in issues for t in (i.message, i.location)]
+
+
 def _shown_report(fr: FileReport) -> FileReport:
     """The report of a file whose name is not UTF-8 with every string from the name escaped
     (:func:`shown`): JSON, the workbook and a strict UTF-8 terminal take it. (Where the file
     itself gave such bytes, a library's ``surrogateescape``, they are escaped alike.)"""
     if not _has_surrogates(fr):
         return fr  # the usual case: the name is UTF-8, and so is all that came from the file
-
-    def issues(items):
-        return tuple(i._replace(message=shown(i.message), location=shown(i.location)) for i in items)
-
     profiles = tuple(replace(p, alignment=shown(p.alignment), profile=shown(p.profile),
-                             error=None if p.error is None else shown(p.error), issues=issues(p.issues),
+                             error=None if p.error is None else shown(p.error), issues=_shown_issues(p.issues),
                              findings=tuple(f._replace(message=shown(f.message)) for f in p.findings))
                      for p in fr.profiles)
     return replace(fr, path=shown(fr.path), error=None if fr.error is None else shown(fr.error),
-                   issues=issues(fr.issues), profiles=profiles)
+                   issues=_shown_issues(fr.issues), profiles=profiles)
+
+
+def _shown_issues(items) -> tuple:
+    """Issues with their message and location escaped (:func:`shown`)."""
+    return tuple(i._replace(message=shown(i.message), location=shown(i.location)) for i in items)
 
 
 _CONFIGS: dict = {}  # in a worker: configuration key -> (ruleset, options), sent once
@@ -197,18 +201,23 @@ class _Pool:
 
     def results(self):
         """Yield ``(index, FileReport, rendered)`` as the files are done, in any order."""
-        from multiprocessing.connection import wait
-
         while self._queue or self._busy:
             self._fill()
-            by_conn = {c: p for p, (c, _) in self._busy.items()}
-            due = min(self._since[p] for p in self._busy) + FILE_TIME_LIMIT_S
-            ready = wait(list(by_conn) + [p.sentinel for p in self._busy], timeout=max(0.0, due - time.monotonic()))
-            self._stop_overdue()
-            for proc in [by_conn[r] for r in ready if r in by_conn] + [p for p in self._busy if p.sentinel in ready
-                                                                      or p in self._stopped]:
+            for proc in self._ready():
                 if proc in self._busy:
                     yield from self._collect(proc, self._queue)
+
+    def _ready(self) -> list:
+        """Wait (up to the time limit of the oldest file under way) for the workers: those
+        with results waiting, then those that ended or were stopped for taking too long."""
+        from multiprocessing.connection import wait
+
+        by_conn = {c: p for p, (c, _) in self._busy.items()}
+        due = min(self._since[p] for p in self._busy) + FILE_TIME_LIMIT_S
+        ready = wait(list(by_conn) + [p.sentinel for p in self._busy], timeout=max(0.0, due - time.monotonic()))
+        self._stop_overdue()
+        return [by_conn[r] for r in ready if r in by_conn] + [p for p in self._busy if p.sentinel in ready
+                                                              or p in self._stopped]
 
     def _stop_overdue(self) -> None:
         now = time.monotonic()
@@ -219,7 +228,17 @@ class _Pool:
                 self._stopped.add(proc)
 
     def _collect(self, proc, queue):
+        """The results a worker has sent; then, its chunk done, its next chunk (or its end), or
+        where it died on a file, that file's fate."""
         conn, remaining = self._busy[proc]
+        yield from self._received(proc, conn, remaining)
+        if not remaining:
+            self._chunk_done(proc, conn, queue)
+        elif not proc.is_alive():
+            yield from self._died(proc, conn, remaining, queue)
+
+    def _received(self, proc, conn, remaining: list):
+        """Yield what the worker has sent so far, each result taking its task off ``remaining``."""
         try:
             while remaining and conn.poll():
                 result = conn.recv()
@@ -227,31 +246,30 @@ class _Pool:
                 self._since[proc] = time.monotonic()
                 yield result
         except (EOFError, OSError):
-            pass  # the worker died: see below
-        if not remaining:  # chunk done: the worker takes the next one, or stops
-            if queue and proc.is_alive():
-                chunk = queue.popleft()
-                self._busy[proc][1] = list(chunk)
-                self._since[proc] = time.monotonic()
-                try:
-                    conn.send(chunk)
-                    return
-                except OSError:
-                    queue.appendleft(chunk)  # it died meanwhile: a fresh one takes the chunk
-            del self._busy[proc], self._since[proc]
+            pass  # the worker died: see _collect
+
+    def _chunk_done(self, proc, conn, queue: deque) -> None:
+        """The worker takes the next chunk, or stops."""
+        if queue and proc.is_alive():
+            chunk = queue.popleft()
+            self._busy[proc][1] = list(chunk)
+            self._since[proc] = time.monotonic()
             try:
-                conn.send(None)
+                conn.send(chunk)
+                return
             except OSError:
-                pass
-            conn.close()
-            proc.join()
-            return
-        if proc.is_alive():
-            return
-        # The worker died on remaining[0]; the others in its chunk were not started.
-        del self._busy[proc], self._since[proc]
-        conn.close()
-        proc.join()
+                queue.appendleft(chunk)  # it died meanwhile: a fresh one takes the chunk
+        try:
+            conn.send(None)
+        except OSError:
+            pass
+        self._release(proc, conn)
+
+    def _died(self, proc, conn, remaining: list, queue: deque):
+        """The worker died on ``remaining[0]``; the others in its chunk were not started and go
+        back in the queue. The file is tried once more, alone, unless it was stopped for taking
+        too long or has killed a worker before: then it is a failed row."""
+        self._release(proc, conn)
         culprit, rest = remaining[0], remaining[1:]
         if rest:
             queue.appendleft(rest)
@@ -266,6 +284,12 @@ class _Pool:
             return
         yield i, FileReport(shown(culprit[1]), "failed", f"the worker process checking it died twice "
                             f"({_death(proc.exitcode)}); not checked"), None
+
+    def _release(self, proc, conn) -> None:
+        """A worker that is done or dead: no longer busy, its pipe closed, the process reaped."""
+        del self._busy[proc], self._since[proc]
+        conn.close()
+        proc.join()
 
     def close(self) -> None:
         """End every worker still running (after an interrupt or an error in the parent)."""
@@ -310,22 +334,33 @@ def _row_settings(m: ManifestRow, ruleset: Ruleset, options: Options, cache: dic
     if m.error:
         return (None if m.ruleset else ruleset), options, m.error
     where = f"manifest {m.manifest}, line {m.line}"
-    rs = ruleset
-    if m.ruleset:
-        try:
-            rs = cache.get(m.ruleset) or ruleset_mod.load(m.ruleset)
-        except AlignCheckError as exc:
-            return None, options, f"{where}: ruleset {shown(m.ruleset)}: {exc}"
-        cache[m.ruleset] = rs
+    try:
+        rs = _row_ruleset(m.ruleset, ruleset, cache)
+    except AlignCheckError as exc:
+        return None, options, f"{where}: ruleset {shown(m.ruleset or '')}: {exc}"
+    if m.design_speed_kmh is not None and not rs.has_speed(m.design_speed_kmh):
+        return rs, options, (f"{where}: design speed {m.design_speed_kmh:g} km/h is not in ruleset {rs.name!r} "
+                             f"({', '.join(map(str, rs.speeds_kmh))} km/h)")
+    return rs, _row_options(m, options), None
+
+
+def _row_ruleset(name: str | None, ruleset: Ruleset, cache: dict) -> Ruleset:
+    """The ruleset a manifest row names (each loaded once, ``cache``), else the batch's."""
+    if not name:
+        return ruleset
+    rs = cache.get(name) or ruleset_mod.load(name)
+    cache[name] = rs
+    return rs
+
+
+def _row_options(m: ManifestRow, options: Options) -> Options:
+    """The batch's options with a manifest row's design speed and alignment, where it gives them."""
     opts = options
     if m.design_speed_kmh is not None:
-        if not rs.has_speed(m.design_speed_kmh):
-            return rs, options, (f"{where}: design speed {m.design_speed_kmh:g} km/h is not in ruleset {rs.name!r} "
-                                 f"({', '.join(map(str, rs.speeds_kmh))} km/h)")
         opts = replace(opts, design_speed_kmh=m.design_speed_kmh, speed_source="manifest")
     if m.alignment:
         opts = replace(opts, alignment=m.alignment)
-    return rs, opts, None
+    return opts
 
 
 def _check_here(f: str, rs: Ruleset, opts: Options) -> FileReport:
@@ -351,47 +386,59 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     results: list[FileReport | None] = [None] * len(per_file)
     rendered: list[tuple | None] = [None] * len(per_file)
     started = time.monotonic()
+    todo = _failed_rows(settings, results)
+    counter = _Progress(progress, len(per_file), started)
+    counter.add(len(per_file) - len(todo), len(per_file) - len(todo))
+    if jobs <= 1 or len(todo) <= 1:
+        _check_all_here(todo, per_file, results, counter, meanwhile)
+        return Report(ruleset, tuple(r for r in results if r is not None), skipped)
+    for i, fr, parts in _in_workers([(i, *per_file[i]) for i in todo], jobs,
+                                    (tuple(renderers), detail_sheets), meanwhile):
+        results[i], rendered[i] = fr, parts
+        counter.add(1, fr.status == "failed")
+    return _gathered(ruleset, results, rendered, per_file, skipped, renderers, detail_sheets)
+
+
+def _check_all_here(todo: list[int], per_file: list, results: list, counter: "_Progress", meanwhile) -> None:
+    """A serial run: the files of ``todo`` checked in this process, into ``results``."""
+    if meanwhile:
+        meanwhile()
+    for i in todo:
+        fr = results[i] = _check_here(*per_file[i])
+        counter.add(1, fr.status == "failed")
+
+
+def _failed_rows(settings: list, results: list) -> list[int]:
+    """The failed row of every file whose settings carry an error, put in ``results``; returns
+    the indices of the others, the files to check."""
     todo = []
-    for i, (f, rs, opts, error) in enumerate(settings):
+    for i, (f, rs, _, error) in enumerate(settings):
         if error:
             results[i] = FileReport(shown(f), "failed", shown(error), ruleset=rs.name if rs else None)
         else:
             todo.append(i)
-    counter = _Progress(progress, len(per_file), started)
-    counter.add(len(per_file) - len(todo), len(per_file) - len(todo))
-    parallel = not (jobs <= 1 or len(todo) <= 1)
-    if not parallel:
-        if meanwhile:
-            meanwhile()
-        for i in todo:
-            fr = results[i] = _check_here(*per_file[i])
-            counter.add(1, fr.status == "failed")
-    else:
-        for i, fr, parts in _in_workers([(i, *per_file[i]) for i in todo], jobs,
-                                        (tuple(renderers), detail_sheets), meanwhile):
-            results[i], rendered[i] = fr, parts
-            counter.add(1, fr.status == "failed")
-    if not parallel:
-        return Report(ruleset, tuple(r for r in results if r is not None), skipped)
-    return _gathered(ruleset, results, rendered, per_file, skipped, renderers, detail_sheets)
+    return todo
 
 
 def _gathered(ruleset: Ruleset, results: list, rendered: list, per_file: list, skipped: int,
               renderers: Sequence[FileRenderer], detail_sheets: int) -> Report:
     """The report of a parallel run: detail files made whole, every renderer's parts in it."""
     if detail_sheets:
-        # The workers kept whole the first files; a detail profile further on (where files
-        # before it failed or had no profile) is checked again here for its geometry and traces.
-        report = Report(ruleset, tuple(results), skipped)
-        owner = [i for i, fr in enumerate(results) for _ in fr.profiles]
-        for k in report.detail_profiles(detail_sheets):
-            i = owner[k]
-            if any(p.geometry is None and p.error is None for p in results[i].profiles):
-                results[i] = _check_here(*per_file[i])
+        _make_details_whole(Report(ruleset, tuple(results), skipped), results, per_file, detail_sheets)
     report = Report(ruleset, tuple(results), skipped)
     for k, renderer in enumerate(renderers):
         report = renderer.assemble(report, [None if parts is None else parts[k] for parts in rendered])
     return report
+
+
+def _make_details_whole(report: Report, results: list, per_file: list, detail_sheets: int) -> None:
+    """The workers kept whole the first files; a detail profile further on (where files
+    before it failed or had no profile) is checked again here for its geometry and traces."""
+    owner = [i for i, fr in enumerate(results) for _ in fr.profiles]
+    for k in report.detail_profiles(detail_sheets):
+        i = owner[k]
+        if any(p.geometry is None and p.error is None for p in results[i].profiles):
+            results[i] = _check_here(*per_file[i])
 
 
 def _in_workers(todo: list[tuple[int, str, Ruleset, Options]], jobs: int, render: tuple, meanwhile):

@@ -87,10 +87,7 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
     head = data.get("ruleset")
     if not isinstance(head, dict):
         raise ConfigError(f"{where}: missing [ruleset] table")
-    parent = None
-    if "extends" in head:
-        check_value(where, HEADER.name, "extends", head["extends"], STR)
-        parent = load(head["extends"], _seen + (key,))
+    parent = _parent(where, head, _seen + (key,))
     merged_head = _header(where, head, parent)
     speeds = tuple(int(s) for s in merged_head["speeds_kmh"])
     rules_data = data.get("rules", {})
@@ -98,12 +95,8 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
         raise ConfigError(f"{where}: [rules] must be a table")
     specs = load_all()
     rules = _merged_rules(where, rules_data, parent, specs)
-    notes: list[str] = []
     column_map = {int(k): int(v) for k, v in merged_head.get("inherited_speed_column", {}).items()}
-    for code, rc in rules.items():
-        check(rc.origin, _rule_table(specs[code]), rc.params)
-        notes += _fill_speeds(rc, specs[code], speeds, column_map, set(rules_data.get(code, {})))
-        _check_rows(f"{rc.origin}: [rules.{code}]", rc.params)
+    notes = _checked_rules(rules, specs, speeds, column_map, rules_data)
     return Ruleset(
         name=merged_head["name"], title=merged_head["title"], source=merged_head["source"], path=where,
         speeds_kmh=speeds, default_speed_kmh=int(merged_head["default_speed_kmh"]),
@@ -116,14 +109,18 @@ def load(name_or_path: str, _seen: tuple[str, ...] = ()) -> Ruleset:
         extends=head.get("extends"), notes=tuple(notes), header=dict(merged_head))
 
 
+def _parent(where: str, head: dict, seen: tuple[str, ...]) -> Ruleset | None:
+    """The ruleset ``extends`` names, loaded (``seen``: the files on the way, for loops)."""
+    if "extends" not in head:
+        return None
+    check_value(where, HEADER.name, "extends", head["extends"], STR)
+    return load(head["extends"], seen)
+
+
 def _header(where: str, head: dict, parent: Ruleset | None) -> dict:
     """The [ruleset] table checked and merged with the parent's inherited keys."""
     check(where, HEADER, head, required=parent is None)
-    if parent is not None:
-        for key in HEADER.required:
-            if key not in head and key not in _INHERITED:
-                raise ConfigError(f"{where}: [ruleset]: missing key {key!r}")
-    merged = {k: v for k, v in parent.header.items() if k in _INHERITED} if parent is not None else {}
+    merged = {} if parent is None else _inherited(where, head, parent)
     merged.update(head)
     check_choices(where, HEADER, merged)
     if not 0 <= merged["limit_tolerance_fraction"] <= MAX_TOLERANCE:
@@ -136,14 +133,20 @@ def _header(where: str, head: dict, parent: Ruleset | None) -> dict:
     return merged
 
 
+def _inherited(where: str, head: dict, parent: Ruleset) -> dict:
+    """The header keys a child takes from its parent (``_INHERITED``); it must state every
+    other required key itself."""
+    for key in HEADER.required:
+        if key not in head and key not in _INHERITED:
+            raise ConfigError(f"{where}: [ruleset]: missing key {key!r}")
+    return {k: v for k, v in parent.header.items() if k in _INHERITED}
+
+
 def _merged_rules(where: str, rules_data: dict, parent: Ruleset | None,
                   specs: dict[str, RuleSpec]) -> dict[str, RuleConfig]:
     """The parent's rules (less what they took from another rule), each replaced key by key by
     the child's table of it; then the keys a rule shares with another filled in."""
-    rules: dict[str, RuleConfig] = {}
-    if parent is not None:
-        for code, rc in parent.rules.items():
-            rules[code] = RuleConfig(code, {k: v for k, v in rc.params.items() if k not in rc.shared_keys}, rc.origin)
+    rules: dict[str, RuleConfig] = {} if parent is None else _own_rules(parent)
     for code, table in rules_data.items():
         if code not in specs:
             raise ConfigError(f"{where}: [rules.{code}]: unknown rule (known: {', '.join(sorted(specs))})")
@@ -152,12 +155,37 @@ def _merged_rules(where: str, rules_data: dict, parent: Ruleset | None,
         base = dict(rules[code].params) if code in rules else {}
         base.update(table)
         rules[code] = RuleConfig(code, base, where)
+    _share_keys(rules, specs)
+    return rules
+
+
+def _own_rules(parent: Ruleset) -> dict[str, RuleConfig]:
+    """The parent's rules without the keys they took from another rule (a child refills them
+    from its own rules)."""
+    return {code: RuleConfig(code, {k: v for k, v in rc.params.items() if k not in rc.shared_keys}, rc.origin)
+            for code, rc in parent.rules.items()}
+
+
+def _share_keys(rules: dict[str, RuleConfig], specs: dict[str, RuleSpec]) -> None:
+    """Fill in, in place, each key a rule lacks that its spec takes from another rule
+    (``RuleSpec.shared``), recording it in the rule's ``shared_keys``."""
     for code, rc in list(rules.items()):
         for key, source_rule in specs[code].shared.items():
             if key not in rc.params and source_rule in rules and key in rules[source_rule].params:
                 rc.params[key] = rules[source_rule].params[key]
                 rc = rules[code] = RuleConfig(code, rc.params, rc.origin, rc.shared_keys | {key})
-    return rules
+
+
+def _checked_rules(rules: dict[str, RuleConfig], specs: dict[str, RuleSpec], speeds: tuple[int, ...],
+                   column_map: dict[int, int], rules_data: dict) -> list[str]:
+    """Each rule's table checked against its spec, its speed tables completed
+    (:func:`_fill_speeds`) and its slope-length rows checked; returns the notes of the filling."""
+    notes: list[str] = []
+    for code, rc in rules.items():
+        check(rc.origin, _rule_table(specs[code]), rc.params)
+        notes += _fill_speeds(rc, specs[code], speeds, column_map, set(rules_data.get(code, {})))
+        _check_rows(f"{rc.origin}: [rules.{code}]", rc.params)
+    return notes
 
 
 def _rule_table(spec: RuleSpec) -> Table:
@@ -171,38 +199,54 @@ def _fill_speeds(rc: RuleConfig, spec: RuleSpec, speeds: tuple[int, ...], column
     """Every speed table of the rule completed for the ruleset's speeds: a speed the table
     lacks takes the ``inherited_speed_column`` for it (only in a table the child did not write
     itself); returns the notes saying so. A speed with no entry is an error."""
-    notes = []
-    table_kinds = (SPEED_TABLE, SPEED_GRADE_TABLE)
+    notes: list[str] = []
     for key, kind in {**spec.params, **spec.optional}.items():
-        if kind not in table_kinds or key not in rc.params:
-            continue
-        table = dict(rc.params[key])
-        for s in speeds:
-            if str(s) in table:
-                continue
-            src = column_map.get(s)
-            if src is None or str(src) not in table or key in own_keys:
-                raise ConfigError(f"{rc.origin}: [rules.{rc.code}]: key {key!r} has no entry for {s} km/h "
-                                  f"(speeds_kmh = {list(speeds)})")
-            table[str(s)] = table[str(src)]
-            notes.append(f"{rc.code}.{key}: {s} km/h uses the {src} km/h column of {Path(rc.origin).stem}")
-        rc.params[key] = table
+        if kind in (SPEED_TABLE, SPEED_GRADE_TABLE) and key in rc.params:
+            # A table the child wrote itself takes no other column: a speed it lacks is an error.
+            rc.params[key] = _filled_table(rc, key, speeds, {} if key in own_keys else column_map, notes)
     return notes
+
+
+def _filled_table(rc: RuleConfig, key: str, speeds: tuple[int, ...], column_map: dict[int, int],
+                  notes: list[str]) -> dict:
+    """The rule's table ``key`` with an entry for each of ``speeds``: one it lacks is the
+    column ``column_map`` names for that speed (a note added to ``notes``), else an error."""
+    table = dict(rc.params[key])
+    for s in speeds:
+        if str(s) in table:
+            continue
+        src = column_map.get(s)
+        if src is None or str(src) not in table:
+            raise ConfigError(f"{rc.origin}: [rules.{rc.code}]: key {key!r} has no entry for {s} km/h "
+                              f"(speeds_kmh = {list(speeds)})")
+        table[str(s)] = table[str(src)]
+        notes.append(f"{rc.code}.{key}: {s} km/h uses the {src} km/h column of {Path(rc.origin).stem}")
+    return table
 
 
 def _check_rows(ctx: str, params: dict) -> None:
     """Slope-length rows: a steeper grade never gets a longer length, and the free grade lies
     at or below the first row (the look-up principle, ``rules.lookup``)."""
     for key, table in params.items():
-        if not (isinstance(table, dict) and table and all(isinstance(r, dict) for r in table.values())):
-            continue
-        for speed, row in table.items():
-            pairs = sorted((float(g), v) for g, v in row.items())
-            for (g0, v0), (g1, v1) in zip(pairs, pairs[1:]):
-                if v1 > v0:
-                    raise ConfigError(f"{ctx}: {key}.{speed}: the {g1:g} % row ({v1:g} m) is longer than the "
-                                      f"{g0:g} % row ({v0:g} m): a steeper grade may not get a longer length")
-            free = params.get("free_grade_percent", {}).get(speed)
-            if free is not None and pairs and free > pairs[0][0]:
-                raise ConfigError(f"{ctx}: free_grade_percent.{speed} = {free:g} % lies above the first row "
-                                  f"({pairs[0][0]:g} %) of {key}")
+        if _is_row_table(table):
+            free_grades = params.get("free_grade_percent", {})
+            for speed, row in table.items():
+                _check_row(ctx, key, speed, row, free_grades)
+
+
+def _is_row_table(table) -> bool:
+    """Whether a rule's value is a table of rows (speed -> {grade: length})."""
+    return isinstance(table, dict) and bool(table) and all(isinstance(r, dict) for r in table.values())
+
+
+def _check_row(ctx: str, key: str, speed: str, row: dict, free_grades: dict) -> None:
+    """One speed's slope-length row (see :func:`_check_rows`)."""
+    pairs = sorted((float(g), v) for g, v in row.items())
+    for (g0, v0), (g1, v1) in zip(pairs, pairs[1:]):
+        if v1 > v0:
+            raise ConfigError(f"{ctx}: {key}.{speed}: the {g1:g} % row ({v1:g} m) is longer than the "
+                              f"{g0:g} % row ({v0:g} m): a steeper grade may not get a longer length")
+    free = free_grades.get(speed)
+    if free is not None and pairs and free > pairs[0][0]:
+        raise ConfigError(f"{ctx}: free_grade_percent.{speed} = {free:g} % lies above the first row "
+                          f"({pairs[0][0]:g} %) of {key}")
