@@ -55,18 +55,32 @@ def row(speed_kmh: int, vehicle: Vehicle, ivl_kmh: float, mvl_fraction: float, e
     if raw["mls_percent"] <= 0.0:
         raise UsageError(f"{vehicle.name} cannot hold {speed_kmh * (1 - mvl_fraction):g} km/h (the MVL bound at "
                          f"{speed_kmh} km/h) even on a level road: no maximum grade to derive")
-    lsl: dict[str, float | None] = {g: (None if d is None else floor_to(d, 1.0)) for g, d in raw["lsl_m"].items()}
-    grade = max((int(g) for g in lsl), default=int(math.floor(raw["mls_percent"])))
-    while all(d is None for d in lsl.values()) and grade < _STEEPEST_PERCENT:
-        grade += 1
-        d = climb.distance_to_lose_m(float(speed_kmh), ivl_kmh, grade / 100.0, vehicle, elevation_m)
-        lsl[str(grade)] = None if d is None else floor_to(d, 1.0)
+    lsl: dict[str, float | None] = {g: _whole_m(d) for g, d in raw["lsl_m"].items()}
+    _rows_past_mls(lsl, raw["mls_percent"], speed_kmh, vehicle, ivl_kmh, elevation_m)
     limited = [int(g) for g, d in lsl.items() if d is not None]
     if not limited:
         raise UsageError(f"{vehicle.name} never loses {ivl_kmh:g} km/h from {speed_kmh} km/h on any grade up to "
                          f"{_STEEPEST_PERCENT} %: give an --ivl below the speed")
     return {"speed_kmh": speed_kmh, "mls_percent": round(floor_to(raw["mls_percent"], 0.01), 2),
             "free_grade_percent": min(limited) - 1, "lsl_m": lsl}
+
+
+def _whole_m(distance_m: float | None) -> float | None:
+    """An LSL floored to whole metres (``None``, no limit, kept)."""
+    return None if distance_m is None else floor_to(distance_m, 1.0)
+
+
+def _rows_past_mls(lsl: dict[str, float | None], mls_percent: float, speed_kmh: int, vehicle: Vehicle,
+                   ivl_kmh: float, elevation_m: float) -> None:
+    """Where no row of ``lsl`` is limited, rows added (in place) for the whole-percent grades
+    past the last, up to the first that costs the IVL or ``_STEEPEST_PERCENT``."""
+    from . import climb
+
+    grade = max((int(g) for g in lsl), default=int(math.floor(mls_percent)))
+    while all(d is None for d in lsl.values()) and grade < _STEEPEST_PERCENT:
+        grade += 1
+        lsl[str(grade)] = _whole_m(climb.distance_to_lose_m(float(speed_kmh), ivl_kmh, grade / 100.0, vehicle,
+                                                            elevation_m))
 
 
 def derive(vehicle: Vehicle, speeds: list[int], ivl_kmh: float, mvl_fraction: float,
@@ -83,18 +97,37 @@ def render_text(table: dict) -> list[str]:
     lines = [f"{table['vehicle']['name']}: IVL {table['ivl_kmh']:g} km/h, MVL {100 * table['mvl_fraction']:g} %, "
              f"elevation {table['elevation_m']:g} m; LSL in metres ('-' no limit, blank above the MLS)", head]
     for r in table["rows"]:
-        cells = []
-        for g in grades:
-            d = r["lsl_m"].get(str(g), "")
-            cells.append(f"{'' if d == '' else '-' if d is None else f'{d:.0f}':>7}")
+        cells = [_lsl_cell(r["lsl_m"].get(str(g), "")) for g in grades]
         lines.append(f"{r['speed_kmh']:>10} {r['mls_percent']:>7.2f} {r['free_grade_percent']:>7} " + " ".join(cells))
     return lines
+
+
+def _lsl_cell(d: float | None | str) -> str:
+    """One LSL cell of the text table: blank above the MLS (``""``), ``-`` for no limit, else metres."""
+    return f"{'' if d == '' else '-' if d is None else f'{d:.0f}':>7}"
 
 
 def ruleset_data(table: dict, vehicle_ref: str, jtg_speeds_kmh: tuple[int, ...]) -> dict:
     """The derived ruleset as TOML data: MLS, LSL (with the free grades), IVL and MVL from the
     table; everything else from JTG through ``extends``. Speeds JTG lacks use its next higher
     (stricter) column."""
+    by_speed = {str(r["speed_kmh"]): r for r in table["rows"]}
+    from .rules import code_with_param as code  # the rules' codes from their specs
+
+    return {"ruleset": _ruleset_head(table, vehicle_ref, jtg_speeds_kmh), "rules": {
+        code("max_grade_percent"): {"clause": "derived (paper Table 3 method, MLS)",
+                "source": "aligncheck derive: equilibrium speed of eq. (5) equals the MVL bound; floored to 0.01 %",
+                "max_grade_percent": {s: r["mls_percent"] for s, r in by_speed.items()},
+                "reconstruction_speeds_kmh": []},
+        code("max_length_m"): _lsl_rule(by_speed),
+        code("ivl_kmh"): {"severity": "warning", "clause": "derived (IVL)", "source": "aligncheck derive --ivl",
+                "ivl_kmh": table["ivl_kmh"]},
+        code("mvl_fraction"): {"severity": "error", "clause": "derived (MVL)", "source": "aligncheck derive --mvl-fraction",
+                "mvl_fraction": table["mvl_fraction"]}}}
+
+
+def _ruleset_head(table: dict, vehicle_ref: str, jtg_speeds_kmh: tuple[int, ...]) -> dict:
+    """The derived ruleset's [ruleset] table."""
     v = table["vehicle"]
     speeds = [r["speed_kmh"] for r in table["rows"]]
     head: dict = {
@@ -103,34 +136,29 @@ def ruleset_data(table: dict, vehicle_ref: str, jtg_speeds_kmh: tuple[int, ...])
         "source": "aligncheck derive, the scenic-road paper's Table 3 method (eqs. 1-7) with the vehicle above",
         "speeds_kmh": speeds, "default_speed_kmh": speeds[len(speeds) // 2],
         "default_speed_reason": "the middle of the derived speeds"}
-    column = {}
-    for s in speeds:
-        if s not in jtg_speeds_kmh:
-            higher = [j for j in jtg_speeds_kmh if j > s]
-            column[str(s)] = min(higher) if higher else max(jtg_speeds_kmh)
+    column = _jtg_columns(speeds, jtg_speeds_kmh)
     if column:
         head["inherited_speed_column"] = column
         head["speed_column_reason"] = "speeds JTG D20-2017 lacks use its next higher (stricter) column"
     head["vehicle"] = vehicle_ref
-    by_speed = {str(r["speed_kmh"]): r for r in table["rows"]}
-    lsl = {
+    return head
+
+
+def _jtg_columns(speeds: list[int], jtg_speeds_kmh: tuple[int, ...]) -> dict[str, int]:
+    """Per speed JTG lacks, the JTG column it takes: the next higher (stricter) speed, or JTG's
+    highest above them all."""
+    return {str(s): min((j for j in jtg_speeds_kmh if j > s), default=max(jtg_speeds_kmh))
+            for s in speeds if s not in jtg_speeds_kmh}
+
+
+def _lsl_rule(by_speed: dict[str, dict]) -> dict:
+    """The derived LSL rule's table: the limited rows per speed and the free grades."""
+    return {
         "clause": "derived (paper Table 3 method, LSL)",
         "source": "aligncheck derive: distance to lose the IVL on a constant grade; floored to whole metres; "
                   "free grade one percent below the first limited row",
         "max_length_m": {s: {g: int(d) for g, d in r["lsl_m"].items() if d is not None} for s, r in by_speed.items()},
         "free_grade_percent": {s: r["free_grade_percent"] for s, r in by_speed.items()}}
-    from .rules import code_with_param as code  # the rules' codes from their specs
-
-    return {"ruleset": head, "rules": {
-        code("max_grade_percent"): {"clause": "derived (paper Table 3 method, MLS)",
-                "source": "aligncheck derive: equilibrium speed of eq. (5) equals the MVL bound; floored to 0.01 %",
-                "max_grade_percent": {s: r["mls_percent"] for s, r in by_speed.items()},
-                "reconstruction_speeds_kmh": []},
-        code("max_length_m"): lsl,
-        code("ivl_kmh"): {"severity": "warning", "clause": "derived (IVL)", "source": "aligncheck derive --ivl",
-                "ivl_kmh": table["ivl_kmh"]},
-        code("mvl_fraction"): {"severity": "error", "clause": "derived (MVL)", "source": "aligncheck derive --mvl-fraction",
-                "mvl_fraction": table["mvl_fraction"]}}}
 
 
 def write_ruleset(table: dict, vehicle_ref: str, path: str) -> None:
