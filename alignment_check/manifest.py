@@ -60,6 +60,18 @@ def _manifest_cells(path: str) -> list[list[str]]:
 
 
 def _xlsx_cells(path: str, data: bytes) -> list[list[str]]:
+    _check_inflated_size(path, data)
+    from openpyxl import load_workbook  # type: ignore[import-untyped]
+    try:
+        ws = load_workbook(io.BytesIO(data), read_only=True, data_only=True).active
+        return [["" if c is None else str(c) for c in r] for r in ws.iter_rows(values_only=True)]
+    except Exception as exc:
+        raise UsageError(f"--manifest {path}: cannot read the workbook ({type(exc).__name__})") from None
+
+
+def _check_inflated_size(path: str, data: bytes) -> None:
+    """Refuse a workbook that is no zip, or whose parts inflate (as its zip directory states
+    them) past ``MAX_MANIFEST_INFLATED_BYTES``."""
     import zipfile
 
     try:
@@ -70,12 +82,6 @@ def _xlsx_cells(path: str, data: bytes) -> list[list[str]]:
     if inflated > MAX_MANIFEST_INFLATED_BYTES:
         raise UsageError(f"--manifest {path}: its parts inflate to {inflated / 2**20:.0f} MB, more than a "
                          f"manifest's {MAX_MANIFEST_INFLATED_BYTES // 2**20} MB: not read")
-    from openpyxl import load_workbook  # type: ignore[import-untyped]
-    try:
-        ws = load_workbook(io.BytesIO(data), read_only=True, data_only=True).active
-        return [["" if c is None else str(c) for c in r] for r in ws.iter_rows(values_only=True)]
-    except Exception as exc:
-        raise UsageError(f"--manifest {path}: cannot read the workbook ({type(exc).__name__})") from None
 
 
 def read_manifest(path: str) -> list[ManifestRow]:
@@ -90,22 +96,34 @@ def read_manifest(path: str) -> list[ManifestRow]:
     rows = _manifest_cells(path)
     if not rows:
         raise UsageError(f"--manifest {path}: empty")
+    cols = _columns(path, rows[0])
+    out = []
+    for n, r in enumerate(rows[1:], start=2):
+        p = _cell(r, cols, "path")
+        if p:
+            out.append(_manifest_row(path, base, n, p, _cell(r, cols, "speed"), _cell(r, cols, "ruleset"),
+                                     _cell(r, cols, "alignment")))
+    return out
+
+
+def _columns(path: str, header: list[str]) -> dict[str, int]:
+    """The column of each field the header names (``_MANIFEST_COLUMNS``); a path column is
+    required."""
     cols = {}
-    for i, h in enumerate(rows[0]):
+    for i, h in enumerate(header):
         key = _MANIFEST_COLUMNS.get(h.strip().lower())
         if key:
             cols[key] = i
     if "path" not in cols:
-        raise UsageError(f"--manifest {path}: no 'path' column in the header {rows[0][:20]}")
-    out = []
-    for n, r in enumerate(rows[1:], start=2):
-        def cell(k):
-            i = cols.get(k)
-            return r[i].strip() if i is not None and i < len(r) else ""
-        p = cell("path")
-        if p:
-            out.append(_manifest_row(path, base, n, p, cell("speed"), cell("ruleset"), cell("alignment")))
-    return out
+        raise UsageError(f"--manifest {path}: no 'path' column in the header {header[:20]}")
+    return cols
+
+
+def _cell(row: list[str], cols: dict[str, int], field: str) -> str:
+    """A row's value of ``field``, stripped; empty where the manifest has no such column or the
+    row is short."""
+    i = cols.get(field)
+    return row[i].strip() if i is not None and i < len(row) else ""
 
 
 def _manifest_row(manifest: str, base: str, n: int, p: str, speed: str, ruleset: str, alignment: str) -> ManifestRow:
@@ -113,13 +131,18 @@ def _manifest_row(manifest: str, base: str, n: int, p: str, speed: str, ruleset:
     speed_v, speed_error = _row_speed(speed)
     rs, rs_error = _row_ruleset(base, ruleset)
     error = None
-    if "\0" in p or not inside(full, base):
-        # Entries must stay inside the manifest's folder: no ../, no absolute path, no symlink out.
+    if _leaves(full, base):
         error = f"path {p!r} leaves the manifest's folder (symlinks resolved)"
     error = error or speed_error or rs_error
     if error:
         error = f"manifest {manifest}, line {n}: {error}"
     return ManifestRow(full, speed_v, rs, alignment or None, error, n, manifest)
+
+
+def _leaves(path: str, base: str) -> bool:
+    """Whether a manifest's entry leaves its folder: entries must stay inside (no ../, no
+    absolute path, no symlink out; a NUL byte names no file)."""
+    return "\0" in path or not inside(path, base)
 
 
 def _row_speed(speed: str) -> tuple[float | None, str | None]:
@@ -142,6 +165,6 @@ def _row_ruleset(base: str, ruleset: str) -> tuple[str | None, str | None]:
     if ruleset in ruleset_mod.bundled("rulesets") and not os.path.exists(os.path.join(base, ruleset)):
         return ruleset, None
     rs = os.path.join(base, ruleset)
-    if "\0" in rs or not inside(rs, base):
+    if _leaves(rs, base):
         return rs, f"ruleset {ruleset!r} leaves the manifest's folder (symlinks resolved)"
     return rs, None
