@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import argparse
 import os
-from typing import TYPE_CHECKING, Callable, cast
+from typing import TYPE_CHECKING, Any, Callable, cast
 
 from ..errors import UsageError
 from .output import Output, check_out, check_toml_out, err, progress, write_workbook
@@ -113,27 +113,39 @@ def cmd_derive(args: argparse.Namespace, command_line: list[str]) -> int:
             raise UsageError(f"--out {args.out}: a ruleset file must end in .toml")
         write_ruleset(table, args.vehicle, args.out)
         err(f"aligncheck: ruleset written to {args.out} (use it with --ruleset {args.out})")
-    if args.format == "json":
-        import json
-        print(json.dumps(table, ensure_ascii=False, indent=1))
-    else:
-        for line in render_text(table):
-            print(line)
+    _print_table(args.format, table, render_text, table)
     return 0
+
+
+def _print_table(fmt: str, doc: dict, render: Callable[[Any], list[str]], value: Any) -> None:
+    """A derived or fitted table on stdout: ``doc`` as JSON (``--format json``), else the lines
+    ``render`` makes of ``value``."""
+    if fmt == "json":
+        import json
+        print(json.dumps(doc, ensure_ascii=False, indent=1))
+    else:
+        for line in render(value):
+            print(line)
 
 
 def _road_profile(args: argparse.Namespace):
     """The one profile of ``--profile`` (``--alignment`` picks) and its geometry."""
     from .. import readers, segments
 
-    profiles = readers.read(args.profile, **reader_options(args)).profiles
-    if args.alignment is not None:
-        profiles = tuple(p for p in profiles if args.alignment in (p.alignment, f"{p.alignment}/{p.name}"))
+    found = readers.read(args.profile, **reader_options(args)).profiles
+    profiles = _picked(found, args.alignment)
     if len(profiles) != 1:
-        names = ", ".join(f"{p.alignment}/{p.name}" for p in readers.read(args.profile, **reader_options(args)).profiles)
+        names = ", ".join(f"{p.alignment}/{p.name}" for p in found)
         raise UsageError(f"--profile {args.profile}: {'no' if not profiles else len(profiles)} matching profiles; "
                          f"pick one with --alignment (the file has: {names or 'none'})")
     return profiles[0], segments.build(profiles[0])
+
+
+def _picked(profiles: tuple, alignment: str | None) -> tuple:
+    """The profiles ``--alignment`` names (an alignment, or alignment/profile); all without it."""
+    if alignment is None:
+        return profiles
+    return tuple(p for p in profiles if alignment in (p.alignment, f"{p.alignment}/{p.name}"))
 
 
 def cmd_calibrate(args: argparse.Namespace, command_line: list[str]) -> int:
@@ -153,12 +165,7 @@ def cmd_calibrate(args: argparse.Namespace, command_line: list[str]) -> int:
         calibrate.write_vehicle(cal, vehicles.sources(args.vehicle), name, args.out,
                                 f"{args.profile} ({prof.alignment}/{prof.name})")
         err(f"aligncheck: vehicle written to {args.out} (use it with --vehicle {args.out})")
-    if args.format == "json":
-        import json
-        print(json.dumps(cal.as_dict(), ensure_ascii=False, indent=1))
-    else:
-        for line in calibrate.render_text(cal):
-            print(line)
+    _print_table(args.format, cal.as_dict(), calibrate.render_text, cal)
     return 0
 
 

@@ -121,23 +121,29 @@ def _road(pieces: tuple[Piece, ...], v: Vehicle, target: float, direction: str, 
 
 def _next_piece(road: _Road, run: _Run) -> str:
     """``PIECE``: onto the next piece, past every piece held from end to end if at the target."""
-    j, n = run.j, len(road.order)
-    if j >= n:
+    j = run.j
+    if j >= len(road.order):
         return DONE
     at_target = run.V >= road.target_kmh - _EPS_KMH
-    entered, lengths = road.entered, road.lengths
-    if at_target and entered[j] >= lengths[j]:
-        while j < n and entered[j] >= lengths[j]:
-            j += 1
-        run.j, run.V = j, road.target_kmh
-        last = road.order[j - 1]
-        _held_sample(run.stations, run.speeds, last.end_m if road.sign > 0 else last.start_m, run.V)
-        return PIECE
+    if at_target and road.entered[j] >= road.lengths[j]:
+        return _past_held(road, run, j)
     pc = road.order[j]
     x0, x1 = (pc.start_m, pc.end_m) if road.sign > 0 else (pc.end_m, pc.start_m)
-    run.j, run.length, run.x0, run.x1, run.d0 = j + 1, lengths[j], x0, x1, x0 - pc.start_m
+    run.j, run.length, run.x0, run.x1, run.d0 = j + 1, road.lengths[j], x0, x1, x0 - pc.start_m
     run.s, run.k1, run.rhs = 0.0, None, None
     return HOLD if at_target else FULL
+
+
+def _past_held(road: _Road, run: _Run, j: int) -> str:
+    """Past the run of pieces from ``j`` on that are held at the target from end to end, in
+    one go: one held sample where it ends (``PIECE`` next)."""
+    n, entered, lengths = len(road.order), road.entered, road.lengths
+    while j < n and entered[j] >= lengths[j]:
+        j += 1
+    run.j, run.V = j, road.target_kmh
+    last = road.order[j - 1]
+    _held_sample(run.stations, run.speeds, last.end_m if road.sign > 0 else last.start_m, run.V)
+    return PIECE
 
 
 def _hold(road: _Road, run: _Run) -> str:
@@ -181,6 +187,7 @@ def _full_power(road: _Road, run: _Run) -> str:
         err = abs(h * (e1 * k1 + e2 * k2 + e3 * k3 + e4 * k4))
         accepted = err <= atol or h < 1e-6
         if accepted:
+            theta = 1.0  # the fraction of the step kept: all of it, unless the target is reached within
             if V_next >= target and V < target - _EPS_KMH:
                 theta = _crossing(V, V_next, k1, k4, h, target)
                 if theta < 0.999 and theta * h > 1e-3:
@@ -189,16 +196,12 @@ def _full_power(road: _Road, run: _Run) -> str:
                     # reached, then the interpolant places the point within that short step.
                     h *= theta * (1.0 + 1e-6)
                     continue
-                if (k1 < 0.0) != (k4 < 0.0):
-                    # The bottom of a dip can lie in the very step that recovers the operating
-                    # speed (a short crest between two held stretches): sampled too.
-                    _turn_sample(road, run, s, V, V_next, k1, k4, h, upto=theta)
-                s, V, k1 = s + theta * h, target, None
-            else:
-                if (k1 < 0.0) != (k4 < 0.0):
-                    _turn_sample(road, run, s, V, V_next, k1, k4, h)
-                s += h
-                V, k1 = (V_next, k4) if V_next < target else (target, None)
+            if (k1 < 0.0) != (k4 < 0.0):
+                # The bottom of a dip can lie in the very step that recovers the operating
+                # speed (a short crest between two held stretches): sampled too.
+                _turn_sample(road, run, s, V, V_next, k1, k4, h, upto=theta)
+            s += theta * h  # 1.0 * h is h exactly: a whole step is as before
+            V, k1 = (V_next, k4) if V_next < target else (target, None)
             stations.append(x0 + sign * s)
             speeds.append(V)
             if V < stall:
