@@ -87,6 +87,17 @@ def _columns(header: list[str], path: str) -> tuple[int, int]:
 def read_trace(path: str) -> Trace:
     """A trace file: a header row with ``station`` and ``speed`` columns (comma, semicolon or tab),
     stations in metres or K notation, speeds in km/h. Errors name the file and the row."""
+    lines = _trace_lines(path)
+    delim = max(",;\t", key=lines[0].count)
+    rows = list(csv.reader(lines, delimiter=delim))
+    si, vi = _columns(rows[0], path)
+    xs, vs = _samples(path, rows, si, vi)
+    return Trace(path, np.array(xs), np.array(vs))
+
+
+def _trace_lines(path: str) -> list[str]:
+    """The trace file's lines that are neither blank nor ``#`` comments: a header and two
+    samples at least."""
     try:
         with open(path, encoding="utf-8-sig", newline="") as fh:
             text = fh.read()
@@ -95,9 +106,12 @@ def read_trace(path: str) -> Trace:
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     if len(lines) < 3:
         raise InputError(path, "a trace needs a header row and at least two samples")
-    delim = max(",;\t", key=lines[0].count)
-    rows = list(csv.reader(lines, delimiter=delim))
-    si, vi = _columns(rows[0], path)
+    return lines
+
+
+def _samples(path: str, rows: list[list[str]], si: int, vi: int) -> tuple[list[float], list[float]]:
+    """The stations [m] and speeds [km/h] of the rows after the header (``si``, ``vi``: their
+    columns); a row that is no station and positive speed is an error naming it."""
     xs, vs = [], []
     for n, row in enumerate(rows[1:], start=2):
         try:
@@ -109,7 +123,7 @@ def read_trace(path: str) -> Trace:
             raise InputError(path, f"speed {row[vi]!r} km/h must be a positive number", f"row {n}")
         xs.append(x)
         vs.append(v)
-    return Trace(path, np.array(xs), np.array(vs))
+    return xs, vs
 
 
 def entry_estimate(t: Trace) -> float:
@@ -253,20 +267,10 @@ def levenberg_marquardt(fun, jac, start: np.ndarray, max_iter: int = 40,
     lam = 1e-3
     J = jac(p) if J0 is None else J0
     for it in range(1, max_iter + 1):
-        A, g = J.T @ J, J.T @ r
-        improved = False
-        while lam < 1e12:
-            step = np.linalg.solve(A + lam * np.diag(np.diag(A)), -g)
-            cand = p + step
-            if np.all(cand > 0):
-                rc = fun(cand)
-                cc = float(rc @ rc)
-                if cc < cost:
-                    improved = True
-                    break
-            lam *= 10.0
-        if not improved:
+        found = _damped_step(fun, p, J.T @ J, J.T @ r, cost, lam)
+        if found is None:
             return p, J, it
+        step, cand, rc, cc, lam = found
         small = np.all(np.abs(step) <= 1e-7 * np.abs(p)) or cost - cc <= 1e-12 * cost
         p, r, cost = cand, rc, cc
         lam = max(lam / 10.0, 1e-12)
@@ -274,6 +278,23 @@ def levenberg_marquardt(fun, jac, start: np.ndarray, max_iter: int = 40,
         if small:
             return p, J, it
     return p, J, max_iter
+
+
+def _damped_step(fun, p: np.ndarray, A: np.ndarray, g: np.ndarray, cost: float, lam: float):
+    """One step from ``p`` (``A`` = JᵀJ, ``g`` = Jᵀr): the damping ``lam`` raised tenfold until
+    the step keeps every parameter positive and lowers the cost. Returns (step, new parameters,
+    their residuals, their cost, the damping), or None where no step does so before the damping
+    reaches 1e12."""
+    while lam < 1e12:
+        step = np.linalg.solve(A + lam * np.diag(np.diag(A)), -g)
+        cand = p + step
+        if np.all(cand > 0):
+            rc = fun(cand)
+            cc = float(rc @ rc)
+            if cc < cost:
+                return step, cand, rc, cc, lam
+        lam *= 10.0
+    return None
 
 
 def half_widths(r: np.ndarray, J: np.ndarray, level: float = LEVEL) -> np.ndarray:
@@ -306,14 +327,8 @@ class Calibration:
 def fit(base: Vehicle, pieces: tuple[Piece, ...], traces: list[Trace], names: list[str],
         max_above_kmh: float = MAX_ABOVE_KMH) -> Calibration:
     """Fit ``names`` of ``base`` to the traces on the grade line ``pieces``."""
-    unknown = [n for n in names if n not in FITTABLE]
-    if unknown or not names or len(set(names)) != len(names):
-        raise UsageError(f"--fit {','.join(names)}: give distinct parameters from {', '.join(FITTABLE)}")
-    start_m, end_m = pieces[0].start_m, pieces[-1].end_m
-    cuts = []
-    for t in traces:
-        check_trace(t, start_m, end_m, max_above_kmh)
-        cuts.append(cut_pieces(pieces, float(t.station_m.min()), float(t.station_m.max())))
+    _check_names(names)
+    cuts = _trace_pieces(pieces, traces, max_above_kmh)
     n = sum(len(t.speed_kmh) for t in traces)
     k = len(names) + len(traces)
     if n <= k + 1:
@@ -324,6 +339,30 @@ def fit(base: Vehicle, pieces: tuple[Piece, ...], traces: list[Trace], names: li
     _identifiable(prob, J0)
     p, J, iterations = levenberg_marquardt(lambda x: np.concatenate(prob.residuals(x)),
                                            lambda x: _jacobian(prob, x), start, J0=J0)
+    return _calibration(prob, p, J, iterations)
+
+
+def _check_names(names: list[str]) -> None:
+    """``--fit``: distinct parameters, each one of ``FITTABLE``."""
+    unknown = [n for n in names if n not in FITTABLE]
+    if unknown or not names or len(set(names)) != len(names):
+        raise UsageError(f"--fit {','.join(names)}: give distinct parameters from {', '.join(FITTABLE)}")
+
+
+def _trace_pieces(pieces: tuple[Piece, ...], traces: list[Trace], max_above_kmh: float) -> list[tuple[Piece, ...]]:
+    """Each trace checked (:func:`check_trace`) and the grade line cut to the stretch it covers."""
+    start_m, end_m = pieces[0].start_m, pieces[-1].end_m
+    cuts = []
+    for t in traces:
+        check_trace(t, start_m, end_m, max_above_kmh)
+        cuts.append(cut_pieces(pieces, float(t.station_m.min()), float(t.station_m.max())))
+    return cuts
+
+
+def _calibration(prob: Problem, p: np.ndarray, J: np.ndarray, iterations: int) -> Calibration:
+    """The fit's result at the parameters ``p`` (Jacobian ``J``): the fitted values, their
+    intervals and the residuals, in all and per trace."""
+    names, traces = prob.names, prob.traces
     res = prob.residuals(p)
     r = np.concatenate(res)
     half = half_widths(r, J)

@@ -123,14 +123,19 @@ def main(argv: list[str] | None = None) -> int:
         _err(f"aligncheck: {'ruleset/vehicle error: ' if isinstance(exc, ConfigError) else ''}{exc}")
         return 2
     except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM/SIGHUP (_Terminated)
-        signum = getattr(exc, "signum", None)
-        _err("aligncheck: " + (f"terminated by signal {signum}" if signum else "interrupted") + "; nothing written")
-        return 128 + signum if signum else 130
+        return _interrupted(exc)
     except Exception as exc:  # an OSError of ours (a ruleset, the output) or a bug: exit 2, one line
         return _failure(exc, verbose=bool({"-v", "--verbose"} & set(argv)))
     finally:
         for signum, handler in old_handlers.items():
             signal.signal(signum, handler)
+
+
+def _interrupted(exc: KeyboardInterrupt) -> int:
+    """Ctrl-C (130) or SIGTERM/SIGHUP (128 + the signal, :class:`_Terminated`), said on stderr."""
+    signum = getattr(exc, "signum", None)
+    _err("aligncheck: " + (f"terminated by signal {signum}" if signum else "interrupted") + "; nothing written")
+    return 128 + signum if signum else 130
 
 
 def _failure(exc: Exception, verbose: bool) -> int:

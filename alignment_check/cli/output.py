@@ -102,8 +102,6 @@ def _names_an_input(target: str, inputs: list[str]) -> bool:
 def check_out(out: str | None, inputs: list[str]) -> None:
     """Refuse an ``--out`` that cannot be written, or that names an input (a manifest too),
     before any file is checked: a batch is never run for a report that cannot be saved."""
-    import tempfile
-
     if not out:
         return
     target = os.path.abspath(out)
@@ -113,13 +111,25 @@ def check_out(out: str | None, inputs: list[str]) -> None:
     if os.path.isdir(target):
         raise UsageError(f"--out {out} is a folder")
     if os.path.exists(target):
-        if _names_an_input(target, inputs):
-            raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
-        if not os.path.isfile(target):
-            raise UsageError(f"--out {out} exists and is not a regular file")
+        _check_replaceable(out, target, inputs)
     if not out.lower().endswith(".xlsx"):
         raise UsageError(f"--out {out}: the workbook must end in .xlsx")
-    try:  # the report is written beside the target and renamed: that must be possible
+    _check_writable(out, folder)
+
+
+def _check_replaceable(out: str, target: str, inputs: list[str]) -> None:
+    """An existing ``--out`` is replaced only where it is a regular file and no input."""
+    if _names_an_input(target, inputs):
+        raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
+    if not os.path.isfile(target):
+        raise UsageError(f"--out {out} exists and is not a regular file")
+
+
+def _check_writable(out: str, folder: str) -> None:
+    """The report is written beside the target and renamed: that must be possible."""
+    import tempfile
+
+    try:
         fd, probe = tempfile.mkstemp(prefix=".aligncheck-probe-", dir=folder)
         os.close(fd)
         os.unlink(probe)

@@ -65,8 +65,17 @@ def read_toml(path: Traversable | str, tables: tuple[str, ...] = ()) -> dict[str
     or nested so deeply that the parser runs out of stack (tomllib recurses per level)."""
     if isinstance(path, str):
         path = Path(path)
+    data = _parsed(path)
+    unknown = set(data) - set(tables) if tables else set()
+    if unknown:
+        raise ConfigError(f"{path}: unknown top-level key(s) {sorted(unknown)} (allowed: {', '.join(tables)})")
+    return data
+
+
+def _parsed(path: Traversable) -> dict[str, Any]:
+    """The file read and parsed as TOML, each failure a :class:`ConfigError` naming it."""
     try:
-        data = tomllib.loads(path.read_bytes().decode("utf-8"))
+        return tomllib.loads(path.read_bytes().decode("utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{path}: not valid TOML: {exc}") from None
     except UnicodeDecodeError as exc:
@@ -75,10 +84,6 @@ def read_toml(path: Traversable | str, tables: tuple[str, ...] = ()) -> dict[str
         raise ConfigError(f"{path}: not valid TOML: arrays or tables nested too deeply") from None
     except OSError as exc:
         raise ConfigError(f"{path}: cannot read: {exc.strerror or exc}") from None
-    unknown = set(data) - set(tables) if tables else set()
-    if unknown:
-        raise ConfigError(f"{path}: unknown top-level key(s) {sorted(unknown)} (allowed: {', '.join(tables)})")
-    return data
 
 
 def toml_text(data: dict[str, Any], comment: str = "") -> str:
