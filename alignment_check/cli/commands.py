@@ -102,19 +102,27 @@ def _speeds(args: argparse.Namespace) -> list[int]:
 
 def cmd_derive(args: argparse.Namespace, command_line: list[str]) -> int:
     from .. import api
-    from ..derive import render_text, write_ruleset  # the module (see __init__)
+    from ..derive import render_text  # the module (see __init__)
 
     speeds = _speeds(args)
     if args.mvl_fraction is not None and not 0 < args.mvl_fraction < 1:
         raise UsageError("--mvl-fraction must be between 0 and 1")
     table = api.derive(args.vehicle, speeds, args.ivl, args.mvl_fraction, altitude_m=args.altitude)
     if args.out:
-        if os.path.exists(args.out) and not args.out.lower().endswith(".toml"):
-            raise UsageError(f"--out {args.out}: a ruleset file must end in .toml")
-        write_ruleset(table, args.vehicle, args.out)
-        err(f"aligncheck: ruleset written to {args.out} (use it with --ruleset {args.out})")
+        _write_derived(table, args.vehicle, args.out)
     _print_table(args.format, table, render_text, table)
     return 0
+
+
+def _write_derived(table: dict, vehicle: str, out: str) -> None:
+    """The derived ruleset written to ``--out``, said on stderr (an existing file that is not
+    .toml is refused)."""
+    from ..derive import write_ruleset  # the module (see __init__)
+
+    if os.path.exists(out) and not out.lower().endswith(".toml"):
+        raise UsageError(f"--out {out}: a ruleset file must end in .toml")
+    write_ruleset(table, vehicle, out)
+    err(f"aligncheck: ruleset written to {out} (use it with --ruleset {out})")
 
 
 def _print_table(fmt: str, doc: dict, render: Callable[[Any], list[str]], value: Any) -> None:
