@@ -95,6 +95,14 @@ def prepare(paths: Iterable[PathLike], ruleset: str = "scenic", design_speed_kmh
                    vehicle=vehicles.load(name) if name else None, vehicle_requested=bool(vehicle),
                    simulate=simulation, reconstruction=reconstruction, justified=justified, road_class=road_class,
                    reader_options=dict(reader_options or {}), verbose=verbose)
+    files, skipped, rows, refused = _inputs(paths, manifest)
+    return Plan(tuple(files), skipped, rs, opts, rows, tuple(refused.items()))
+
+
+def _inputs(paths: Iterable[PathLike],
+            manifest: PathLike | None) -> tuple[list[str], int, tuple | None, dict[str, str]]:
+    """The files to check (the manifest's rows first), how many a folder walk skipped, the
+    manifest's rows and what must not be opened (:func:`collect`); none at all is an error."""
     if not paths and not manifest:
         raise UsageError("give at least one PATH or --manifest FILE (aligncheck --help)")
     refused: dict[str, str] = {}
@@ -107,7 +115,7 @@ def prepare(paths: Iterable[PathLike], ruleset: str = "scenic", design_speed_kmh
         files = [m.path for m in rows] + files
     if not files:
         raise UsageError("no input files found" + (f" ({skipped} other files skipped)" if skipped else ""))
-    return Plan(tuple(files), skipped, rs, opts, rows, tuple(refused.items()))
+    return files, skipped, rows, refused
 
 
 def run(plan: Plan, *, jobs: int = 0, progress=None, encode_json: bool = False, render_sheets: bool = False,
