@@ -187,7 +187,7 @@ def _full_power(road: _Road, run: _Run) -> str:
         err = abs(h * (e1 * k1 + e2 * k2 + e3 * k3 + e4 * k4))
         accepted = err <= atol or h < 1e-6
         if accepted:
-            theta = 1.0  # the fraction of the step kept: all of it, unless the target is reached within
+            theta, kept = 1.0, h  # the step kept: all of it, unless the target is reached within
             if V_next >= target and V < target - _EPS_KMH:
                 theta = _crossing(V, V_next, k1, k4, h, target)
                 if theta < 0.999 and theta * h > 1e-3:
@@ -196,11 +196,12 @@ def _full_power(road: _Road, run: _Run) -> str:
                     # reached, then the interpolant places the point within that short step.
                     h *= theta * (1.0 + 1e-6)
                     continue
+                kept = theta * h
             if (k1 < 0.0) != (k4 < 0.0):
                 # The bottom of a dip can lie in the very step that recovers the operating
                 # speed (a short crest between two held stretches): sampled too.
                 _turn_sample(road, run, s, V, V_next, k1, k4, h, upto=theta)
-            s += theta * h  # 1.0 * h is h exactly: a whole step is as before
+            s += kept
             V, k1 = (V_next, k4) if V_next < target else (target, None)
             stations.append(x0 + sign * s)
             speeds.append(V)
