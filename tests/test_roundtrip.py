@@ -36,16 +36,22 @@ PROPERTY = settings(max_examples=int(os.environ.get("ALIGNCHECK_EXAMPLES", 12)),
 
 
 @st.composite
-def designs(draw):
-    """(stations, elevations, curve lengths) in whole units of the file (m or ft)."""
+def designs(draw, unit_m: float = 1.0):
+    """(stations, elevations, curve lengths) in whole units of the file (m or ft, ``unit_m`` the
+    metres of one): the bounds of the module docstring are metres, whatever the file's unit (a
+    drawing in feet with 30 ft tangents between curves would ask the fit for what a vertex every
+    5 ft of a 9 m tangent cannot show; see test_short_tangent_between_curves_is_stated)."""
+    def units(metres: float) -> int:
+        return math.ceil(metres / unit_m)
+
     n = draw(st.integers(3, 6))
-    spans = [draw(st.integers(150, 450)) for _ in range(n - 1)]
+    spans = [draw(st.integers(units(150), units(450))) for _ in range(n - 1)]
     grades = [draw(st.integers(-60, 60)) / 1000]
     for _ in range(n - 2):
         step = draw(st.integers(10, 60)) / 1000 * draw(st.sampled_from([-1, 1]))
         g = grades[-1] + step
         grades.append(g if abs(g) <= 0.07 else grades[-1] - step)
-    stations = [draw(st.integers(0, 3000))]
+    stations = [draw(st.integers(0, units(3000)))]
     for s in spans:
         stations.append(stations[-1] + s)
     z = [float(draw(st.integers(200, 1500)))]
@@ -53,9 +59,9 @@ def designs(draw):
         z.append(round(z[-1] + g * s, 6))
     lengths = [0]
     for i in range(1, n - 1):
-        before = spans[i - 1] - 15 if i == 1 else spans[i - 1] / 2 - 15
-        after = spans[i] - 15 if i == n - 2 else spans[i] / 2 - 15
-        lengths.append(2 * draw(st.integers(10, int(min(before, after)))))
+        before = spans[i - 1] - units(15) if i == 1 else spans[i - 1] / 2 - units(15)
+        after = spans[i] - units(15) if i == n - 2 else spans[i] / 2 - units(15)
+        lengths.append(2 * draw(st.integers(units(10), int(min(before, after)))))
     lengths.append(0)
     return stations, z, lengths
 
@@ -140,12 +146,14 @@ def _samples(truth, step):
 
 
 @PROPERTY
-@given(design=designs(), step=st.sampled_from([2.0, 5.0]), feet=st.booleans())
-def test_labelled_profile_drawing_round_trip(tmp_path, design, step, feet):
+@given(case=st.booleans().flatmap(lambda feet: st.tuples(st.just(feet), designs(FT if feet else 1.0))),
+       step=st.sampled_from([2.0, 5.0]))
+def test_labelled_profile_drawing_round_trip(tmp_path, case, step):
     """Drawn in millimetres at 1:1000 / 1:100, the grade line a polyline through the design's
     points, with station labels every 100 m under it and elevation labels every 2 m beside it;
     or, in feet, drawn in feet at 1:1 / 10:1 with 100-ft station labels (11+00) every 100 ft and
     elevations in feet; read without any scale option."""
+    feet, design = case
     f = FT if feet else 1.0
     truth = _truth(design)  # in the drawing's units (ft or m) for the drawing...
     pts = _samples(truth, step)
@@ -192,3 +200,36 @@ def test_3d_polyline_round_trip(tmp_path, design, step):
     doc.saveas(path)
     (p,) = readers.read(path, dxf_station0=s0).profiles
     _same_fitted(p, truth)
+
+
+#: Found by the drawing round trip when its designs' bounds were feet: two curves (240 ft and
+#: 216 ft) with a 42 ft (12.8 m) tangent between them and a 42 ft end tangent, sampled every 5 ft.
+SHORT_TANGENTS = ([0, 262, 611, 881, 1031], [200.0, 200.0, 196.51, 181.39, 171.49], [0, 114, 240, 216, 0])
+
+
+def _fit_short_tangents():
+    import numpy as np
+
+    from alignment_check.fit import fit_points
+
+    pts = _samples(_truth(SHORT_TANGENTS), 5.0)
+    x = np.array([s * FT for s, _ in pts])
+    z = np.array([e * FT for _, e in pts])
+    return fit_points(x, z)
+
+
+def test_short_tangent_between_curves_is_stated():
+    """Where the fit cannot place a tangent it does not pass silently: the grade line it gives
+    misses the points, and the FIT-DEVIATION warning says by how much and where."""
+    pvis, issues = _fit_short_tangents()
+    if len(pvis) == len(SHORT_TANGENTS[0]):
+        return  # the fit found both curves (see the xfail below)
+    (warning,) = [i for i in issues if i.code == "FIT-DEVIATION"]
+    assert warning.severity == "warning" and "mm" in warning.message
+
+
+@pytest.mark.xfail(strict=True, reason="known limitation: the fit does not resolve two curves joined by a "
+                   "12.8 m tangent sampled every 1.5 m into two curves (it fits one, 128 mm off, and warns)")
+def test_short_tangent_between_curves_is_found():
+    pvis, _ = _fit_short_tangents()
+    assert len(pvis) == len(SHORT_TANGENTS[0])
