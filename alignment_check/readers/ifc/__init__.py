@@ -70,15 +70,7 @@ def read(path: str, options: IfcOptions | None = None) -> ReadResult:
 def _load(path: str) -> str:
     """The file's text (STEP is 7-bit text; other bytes are kept as Latin-1), refusing what
     cannot be a whole STEP file before IfcOpenShell sees it."""
-    try:
-        size = os.path.getsize(path)
-        if size > MAX_IFC_BYTES:
-            raise InputError(path, f"{size / 2**20:.0f} MB: larger than an alignment file "
-                             f"(limit {MAX_IFC_BYTES // 2**20} MB)")
-        with open(path, "rb") as fh:
-            data = fh.read()
-    except OSError as exc:
-        raise InputError(path, f"cannot read: {exc.strerror or exc}") from None
+    data = _read_bytes(path)
     if b"\x00" in data[:4096]:
         raise InputError(path, "binary data (NUL bytes): not an IFC (STEP) text file", "line 1")
     text = data.decode("latin-1")
@@ -92,3 +84,16 @@ def _load(path: str) -> str:
         raise InputError(path, "truncated: the file does not end with END-ISO-10303-21;",
                          f"line {text.count(chr(10)) + 1}")
     return text
+
+
+def _read_bytes(path: str) -> bytes:
+    """The file's bytes, refusing a file larger than ``MAX_IFC_BYTES`` before reading it."""
+    try:
+        size = os.path.getsize(path)
+        if size > MAX_IFC_BYTES:
+            raise InputError(path, f"{size / 2**20:.0f} MB: larger than an alignment file "
+                             f"(limit {MAX_IFC_BYTES // 2**20} MB)")
+        with open(path, "rb") as fh:
+            return fh.read()
+    except OSError as exc:
+        raise InputError(path, f"cannot read: {exc.strerror or exc}") from None

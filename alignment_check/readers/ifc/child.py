@@ -30,10 +30,18 @@ def _isolated(path: str, text: str, schema: str, header_at: tuple[int, int]) -> 
     child = ctx.Process(target=_child, args=(send, path, text, schema, header_at), daemon=True)
     child.start()
     send.close()
+    kind, value = _answer(receive, child, path)
+    if kind == "error":
+        raise InputError(path, value[0], value[1])
+    return value
+
+
+def _answer(receive, child, path: str):
+    """What the child sends: an InputError where it hangs or crashes (it is ended either way)."""
     try:
         if not receive.poll(_PARSE_SECONDS):
             raise InputError(path, f"IfcOpenShell did not finish within {_PARSE_SECONDS:g} s")
-        kind, value = receive.recv()
+        return receive.recv()
     except EOFError:  # the child ended without answering: it crashed
         child.join(5)
         raise InputError(path, f"IfcOpenShell crashed reading the file (exit code {child.exitcode}): "
@@ -43,9 +51,6 @@ def _isolated(path: str, text: str, schema: str, header_at: tuple[int, int]) -> 
         if child.is_alive():
             child.kill()
         child.join(5)
-    if kind == "error":
-        raise InputError(path, value[0], value[1])
-    return value
 
 
 def _child(send, path: str, text: str, schema: str, header_at: tuple[int, int]) -> None:
@@ -81,16 +86,7 @@ def _parse(path: str, text: str, schema: str, header_at: tuple[int, int]) -> Rea
 
 def _open(text: str, schema: str, at: tuple[int, int], path: str, issues: list[Issue]):
     """The file opened with IfcOpenShell (as IFC4X3_ADD2), its log, and the raw text."""
-    if schema in _NO_VERTICAL or schema.startswith("IFC4X3_RC1"):
-        raise InputError(path, f"schema {schema} has no IfcAlignmentVertical (IFC 4.3 only; older "
-                         "files describe profiles as IfcAlignment2DVertical)", "HEADER/FILE_SCHEMA")
-    if schema not in _SAME_AS_ADD2 and not _CANDIDATES.match(schema):
-        raise InputError(path, f"schema {schema!r} is not IFC 4.3", "HEADER/FILE_SCHEMA")
-    level = _SAME_AS_ADD2.get(schema, "warning")
-    if level:
-        issues.append(Issue("IFC-SCHEMA", f"schema {schema} read as IFC4X3_ADD2 (IfcOpenShell has no "
-                            f"{schema}; the alignment segments' attributes are the same; what differs "
-                            "is reported below)", "HEADER/FILE_SCHEMA", level))
+    _check_schema(schema, path, issues)
     import ifcopenshell
 
     source = text[:at[0]] + "IFC4X3_ADD2" + text[at[1]:]
@@ -103,3 +99,17 @@ def _open(text: str, schema: str, at: tuple[int, int], path: str, issues: list[I
         why = problems[0] if problems else str(exc)
         raise InputError(path, f"IfcOpenShell cannot read it: {why}", "HEADER") from None
     return model, _RawStep(text), log
+
+
+def _check_schema(schema: str, path: str, issues: list[Issue]) -> None:
+    """Refuse a schema without IfcAlignmentVertical or not IFC 4.3; say which is read as IFC4X3_ADD2."""
+    if schema in _NO_VERTICAL or schema.startswith("IFC4X3_RC1"):
+        raise InputError(path, f"schema {schema} has no IfcAlignmentVertical (IFC 4.3 only; older "
+                         "files describe profiles as IfcAlignment2DVertical)", "HEADER/FILE_SCHEMA")
+    if schema not in _SAME_AS_ADD2 and not _CANDIDATES.match(schema):
+        raise InputError(path, f"schema {schema!r} is not IFC 4.3", "HEADER/FILE_SCHEMA")
+    level = _SAME_AS_ADD2.get(schema, "warning")
+    if level:
+        issues.append(Issue("IFC-SCHEMA", f"schema {schema} read as IFC4X3_ADD2 (IfcOpenShell has no "
+                            f"{schema}; the alignment segments' attributes are the same; what differs "
+                            "is reported below)", "HEADER/FILE_SCHEMA", level))

@@ -34,7 +34,7 @@ def _nested_parameters(layout, kind: str) -> list:
     """The segment parameters a layout nests, in order: through IfcAlignmentSegment's
     DesignParameters (ADD2), or nested directly (some RC2 exporters)."""
     out = []
-    for rel in getattr(layout, "IsNestedBy", ()) or ():
+    for rel in _relations(layout, "IsNestedBy"):
         for obj in getattr(rel, "RelatedObjects", None) or ():
             seg = getattr(obj, "DesignParameters", None) if _is(obj, "IfcAlignmentSegment") else obj
             if _is(seg, kind):
@@ -56,9 +56,14 @@ def _number(value: Any, path: str, where: str, what: str, required: bool = True)
             raise InputError(path, f"{what} is not set", where)
         return None
     value = getattr(value, "wrappedValue", value)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+    if not _is_number(value) or not math.isfinite(value):
         raise InputError(path, f"{what} {value!r} is not a finite number", where)
     return float(value)
+
+
+def _is_number(value) -> bool:
+    """An int or a float (not a bool, which Python counts as an int)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
 def _by_id(entity, ident: int):
@@ -68,8 +73,15 @@ def _by_id(entity, ident: int):
         return None
 
 
+def _relations(entity, *inverses: str) -> list:
+    """The relationships of those inverse attributes of the entity, in order (none for an unset
+    one, or where ``entity`` is None)."""
+    return [rel for inverse in inverses for rel in getattr(entity, inverse, ()) or ()]
+
+
 def _children(alignment, kind: str) -> list:
+    """The objects of that type the alignment nests or aggregates (none where it is None)."""
     out = []
-    for rel in tuple(getattr(alignment, "IsNestedBy", ()) or ()) + tuple(getattr(alignment, "IsDecomposedBy", ()) or ()):
+    for rel in _relations(alignment, "IsNestedBy", "IsDecomposedBy"):
         out += [o for o in getattr(rel, "RelatedObjects", None) or () if _is(o, kind)]
     return out

@@ -8,7 +8,7 @@ from .._common import clean_pvis
 from .entities import _name, _where
 from .refs import _horizontal_range, _length_unit, _owners, _stationing
 from .segs import (
-    _approximated, _coverage, _drop_zero, _fix_gradients, _joints, _merge_split, _pvis,
+    _Seg, _approximated, _coverage, _drop_zero, _fix_gradients, _joints, _merge_split, _pvis,
     _segment_entities, _segments)
 from .step import _RawStep
 
@@ -36,17 +36,7 @@ def _profile(v, alignment, model, raw: _RawStep, f: float, path: str) -> Profile
     if not entities:
         raise InputError(path, "IfcAlignmentVertical has no IfcAlignmentVerticalSegment", where)
     issues: list[Issue] = []
-    segs = _segments(entities, raw, f, path, issues)
-    if any(b.start_m < a.start_m for a, b in zip(segs, segs[1:])):
-        issues.append(Issue("IFC-SEGMENT-ORDER", "the vertical segments are not listed in the order of their "
-                            "StartDistAlong: taken in that order", where, "warning"))
-        segs.sort(key=lambda s: s.start_m)
-    segs = _drop_zero(segs, issues)
-    if not segs:
-        raise InputError(path, "every vertical segment has zero length", where)
-    segs = _fix_gradients(_merge_split(segs, issues), issues)
-    _joints(segs, issues)
-    _approximated(segs, issues)
+    segs = _repaired(_segments(entities, raw, f, path, issues), path, where, issues)
     offset, equations = _stationing(alignment, f, segs[0].start_m, path, issues)
     pvis = [p._replace(station_m=p.station_m + offset) for p in _pvis(segs)] if offset else _pvis(segs)
     pvis, pvi_issues = clean_pvis(pvis, path, where)
@@ -58,3 +48,19 @@ def _profile(v, alignment, model, raw: _RawStep, f: float, path: str) -> Profile
     return Profile(source=path, alignment=name, name=getattr(v, "Name", None) or "Vertical", pvis=tuple(pvis),
                    alignment_start_m=start, alignment_end_m=end, station_equations=tuple(equations),
                    issues=tuple(issues))
+
+
+def _repaired(segs: list[_Seg], path: str, where: str, issues: list[Issue]) -> list[_Seg]:
+    """The segments in the order of their StartDistAlong, without zero-length ones, split curves
+    joined, gradient gaps closed; joints and approximated curve types reported."""
+    if any(b.start_m < a.start_m for a, b in zip(segs, segs[1:])):
+        issues.append(Issue("IFC-SEGMENT-ORDER", "the vertical segments are not listed in the order of their "
+                            "StartDistAlong: taken in that order", where, "warning"))
+        segs.sort(key=lambda s: s.start_m)
+    segs = _drop_zero(segs, issues)
+    if not segs:
+        raise InputError(path, "every vertical segment has zero length", where)
+    segs = _fix_gradients(_merge_split(segs, issues), issues)
+    _joints(segs, issues)
+    _approximated(segs, issues)
+    return segs

@@ -8,7 +8,8 @@ from typing import Any
 
 from ...errors import InputError
 from ...model import Issue, StationEquation
-from .entities import _GAP_TOL_M, _by_id, _children, _is, _name, _nested_parameters, _number, _where
+from .entities import (
+    _GAP_TOL_M, _by_id, _children, _is, _is_number, _name, _nested_parameters, _number, _relations, _where)
 from .step import _RawStep
 
 
@@ -17,24 +18,38 @@ def _length_unit(model, path: str, issues: list[Issue]) -> float:
     unit such as the foot), through IfcOpenShell's unit utilities."""
     import ifcopenshell.util.unit as unit
 
-    projects = model.by_type("IfcProject")
-    assignment: Any = projects[0].UnitsInContext if projects else None
-    units = assignment.Units if _is(assignment, "IfcUnitAssignment") else ()
-    lengths = [u for u in units or () if _is(u, "IfcNamedUnit") and u.UnitType == "LENGTHUNIT"]
+    lengths = _declared_length_units(model)
     if not lengths:
         issues.append(Issue("UNITS-ASSUMED", "no length unit declared (IfcProject.UnitsInContext): lengths "
                             "read as metres", "IfcProject", "warning"))
         return 1.0
+    factor = _unit_scale(model, lengths[0], path)
+    if factor != 1.0:
+        issues.append(Issue("UNITS", f"length unit {unit.get_full_unit_name(lengths[0])} = {factor:g} m",
+                            f"#{lengths[0].id()}", "info"))
+    return factor
+
+
+def _declared_length_units(model) -> list:
+    """The length units (IfcNamedUnit of LENGTHUNIT) the first IfcProject's UnitsInContext assigns."""
+    projects = model.by_type("IfcProject")
+    assignment: Any = projects[0].UnitsInContext if projects else None
+    units = assignment.Units if _is(assignment, "IfcUnitAssignment") else ()
+    return [u for u in units or () if _is(u, "IfcNamedUnit") and u.UnitType == "LENGTHUNIT"]
+
+
+def _unit_scale(model, length_unit, path: str) -> float:
+    """IfcOpenShell's metres per project length unit: an InputError where it cannot work it out
+    or it is not a positive number (``length_unit``, the declared one, is where)."""
+    import ifcopenshell.util.unit as unit
+
     try:
         factor = float(unit.calculate_unit_scale(model, "LENGTHUNIT"))
     except Exception as exc:  # a conversion-based unit without its factor, say
         raise InputError(path, f"cannot work out the length unit ({type(exc).__name__}: {exc})",
-                         f"#{lengths[0].id()}") from None
+                         f"#{length_unit.id()}") from None
     if not (math.isfinite(factor) and factor > 0):
-        raise InputError(path, f"length unit factor {factor!r} is not a positive number", f"#{lengths[0].id()}")
-    if factor != 1.0:
-        issues.append(Issue("UNITS", f"length unit {unit.get_full_unit_name(lengths[0])} = {factor:g} m",
-                            f"#{lengths[0].id()}", "info"))
+        raise InputError(path, f"length unit factor {factor!r} is not a positive number", f"#{length_unit.id()}")
     return factor
 
 
@@ -59,7 +74,7 @@ def _owners(model, verticals, raw: _RawStep, issues: list[Issue]) -> dict:
 
 
 def _related_alignment(v):
-    for rel in tuple(getattr(v, "Nests", ()) or ()) + tuple(getattr(v, "Decomposes", ()) or ()):
+    for rel in _relations(v, "Nests", "Decomposes"):
         parent = getattr(rel, "RelatingObject", None)
         if _is(parent, "IfcAlignment"):
             return parent
@@ -70,57 +85,68 @@ def _referencing_alignment(v, alignments, raw: _RawStep):
     """The alignment whose written attributes reference the vertical directly or through one
     instance IfcOpenShell did not know (the draft's IfcAlignmentCurve)."""
     for a in alignments:
-        found = raw.args(a.id())
-        if found is None:
-            continue
-        for ref in (r for arg in found[1] for r in raw.refs(arg)):
+        for ref in raw.references(a.id())[1]:
             if ref == v.id():
                 return a
-            inner = raw.args(ref)
-            if inner is not None and inner[0] == "IFCALIGNMENTCURVE" and \
-                    v.id() in [r for arg in inner[1] for r in raw.refs(arg)]:
+            name, inner = raw.references(ref)
+            if name == "IFCALIGNMENTCURVE" and v.id() in inner:
                 return a
     return None
 
 
 def _horizontal_range(alignment, raw: _RawStep, f: float) -> tuple[float | None, float | None]:
-    """Start and end distance along of the alignment's horizontal layout, where known: RC2's
-    StartDistAlong attribute plus the segment lengths (ADD2 has no start attribute: 0)."""
-    for h in _children(alignment, "IfcAlignmentHorizontal") if alignment is not None else ():
-        start, segments = 0.0, {}
-        found = raw.args(h.id())
-        if found is not None and len(found[1]) >= 9 and len(found[1]) > len(h):  # RC2: ..., StartDistAlong, (Segments)
-            try:
-                start = float(found[1][7])
-            except ValueError:
-                start = 0.0
-            segments = {r: _by_id(h, r) for r in raw.refs(found[1][8])}
-        segments.update((seg.id(), seg) for seg in _nested_parameters(h, "IfcAlignmentHorizontalSegment"))
-        values: list[Any] = [getattr(x, "wrappedValue", x) for x in (getattr(s, "SegmentLength", None) for s in segments.values())]
-        if not values or any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in values):
-            return start * f, None
-        return start * f, (start + sum(values)) * f
-    return None, None
+    """Start and end distance along of the alignment's (first) horizontal layout, where known:
+    RC2's StartDistAlong attribute plus the segment lengths (ADD2 has no start attribute: 0)."""
+    horizontals = _children(alignment, "IfcAlignmentHorizontal")  # none without an alignment
+    if not horizontals:
+        return None, None
+    h = horizontals[0]
+    start, segments = _rc2_horizontal(h, raw)
+    segments.update((seg.id(), seg) for seg in _nested_parameters(h, "IfcAlignmentHorizontalSegment"))
+    length = _summed_length(segments.values())
+    return start * f, (None if length is None else (start + length) * f)
+
+
+def _rc2_horizontal(h, raw: _RawStep) -> tuple[float, dict]:
+    """RC2's StartDistAlong (0 where it is not a number) and Segments of the horizontal, the
+    attributes IfcOpenShell's schema lacks, from the file's text; 0 and none in an ADD2 file."""
+    found = raw.args(h.id())
+    if found is None or len(found[1]) < 9 or len(found[1]) <= len(h):  # RC2: ..., StartDistAlong, (Segments)
+        return 0.0, {}
+    try:
+        start = float(found[1][7])
+    except ValueError:
+        start = 0.0
+    return start, {r: _by_id(h, r) for r in raw.refs(found[1][8])}
+
+
+def _summed_length(segments) -> float | None:
+    """The sum of the segments' SegmentLength; None where there is none or one is not a number."""
+    values: list[Any] = [getattr(x, "wrappedValue", x) for x in (getattr(s, "SegmentLength", None) for s in segments)]
+    if not values or not all(_is_number(x) for x in values):
+        return None
+    return sum(values)
 
 
 def _stationing(alignment, f: float, first_m: float, path: str, issues: list[Issue]):
     """The station offset and equations from the alignment's IfcReferents (Pset_Stationing)."""
-    if alignment is None:
-        return 0.0, []
-    marks = []
-    for ref in _children(alignment, "IfcReferent"):
-        mark = _referent(ref, f, path)
-        if mark is not None:
-            marks.append(mark)
+    # (no referents without an alignment)
+    referents = (_referent(ref, f, path) for ref in _children(alignment, "IfcReferent"))
+    marks = sorted(m for m in referents if m is not None)
     if not marks:
         return 0.0, []
-    marks.sort()
     d0, station0, _, where0 = marks[0]
     offset = station0 - d0
     issues.append(Issue("IFC-STATIONING", f"stations from {where0}: station {station0:.3f} m at distance along "
                         f"{d0:.3f} m", where0, "info"))
+    return offset, _equations(marks[1:], offset, issues)
+
+
+def _equations(marks: list, offset: float, issues: list[Issue]) -> list[StationEquation]:
+    """The station equations of the referents after the first, in order: one where a Station is
+    not the running station, or an IncomingStation is given and is not it (said so)."""
     equations, shift = [], offset
-    for d, station, incoming, where in marks[1:]:
+    for d, station, incoming, where in marks:
         running = d + shift
         back = incoming if incoming is not None else running
         if abs(station - back) <= _GAP_TOL_M and abs(back - running) <= _GAP_TOL_M:
@@ -130,7 +156,7 @@ def _stationing(alignment, f: float, first_m: float, path: str, issues: list[Iss
                                 f"running station {running:.3f} m", where, "warning"))
         equations.append(StationEquation(d + offset, back, station))
         shift = station - d
-    return offset, equations
+    return equations
 
 
 def _referent(ref, f: float, path: str):

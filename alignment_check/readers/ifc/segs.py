@@ -45,17 +45,21 @@ def _segment_entities(v, model, raw: _RawStep, path: str) -> list:
         return out
     name, args, line = found
     extra = args[len(v):]  # what IfcOpenShell's schema does not have: RC2's segment list
-    for ident in (r for arg in extra for r in raw.refs(arg)):
-        try:
-            seg = model.by_id(ident)
-        except RuntimeError:
-            raise InputError(path, f"{name} #{v.id()} lists #{ident}, which the file does not define",
-                             f"line {line}") from None
-        if not _is(seg, "IfcAlignmentVerticalSegment"):
-            raise InputError(path, f"{name} #{v.id()} lists #{ident}, a {seg.is_a()}, not an "
-                             "IfcAlignmentVerticalSegment", f"line {line}")
-        out.append(seg)
-    return out
+    return [_listed_segment(model, ident, f"{name} #{v.id()}", path, f"line {line}")
+            for arg in extra for ident in raw.refs(arg)]
+
+
+def _listed_segment(model, ident: int, lister: str, path: str, where: str):
+    """The instance ``#ident`` an RC2 vertical (``lister``) lists: an InputError unless the file
+    defines it as an IfcAlignmentVerticalSegment."""
+    try:
+        seg = model.by_id(ident)
+    except RuntimeError:
+        raise InputError(path, f"{lister} lists #{ident}, which the file does not define", where) from None
+    if not _is(seg, "IfcAlignmentVerticalSegment"):
+        raise InputError(path, f"{lister} lists #{ident}, a {seg.is_a()}, not an "
+                         "IfcAlignmentVerticalSegment", where)
+    return seg
 
 
 def _segments(entities, raw: _RawStep, f: float, path: str, issues: list[Issue]) -> list[_Seg]:
@@ -72,15 +76,21 @@ def _segments(entities, raw: _RawStep, f: float, path: str, issues: list[Issue])
         if kind is None:
             kind = _unknown_type(e, raw, g1, g2, radius, issues)
         if g2 is None:
-            if kind != "CONSTANTGRADIENT":
-                raise InputError(path, f"EndGradient of a {kind} segment is not set", where)
-            issues.append(Issue("IFC-GRADIENT-UNSET", f"EndGradient not set on a constant-gradient segment: "
-                                f"taken as its StartGradient {100 * g1:.4f} %", where, "info"))
-            g2 = g1
+            g2 = _unset_end_gradient(kind, g1, path, where, issues)
         if length < 0:
             raise InputError(path, f"HorizontalLength {length:g} m is negative", where)
         out.append(_Seg(start, length, height, g1, g2, None if radius is None else abs(radius) * f, kind, where))
     return out
+
+
+def _unset_end_gradient(kind: str, g1: float, path: str, where: str, issues: list[Issue]) -> float:
+    """A constant-gradient segment without an EndGradient ends at its StartGradient (said so);
+    any other segment needs one."""
+    if kind != "CONSTANTGRADIENT":
+        raise InputError(path, f"EndGradient of a {kind} segment is not set", where)
+    issues.append(Issue("IFC-GRADIENT-UNSET", f"EndGradient not set on a constant-gradient segment: "
+                        f"taken as its StartGradient {100 * g1:.4f} %", where, "info"))
+    return g1
 
 
 def _unknown_type(e, raw: _RawStep, g1, g2, radius, issues: list[Issue]) -> str:
@@ -89,10 +99,10 @@ def _unknown_type(e, raw: _RawStep, g1, g2, radius, issues: list[Issue]) -> str:
     found = raw.args(e.id())
     literal = found[1][-1] if found and found[1] else "$"
     straight = radius is None and (g2 is None or abs(g2 - g1) <= _GRADE_TOL)
-    kind = "CONSTANTGRADIENT" if straight else "PARABOLICARC"
+    kind, why = (("CONSTANTGRADIENT", "equal gradients, no radius") if straight else
+                 ("PARABOLICARC", "the gradients change"))
     issues.append(Issue("IFC-TYPE-ASSUMED", f"PredefinedType {literal} is not an IfcAlignmentVerticalSegmentTypeEnum "
-                        f"value: read as {kind} ({'equal gradients, no radius' if straight else 'the gradients change'})",
-                        _where(e), "warning"))
+                        f"value: read as {kind} ({why})", _where(e), "warning"))
     return kind
 
 
@@ -126,47 +136,70 @@ def _merge_split(segs: list[_Seg], issues: list[Issue]) -> list[_Seg]:
     out: list[_Seg] = []
     for s in segs:
         if out and _same_curve(out[-1], s):
-            a = out[-1]
-            ra, rs = a.radius_m, s.radius_m
-            assert ra is not None and rs is not None  # _same_curve: both curves have a radius
-            miss = _end_height(a) - s.height_m
-            own = [abs(abs(a.g2 - a.g1) - a.length_m / ra), abs(abs(s.g2 - s.g1) - s.length_m / rs)]
-            sound = abs(s.g1 - a.g2) <= _GRADE_TOL and abs(miss) <= _GAP_TOL_M and max(own) <= 1e-4
-            g2 = s.g2 if abs(s.g1 - a.g2) <= _GRADE_TOL else (a.g2 if abs(a.g2 - a.g1) > abs(s.g2 - s.g1) else s.g2)
-            detail = "" if sound else (
-                f": their gradient changes ({100 * (a.g2 - a.g1):+.4f} %, then {100 * (s.g2 - s.g1):+.4f} %) do not "
-                f"match their lengths at that radius (each {100 * a.length_m / ra:.4f} %), and the first, "
-                f"worked out on its own, misses the second's start height by {miss:+.3f} m")
-            issues.append(Issue("IFC-CURVE-SPLIT", f"{a.kind} segments {a.where} and {s.where} (radius "
-                                f"{a.radius_m:g} m) read as one curve {a.start_m:.3f}–{s.end_m:.3f} m" + detail,
-                                s.where, "info" if sound else "warning"))
-            out[-1] = _Seg(a.start_m, s.end_m - a.start_m, a.height_m, a.g1, g2, a.radius_m, a.kind, a.where)
-            continue
-        out.append(s)
+            issues.append(_split_issue(out[-1], s))
+            out[-1] = _one_curve(out[-1], s)
+        else:
+            out.append(s)
     return out
+
+
+def _one_curve(a: _Seg, s: _Seg) -> _Seg:
+    """The curve two pieces make, from a's start to s's end: it ends at s's gradient where the
+    pieces meet in gradient, else at that of the piece carrying the larger gradient change."""
+    g2 = s.g2 if abs(s.g1 - a.g2) <= _GRADE_TOL else (a.g2 if abs(a.g2 - a.g1) > abs(s.g2 - s.g1) else s.g2)
+    return _Seg(a.start_m, s.end_m - a.start_m, a.height_m, a.g1, g2, a.radius_m, a.kind, a.where)
+
+
+def _split_issue(a: _Seg, s: _Seg) -> Issue:
+    """The issue saying two pieces are read as one curve: a warning, with the mismatch, where the
+    pieces do not meet in gradient and height or do not match their lengths at their radius."""
+    ra, rs = a.radius_m, s.radius_m
+    assert ra is not None and rs is not None  # _same_curve: both curves have a radius
+    miss = _end_height(a) - s.height_m
+    own = [abs(abs(a.g2 - a.g1) - a.length_m / ra), abs(abs(s.g2 - s.g1) - s.length_m / rs)]
+    sound = abs(s.g1 - a.g2) <= _GRADE_TOL and abs(miss) <= _GAP_TOL_M and max(own) <= 1e-4
+    detail = "" if sound else (
+        f": their gradient changes ({100 * (a.g2 - a.g1):+.4f} %, then {100 * (s.g2 - s.g1):+.4f} %) do not "
+        f"match their lengths at that radius (each {100 * a.length_m / ra:.4f} %), and the first, "
+        f"worked out on its own, misses the second's start height by {miss:+.3f} m")
+    return Issue("IFC-CURVE-SPLIT", f"{a.kind} segments {a.where} and {s.where} (radius "
+                 f"{a.radius_m:g} m) read as one curve {a.start_m:.3f}–{s.end_m:.3f} m" + detail,
+                 s.where, "info" if sound else "warning")
 
 
 def _fix_gradients(segs: list[_Seg], issues: list[Issue]) -> list[_Seg]:
     """A curve ends at the gradient the next segment starts with; a tangent keeps one gradient."""
     out = []
     for i, s in enumerate(segs):
-        if s.kind == "CONSTANTGRADIENT" and abs(s.g2 - s.g1) > _GRADE_TOL:
-            issues.append(Issue("IFC-GRADIENT", f"constant-gradient segment with gradients {100 * s.g1:.4f} % and "
-                                f"{100 * s.g2:.4f} %: its StartGradient is used", s.where, "warning"))
-            s = _Seg(s.start_m, s.length_m, s.height_m, s.g1, s.g1, s.radius_m, s.kind, s.where)
-        elif s.kind != "CONSTANTGRADIENT" and i + 1 < len(segs) and abs(segs[i + 1].g1 - s.g2) > _GRADE_TOL:
-            g2 = segs[i + 1].g1
-            note = ""
-            if s.radius_m:
-                implied = s.length_m / s.radius_m
-                note = (f"; the radius {s.radius_m:g} m over {s.length_m:.3f} m gives a change of "
-                        f"{100 * implied:.4f} %, {'agreeing' if abs(implied - abs(g2 - s.g1)) <= 1e-3 * max(implied, 1e-9) + 1e-6 else 'not agreeing'}")
-            issues.append(Issue("IFC-CURVE-GRADIENT", f"{s.kind} segment ends at gradient {100 * s.g2:.4f} % but "
-                                f"the next starts at {100 * g2:.4f} %: the curve is read as ending at "
-                                f"{100 * g2:.4f} %{note}", s.where, "warning"))
-            s = _Seg(s.start_m, s.length_m, s.height_m, s.g1, g2, s.radius_m, s.kind, s.where)
+        if s.kind == "CONSTANTGRADIENT":
+            s = _one_gradient(s, issues)
+        elif i + 1 < len(segs) and abs(segs[i + 1].g1 - s.g2) > _GRADE_TOL:
+            s = _curve_ending_at(s, segs[i + 1].g1, issues)
         out.append(s)
     return out
+
+
+def _one_gradient(s: _Seg, issues: list[Issue]) -> _Seg:
+    """A constant-gradient segment with two gradients keeps its StartGradient (said so)."""
+    if abs(s.g2 - s.g1) <= _GRADE_TOL:
+        return s
+    issues.append(Issue("IFC-GRADIENT", f"constant-gradient segment with gradients {100 * s.g1:.4f} % and "
+                        f"{100 * s.g2:.4f} %: its StartGradient is used", s.where, "warning"))
+    return _Seg(s.start_m, s.length_m, s.height_m, s.g1, s.g1, s.radius_m, s.kind, s.where)
+
+
+def _curve_ending_at(s: _Seg, g2: float, issues: list[Issue]) -> _Seg:
+    """A curve whose end gradient is not ``g2``, the next segment's start gradient, ends at ``g2``
+    (said so, with whether its radius agrees)."""
+    note = ""
+    if s.radius_m:
+        implied = s.length_m / s.radius_m
+        note = (f"; the radius {s.radius_m:g} m over {s.length_m:.3f} m gives a change of "
+                f"{100 * implied:.4f} %, {'agreeing' if abs(implied - abs(g2 - s.g1)) <= 1e-3 * max(implied, 1e-9) + 1e-6 else 'not agreeing'}")
+    issues.append(Issue("IFC-CURVE-GRADIENT", f"{s.kind} segment ends at gradient {100 * s.g2:.4f} % but "
+                        f"the next starts at {100 * g2:.4f} %: the curve is read as ending at "
+                        f"{100 * g2:.4f} %{note}", s.where, "warning"))
+    return _Seg(s.start_m, s.length_m, s.height_m, s.g1, g2, s.radius_m, s.kind, s.where)
 
 
 def _end_height(s: _Seg) -> float:
@@ -215,48 +248,54 @@ def _pvis(segs: list[_Seg]) -> list[PVI]:
     """PVIs where the tangents meet: each curve's tangents intersect at its PVI (a parabola's
     halfway along; a circular arc's where its end tangents cross), each joint of two tangents is
     a PVI without a curve, and the ends of the profile are PVIs."""
-    first = segs[0]
+    first, last = segs[0], segs[-1]
     pvis = [PVI(first.start_m, first.height_m, location=first.where)]
     for i, s in enumerate(segs):
-        last = i == len(segs) - 1
         if s.kind == "CONSTANTGRADIENT":
-            if last or segs[i + 1].kind == "CONSTANTGRADIENT":
+            if i + 1 < len(segs) and segs[i + 1].kind == "CONSTANTGRADIENT":
                 pvis.append(PVI(s.end_m, _end_height(s), location=s.where))
-            continue
-        dg = s.g2 - s.g1
-        if abs(dg) <= _GRADE_TOL:  # no grade change left: a tangent
-            if last:
-                pvis.append(PVI(s.end_m, _end_height(s), location=s.where))
-            continue
-        x = (_end_height(s) - s.height_m - s.g2 * s.length_m) / (s.g1 - s.g2)
-        x = min(max(x, 0.0), s.length_m)
-        curve = "circular" if s.kind == "CIRCULARARC" else "parabolic"
-        radius = s.radius_m if curve == "circular" else None
-        pvis.append(PVI(s.start_m + x, s.height_m + s.g1 * x, x, s.length_m - x, radius, curve, s.where))
-        if last:
-            pvis.append(PVI(s.end_m, _end_height(s), location=s.where))
+        elif abs(s.g2 - s.g1) > _GRADE_TOL:  # (no grade change left: a tangent, no PVI of its own)
+            pvis.append(_curve_pvi(s))
+    pvis.append(PVI(last.end_m, _end_height(last), location=last.where))
     return pvis
+
+
+def _curve_pvi(s: _Seg) -> PVI:
+    """The PVI of a curve segment: where the tangents at its ends cross."""
+    x = (_end_height(s) - s.height_m - s.g2 * s.length_m) / (s.g1 - s.g2)
+    x = min(max(x, 0.0), s.length_m)
+    curve = "circular" if s.kind == "CIRCULARARC" else "parabolic"
+    radius = s.radius_m if curve == "circular" else None
+    return PVI(s.start_m + x, s.height_m + s.g1 * x, x, s.length_m - x, radius, curve, s.where)
 
 
 def _coverage(segs: list[_Seg], start: float | None, end: float | None, where: str) -> list[Issue]:
     """The profile against the horizontal layout (before its start, past its end, off it)."""
     if start is None:
         return []
-    out = []
     v0, v1 = segs[0].start_m, segs[-1].end_m
     if end is not None and (v1 <= start or v0 >= end):
-        out.append(Issue("IFC-OFF-HORIZONTAL", f"the vertical ({v0:.3f}–{v1:.3f} m) does not overlap the horizontal "
-                         f"({start:.3f}–{end:.3f} m): its distances are read as the stations they say; an "
-                         f"exporter that measures them from the horizontal's start means {start:+.3f} m more",
-                         where, "warning"))
-        return out
+        return [Issue("IFC-OFF-HORIZONTAL", f"the vertical ({v0:.3f}–{v1:.3f} m) does not overlap the horizontal "
+                      f"({start:.3f}–{end:.3f} m): its distances are read as the stations they say; an "
+                      f"exporter that measures them from the horizontal's start means {start:+.3f} m more",
+                      where, "warning")]
+    out = []
     if v0 < start - _GAP_TOL_M:
         out.append(Issue("PROFILE-BEFORE-START", f"profile starts at {v0:.3f} m, before the horizontal's start "
                          f"{start:.3f} m", where, "info"))
-    if end is not None and v1 > end + _GAP_TOL_M:
+    if end is not None:
+        out += _short_or_past_end(v0, v1, start, end, where)
+    return out
+
+
+def _short_or_past_end(v0: float, v1: float, start: float, end: float, where: str) -> list[Issue]:
+    """A profile ``v0``–``v1`` overlapping the horizontal ``start``–``end``: past its end, or
+    covering part of it."""
+    out = []
+    if v1 > end + _GAP_TOL_M:
         out.append(Issue("PROFILE-AFTER-END", f"profile ends at {v1:.3f} m, after the horizontal's end {end:.3f} m",
                          where, "info"))
-    if end is not None and (v0 > start + _GAP_TOL_M or v1 < end - _GAP_TOL_M):
+    if v0 > start + _GAP_TOL_M or v1 < end - _GAP_TOL_M:
         out.append(Issue("PROFILE-PARTIAL", f"profile covers {v0:.3f}–{v1:.3f} m of the horizontal's "
                          f"{start:.3f}–{end:.3f} m", where, "info"))
     return out

@@ -76,13 +76,16 @@ class _Log:
                 problems.append(self._placed(e["message"]))
         if raw:
             return problems
-        out = []
-        if extra:
-            ids = sorted(extra)
-            out.append(Issue("IFC-ATTRIBUTES", f"{len(ids)} instance(s) have more attributes than IFC4X3_ADD2 gives "
-                             f"them (#{', #'.join(map(str, ids[:10]))}{', ...' if len(ids) > 10 else ''}); those the "
-                             "vertical alignment needs are read from the file's text", "DATA", "info"))
-        return out + self._problem_issues(problems)
+        return self._attribute_issues(sorted(extra)) + self._problem_issues(problems)
+
+    @staticmethod
+    def _attribute_issues(ids: list[int]) -> list[Issue]:
+        """One issue listing (the first ten of) the instances that have attributes the schema lacks."""
+        if not ids:
+            return []
+        return [Issue("IFC-ATTRIBUTES", f"{len(ids)} instance(s) have more attributes than IFC4X3_ADD2 gives "
+                      f"them (#{', #'.join(map(str, ids[:10]))}{', ...' if len(ids) > 10 else ''}); those the "
+                      "vertical alignment needs are read from the file's text", "DATA", "info")]
 
     def _placed(self, msg: str) -> str:
         off = self._OFFSET.search(msg)
@@ -146,6 +149,14 @@ class _RawStep:
                 parts.append(self.text[start:i].strip())
                 start = i + 1
         return None
+
+    def references(self, ident: int) -> tuple[str | None, list[int]]:
+        """(entity name, the ids its arguments reference, in order) of ``#ident``; (None, [])
+        where the text has no such instance."""
+        found = self.args(ident)
+        if found is None:
+            return None, []
+        return found[0], [r for arg in found[1] for r in self.refs(arg)]
 
     @staticmethod
     def refs(arg: str) -> list[int]:
