@@ -56,21 +56,10 @@ def matches(text: str) -> bool:
 
 
 def read_text(path: str, text: str, issues: list[Issue], units: str | None) -> ReadResult:
-    factor = 1.0 if not units else UNIT_TO_M.get(units, 0.0)
-    if not factor:
-        raise InputError(path, f"--units must be m, ft or usft, not {units!r}")
-    if units is None:
-        issues.append(Issue("UNITS-ASSUMED", "IFC segment table read in metres (IFC's length unit is the "
-                            "project's; use --units ft|usft otherwise)", "", "info"))
-    delim = max((",", ";", "\t"), key=_first_line(text).count)
-    rows = list(csv.reader(io.StringIO(text), delimiter=delim))
-    lines = [(n + 1, r) for n, r in enumerate(rows) if any(c.strip() for c in r)]
+    factor = _factor(path, units, issues)
+    lines = _lines(text)
     (header_line, header), body = lines[0], lines[1:]
-    cols = {_FIELDS[_key(c)]: i for i, c in enumerate(header) if _key(c) in _FIELDS}
-    missing = [name for name in _REQUIRED if name not in cols]
-    if missing:
-        raise InputError(path, f"IFC segment table without the column(s) {', '.join(missing)}", f"line {header_line}")
-    segments = _vertical_rows(path, body, cols, factor, issues)
+    segments = _vertical_rows(path, body, _columns(path, header_line, header), factor, issues)
     if not segments:
         raise InputError(path, "no IfcAlignmentVerticalSegment row")
     issues.append(Issue("IFC-TABLE", f"read as an IFC segment table: {len(segments)} vertical segments; gradients "
@@ -80,6 +69,34 @@ def read_text(path: str, text: str, issues: list[Issue], units: str | None) -> R
     issues.extend(more)
     name = os.path.splitext(os.path.basename(path))[0]
     return ReadResult((Profile(source=path, alignment=name, name="design", pvis=tuple(pvis)),), tuple(issues))
+
+
+def _factor(path: str, units: str | None, issues: list[Issue]) -> float:
+    """Metres per length unit of the table: ``--units``, metres by default (said so)."""
+    factor = 1.0 if not units else UNIT_TO_M.get(units, 0.0)
+    if not factor:
+        raise InputError(path, f"--units must be m, ft or usft, not {units!r}")
+    if units is None:
+        issues.append(Issue("UNITS-ASSUMED", "IFC segment table read in metres (IFC's length unit is the "
+                            "project's; use --units ft|usft otherwise)", "", "info"))
+    return factor
+
+
+def _lines(text: str) -> list[tuple[int, list[str]]]:
+    """The table's rows that are not blank, with their line numbers, split at the delimiter its
+    first line uses most (comma, semicolon or tab)."""
+    delim = max((",", ";", "\t"), key=_first_line(text).count)
+    rows = list(csv.reader(io.StringIO(text), delimiter=delim))
+    return [(n + 1, r) for n, r in enumerate(rows) if any(c.strip() for c in r)]
+
+
+def _columns(path: str, header_line: int, header: list[str]) -> dict[str, int]:
+    """The index of each known column by its field name; an InputError where a required one is missing."""
+    cols = {_FIELDS[_key(c)]: i for i, c in enumerate(header) if _key(c) in _FIELDS}
+    missing = [name for name in _REQUIRED if name not in cols]
+    if missing:
+        raise InputError(path, f"IFC segment table without the column(s) {', '.join(missing)}", f"line {header_line}")
+    return cols
 
 
 def _vertical_rows(path, body, cols, factor, issues) -> list:
@@ -123,15 +140,20 @@ def _segment(path, n, r, cols, factor):
     radius = _number(path, n, r, cols, "radius", required=False)
     if length <= 0:
         raise InputError(path, f"horizontal length {length:g} m: must be positive", f"line {n}")
-    for name, g in (("start gradient", g1), ("end gradient", g2)):
-        if g is not None and abs(g) > 1.0:
-            raise InputError(path, f"{name} {g:g}: IFC gradients are ratios (0.05 = 5 %); above 1 it is "
-                             "no road (a percentage?)", f"line {n}")
+    _check_ratios(path, n, g1, g2)
     if kind in ("CONSTANTGRADIENT", "LINE"):
         g2 = g1
     elif g2 is None:
         raise InputError(path, f"{kind} without an end gradient", f"line {n}")
     return kind, start, length, height, g1, g2, (abs(radius) * factor if radius else None), n
+
+
+def _check_ratios(path, n, g1, g2) -> None:
+    """An InputError for a gradient above 1 in size: IFC's are ratios, such a one a percentage."""
+    for name, g in (("start gradient", g1), ("end gradient", g2)):
+        if g is not None and abs(g) > 1.0:
+            raise InputError(path, f"{name} {g:g}: IFC gradients are ratios (0.05 = 5 %); above 1 it is "
+                             "no road (a percentage?)", f"line {n}")
 
 
 def _end_height(kind, length, height, g1, g2) -> float:
@@ -142,34 +164,46 @@ def _end_height(kind, length, height, g1, g2) -> float:
     return height + 0.5 * (g1 + g2) * length  # a tangent or a parabola: the mean gradient
 
 
+def _end(segment) -> tuple[float, float]:
+    """The station and elevation where the segment ends."""
+    kind, start, length, height, g1, g2, _, _ = segment
+    return start + length, _end_height(kind, length, height, g1, g2)
+
+
 def _pvis(path, segments, issues) -> list[PVI]:
-    first = segments[0]
+    first, last = segments[0], segments[-1]
     pvis = [PVI(first[1], first[3], location=f"line {first[7]}")]
-    end = None
-    g_end = first[4]
-    for kind, start, length, height, g1, g2, radius, n in segments:
-        if end is not None:
-            ds, dz = start - end[0], height - end[1]
-            if abs(ds) > JOIN_M or abs(dz) > JOIN_M:
-                issues.append(Issue("IFC-DISCONTINUITY", f"segment starts {ds:+.3f} m along and {dz:+.3f} m up "
-                                    "from the end of the one before", f"line {n}", "warning"))
-            if abs(g1 - g_end) > 1e-6:  # a grade break without a curve: a PVI at the joint
-                pvis.append(PVI(start, height, location=f"line {n}"))
-        g_end = g2
-        z1 = _end_height(kind, length, height, g1, g2)
-        end = (start + length, z1)
-        if kind in ("CONSTANTGRADIENT", "LINE") or abs(g2 - g1) < 1e-12:
-            continue
-        if radius and abs(radius * abs(g2 - g1) - length) > 0.01 * length and kind == "PARABOLICARC":
-            issues.append(Issue("IFC-RADIUS", f"radius {radius:.3f} m disagrees with L/|Δg| = "
-                                f"{length / abs(g2 - g1):.3f} m; the length is used", f"line {n}", "warning"))
-        # The PVI: where the tangents at the segment's ends meet (the middle for a parabola).
-        s = (z1 - height + g1 * start - g2 * end[0]) / (g1 - g2)
-        zp = height + g1 * (s - start)
-        circ = kind == "CIRCULARARC"
-        pvis.append(PVI(s, zp, s - start, end[0] - s, radius if circ else None,
-                        "circular" if circ else ("parabolic" if abs(2 * s - start - end[0]) < 1e-6 else "unsymmetric"),
-                        f"line {n}"))
-    kind, start, length, height, g1, g2, _, n = segments[-1]
-    pvis.append(PVI(start + length, _end_height(kind, length, height, g1, g2), location=f"line {n}"))
+    for i, segment in enumerate(segments):
+        if i:
+            pvis += _joint(segments[i - 1], segment, issues)
+        if segment[0] not in ("CONSTANTGRADIENT", "LINE") and abs(segment[5] - segment[4]) >= 1e-12:
+            pvis.append(_curve_pvi(segment, issues))
+    pvis.append(PVI(*_end(last), location=f"line {last[7]}"))
     return pvis
+
+
+def _joint(before, segment, issues) -> list[PVI]:
+    """Where the segment starts off the end of the one before, an issue; where its gradient
+    differs from that one's end gradient, a PVI at the joint (a grade break without a curve)."""
+    _, start, _, height, g1, _, _, n = segment
+    end_s, end_z = _end(before)
+    ds, dz = start - end_s, height - end_z
+    if abs(ds) > JOIN_M or abs(dz) > JOIN_M:
+        issues.append(Issue("IFC-DISCONTINUITY", f"segment starts {ds:+.3f} m along and {dz:+.3f} m up "
+                            "from the end of the one before", f"line {n}", "warning"))
+    return [PVI(start, height, location=f"line {n}")] if abs(g1 - before[5]) > 1e-6 else []
+
+
+def _curve_pvi(segment, issues) -> PVI:
+    """The PVI of a curve row: where the tangents at its ends meet (the middle for a parabola)."""
+    kind, start, length, height, g1, g2, radius, n = segment
+    end_s, z1 = _end(segment)
+    if radius and abs(radius * abs(g2 - g1) - length) > 0.01 * length and kind == "PARABOLICARC":
+        issues.append(Issue("IFC-RADIUS", f"radius {radius:.3f} m disagrees with L/|Δg| = "
+                            f"{length / abs(g2 - g1):.3f} m; the length is used", f"line {n}", "warning"))
+    s = (z1 - height + g1 * start - g2 * end_s) / (g1 - g2)
+    zp = height + g1 * (s - start)
+    circ = kind == "CIRCULARARC"
+    return PVI(s, zp, s - start, end_s - s, radius if circ else None,
+               "circular" if circ else ("parabolic" if abs(2 * s - start - end_s) < 1e-6 else "unsymmetric"),
+               f"line {n}")
