@@ -151,13 +151,7 @@ def decode_text(data: bytes, path: str) -> tuple[str, list[Issue]]:
     issues: list[Issue] = []
     if data.startswith(b"\xef\xbb\xbf"):
         data = data[3:]
-    if b"\x00" in data[:4096]:
-        raise InputError(path, "binary data (NUL bytes): not a text table")
-    head = data[:200].lstrip().lower()
-    if head.startswith(b"<?xml") or head.startswith(b"<landxml"):
-        raise InputError(path, "this is XML (LandXML?), not a text table: give it the .xml suffix")
-    if head.startswith(b"0\r\nsection") or head.startswith(b"0\nsection"):
-        raise InputError(path, "this is a DXF drawing, not a text table: give it the .dxf suffix")
+    _refuse_other_formats(data, path)
     try:
         return data.decode("utf-8"), issues
     except UnicodeDecodeError:
@@ -170,6 +164,17 @@ def decode_text(data: bytes, path: str) -> tuple[str, list[Issue]]:
     return text, issues
 
 
+def _refuse_other_formats(data: bytes, path: str) -> None:
+    """An InputError for binary data, XML and DXF, each saying what it is."""
+    if b"\x00" in data[:4096]:
+        raise InputError(path, "binary data (NUL bytes): not a text table")
+    head = data[:200].lstrip().lower()
+    if head.startswith((b"<?xml", b"<landxml")):
+        raise InputError(path, "this is XML (LandXML?), not a text table: give it the .xml suffix")
+    if head.startswith((b"0\r\nsection", b"0\nsection")):
+        raise InputError(path, "this is a DXF drawing, not a text table: give it the .dxf suffix")
+
+
 def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[Issue]]:
     """Check station order, merge duplicate PVIs, flag absurd values.
 
@@ -179,15 +184,20 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
     """
     issues = CappedIssues()
     _check_bounds(pvis, path, where)
-    xs, zs = [p[0] for p in pvis], [p[1] for p in pvis]
+    xs, zs = _stations_and_elevations(pvis)
     if _in_range_and_increasing(xs, zs):  # nothing to merge or flag point by point
         out = list(pvis)
     else:
         out = _ordered(pvis, path, where, issues)
-        xs, zs = [p[0] for p in out], [p[1] for p in out]
+        xs, zs = _stations_and_elevations(out)
     _check_extent(out, path, where)
     _flag_absurd_grades(out, xs, zs, issues)
     return out, issues.result()
+
+
+def _stations_and_elevations(pvis: list[PVI]) -> tuple[list[float], list[float]]:
+    """The PVIs' stations and their elevations, as two lists."""
+    return [p[0] for p in pvis], [p[1] for p in pvis]
 
 
 def _in_range_and_increasing(xs: list[float], zs: list[float]) -> bool:
@@ -212,15 +222,15 @@ def _ordered(pvis: list[PVI], path: str, where: str, issues: CappedIssues) -> li
 
 def _merged(out: list[PVI], p: PVI, path: str, where: str, issues: CappedIssues) -> bool:
     """True where ``p`` repeats the last PVI kept (merged into it: the one with a curve kept)."""
-    prev = out[-1]
+    prev, location = out[-1], p.location or where
     if p.station_m < prev.station_m - 1e-6:
         raise InputError(path, f"station {p.station_m:.3f} m comes after {prev.station_m:.3f} m "
-                         f"({prev.location}): stations must increase", p.location or where)
+                         f"({prev.location}): stations must increase", location)
     if abs(p.station_m - prev.station_m) > 1e-3:
         return False
     if abs(p.elevation_m - prev.elevation_m) > 1e-3:
         raise InputError(path, f"two PVIs at station {p.station_m:.3f} m with elevations "
-                         f"{prev.elevation_m:.3f} and {p.elevation_m:.3f} m", p.location or where)
+                         f"{prev.elevation_m:.3f} and {p.elevation_m:.3f} m", location)
     out[-1] = prev if prev.curve_length_m or prev.radius_m else p
     issues.append(Issue("PVI-DUPLICATE", f"duplicate PVI at station {p.station_m:.3f} m merged", p.location))
     return True
@@ -250,12 +260,7 @@ def _flag_absurd_grades(out: list[PVI], xs: list[float], zs: list[float], issues
 def _check_bounds(pvis, path: str, where: str) -> None:
     """Every elevation, curve length and radius finite and within its bound, else an
     InputError naming the PVI (linear; a few passes in C when all are in bounds)."""
-    zs = [abs(p.elevation_m) for p in pvis]
-    lengths = [p.length_in_m + p.length_out_m for p in pvis]
-    radii = [p.radius_m or 0.0 for p in pvis]
-    # max() can step over a NaN; the sum cannot (and cannot overflow once the maxima are bounded)
-    if max(zs, default=0.0) <= MAX_ABS_ELEVATION_M and max(lengths, default=0.0) <= MAX_PROFILE_LENGTH_M \
-            and max(radii, default=0.0) <= MAX_RADIUS_M and math.isfinite(sum(zs) + sum(lengths) + sum(radii)):
+    if _all_in_bounds(pvis):
         return
     for p in pvis:
         reason = _out_of_bounds(p)
@@ -263,17 +268,32 @@ def _check_bounds(pvis, path: str, where: str) -> None:
             raise InputError(path, reason, p.location or where)
 
 
+def _all_in_bounds(pvis) -> bool:
+    """Every elevation, curve length and radius finite and within its bound (a few passes in C)."""
+    zs = [abs(p.elevation_m) for p in pvis]
+    lengths = [p.length_in_m + p.length_out_m for p in pvis]
+    radii = [p.radius_m or 0.0 for p in pvis]
+    # max() can step over a NaN; the sum cannot (and cannot overflow once the maxima are bounded)
+    return max(zs, default=0.0) <= MAX_ABS_ELEVATION_M and max(lengths, default=0.0) <= MAX_PROFILE_LENGTH_M \
+        and max(radii, default=0.0) <= MAX_RADIUS_M and math.isfinite(sum(zs) + sum(lengths) + sum(radii))
+
+
 def _out_of_bounds(p: PVI) -> str | None:
     """What is wrong with the PVI's numbers, if anything."""
     z, length, r = p.elevation_m, p.length_in_m + p.length_out_m, p.radius_m or 0.0
-    if not (math.isfinite(z) and abs(z) <= MAX_ABS_ELEVATION_M):
+    if not _finite_within(z, -MAX_ABS_ELEVATION_M, MAX_ABS_ELEVATION_M):
         return (f"elevation {z:.6g} m: beyond ±{MAX_ABS_ELEVATION_M / 1000:.0f} km, no road is there; check the "
                 "units and columns")
-    if not (math.isfinite(length) and 0 <= length <= MAX_PROFILE_LENGTH_M):
+    if not _finite_within(length, 0, MAX_PROFILE_LENGTH_M):
         return f"vertical curve length {length:.6g} m: longer than any road"
-    if not (math.isfinite(r) and 0 <= r <= MAX_RADIUS_M):
+    if not _finite_within(r, 0, MAX_RADIUS_M):
         return f"vertical curve radius {r:.6g} m: beyond {MAX_RADIUS_M:.0e} m"
     return None
+
+
+def _finite_within(value: float, low: float, high: float) -> bool:
+    """``value`` is finite and in ``low``..``high`` (NaN is not)."""
+    return math.isfinite(value) and low <= value <= high
 
 
 class CappedIssues:
