@@ -87,6 +87,11 @@ class _SkipSurfaces:
         if m.group(0) in _OPAQUE_END:
             self._until = _OPAQUE_END[m.group(0)]
             return self._give(m.end())
+        return self._surfaces_start(m, buf, final)
+
+    def _surfaces_start(self, m: re.Match, buf: bytes, final: bool) -> bytes:
+        """At a ``<Surfaces`` start tag: given on whole, the skipping of its content begun
+        (unless it is empty); held back while the tag is not all in the buffer."""
         close = _tag_end(buf, m.end())
         if close < 0:
             if final or len(buf) - m.start() > self._LONGEST_TAG:
@@ -183,7 +188,7 @@ class _Keep:
             b = self._builder = self._builder_type()
             b.start(tag, attrib)
             self._alignment_depth = len(self._names)
-        elif name in ("Metric", "Imperial") and len(self._names) > 1 and self._names[-2] == "Units":
+        elif name in ("Metric", "Imperial") and self._names[-2] == "Units":  # never the root (LandXML): a parent
             self.units = {"system": name, **attrib}
 
     def end(self, tag: str) -> None:
