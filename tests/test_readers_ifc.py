@@ -470,3 +470,15 @@ def test_both_sides_of_the_conflicted_12d_3_read_alike(write):
     assert [round(100 * s.grade, 3) for s in g.segments] == [7.413, -6.856]
     (curve,) = g.curves
     assert curve.radius_m == pytest.approx(500.0, rel=1e-6) and curve.kind == "crest"
+
+
+def test_a_horizontal_length_that_is_no_finite_number_gives_no_extent():
+    """SegmentLength inf or NaN (RC2 text parses them as floats) is no length: no alignment end."""
+    from types import SimpleNamespace
+
+    from alignment_check.readers.ifc.refs import _summed_length
+
+    seg = SimpleNamespace
+    assert _summed_length([seg(SegmentLength=100.0), seg(SegmentLength=50.0)]) == 150.0
+    assert _summed_length([seg(SegmentLength=100.0), seg(SegmentLength=float("inf"))]) is None
+    assert _summed_length([seg(SegmentLength=float("nan"))]) is None

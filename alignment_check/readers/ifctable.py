@@ -27,7 +27,7 @@ import os
 import re
 
 from ..errors import InputError
-from ..model import PVI, Issue, Profile, ReadResult
+from ..model import PVI, Issue, Profile, ReadResult, Stationing
 from ._common import UNIT_TO_M, clean_pvis, parse_number
 
 _FIELDS = {"entity": "entity", "predefinedtype": "type", "startdistalong": "start", "horizontallength": "length",
@@ -68,7 +68,8 @@ def read_text(path: str, text: str, issues: list[Issue], units: str | None) -> R
     pvis, more = clean_pvis(pvis, path, "table")
     issues.extend(more)
     name = os.path.splitext(os.path.basename(path))[0]
-    return ReadResult((Profile(source=path, alignment=name, name="design", pvis=tuple(pvis)),), tuple(issues))
+    return ReadResult((Profile(source=path, alignment=name, name="design", pvis=tuple(pvis),
+                               stationing=Stationing.for_unit(factor)),), tuple(issues))
 
 
 def _factor(path: str, units: str | None, issues: list[Issue]) -> float:

@@ -117,13 +117,15 @@ def _rc2_horizontal(h, raw: _RawStep) -> tuple[float, dict]:
         start = float(found[1][7])
     except ValueError:
         start = 0.0
+    if not math.isfinite(start):  # "nan" and "inf" parse as floats: no more a start than a word
+        start = 0.0
     return start, {r: _by_id(h, r) for r in raw.refs(found[1][8])}
 
 
 def _summed_length(segments) -> float | None:
     """The sum of the segments' SegmentLength; None where there is none or one is not a number."""
     values: list[Any] = [getattr(x, "wrappedValue", x) for x in (getattr(s, "SegmentLength", None) for s in segments)]
-    if not values or not all(_is_number(x) for x in values):
+    if not values or not all(_is_number(x) and math.isfinite(x) for x in values):
         return None
     return sum(values)
 
