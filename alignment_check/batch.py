@@ -12,60 +12,12 @@ from typing import Any, Sequence
 from .errors import AlignCheckError
 from .pipeline import Options, check_file
 from .render import FileRenderer, findings_needed
-from .report import FileReport, Report
+from .report import FileReport, Report, escaped, shown
 from . import ruleset as ruleset_mod
 from .ruleset import Ruleset
 # The manifest's names, where callers have always found them.
 from .manifest import (MAX_MANIFEST_BYTES, MAX_MANIFEST_INFLATED_BYTES, ManifestRow, inside,  # noqa: F401
                        read_manifest)
-
-
-def shown(text: str) -> str:
-    """A path or text as it can be shown: bytes of a file name that are not UTF-8 (held as
-    surrogate escapes) written as ``\\xNN``."""
-    try:
-        text.encode("utf-8")
-        return text
-    except UnicodeEncodeError:
-        return text.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
-
-
-def _has_surrogates(fr: FileReport) -> bool:
-    """Whether any string of the report holds a lone surrogate: the bytes of a name that is not
-    UTF-8, or of a text a library decoded with ``surrogateescape`` (one encode per file)."""
-    texts = [fr.path, fr.error or "", *_issue_texts(fr.issues)]
-    for p in fr.profiles:
-        texts += [p.alignment, p.profile, p.error or "", *_issue_texts(p.issues)]
-        texts += [f.message for f in p.findings]
-    try:
-        "".join(texts).encode("utf-8")
-        return False
-    except UnicodeEncodeError:
-        return True
-
-
-def _issue_texts(issues) -> list[str]:
-    """The strings of reader or stage issues: each one's message and location."""
-    return [t for i in issues for t in (i.message, i.location)]
-
-
-def _shown_report(fr: FileReport) -> FileReport:
-    """The report of a file whose name is not UTF-8 with every string from the name escaped
-    (:func:`shown`): JSON, the workbook and a strict UTF-8 terminal take it. (Where the file
-    itself gave such bytes, a library's ``surrogateescape``, they are escaped alike.)"""
-    if not _has_surrogates(fr):
-        return fr  # the usual case: the name is UTF-8, and so is all that came from the file
-    profiles = tuple(replace(p, alignment=shown(p.alignment), profile=shown(p.profile),
-                             error=None if p.error is None else shown(p.error), issues=_shown_issues(p.issues),
-                             findings=tuple(f._replace(message=shown(f.message)) for f in p.findings))
-                     for p in fr.profiles)
-    return replace(fr, path=shown(fr.path), error=None if fr.error is None else shown(fr.error),
-                   issues=_shown_issues(fr.issues), profiles=profiles)
-
-
-def _shown_issues(items) -> tuple:
-    """Issues with their message and location escaped (:func:`shown`)."""
-    return tuple(i._replace(message=shown(i.message), location=shown(i.location)) for i in items)
 
 
 _CONFIGS: dict = {}  # in a worker: configuration key -> (ruleset, options), sent once
@@ -89,7 +41,7 @@ def _run_one(i: int, path: str, key: int) -> tuple[int, FileReport, tuple | None
     renderers, keep_whole = _RENDER
     rs, opts = _CONFIGS[key]
     try:
-        fr = _shown_report(_named(check_file(path, rs, opts), rs))
+        fr = escaped(_named(check_file(path, rs, opts), rs))
         rendered = tuple(r.render_file(fr, i, rs) for r in renderers)
     except Exception as exc:  # a bug in rendering: this file fails, the batch goes on
         detail = traceback.format_exc() if opts.verbose else f"{type(exc).__name__}: {exc}"
@@ -365,7 +317,7 @@ def _row_options(m: ManifestRow, options: Options) -> Options:
 
 def _check_here(f: str, rs: Ruleset, opts: Options) -> FileReport:
     """One file checked in this process (serial runs, detail re-checks)."""
-    return _shown_report(_named(check_file(f, rs, opts), rs))
+    return escaped(_named(check_file(f, rs, opts), rs))
 
 
 def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 0, skipped: int = 0,

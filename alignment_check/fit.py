@@ -13,8 +13,9 @@ import math
 
 import numpy as np
 
-from .fit_curves import (_at, _fit_lengths, _gap_residuals, _line, _median, _merge_tangents,
+from .fit_curves import (_at, _fit_lengths, _gap_residuals, _grade_line, _line, _median, _merge_tangents,
                          _pvi_between, _runs, _straight_runs)
+from .fit_polish import _polish
 from .geometry import MERGE_TOLERANCE, MIN_TANGENT_M, _curve_sides, _merge, _pieces
 from .model import PVI, GradeSegment, Issue
 
@@ -154,90 +155,6 @@ def _refine(fit, chosen, x0, z0, runs):
     return pvis, merged, miss, refined
 
 
-#: The joint polish (``_polish``) runs on fits of at most this many PVIs, on at most this many
-#: of the points (evenly chosen): its Jacobian has a column per parameter and a row per point.
-POLISH_MAX_PVIS = 60
-POLISH_POINTS = 4000
-
-
-def _polish(pvis, x, z, eps, iterations: int = 8):
-    """The PVIs (stations, elevations, curve lengths; the end elevations) adjusted together by
-    damped Gauss-Newton on the least-squares misses of the grade line, where it misses a point
-    by more than 2·eps. The fit finds each tangent from a run of points and each curve length
-    given those lines; a run reaching into a flat curve tilts its line, and that error no
-    curve length undoes (a 276 m curve missed by 5 mm). Steps that would reorder the PVIs or
-    not lower the squared misses are refused, and the result is kept only where it brings
-    every (chosen) point within 2·eps."""
-    if len(pvis) < 3 or len(pvis) > POLISH_MAX_PVIS:
-        return pvis
-    every = max(1, -(-len(x) // POLISH_POINTS))  # (np.unique would import numpy.ma: 15 ms)
-    idx = np.append(np.arange(0, len(x) - 1, every), len(x) - 1)
-    xs, zs = x[idx], z[idx]
-
-    def misses(p):
-        pv = _from_params(p, pvis)
-        if pv is None:
-            return None
-        segs = tuple(GradeSegment.between(a.station_m, b.station_m, a.elevation_m, b.elevation_m)
-                     for a, b in zip(pv, pv[1:]))
-        return zs - _grade_line(_pieces(pv, segs, _curve_sides(pv, segs, [])), xs)
-
-    p = np.array([pvis[0].elevation_m] + [v for q in pvis[1:-1] for v in (q.station_m, q.elevation_m,
-                                                                           q.curve_length_m)] + [pvis[-1].elevation_m])
-    r = misses(p)
-    if r is None or np.abs(r).max() <= 2 * eps:
-        return pvis
-    p, r = _gauss_newton(misses, p, r, eps / 2, iterations)
-    # Kept only where the polished grade line lies on the points (within 2·eps): a drawn curve
-    # that is no parabola would otherwise tilt the tangents around it to spread its misses.
-    return _from_params(p, pvis) if np.abs(r).max() <= 2 * eps else pvis
-
-
-def _gauss_newton(misses, p, r, good, iterations):
-    """(parameters, misses) after damped Gauss-Newton steps from p (misses r), until no step
-    lowers the squared misses or every miss is within ``good``."""
-    for _ in range(iterations):
-        step = np.linalg.lstsq(_jacobian(misses, p, r), -r, rcond=None)[0]
-        for damp in (1.0, 0.5, 0.25, 0.125):
-            r2 = misses(p + damp * step)
-            if r2 is not None and float(r2 @ r2) < float(r @ r):
-                p, r = p + damp * step, r2
-                break
-        else:
-            break  # no step lowers the misses: as good as it gets
-        if np.abs(r).max() <= good:
-            break
-    return p, r
-
-
-def _jacobian(misses, p, r):
-    """Forward differences of the misses in each parameter (a column of zeros where a step would
-    reorder the PVIs)."""
-    jac = np.empty((len(r), len(p)))
-    for j in range(len(p)):
-        h = 1e-6 * max(1.0, abs(p[j]))
-        q = p.copy()
-        q[j] += h
-        rq = misses(q)
-        jac[:, j] = 0.0 if rq is None else (rq - r) / h
-    return jac
-
-
-def _from_params(p, pvis):
-    """PVIs from the polish's parameters, or None where the stations would not increase (or a
-    curve length turn negative)."""
-    out = [pvis[0]._replace(elevation_m=float(p[0]))]
-    for k, q in enumerate(pvis[1:-1]):
-        s, zp, length = (float(v) for v in p[1 + 3 * k:4 + 3 * k])
-        if length < 0 or s <= out[-1].station_m + 1e-3:
-            return None
-        out.append(q._replace(station_m=s, elevation_m=zp, length_in_m=length / 2, length_out_m=length / 2))
-    if pvis[-1].station_m <= out[-1].station_m + 1e-3:
-        return None
-    out.append(pvis[-1]._replace(elevation_m=float(p[-1])))
-    return out
-
-
 def _misses(pvis, x, z, tol):
     """The vertical distances [m] of the points (x, z) from the grade line ``build`` makes from
     ``pvis`` (its own merge, curve sides and pieces; their largest is ``fit_deviation_m``)."""
@@ -252,17 +169,6 @@ def grade_line_deviation_m(pieces, x, z) -> float:
     """The largest vertical distance [m] between the grade line (``pieces``) and points (x, z):
     ``Geometry.fit_deviation_m``, measured as the fit measures its misses."""
     return float(np.max(np.abs(z - _grade_line(pieces, x)))) if len(x) else 0.0
-
-
-def _grade_line(pieces, x):
-    """Elevations of the grade line at stations x."""
-    starts = np.array([p.start_m for p in pieces])
-    j = np.clip(np.searchsorted(starts, x, side="right") - 1, 0, len(pieces) - 1)
-    d = x - starts[j]
-    z0 = np.array([p.z0_m for p in pieces])[j]
-    g0 = np.array([p.g0 for p in pieces])[j]
-    k = np.array([p.k_per_m for p in pieces])[j]
-    return z0 + g0 * d + 0.5 * k * d * d
 
 
 class _Fit:

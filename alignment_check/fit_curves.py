@@ -340,3 +340,14 @@ def _fit_block(x, z, joints):
     j = np.argmin(f[:, :65], axis=1)
     best = finest[rows, j]
     return np.where(ok & (f[rows, j] < f[:, 65]) & (best > 1e-6), best, 0.0)
+
+
+def _grade_line(pieces, x):
+    """Elevations of the grade line at stations x."""
+    starts = np.array([p.start_m for p in pieces])
+    j = np.clip(np.searchsorted(starts, x, side="right") - 1, 0, len(pieces) - 1)
+    d = x - starts[j]
+    z0 = np.array([p.z0_m for p in pieces])[j]
+    g0 = np.array([p.g0 for p in pieces])[j]
+    k = np.array([p.k_per_m for p in pieces])[j]
+    return z0 + g0 * d + 0.5 * k * d * d
