@@ -129,3 +129,15 @@ def test_a_quoted_unicode_multiline_vehicle_name_end_to_end(run, run_json, tmp_p
     assert code in (0, 1) and rep["ruleset"]["name"] == 'derived-bus "A"\n华山 \\ 1'
     sims = rep["files"][0]["profiles"][0]["simulations"]
     assert sims and sims[0]["vehicle"]["name"] == 'bus "A"\n华山 \\ 1'
+
+
+def test_derive_out_is_a_new_toml_file_and_never_the_vehicle(run, tmp_path):
+    """A derived ruleset goes to a .toml name (also where the file does not exist yet), and never
+    over the vehicle file it was derived from: refused before any work, the file untouched."""
+    veh = tmp_path / "bus.toml"
+    veh.write_bytes((ROOT / "vehicles" / "jinlong-xmq6801g.toml").read_bytes())
+    before = veh.read_bytes()
+    code, _, err = run("derive", "--vehicle", veh, "--speeds", "40", "--out", tmp_path / "new.txt")
+    assert code == 2 and "a ruleset file must end in .toml" in err and not (tmp_path / "new.txt").exists()
+    code, _, err = run("derive", "--vehicle", veh, "--speeds", "40", "--out", veh)
+    assert code == 2 and "names an input file" in err and veh.read_bytes() == before

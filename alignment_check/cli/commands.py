@@ -4,7 +4,6 @@ gets its report from the API, and prints what a writer rendered; each returns th
 from __future__ import annotations
 
 import argparse
-import os
 from typing import TYPE_CHECKING, Any, Callable, cast
 
 from ..errors import UsageError
@@ -107,6 +106,8 @@ def cmd_derive(args: argparse.Namespace, command_line: list[str]) -> int:
     speeds = _speeds(args)
     if args.mvl_fraction is not None and not 0 < args.mvl_fraction < 1:
         raise UsageError("--mvl-fraction must be between 0 and 1")
+    # Refused before the work: a name that is no .toml, or the vehicle file itself (never overwritten).
+    check_toml_out(args.out, [args.vehicle], "ruleset")
     table = api.derive(args.vehicle, speeds, args.ivl, args.mvl_fraction, altitude_m=args.altitude)
     if args.out:
         _write_derived(table, args.vehicle, args.out)
@@ -115,12 +116,9 @@ def cmd_derive(args: argparse.Namespace, command_line: list[str]) -> int:
 
 
 def _write_derived(table: dict, vehicle: str, out: str) -> None:
-    """The derived ruleset written to ``--out``, said on stderr (an existing file that is not
-    .toml is refused)."""
+    """The derived ruleset written to ``--out`` (checked by :func:`check_toml_out`), said on stderr."""
     from ..derive import write_ruleset  # the module (see __init__)
 
-    if os.path.exists(out) and not out.lower().endswith(".toml"):
-        raise UsageError(f"--out {out}: a ruleset file must end in .toml")
     write_ruleset(table, vehicle, out)
     err(f"aligncheck: ruleset written to {out} (use it with --ruleset {out})")
 

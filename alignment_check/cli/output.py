@@ -137,12 +137,12 @@ def _check_writable(out: str, folder: str) -> None:
         raise UsageError(f"--out {out}: cannot write in {folder} ({exc.strerror or exc})") from None
 
 
-def check_toml_out(out: str | None, inputs: list[str]) -> None:
-    """Refuse a vehicle ``--out`` that is not a .toml file or that names an input."""
+def check_toml_out(out: str | None, inputs: list[str], what: str = "vehicle") -> None:
+    """Refuse a ``--out`` (a vehicle or ruleset file) that is not a .toml file or that names an input."""
     if not out:
         return
     if not out.lower().endswith(".toml"):
-        raise UsageError(f"--out {out}: a vehicle file must end in .toml")
+        raise UsageError(f"--out {out}: a {what} file must end in .toml")
     for src in inputs:
         if os.path.exists(src) and os.path.exists(out) and os.path.samefile(src, out):
             raise UsageError(f"--out {out} names an input file; inputs are never overwritten")
