@@ -5,12 +5,13 @@ from __future__ import annotations
 
 
 import hashlib
-import os
 import time
 from typing import TYPE_CHECKING, cast
 
 
 from ... import __version__
+from ...errors import InputError
+from ...files import open_regular
 from ...report import Report
 from .book import LINE_PT, Book, lines
 from .words import SHEETS, text as _t, word as _w
@@ -117,24 +118,19 @@ def _inputs(report: Report) -> list[str]:
 
 def _digest(path: str, read: bool = True) -> tuple[int | None, str]:
     """Size and SHA-256 of an input that was read (``read``): a file that failed is not opened
-    again (a FIFO, a device, a symlink out of the folder), nor is anything but a regular file."""
-    import stat
-
+    again (a FIFO, a device, a symlink out of the folder), nor is anything but a regular file
+    (:func:`..files.open_regular`, as the readers open their inputs)."""
     if not read:
         return None, ""
-    h = hashlib.sha256()
+    h, size = hashlib.sha256(), 0
     try:
-        if not stat.S_ISREG(os.stat(path).st_mode):
-            return None, ""
-        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
-        with os.fdopen(fd, "rb") as fh:
-            if not stat.S_ISREG(os.fstat(fh.fileno()).st_mode):
-                return None, ""
+        with open_regular(path) as fh:
             for block in iter(lambda: fh.read(1 << 20), b""):
                 h.update(block)
-        return os.path.getsize(path), h.hexdigest()
-    except OSError:
+                size += len(block)
+    except (InputError, OSError):
         return None, ""
+    return size, h.hexdigest()
 
 
 def _vehicles(report: Report, lang: str) -> str:
