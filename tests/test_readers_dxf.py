@@ -501,3 +501,15 @@ def test_layer_whose_name_has_a_comma_is_taken_whole(tmp_path):
     doc.saveas(path)
     (p,) = readers.read(path, dxf_layer="road,fg", **ONE_TO_ONE).profiles
     assert p.pvis[-1].elevation_m == 5
+
+
+def test_a_piece_end_snaps_to_the_nearest_end_within_reach():
+    """Two ends within JOIN_M of a third: it snaps to the nearer (0.35 m away), not to whichever
+    grid cell was searched last (the one 0.45 m away)."""
+    from alignment_check.readers.dxf.drawing import JOIN_M, _snap_ends
+
+    assert JOIN_M == 0.5  # the distances below are chosen for it
+    chains = [[(10.0, 5.0), (0.8, 0.0)], [(-10.0, 5.0), (0.0, 0.0)], [(0.35, 0.0), (0.35, -10.0)]]
+    issues = []
+    _snap_ends(chains, "CL", issues)
+    assert chains[2][0] == (0.0, 0.0) and [i.code for i in issues] == ["DXF-JOINED"]

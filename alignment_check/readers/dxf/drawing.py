@@ -133,16 +133,11 @@ def _snap_ends(chains, layer, issues) -> None:
 
 
 def _end_near(grid: dict, k: int, a, cx: int, cy: int):
-    """An end of another piece than ``k`` within JOIN_M of ``a``, from the cells around ``a``'s
-    cell (cx, cy), or None: the first such end of a cell, of the last cell that has one."""
-    hit = None
-    for dx in (-1, 0, 1):
-        for dy in (-1, 0, 1):
-            for other in grid.get((cx + dx, cy + dy), ()):
-                if other[0] != k and math.dist(other[1], a) <= JOIN_M:
-                    hit = other[1]
-                    break
-    return hit
+    """The nearest end of another piece than ``k`` within JOIN_M of ``a``, from the cells around
+    ``a``'s cell (cx, cy), or None."""
+    near = min(((math.dist(o[1], a), o[1]) for dx in (-1, 0, 1) for dy in (-1, 0, 1)
+                for o in grid.get((cx + dx, cy + dy), ()) if o[0] != k), default=None)
+    return near[1] if near is not None and near[0] <= JOIN_M else None
 
 
 def _join_pieces(chains, layer, issues):
