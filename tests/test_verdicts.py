@@ -60,6 +60,16 @@ def test_past_the_last_row_the_limit_is_never_longer_than_the_last_row():
     assert run(geo(grades((7.5, 400))), 60, SCENIC, ("LSL",)) == []
 
 
+def test_a_grade_whose_extrapolated_length_reaches_zero_is_worded_as_allowing_none():
+    # JTG 40 km/h: rows 7 % 500 m, 8 % 300 m: the line reaches 0 m at 9.5 %; 12.5 % × 20 m is
+    # "no length of it is allowed", not "more than 0.0 m" (a reviewer reads that as a bug).
+    (f,) = run(geo(grades((0.0, 500), (12.5, 20), (0.0, 500))), 40, codes=("LSL",))
+    assert (f.value, f.limit) == (20, 0) and f.severity == "error"
+    assert "no length of it is allowed" in f.message and "more than" not in f.message
+    (g,) = run(geo(grades((0.0, 500), (8.5, 250), (0.0, 500))), 40, codes=("LSL",))  # 8.5 %: 200 m, worded as before
+    assert g.limit == pytest.approx(200) and "more than 200.0 m" in g.message
+
+
 def test_lsl_sum_counts_the_grades_the_first_row_now_limits():
     # JTG 40 km/h: 3.5 % × 600 m (4 % row, 1100 m → 0.545) then 5 % × 500 m (900 m → 0.556): 1.10 > 1.
     (f,) = run(geo(grades((0.5, 300), (3.5, 600), (5, 500), (0.5, 300))), 40, codes=("LSL-SUM",))

@@ -153,16 +153,19 @@ def measure_lsl(ctx: Context, p: dict) -> Iterator[Measurement]:
         g = 100 * seg.grade
         limit, how = slope_limit(rows, g, ctx.between_rows, ctx.beyond_last_row, ctx.tolerance)
         if limit is not None:
+            # A grade so far past the last row that the extrapolated length reaches 0 m: no
+            # length of it is allowed, and the message says so (not "more than 0.0 m").
             yield Measurement(seg.start_m, seg.end_m, seg.length_m, (Tier(limit),),
                               {"grade": grade_text(g, how.args), "how": how, "speed": f"{ctx.speed_kmh:g}"},
-                              uncertainty=fitted.length(geometry, i))
+                              uncertainty=fitted.length(geometry, i), template="" if limit > 0 else "none")
 
 
 LSL = RuleSpec(
     "LSL", "grade", "Slope length: one grade longer than the limit for its steepness and the speed",
     "slope length (PVI to PVI, horizontal)", "m", MAX, measure_lsl,
     {"max_length_m": SPEED_GRADE_TABLE, "free_grade_percent": SPEED_TABLE},
-    {"": "slope {grade} % is {value} m long, more than {limit} m ({how}, {speed} km/h)"},
+    {"": "slope {grade} % is {value} m long, more than {limit} m ({how}, {speed} km/h)",
+     "none": "slope {grade} % is {value} m long where no length of it is allowed ({how} to {limit} m, {speed} km/h)"},
     lookup="the speed's rows by the look-up principle: a steeper grade never gets a longer length (a grade on a "
            "row takes it; up to free_grade_percent no limit; between rows the between_rows policy; past the "
            "last row the beyond_last_row policy)",

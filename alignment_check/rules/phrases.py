@@ -115,6 +115,7 @@ def _text(value, lang: str):
 ZH = {
     "MLS": "纵坡 {sign}{value}% 大于最大纵坡 {limit}%（{why}）",
     "LSL": "纵坡 {grade}% 的坡长 {value} m，大于最大坡长 {limit} m（{how}，{speed} km/h）",
+    "LSL:none": "纵坡 {grade}% 的坡长 {value} m，此坡度不容许任何坡长（{how}至 {limit} m，{speed} km/h）",
     "MIN-LEN": "{from} 至 {to} 的纵坡 {grade}% 坡长 {value} m，小于 {speed} km/h 的最小坡长 {limit} m",
     "DRAIN": "纵坡 {sign}{value}% 小于 {limit}%：位于路堑、低填方或排水不良路段时需设纵向排水",
     "LSL-SUM": "{direction}连续上坡 {from}–{to}：Σ L/Lmax = {parts} = {value} > 1；在 {at_from}–{at_to} 段超过 1（{speed} km/h）",
