@@ -58,10 +58,10 @@ def test_no_header_default_layout_and_units(write):
 @pytest.mark.parametrize("text,match", [
     ("station,elevation\n0,1\n100,abc\n", r"line 3, column 2"),
     ("station,elevation\n0,1\n100,nan\n", "not a finite number"),
-    ("station,elevation\n0,1\n200,3\n100,2\n", "comes after 200.000 m"),
+    ("station,elevation\n0,1\n200,3\n100,2\n", r"comes after K0\+200\.000 "),
     ("station,elevation\n0,1\n", "at least two"),
     ("", "empty"),
-    ("station,elevation\n0,1\n100,2\n100,3\n", "two PVIs at station 100.000"),
+    ("station,elevation\n0,1\n100,2\n100,3\n", r"two PVIs at station K0\+100\.000 "),
     ("station,elevation\n" + "1" * 400 + "+100,5\n1+200,6\n", "is not a finite number"),  # was an OverflowError
 ])
 def test_bad_tables(write, text, match):
@@ -256,3 +256,84 @@ def test_station_equation_row_in_100ft_notation(write):
     assert any(i.code == "STATION-EQUATION-APPLIED" for i in r.issues)
     with pytest.raises(InputError, match=r"line 1: .*below 100"):
         read(write("bad.csv", "1477+51.22,1+180\n1470+00,700,0\n1475+00,701,200\n"), units="ft")
+
+
+# --- trial R: curve-length and radius aliases, unread columns, stations as written ----------
+
+CURVE_TABLE = "{sta},{z},{col}\n0,100,\n300,106,{v}\n600,100,\n"
+
+
+@pytest.mark.parametrize("name", ["VC Length", "VCL", "vc_length", "curve_length", "Curve Length (ft)",
+                                  "Vertical Curve Length", "Profile Curve Length", "L", "length", "竖曲线长度"])
+def test_curve_length_aliases_in_a_feet_table(write, name):
+    """`station,elevation,vc_length` with --units ft gave false "no vertical curve" errors: the
+    column was dropped without a word."""
+    r = read(write("t.csv", CURVE_TABLE.format(sta="station", z="elevation", col=name, v=200)), units="ft")
+    (p,) = r.profiles
+    assert p.pvis[1].curve_length_m == pytest.approx(200 * FT)
+    assert not [i for i in r.issues if i.code == "COLUMN-UNUSED"]
+
+
+@pytest.mark.parametrize("name", ["R", "radius", "vc_radius", "VC Radius", "Curve Radius", "半径", "竖曲线半径",
+                                  "竖曲线半径R"])
+def test_radius_aliases(write, name):
+    r = read(write("t.csv", CURVE_TABLE.format(sta="桩号", z="高程", col=name, v=4000)))
+    assert r.profiles[0].pvis[1].radius_m == 4000
+    assert not [i for i in r.issues if i.code == "COLUMN-UNUSED"]
+
+
+def test_every_unread_header_column_is_a_warning(write):
+    text = ("No.,PVI Station,PVI Elevation,Grade In (%),K Value,VCL,Remarks,\n"
+            "1,0,100,,,,\n2,300,106,2,50,200,crest\n3,600,100,-2,,,\n")
+    r = read(write("t.csv", text))
+    unused = [i for i in r.issues if i.code == "COLUMN-UNUSED"]
+    assert [i.location for i in unused] == ["line 1, column 1", "line 1, column 4", "line 1, column 5",
+                                            "line 1, column 7"]  # the empty trailing cell names nothing
+    assert all(i.severity == "warning" for i in unused)
+    assert "'Grade In (%)'" in unused[1].message and "grades are computed" in unused[1].message
+    assert "K values are not read" in unused[2].message
+    assert r.profiles[0].pvis[1].curve_length_m == 200
+
+
+def test_a_second_column_for_a_field_is_a_warning_naming_the_one_read(write):
+    r = read(write("t.csv", "station,elevation,VCL,length\n0,100,,\n300,106,200,300\n600,100,,300\n"))
+    assert r.profiles[0].pvis[1].curve_length_m == 200
+    (w,) = [i for i in r.issues if i.code == "COLUMN-UNUSED"]
+    assert w.location == "line 1, column 4" and "column 3 'VCL' is read as the vertical curve length" in w.message
+
+
+def test_a_bare_length_column_is_read_as_the_curve_length_said(write):
+    r = read(write("t.csv", "station,elevation,Length\n0,100,\n300,106,200\n600,100,\n"))
+    assert r.profiles[0].pvis[1].curve_length_m == 200
+    assert any(i.code == "COLUMN-ASSUMED" and i.location == "line 1, column 3" for i in r.issues)
+
+
+def test_a_bare_length_column_of_pvi_distances_is_a_segment_length_not_read(write):
+    """A bare `length` whose values are the distances between PVIs is a segment's length (坡长):
+    reading it as curve lengths would overlap every curve."""
+    r = read(write("t.csv", "station,elevation,length\n0,100,\n300,106,300\n700,100,400\n"))
+    assert [x.curve_length_m for x in r.profiles[0].pvis] == [0, 0, 0]
+    (w,) = [i for i in r.issues if i.code == "COLUMN-UNUSED"]
+    assert w.severity == "warning" and "distances between PVIs" in w.message
+
+
+def test_messages_name_stations_as_the_feet_table_writes_them(write):
+    with pytest.raises(InputError, match=r"line 4: station 11\+50\.00 \(350\.520 m\) comes after "
+                                         r"12\+00\.00 \(365\.760 m\) \(line 3\)"):
+        read(write("t.csv", "station,elevation\n0+00,1\n12+00,2\n11+50,3\n"), units="ft")
+    r = read(write("d.csv", "station,elevation\n0+00,1\n12+00,2\n12+00,2\n15+00,2.5\n"), units="ft")
+    assert any(i.code == "PVI-DUPLICATE" and "12+00.00 (365.760 m)" in i.message for i in r.issues)
+
+
+def test_messages_name_stations_in_k_notation(write):
+    with pytest.raises(InputError, match=r"two PVIs at station K0\+150\.000 with"):
+        read(write("t.csv", "桩号,高程\nK0+000,1\nK0+150,2\nK0+150,3\n"))
+    r = read(write("g.csv", "桩号,高程\nK0+000,1\nK0+100,2\nK0+150,200\n"))
+    assert any(i.code == "GRADE-ABSURD" and "between K0+100.000 and K0+150.000 is" in i.message for i in r.issues)
+
+
+def test_station_equation_issue_shows_the_values_as_written():
+    """il2_vc.csv: "internal = 148292 + …" dropped the .43 (formatted with :g)."""
+    r = read(CORPUS / "il2_vc.csv", units="ft")
+    (applied,) = [i for i in r.issues if i.code == "STATION-EQUATION-APPLIED"]
+    assert "internal = 148292.43 + (station − 0)" in applied.message

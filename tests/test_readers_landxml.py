@@ -116,7 +116,7 @@ def test_quirks_newline_text_duplicate_pvi_latin1(write):
 
 def test_duplicate_station_different_elevation_is_error(write):
     r_path = write("d.xml", lx("<PVI>0 100</PVI><PVI>100 102</PVI><PVI>100 103</PVI><PVI>200 101</PVI>"))
-    with pytest.raises(InputError, match="two PVIs at station 100.000"):
+    with pytest.raises(InputError, match=r"two PVIs at station K0\+100\.000 "):
         read(r_path)
 
 
@@ -254,3 +254,11 @@ def test_undeclared_latin1_is_read_and_said(write):
     r = read(path)
     assert r.profiles[0].alignment == "Tiev\xe4"
     assert any(i.code == "ENCODING-ASSUMED" for i in r.issues)
+
+
+def test_station_order_error_in_an_imperial_file_names_100ft_stations(write):
+    """Reader messages name stations as the file writes them (100-ft stations in feet), the
+    internal metres beside them."""
+    xml = lx("<PVI>0 100</PVI><PVI>1200 102</PVI><PVI>1150 103</PVI>", '<Units><Imperial linearUnit="foot"/></Units>')
+    with pytest.raises(InputError, match=r"station 11\+50\.00 \(350\.520 m\) comes after 12\+00\.00 \(365\.760 m\)"):
+        read(write("f.xml", xml))

@@ -7,7 +7,7 @@ import os
 
 from ..errors import InputError
 from ..files import check_regular, open_regular  # noqa: F401 (the readers' names for them)
-from ..model import PVI, Issue
+from ..model import PVI, Issue, Stationing
 
 # Length units to metres. Exact by definition: international foot 0.3048 m, US survey foot
 # 1200/3937 m (US Metric Law of 1866), inch 0.0254 m, mile 1609.344 m.
@@ -129,12 +129,15 @@ def _refuse_other_formats(data: bytes, path: str) -> None:
         raise InputError(path, "this is a DXF drawing, not a text table: give it the .dxf suffix")
 
 
-def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[Issue]]:
+def clean_pvis(pvis: list[PVI], path: str, where: str,
+               stationing: Stationing = Stationing()) -> tuple[list[PVI], list[Issue]]:
     """Check station order, merge duplicate PVIs, flag absurd values.
 
     Stations must increase: a decrease is an error naming both places (never sorted silently).
     A repeated station with the same elevation (within 1 mm) is merged, keeping the curve of
     either; with a different elevation it is an error (a vertical step cannot be driven).
+    Messages name stations as the file writes them (``stationing``: the reader's notation and
+    station equations; K notation by default), with the metres where they differ.
     """
     issues = CappedIssues()
     _check_bounds(pvis, path, where)
@@ -142,11 +145,24 @@ def clean_pvis(pvis: list[PVI], path: str, where: str) -> tuple[list[PVI], list[
     if _in_range_and_increasing(xs, zs):  # nothing to merge or flag point by point
         out = list(pvis)
     else:
-        out = _ordered(pvis, path, where, issues)
+        out = _ordered(pvis, path, where, issues, stationing)
         xs, zs = _stations_and_elevations(out)
-    _check_extent(out, path, where)
-    _flag_absurd_grades(out, xs, zs, issues)
+    _check_extent(out, path, where, stationing)
+    _flag_absurd_grades(out, xs, zs, issues, stationing)
     return out, issues.result()
+
+
+def station_text(stationing: Stationing, station_m: float) -> str:
+    """A station for a reader's message: as the file writes it (``K0+150.000``), followed by the
+    internal metres where those read differently (``11+50.00 (350.520 m)``: 100-ft stations,
+    station equations). A station beyond any road's (a file in the wrong units) stays in metres:
+    its hundreds of digits would say nothing."""
+    if not abs(station_m) < 1e9:
+        return f"{station_m:.6g} m"
+    shown = stationing.show(station_m)
+    if stationing.notation == "K" and not stationing.equations:
+        return shown  # K notation in metres: the shown station is the metres
+    return f"{shown} ({station_m:.3f} m)"
 
 
 def _stations_and_elevations(pvis: list[PVI]) -> tuple[list[float], list[float]]:
@@ -160,7 +176,8 @@ def _in_range_and_increasing(xs: list[float], zs: list[float]) -> bool:
         all(b - a > 1e-3 for a, b in zip(xs, xs[1:]))
 
 
-def _ordered(pvis: list[PVI], path: str, where: str, issues: CappedIssues) -> list[PVI]:
+def _ordered(pvis: list[PVI], path: str, where: str, issues: CappedIssues,
+             stationing: Stationing) -> list[PVI]:
     """The PVIs with elevations out of range flagged and duplicates merged; a station that goes
     back, or a repeated station at another elevation, is an InputError."""
     out: list[PVI] = []
@@ -168,46 +185,52 @@ def _ordered(pvis: list[PVI], path: str, where: str, issues: CappedIssues) -> li
         if not (ELEVATION_RANGE_M[0] <= p.elevation_m <= ELEVATION_RANGE_M[1]):
             issues.append(Issue("ELEVATION-RANGE", f"elevation {p.elevation_m:.3f} m is outside "
                                 f"{ELEVATION_RANGE_M[0]:g}..{ELEVATION_RANGE_M[1]:g} m", p.location))
-        if out and _merged(out, p, path, where, issues):
+        if out and _merged(out, p, path, where, issues, stationing):
             continue
         out.append(p)
     return out
 
 
-def _merged(out: list[PVI], p: PVI, path: str, where: str, issues: CappedIssues) -> bool:
+def _merged(out: list[PVI], p: PVI, path: str, where: str, issues: CappedIssues, stationing: Stationing) -> bool:
     """True where ``p`` repeats the last PVI kept (merged into it: the one with a curve kept)."""
     prev, location = out[-1], p.location or where
     if p.station_m < prev.station_m - 1e-6:
-        raise InputError(path, f"station {p.station_m:.3f} m comes after {prev.station_m:.3f} m "
-                         f"({prev.location}): stations must increase", location)
+        raise InputError(path, f"station {station_text(stationing, p.station_m)} comes after "
+                         f"{station_text(stationing, prev.station_m)} ({prev.location}): stations must increase",
+                         location)
     if abs(p.station_m - prev.station_m) > 1e-3:
         return False
     if abs(p.elevation_m - prev.elevation_m) > 1e-3:
-        raise InputError(path, f"two PVIs at station {p.station_m:.3f} m with elevations "
+        raise InputError(path, f"two PVIs at station {station_text(stationing, p.station_m)} with elevations "
                          f"{prev.elevation_m:.3f} and {p.elevation_m:.3f} m", location)
     out[-1] = prev if prev.curve_length_m or prev.radius_m else p
-    issues.append(Issue("PVI-DUPLICATE", f"duplicate PVI at station {p.station_m:.3f} m merged", p.location))
+    issues.append(Issue("PVI-DUPLICATE", f"duplicate PVI at station {station_text(stationing, p.station_m)} merged",
+                        p.location))
     return True
 
 
-def _check_extent(out: list[PVI], path: str, where: str) -> None:
+def _check_extent(out: list[PVI], path: str, where: str, stationing: Stationing) -> None:
     """At least two points, and no longer than any road."""
     if len(out) < 2:
         raise InputError(path, f"{len(out)} distinct point(s): a profile needs at least two", where)
-    if abs(out[0].station_m) > MAX_PROFILE_LENGTH_M or out[-1].station_m - out[0].station_m > MAX_PROFILE_LENGTH_M:
-        raise InputError(path, f"stations {out[0].station_m:.6g} to {out[-1].station_m:.6g} m: longer than any road "
-                         f"({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the units and columns", where)
+    first, last = out[0].station_m, out[-1].station_m
+    if abs(first) > MAX_PROFILE_LENGTH_M or last - first > MAX_PROFILE_LENGTH_M:
+        raise InputError(path, f"stations {station_text(stationing, first)} to {station_text(stationing, last)}: "
+                         f"longer than any road ({MAX_PROFILE_LENGTH_M / 1000:.0f} km); check the units and columns",
+                         where)
 
 
-def _flag_absurd_grades(out: list[PVI], xs: list[float], zs: list[float], issues: CappedIssues) -> None:
+def _flag_absurd_grades(out: list[PVI], xs: list[float], zs: list[float], issues: CappedIssues,
+                        stationing: Stationing) -> None:
     """A warning for each grade steeper than 100 % (units or columns mixed up); ``xs`` and ``zs``
     are the PVIs' stations and elevations (made once per profile)."""
     steep = [k for k in range(len(out) - 1) if abs(zs[k + 1] - zs[k]) > xs[k + 1] - xs[k]]
     for a, b in ((out[k], out[k + 1]) for k in steep):
         g = (b.elevation_m - a.elevation_m) / (b.station_m - a.station_m)
         if abs(g) > 1.0:
-            issues.append(Issue("GRADE-ABSURD", f"grade {100 * g:.1f} % between {a.station_m:.3f} and "
-                                f"{b.station_m:.3f} m is steeper than 100 %: check units and columns",
+            issues.append(Issue("GRADE-ABSURD", f"grade {100 * g:.1f} % between "
+                                f"{station_text(stationing, a.station_m)} and "
+                                f"{station_text(stationing, b.station_m)} is steeper than 100 %: check units and columns",
                                 b.location, "warning"))
 
 

@@ -6,8 +6,8 @@ decode (``_common.decode_text``) → tokenize (``_tokenize``) → locate columns
 a header by its aliases, else the header-less layout) → parse rows (``_parse_rows``) →
 station equations (``_apply_equations``) → clean (``_common.clean_pvis``).
 
-Columns are found by header aliases; a table with no header is read as (station, elevation
-[, curve length]) unless its columns prove another layout (the FreeCAD Trails layout
+Columns are found by header aliases (``csvheader``; a header cell not read is a warning); a
+table with no header is read as (station, elevation [, curve length]) unless its columns prove another layout (the FreeCAD Trails layout
 station, curve length, elevation, grade in %, grade out %, recognised by its grades agreeing
 with the elevations). The optional columns (curve length, radius) may be missing from any
 row, the first and the last included: such a row is a PVI without a curve. Every assumption
@@ -28,38 +28,15 @@ from itertools import islice
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation, Stationing
 from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense, read_table_bytes
+from .csvheader import ALIASES, BARE_LENGTH, bare_length, match_columns, norm, unused_columns
 from .options import CsvOptions
 
 _METRIC = Stationing()  # K notation in metres: what a table is read as unless --units says feet
 
-# Header names as designers write them (compared lower-case, a unit in brackets removed).
-ALIASES = {
-    "station": ["station", "chainage", "sta", "sta.", "pvi station", "pvi_station", "pvi sta", "stationing", "kp",
-                "km", "pk", "progressive", "progressiva", "abscisse", "station (m)", "dist", "distance",
-                "桩号", "变坡点桩号", "里程", "里程桩号", "变坡点里程", "中桩桩号"],
-    "elevation": ["elevation", "elev", "elev.", "z", "level", "height", "rl", "reduced level", "pvi elevation",
-                  "pvi_elevation", "pvi elev", "design elevation", "design level", "höhe", "hoehe", "quota",
-                  "cota", "altitude", "cote",
-                  "高程", "设计高程", "变坡点高程", "标高", "设计标高", "变坡点标高", "路面标高", "设计高"],
-    "length": ["curve length", "curve_length", "l", "vc length", "vcl", "lvc", "vc", "length", "竖曲线长度", "曲线长",
-               "竖曲线长", "曲线长度"],
-    "radius": ["radius", "r", "curve radius", "vc radius", "竖曲线半径", "半径"],
-}
 _SPACE = re.compile(r"[^\S\n]")
 #: Columns a PVI table may have (a wide survey export has a few dozen).
 MAX_COLUMNS = 256
-_UNIT_SUFFIX = re.compile(r"\s*[\(\[（].*?[\)\]）]\s*$")
-# Words that mark a column as something else (ground, grade, remarks), never a design value.
-_OTHER = ("地面", "原地", "ground", "existing", "坡度", "grade", "备注", "remark", "坡长")
-# Substrings that identify a column when no alias matches exactly (e.g. "竖曲线半径R").
-_CONTAINS = {"station": ("桩号", "里程", "station", "chainage"),
-             "elevation": ("设计高程", "高程", "标高", "elev", "level", "height"),
-             "length": ("曲线长", "curve length"), "radius": ("半径", "radius")}
 _Rows = list[tuple[int, list[str]]]  # (line number, cells) of the rows that have a cell
-
-
-def _norm(h: str) -> str:
-    return _UNIT_SUFFIX.sub("", h.strip().strip('"').lower()).strip()
 
 
 # --- tokenize -----------------------------------------------------------------------------
@@ -144,10 +121,13 @@ def read(path: str, options: CsvOptions | None = None) -> ReadResult:
         return ifctable.read_text(path, text, issues, units)
     numbered = _tokenize(text, path)
     factor, stationing = _units(path, units, issues)
-    name, cols, data_rows, equations_raw = _locate(path, numbered, issues, stationing)
+    name, cols, data_rows, equations_raw, bare = _locate(path, numbered, issues, stationing)
     pvis_raw = _parse_rows(path, data_rows, cols, stationing, issues)
+    if bare is not None:
+        pvis_raw = bare_length(pvis_raw, bare, issues)
     pvis, equations = _apply_equations(pvis_raw, equations_raw, factor, issues)
-    pvis, more = clean_pvis(pvis, path, "table")
+    stationing = stationing.with_equations(equations)
+    pvis, more = clean_pvis(pvis, path, "table", stationing)
     issues.extend(more)
     kind = "pvi"
     if looks_dense(pvis):
@@ -156,7 +136,7 @@ def read(path: str, options: CsvOptions | None = None) -> ReadResult:
                             "grade line and fitted into tangents and vertical curves", "", "info"))
     alignment = name or os.path.splitext(os.path.basename(path))[0]
     return ReadResult((Profile(source=path, alignment=alignment, name="design", pvis=tuple(pvis), kind=kind,
-                               stationing=stationing.with_equations(equations)),), tuple(issues))
+                               stationing=stationing),), tuple(issues))
 
 
 def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, Stationing]:
@@ -174,50 +154,31 @@ def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, St
 # --- locate columns -----------------------------------------------------------------------
 
 def _locate(path, numbered, issues, stationing):
-    """(name, columns, data rows, station-equation rows) of the table, header or not."""
+    """(name, columns, data rows, station-equation rows, the bare-named curve-length column
+    (line, column, name) or None) of the table, header or not."""
     header = _find_header(numbered)
     if header is None:
         _refuse_unmatched_header(path, numbered)
-        return _headerless(path, numbered, issues, stationing)
+        return (*_headerless(path, numbered, issues, stationing), None)
     at, cols = header
     name = None
     for _, r in numbered[:at]:  # the name: the last row above the header that starts with a word
         if r[0] and not _is_number(r[0]):
             name = r[0]
-    return name, cols, numbered[at + 1:], []
+    line, cells = numbered[at]
+    issues.extend(unused_columns(line, cells, cols).result())
+    bare = None
+    if "length" in cols and norm(cells[cols["length"]]) in BARE_LENGTH:
+        bare = (line, cols["length"], cells[cols["length"]])
+    return name, cols, numbered[at + 1:], [], bare
 
 
 def _find_header(numbered: _Rows) -> tuple[int, dict[str, int]] | None:
     """(index, columns) of the first of the first ten rows that names a station and an elevation."""
     for at, (_, r) in enumerate(numbered[:10]):
-        cols = _match_columns(r)
+        cols = match_columns(r)
         if "station" in cols and "elevation" in cols:
             return at, cols
-    return None
-
-
-def _match_columns(r: list[str]) -> dict[str, int]:
-    """The column of each field a row of names gives: by an alias, else by a word its name contains."""
-    normed = [_norm(h) for h in r]
-    cols: dict[str, int] = {}
-    for i, key in enumerate(normed):
-        for field, names in ALIASES.items():
-            if key in names:
-                cols.setdefault(field, i)
-    for field, parts in _CONTAINS.items():
-        if field not in cols:
-            hit = _column_containing(normed, parts, cols.values())
-            if hit is not None:
-                cols[field] = hit
-    return cols
-
-
-def _column_containing(normed: list[str], parts, taken) -> int | None:
-    """The first column not ``taken`` whose name contains one of ``parts`` (in turn) and no ``_OTHER``."""
-    for part in parts:
-        for i, h in enumerate(normed):
-            if part in h and i not in taken and not any(o in h for o in _OTHER):
-                return i
     return None
 
 
@@ -230,7 +191,7 @@ def _refuse_unmatched_header(path, numbered) -> None:
         filled = _filled(r)
         if any(map(_is_number, filled)):
             return  # the data has begun: no header
-        cols = _match_columns(r)
+        cols = match_columns(r)
         if len(filled) >= 2 and (cols or len(filled) == data_width):
             raise _missing_columns(path, n, filled, r, cols)
 
@@ -278,7 +239,7 @@ def _short_row(path, n, r, filled):
 
 
 def _leading_rows(path: str, leading: _Rows, first_full: tuple[int, list[str]], issues: list[Issue],
-                  stationing: Stationing) -> tuple[_Rows, list[tuple[float, float, int]]]:
+                  stationing: Stationing) -> tuple[_Rows, list[tuple[float, float, int, str, str]]]:
     """Short rows before the first full row: a PVI where its station comes before the first full row's
     (stations increase), else a station equation (back, ahead), applied where the stations restart."""
     try:
@@ -286,7 +247,7 @@ def _leading_rows(path: str, leading: _Rows, first_full: tuple[int, list[str]], 
     except (ValueError, IndexError):
         return leading, []  # the first full row is bad: the row-by-row checks name it
     pvi_rows: _Rows = []
-    equations_raw: list[tuple[float, float, int]] = []
+    equations_raw: list[tuple[float, float, int, str, str]] = []  # back, ahead, line, as written
     for n, r in leading:
         back_text, ahead_text = _filled(r)
         try:
@@ -296,7 +257,7 @@ def _leading_rows(path: str, leading: _Rows, first_full: tuple[int, list[str]], 
         if back < first_sta - 1e-9 and not equations_raw:
             pvi_rows.append((n, r))
             continue
-        equations_raw.append((back, ahead, n))
+        equations_raw.append((back, ahead, n, back_text, ahead_text))
         issues.append(Issue("STATION-EQUATION", f"row {n} read as a station equation: back {back_text}, ahead "
                             f"{ahead_text} (its station is not before the first data row's)", f"line {n}", "info"))
     return pvi_rows, equations_raw
@@ -437,12 +398,12 @@ def _internal_stations(pvis_raw, equations_raw, factor: float, issues: list[Issu
     prev_display = -math.inf  # the first row restarts nothing
     for sta, z, length, radius, n in pvis_raw:
         if sta < prev_display - 1e-9 and eq_iter:
-            back, ahead, eq_row = eq_iter.pop(0)
+            back, ahead, eq_row, back_text, ahead_text = eq_iter.pop(0)
             if sta >= ahead:
                 equations.append(StationEquation((back + offset) * factor, back * factor, ahead * factor))
                 offset += back - ahead
                 issues.append(Issue("STATION-EQUATION-APPLIED", f"stations restart at row {n}: station equation "
-                                    f"of row {eq_row} applied (internal = {back:g} + (station − {ahead:g}))",
+                                    f"of row {eq_row} applied (internal = {back_text[:30]} + (station − {ahead_text[:30]}))",
                                     f"line {n}", "info"))
         prev_display = sta
         rows.append((sta + offset, z, length, radius, n))

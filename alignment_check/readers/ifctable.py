@@ -65,11 +65,12 @@ def read_text(path: str, text: str, issues: list[Issue], units: str | None) -> R
     issues.append(Issue("IFC-TABLE", f"read as an IFC segment table: {len(segments)} vertical segments; gradients "
                         "as ratios; radius signs not used (crest or sag from the gradients)", "", "info"))
     pvis = _pvis(path, segments, issues)
-    pvis, more = clean_pvis(pvis, path, "table")
+    stationing = Stationing.for_unit(factor)
+    pvis, more = clean_pvis(pvis, path, "table", stationing)
     issues.extend(more)
     name = os.path.splitext(os.path.basename(path))[0]
     return ReadResult((Profile(source=path, alignment=name, name="design", pvis=tuple(pvis),
-                               stationing=Stationing.for_unit(factor)),), tuple(issues))
+                               stationing=stationing),), tuple(issues))
 
 
 def _factor(path: str, units: str | None, issues: list[Issue]) -> float:

@@ -224,7 +224,7 @@ def _design_profile(pa: Element, a_index: int, prof_where: str, base: Profile, f
     pa_name = pa.get("name") or f"ProfAlign {a_index}"
     pa_where = f"{prof_where}/ProfAlign[{pa_name}]"
     try:
-        pvis, pvi_issues = _prof_align(pa, base.source, pa_where, f, fz)
+        pvis, pvi_issues = _prof_align(pa, base.source, pa_where, f, fz, base.stationing)
     except InputError as exc:
         issues.append(Issue("PROFILE-ERROR", exc.reason, exc.location or pa_where, "error"))
         return None
@@ -276,8 +276,10 @@ def _mph_to_kmh(speed_mph: float, where: str, issues: list[Issue]) -> float:
     return round(kmh, 3)
 
 
-def _prof_align(pa: Element, path: str, where: str, f: float, fz: float) -> tuple[list[PVI], list[Issue]]:
-    """The PVIs of one ``ProfAlign`` [m], cleaned, and what cleaning them said."""
+def _prof_align(pa: Element, path: str, where: str, f: float, fz: float,
+                stationing: Stationing) -> tuple[list[PVI], list[Issue]]:
+    """The PVIs of one ``ProfAlign`` [m], cleaned, and what cleaning them said (stations named as
+    the alignment's ``stationing`` writes them)."""
     pvis: list[PVI] = []
     counts: dict[str, int] = {}
     for child in pa:
@@ -291,7 +293,7 @@ def _prof_align(pa: Element, path: str, where: str, f: float, fz: float) -> tupl
         pvis.append(curve(child, sta * f, z * fz, path, loc, f))
     if not pvis:
         raise InputError(path, "ProfAlign has no PVI or curve", where)
-    return clean_pvis(pvis, path, where)
+    return clean_pvis(pvis, path, where, stationing)
 
 
 def _station_elevation(child: Element, path: str, loc: str) -> tuple[float, float]:

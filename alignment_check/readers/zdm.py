@@ -33,7 +33,7 @@ def read(path: str, options: ZdmOptions | None = None) -> ReadResult:
     pvis = _pvi_rows(lines, path)
     if len(pvis) != count:
         issues.append(Issue("ZDM-COUNT", f"line 2 announces {count} PVIs, the file has {len(pvis)}", "line 2"))
-    pvis, more = clean_pvis(pvis, path, "zdm")
+    pvis, more = clean_pvis(pvis, path, "zdm", Stationing())  # 纬地 files: metres, K notation
     issues.extend(more)
     name = os.path.splitext(os.path.basename(path))[0]
     return ReadResult((Profile(source=path, alignment=name, name="design", pvis=tuple(pvis)),), tuple(issues))

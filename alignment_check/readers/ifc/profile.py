@@ -39,14 +39,15 @@ def _profile(v, alignment, model, raw: _RawStep, f: float, path: str) -> Profile
     segs = _repaired(_segments(entities, raw, f, path, issues), path, where, issues)
     offset, equations = _stationing(alignment, f, segs[0].start_m, path, issues)
     pvis = [p._replace(station_m=p.station_m + offset) for p in _pvis(segs)] if offset else _pvis(segs)
-    pvis, pvi_issues = clean_pvis(pvis, path, where)
+    stationing = Stationing.for_unit(f, tuple(equations))
+    pvis, pvi_issues = clean_pvis(pvis, path, where, stationing)
     name = _name(alignment) if alignment is not None else _name(v)
     start, end = _horizontal_range(alignment, raw, f)
     issues += pvi_issues + _coverage(segs, start, end, where)
     if start is not None and offset:
         start, end = start + offset, (None if end is None else end + offset)
     return Profile(source=path, alignment=name, name=getattr(v, "Name", None) or "Vertical", pvis=tuple(pvis),
-                   alignment_start_m=start, alignment_end_m=end, stationing=Stationing.for_unit(f, tuple(equations)),
+                   alignment_start_m=start, alignment_end_m=end, stationing=stationing,
                    issues=tuple(issues))
 
 
