@@ -282,14 +282,16 @@ def test_radius_aliases(write, name):
     assert not [i for i in r.issues if i.code == "COLUMN-UNUSED"]
 
 
-def test_every_unread_header_column_is_a_warning(write):
+def test_every_unread_header_column_is_an_issue(write):
     text = ("No.,PVI Station,PVI Elevation,Grade In (%),K Value,VCL,Remarks,\n"
             "1,0,100,,,,\n2,300,106,2,50,200,crest\n3,600,100,-2,,,\n")
     r = read(write("t.csv", text))
     unused = [i for i in r.issues if i.code == "COLUMN-UNUSED"]
     assert [i.location for i in unused] == ["line 1, column 1", "line 1, column 4", "line 1, column 5",
                                             "line 1, column 7"]  # the empty trailing cell names nothing
-    assert all(i.severity == "warning" for i in unused)
+    # numbering and remarks hold no design value, grades are computed: notes; a K value defines
+    # a curve the checker does not read: a warning
+    assert [i.severity for i in unused] == ["info", "info", "warning", "info"]
     assert "'Grade In (%)'" in unused[1].message and "grades are computed" in unused[1].message
     assert "K values are not read" in unused[2].message
     assert r.profiles[0].pvis[1].curve_length_m == 200
@@ -337,3 +339,24 @@ def test_station_equation_issue_shows_the_values_as_written():
     r = read(CORPUS / "il2_vc.csv", units="ft")
     (applied,) = [i for i in r.issues if i.code == "STATION-EQUATION-APPLIED"]
     assert "internal = 148292.43 + (station − 0)" in applied.message
+
+
+@pytest.mark.parametrize("text, severity, says", [
+    ("station,elevation\n0,100\n300,106\n", "warning", "give --units ft|usft"),            # English, plain numbers
+    ("0,100\n300,106\n600,100\n", "warning", "give --units ft|usft"),                      # no header
+    ("station,elevation\n10+00,100\n13+00,106\n", "warning", "'10+00' look like 100-ft stations"),
+    ("桩号,高程\n0,100\n300,106\n", "info", "a Chinese or K-station table"),
+    ("station,elevation\nK0+000,100\nK0+300,106\n", "info", "a Chinese or K-station table"),
+])
+def test_a_table_without_units_says_it_was_read_as_metres(write, text, severity, says):
+    """A table in feet read as metres changes every verdict: where nothing says metres (no Chinese
+    header, no K station) the assumption is a warning, shown without -v."""
+    (i,) = [i for i in read(write("u.csv", text)).issues if i.code == "UNITS-ASSUMED"]
+    assert i.severity == severity and says in i.message
+    assert not [i for i in read(write("u.csv", text), units="ft").issues if i.code == "UNITS-ASSUMED"]
+
+
+def test_remarks_and_numbering_columns_are_notes_an_unknown_column_a_warning(write):
+    r = read(write("c.csv", "序号,桩号,高程,竖曲线长度,备注,超高\n1,0,100,,,\n2,300,106,200,凸,\n3,600,100,,,\n"))
+    unused = {i.message.split("'")[1]: i.severity for i in r.issues if i.code == "COLUMN-UNUSED"}
+    assert unused == {"序号": "info", "备注": "info", "超高": "warning"}

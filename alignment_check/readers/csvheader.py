@@ -46,6 +46,13 @@ _UNUSED_WHY = {
     "切线长": "tangent lengths are not read (give the curve length or radius)",
 }
 
+# Columns that hold no design value (remarks, numbering, the ground line): an info note, not a
+# warning; the warning is for a column the checker does not know, which may hold what it misses.
+_NO_DESIGN_VALUE = ("备注", "remark", "note", "说明", "description", "comment", "序号", "编号")
+_GROUND = ("地面", "原地", "ground", "existing")
+_NO_DESIGN_VALUE_EXACT = ("no", "no.", "id", "#", "nr", "nr.")
+_GROUND_WHY = "the ground line is not checked"
+
 _UNIT_SUFFIX = re.compile(r"\s*[\(\[（].*?[\)\]）]\s*$")
 # Words that mark a column as something else (ground, grade, remarks), never a design value.
 _OTHER = ("地面", "原地", "ground", "existing", "坡度", "grade", "备注", "remark", "坡长")
@@ -62,8 +69,9 @@ def norm(h: str) -> str:
 
 
 def unused_columns(line: int, cells: list[str], cols: dict[str, int]) -> CappedIssues:
-    """A warning for each named header cell the checker does not read: a column not recognised,
-    or a second column for a field another column gives."""
+    """An issue for each named header cell the checker does not read: a warning for a column not
+    recognised or a second column for a field another column gives, a note for one known to hold
+    no design value (remarks, numbering, the ground line, grades the checker computes)."""
     issues = CappedIssues()
     read_as = {i: field for field, i in cols.items()}
     for i, cell in enumerate(cells):
@@ -75,12 +83,26 @@ def unused_columns(line: int, cells: list[str], cols: dict[str, int]) -> CappedI
             why = f"column {cols[twin] + 1} {cells[cols[twin]]!r} is read as the {FIELD_NAMES[twin]}"
             if twin == "length" and key in BARE_LENGTH:
                 why += f" (a bare {cell[:20]!r} may be a segment's length)"
+            severity = "warning"  # two columns for one field: the reader chose
         else:
-            why = _UNUSED_WHY.get(key) or next((w for k, w in _UNUSED_WHY.items() if len(k) > 1 and k in key),
-                                               "the checker reads no such column")
+            why, severity = _why_unused(key)
         issues.append(Issue("COLUMN-UNUSED", f"column {i + 1} {cell[:40]!r} is not read: {why}",
-                            f"line {line}, column {i + 1}", "warning"))
+                            f"line {line}, column {i + 1}", severity))
     return issues
+
+
+def _why_unused(key: str) -> tuple[str, str]:
+    """Why a header cell no field takes is not read, and how much it matters: ``info`` for a
+    column known to hold no design value (or one the checker computes), ``warning`` for one it
+    does not know."""
+    known = _UNUSED_WHY.get(key) or next((w for k, w in _UNUSED_WHY.items() if len(k) > 1 and k in key), None)
+    if known is not None:  # a K value or tangent length defines a curve the checker then misses
+        return known, "info" if known.startswith("grades") else "warning"
+    if any(w in key for w in _GROUND):
+        return _GROUND_WHY, "info"
+    if key in _NO_DESIGN_VALUE_EXACT or any(w in key for w in _NO_DESIGN_VALUE):
+        return "it holds no design value", "info"
+    return "the checker reads no such column", "warning"
 
 
 def names_field(key: str, field: str) -> bool:

@@ -123,6 +123,8 @@ def read(path: str, options: CsvOptions | None = None) -> ReadResult:
     factor, stationing = _units(path, units, issues)
     name, cols, data_rows, equations_raw, bare = _locate(path, numbered, issues, stationing)
     pvis_raw = _parse_rows(path, data_rows, cols, stationing, issues)
+    if not units:
+        _assumed_metres(numbered, data_rows, cols["station"], issues)
     if bare is not None:
         pvis_raw = bare_length(pvis_raw, bare, issues)
     pvis, equations = _apply_equations(pvis_raw, equations_raw, factor, issues)
@@ -143,9 +145,7 @@ def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, St
     """The length unit in metres and the table's stationing (US 100-ft stations ``1131+00``
     where the table is in feet, K notation in metres)."""
     if not units:
-        issues.append(Issue("UNITS-ASSUMED", "a table cannot state its units: read as metres "
-                            "(use --units ft|usft otherwise)", "", "info"))
-        return 1.0, _METRIC
+        return 1.0, _METRIC  # said by _assumed_metres, once the table's rows are known
     if units not in ("m", "ft", "usft"):
         raise InputError(path, f"--units must be m, ft or usft, not {units!r}")
     return UNIT_TO_M[units], Stationing.for_unit(UNIT_TO_M[units])
@@ -357,6 +357,25 @@ def _num(text: str, path: str, line: int, col: int, what: str) -> float:
     if not math.isfinite(value):
         raise InputError(path, f"{what} {text[:30]!r} is not a finite number", f"line {line}, column {col + 1}")
     return value
+
+
+_CJK = re.compile(r"[\u4e00-\u9fff]")
+_HUNDRED_FT = re.compile(r"^\s*-?\d+\s*[+＋]\s*\d{2}(\.\d*)?\s*$")  # 11+50, 1131+00.25: two digits after '+'
+
+
+def _assumed_metres(numbered: _Rows, data_rows, i_sta: int, issues: list[Issue]) -> None:
+    """Say that a table which states no units was read as metres: a note where it is Chinese or
+    writes K stations (metric drawings), else a warning (a table in feet read as metres changes
+    every verdict), naming the stations that look like 100-ft stations where it has them."""
+    stations = [_cell(r, i_sta) for _, r in data_rows[:200]]
+    if any(s[:1] in "Kk" for s in stations) or any(_CJK.search(c) for _, r in numbered[:3] for c in r):
+        issues.append(Issue("UNITS-ASSUMED", "no units stated: read as metres (a Chinese or K-station table)",
+                            "", "info"))
+        return
+    plus = next((s for s in stations if _HUNDRED_FT.match(s)), None)
+    looks = f"; stations such as {plus[:20]!r} look like 100-ft stations" if plus else ""
+    issues.append(Issue("UNITS-ASSUMED", f"a table cannot state its units: read as metres{looks} "
+                        "(give --units ft|usft if it is in feet)", "", "warning"))
 
 
 def _note_notation(data_rows, i_sta: int, stationing: Stationing, issues: list[Issue]) -> None:
