@@ -352,3 +352,128 @@ def test_the_writers_touch_no_private_api():
             if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module != "__future__":
                 assert not any(part.startswith("_") for part in (node.module or "").split(".")), (path.name, node.module)
                 assert not any(a.name.startswith("_") for a in node.names), (path.name, node.lineno)
+
+
+def _axes_of(xml):
+    """A scatter chart's two value axes: (position, number format, crosses, title) each."""
+    out = []
+    for ax in re.findall(r"<c:valAx>.*?</c:valAx>", xml):
+        fmt = re.search(r'<c:numFmt formatCode="([^"]*)" sourceLinked="(\d)"/>', ax)
+        out.append((re.search(r'<c:axPos val="(\w)"/>', ax).group(1), fmt and (fmt.group(1), fmt.group(2)),
+                    re.search(r'<c:crosses val="(\w+)"/>', ax).group(1), "".join(re.findall(r"<a:t>([^<]*)</a:t>", ax))))
+    return sorted(out)
+
+
+def test_chart_axes_have_number_formats_internal_station_titles_and_cross_at_their_minimum(run, write, tmp_path):
+    """A profile from -15 m: the axes meet at the plot's lower left (not at station 0 over the grade
+    line), the tick labels have a number format (no 641.215890479644), the station axis says it
+    plots internal stations in metres; in both languages, on the profile and the speed charts."""
+    path = write("neg.xml", landxml("<PVI>-15 100</PVI><PVI>300 110</PVI><PVI>640 104</PVI>"))
+    for lang, station, elevation in (("en", "Station (internal) m", "Elevation m"), ("zh", "桩号（内部）m", "高程 m")):
+        out = tmp_path / f"neg-{lang}.xlsx"
+        run(path, "--out", out, "--lang", lang, "-q")
+        charts = list(_charts(out).values())
+        assert len(charts) == 2  # the profile and the speed chart
+        for xml, y_title in zip(charts, (elevation, "km/h")):
+            (bottom, left) = _axes_of(xml)
+            assert bottom == ("b", ("0", "0"), "min", station) and '<c:min val="-15.0"/>' in xml
+            assert left == ("l", ("0.0" if y_title == elevation else "0", "0"), "min", y_title)
+
+
+def test_chart_axis_decimals_follow_the_span(run, write, tmp_path):
+    """A 14 m profile rising 0.7 m: the station ticks with a decimal, the elevations with two."""
+    from alignment_check.writers.xlsx.detail import axis_format
+
+    assert [axis_format(s) for s in (2800, 20, 14.1, 2, 1.2)] == ["0", "0", "0.0", "0.0", "0.00"]
+    path = write("short.xml", landxml("<PVI>0 90</PVI><PVI>7 90.4</PVI><PVI>14 90.7</PVI>"))
+    out = tmp_path / "s.xlsx"
+    run(path, "--out", out, "--ruleset", "jtg", "--design-speed", "40", "-q")
+    (xml,) = _charts(out).values()
+    assert [a[1][0] for a in _axes_of(xml)] == ["0.0", "0.00"]  # bottom (station), left (elevation)
+
+
+def test_detail_table_shows_the_drawn_station_where_it_differs_from_the_metres(run, write, tmp_path):
+    """A station equation (internal 1000 m is K5+000 on the drawings): the PVIs' stations as the
+    drawings and the Grades sheet write them, beside the internal metres the charts plot; a
+    profile without equations in metres has no such column."""
+    from openpyxl import load_workbook
+
+    eq = '<StaEquation staInternal="1000" staBack="1000" staAhead="5000"/>'
+    path = write("eq.xml", landxml("<PVI>0 100</PVI><PVI>1000 110</PVI><PVI>1400 112</PVI>", extra=eq))
+    out = tmp_path / "eq.xlsx"
+    run(path, "--out", out, "--ruleset", "jtg", "--design-speed", "40", "-q")
+    wb = load_workbook(out)
+    rows = cells(wb["Profile 1"])
+    assert rows[33][:3] == ["PVI station as drawn", "PVI station m", "PVI elevation m"]
+    assert [r[:2] for r in rows[34:37]] == [["K0+000.000", 0.0], ["K5+000.000", 1000.0], ["K5+400.000", 1400.0]]
+    assert [r[1] for r in cells(wb["Grades"])[2:5]] == ["K0+000.000", "K5+000.000", "K5+400.000"]
+    (xml,) = _charts(out).values()
+    assert "<c:f>'Profile 1'!$B$35:$B$37</c:f>" in xml and "<c:f>'Profile 1'!$C$35:$C$37</c:f>" in xml  # the metres
+    plain = tmp_path / "plain.xlsx"
+    run(SAMPLES / "huashan-scenic.xml", "--ruleset", "jtg", "--out", plain, "-q")
+    assert "PVI station as drawn" not in cells(load_workbook(plain)["Profile 1"])[33]
+
+
+def test_drawn_station_column_for_a_profile_in_feet(run, write, tmp_path):
+    """A table in 100-ft stations (no equations): the drawn stations in its notation, beside the
+    internal metres (10+00 is 1000 ft, 304.8 m)."""
+    from openpyxl import load_workbook
+
+    path = write("ft.csv", "station,elevation\n10+00,100\n40+00,370\n50+00,370\n")
+    out = tmp_path / "ft.xlsx"
+    run(path, "--units", "ft", "--out", out, "--ruleset", "jtg", "--design-speed", "40", "-q")
+    rows = cells(load_workbook(out)["Profile 1"])
+    assert rows[33][:2] == ["PVI station as drawn", "PVI station m"]
+    assert [r[:2] for r in rows[34:37]] == [["10+00.00", 304.8], ["40+00.00", 1219.2], ["50+00.00", 1524.0]]
+
+
+def _width_units(text):
+    """Latin characters of 10-point text ``text`` takes (a CJK character 2.6), as the writer counts."""
+    return len(text) + 0.8 * (len(text.encode()) - len(text))
+
+
+@pytest.fixture(scope="module")
+def both_languages(tmp_path_factory):
+    from openpyxl import load_workbook
+
+    from alignment_check.cli import main
+
+    books = {}
+    for lang in ("en", "zh"):
+        out = tmp_path_factory.mktemp("words") / f"w-{lang}.xlsx"
+        main([str(SAMPLES / "scenic.zdm"), "--out", str(out), "--lang", lang, "-q"])
+        books[lang] = load_workbook(out)
+    return books
+
+
+def test_cover_labels_read_whole_on_one_line(both_languages):
+    for lang, wb in both_languages.items():
+        cover = wb.worksheets[0]
+        labels = [r[0] for r in cells(cover)[2:18] if r[0]]
+        assert len(labels) >= 15 and ("Findings the simulation disagrees with" in labels) == (lang == "en")
+        width = cover.column_dimensions["A"].width
+        assert all(_width_units(v) <= 1.1 * width for v in labels), (lang, width)
+
+
+def test_findings_last_header_inside_its_column_and_totals_in_the_sheets_language(both_languages):
+    for lang, sep in (("en", "; "), ("zh", "；")):
+        findings = both_languages[lang].worksheets[2]
+        assert cells(findings)[0][-1] == ("Simulation agrees" if lang == "en" else "模拟是否一致")
+        assert findings.column_dimensions["K"].width >= 10  # "Simulation" whole on a line
+        total = cells(findings)[-1][9]
+        assert sep in total and ("；" in total) == (lang == "zh"), total
+
+
+def test_summary_speed_source_and_grades_crest_sag_fit_their_columns(both_languages):
+    for lang, wb in both_languages.items():
+        summary, grades = wb.worksheets[1], wb.worksheets[3]
+        source = cells(summary)[1][4]
+        assert lang == "en" or source == "规则集默认值"
+        assert _width_units(source) <= 1.3 * summary.column_dimensions["E"].width, source
+        assert cells(grades)[0][7] in ("Crest/sag", "凸/凹") and grades.column_dimensions["H"].width >= 9
+
+
+def test_ruleset_empty_settings_as_a_dash(both_languages):
+    for wb in both_languages.values():
+        values = [c.value for row in wb.worksheets[6].iter_rows() for c in row]
+        assert "[]" not in values and "—" in values

@@ -123,7 +123,7 @@ LINE_PT = 14.0  # the height of a line of 10-point text (CJK fonts are the talle
 _BREAKS = re.compile(r"[^\s/-]*[\s/-]*")  # a word and the spaces, slashes or hyphens after it
 
 
-def _units(text: str) -> float:
+def text_units(text: str) -> float:
     """The width of ``text`` in Latin characters of the cells' 10-point font: a CJK character is
     2.6 of them (one plus 0.8 for each UTF-8 byte beyond the first). Measured on LibreOffice's
     pages: a column ``w`` characters wide (11-point digits) holds about 1.35·w Latin characters
@@ -141,13 +141,13 @@ def lines(text: str, width: float) -> int:
     for part in text.split("\n"):
         count, used = 1, 0.0
         for word in _BREAKS.findall(part):
-            fit = _units(word.rstrip())
+            fit = text_units(word.rstrip())
             if used and used + fit > per_line:
                 count, used = count + 1, 0.0
             if fit > per_line:
                 extra = math.ceil(fit / per_line) - 1
                 count, used = count + extra, fit - extra * per_line
-            used += _units(word) - fit if fit > per_line else _units(word)
+            used += text_units(word) - fit if fit > per_line else text_units(word)
         total += count
     return total
 

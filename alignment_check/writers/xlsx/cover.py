@@ -5,6 +5,7 @@ from __future__ import annotations
 
 
 import hashlib
+import math
 import time
 from typing import TYPE_CHECKING, cast
 
@@ -13,7 +14,7 @@ from ... import __version__
 from ...errors import InputError
 from ...files import open_regular
 from ...report import Report
-from .book import LINE_PT, Book, lines
+from .book import LINE_PT, Book, lines, text_units
 from .words import SHEETS, text as _t, word as _w
 
 if TYPE_CHECKING:
@@ -25,16 +26,24 @@ def cover_sheet(book: Book, report: Report, command, per_file) -> None:
     reviewer's place; every input with its size and SHA-256."""
     lang = book.lang
     ws = book.sheet(_t("cover", lang, SHEETS), title_rows=None)
-    for c, width in enumerate((24, 64, 14, 68)):
+    facts = _facts(report, command, per_file, lang)
+    for c, width in enumerate((label_width([_w(k, lang) for k, _ in facts]), 64, 14, 68)):
         ws.set_column(c, c, width)
     ws.write_string(0, 0, _w("cover_title", lang), book.title)
     r = 2
-    for key, value in _facts(report, command, per_file, lang):
+    for key, value in facts:
         ws.write_string(r, 0, _w(key, lang), book.label)
         _merged(book, ws, r, value)
         r += 1
     r = _review(book, ws, r + 1)
     _input_table(book, ws, r + 2, report)
+
+
+def label_width(labels) -> int:
+    """Column A's width [characters] for the labels to read whole on one line: a column ``w``
+    wide holds about 1.1·w Latin characters of a bold 10-point label (a CJK character counts as
+    :func:`.book.text_units` says); at least 24 (the review's labels, the inputs' numbers)."""
+    return max(24, math.ceil(max(text_units(label) for label in labels) / 1.1) + 1)
 
 
 def _facts(report: Report, command, per_file, lang: str) -> list[tuple[str, str | int]]:

@@ -38,6 +38,9 @@ def _detail_sheet(book: Book, name: str, d: DetailData) -> None:
     lang = book.lang
     ws = book.sheet(name, title_rows=(TABLE_ROW, TABLE_ROW))
     ws.set_column(0, max(len(d.columns), 14) - 1, 10)
+    for c, (_, values) in enumerate(d.columns):  # a column of stations as the drawings write them
+        if any(isinstance(v, str) for v in values):
+            ws.set_column(c, c, max(12, 1 + max(len(v) for v in values if isinstance(v, str))))
     ws.write_string(0, 0, d.heading, book.bold)
     ws.insert_chart(1, 0, _profile_chart(book, name, d), {"x_offset": 2, "y_offset": 4})
     if d.speed_kmh is not None:
@@ -55,11 +58,14 @@ def _numbers_table(book: Book, ws, d: DetailData) -> None:
     ws.set_row(TABLE_ROW, 45)
     for c, (head, _) in enumerate(d.columns):
         ws.write_string(TABLE_ROW, c, head, book.head)
-    # Only the cells there are: a shorter column ends (no empty bordered cells below it).
-    n, f = ws.write_number, book.fmt["num3"]
+    # Only the cells there are: a shorter column ends (no empty bordered cells below it). A
+    # station as the drawings write it is text (a string cell), the rest numbers.
+    n, s, f, t = ws.write_number, ws.write_string, book.fmt["num3"], book.fmt["text"]
     for c, (_, values) in enumerate(d.columns):
         for r, v in enumerate(values, TABLE_ROW + 1):
-            if v is not None:
+            if isinstance(v, str):
+                s(r, c, v, t)
+            elif v is not None:
                 n(r, c, v, f)
 
 
@@ -79,15 +85,24 @@ def _line(book, name, d: DetailData, role: str, label: str, width: float = 1.5, 
     return s
 
 
-def _axes(chart, d: DetailData, lang: str, y_title: str, y_range=None) -> None:
-    chart.set_x_axis({"name": _t("station", lang), "min": d.x_range_m[0], "max": d.x_range_m[1],
-                      "num_font": {"size": 8}, "name_font": {"size": 9}, "major_gridlines": {"visible": True,
-                                                                                           "line": {"color": "#E0E0E0"}}})
-    y = {"name": y_title, "num_font": {"size": 8}, "name_font": {"size": 9},
-         "major_gridlines": {"visible": True, "line": {"color": "#E0E0E0"}}}
-    if y_range:
-        y.update(min=y_range[0], max=y_range[1])
-    chart.set_y_axis(y)
+def axis_format(span: float) -> str:
+    """The number format of an axis spanning ``span``: whole numbers, or the decimals its ticks
+    need (a profile of a few metres, an elevation range of a metre)."""
+    return "0" if span >= 20 else "0.0" if span >= 2 else "0.00"
+
+
+def _axes(chart, d: DetailData, lang: str, y_title: str, y_range) -> None:
+    """The station axis (internal stations in metres, as the numbers table gives them) and the
+    value axis, each with a number format and crossing the other at its minimum: a profile
+    that starts at a negative station, or lies below zero, has its axes at the plot's edges."""
+    x0, x1 = (round(x, 3) + 0.0 for x in d.x_range_m)  # + 0.0: no "-0" at a start of -1e-14
+    grid = {"visible": True, "line": {"color": "#E0E0E0"}}
+    chart.set_x_axis({"name": _w("axis_station", lang), "min": x0, "max": x1, "crossing": "min",
+                      "num_format": axis_format(x1 - x0), "num_font": {"size": 8}, "name_font": {"size": 9},
+                      "major_gridlines": grid})
+    chart.set_y_axis({"name": y_title, "min": y_range[0], "max": y_range[1], "crossing": "min",
+                      "num_format": axis_format(y_range[1] - y_range[0]), "num_font": {"size": 8},
+                      "name_font": {"size": 9}, "major_gridlines": grid})
     chart.set_legend({"position": "bottom", "font": {"size": 8}})
     chart.show_blanks_as("gap")
     chart.set_size({"width": CHART_W, "height": CHART_H})

@@ -12,7 +12,7 @@ from .words import SHEETS, text as _t, word as _w
 
 G_COLS = [("no", 5, "int"),
           ("pvi_k", 12, "text"), ("elevation", 10, "num3"), ("i1", 8, "num3"), ("i2", 8, "num3"), ("di", 8, "num3"),
-          ("slope_len", 11, "num3"), ("kind", 6, "text"), ("radius", 10, "num1"), ("tangent", 9, "num3"),
+          ("slope_len", 11, "num3"), ("kind", 9, "text"), ("radius", 10, "num1"), ("tangent", 9, "num3"),
           ("external", 8, "num3"), ("vc_start", 12, "text"), ("vc_end", 12, "text"), ("on_pvi", 44, "wrap")]
 
 

@@ -90,7 +90,7 @@ class DetailData(NamedTuple):
     draws (role -> (x column, y column)); a batch worker makes these for the detail files."""
 
     heading: str
-    columns: list           # (header, values); None in values: a gap in the line
+    columns: list           # (header, values); None in values: a gap in the line; text: a drawn station
     series: dict            # role -> (x column, y column)
     x_range_m: tuple
     z_range_m: tuple
@@ -109,6 +109,9 @@ def detail_data(fr, pr, rs, lang: str) -> DetailData:
         columns.extend([(x_head, xs), (y_head, ys)])
 
     _speed_columns(pr, rs, lang, columns, series, add)
+    if drawn_differ(pr.stationing):
+        # The PVIs' stations as the drawings (and the Grades sheet) write them, beside the metres.
+        columns.append((_t("pvi_drawn", lang), [pr.stationing.show(p.station_m) for p in g.pvis]))
     # The grade line is drawn through its PVIs (the tangents): a vertical curve leaves them by
     # its E, a metre or two at most, which is below what a chart of the whole profile shows;
     # the curves themselves are in the 纵坡竖曲线表.
@@ -119,6 +122,12 @@ def detail_data(fr, pr, rs, lang: str) -> DetailData:
     speed = pr.design_speed_kmh if pr.traces else None
     return DetailData(f"{fr.path} · {pr.alignment} · {pr.profile} · {pr.design_speed_kmh:g} km/h", columns, series,
                       (float(g.start_m), float(g.end_m)), (min(zs), max(zs)), speed)
+
+
+def drawn_differ(stationing) -> bool:
+    """Whether the drawings' stations differ from the internal metres the charts plot: stations
+    in feet, or station equations."""
+    return stationing.notation == "100ft" or bool(stationing.equations)
 
 
 def _finding_columns(pr, lang, add) -> None:

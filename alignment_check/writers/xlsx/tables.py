@@ -19,7 +19,7 @@ if TYPE_CHECKING:
 # Columns of the table sheets: key, width (characters), kind of cell.
 # Findings: the value and the limit show their unit in their number format (numbers still).
 F_COLS = [("file", 22, "wrap"), ("where", 14, "wrap"), ("stretch", 15, "wrap"), ("code", 8, "text"), ("severity", 7, "text"), ("direction", 7, "text"), ("value", 11, "num3"),
-          ("limit", 11, "num3"), ("clause", 18, "wrap"), ("message", 46, "wrap"), ("agrees", 7, "text")]
+          ("limit", 11, "num3"), ("clause", 18, "wrap"), ("message", 46, "wrap"), ("agrees", 11, "text")]
 
 
 UNIT_COLS = (6, 7)  # the value and the limit
@@ -30,7 +30,7 @@ I_COLS = [("file", 26, "wrap"), ("alignment", 14, "wrap"), ("code", 18, "wrap"),
 
 
 S_COLS = [("file", 22, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"), ("speed", 8, "num0"),
-          ("speed_source", 8, "text"), ("ruleset", 8, "text"), ("segments", 9, "int"), ("steepest", 8, "num2"),
+          ("speed_source", 12, "wrap"), ("ruleset", 8, "text"), ("segments", 9, "int"), ("steepest", 8, "num2"),
           ("longest", 9, "num1"), ("errors", 7, "int"), ("warnings", 9, "int"), ("min_speed", 9, "num1"),
           ("passing", 9, "num0"), ("status", 7, "text"), ("detail", 14, "wrap")]
 
@@ -72,8 +72,9 @@ def _count_totals(rows, sev_col: int, width: int, lang: str) -> list:
     counts: dict[str, int] = {}
     for r in rows:
         counts[r[sev_col]] = counts.get(r[sev_col], 0) + 1
-    text = "；".join(f"{catalogue.severity(s, lang)} {counts[catalogue.severity(s, lang)]}"
-                    for s in ("error", "warning", "info") if catalogue.severity(s, lang) in counts)
+    text = ("；" if lang == "zh" else "; ").join(
+        f"{catalogue.severity(s, lang)} {counts[catalogue.severity(s, lang)]}"
+        for s in ("error", "warning", "info") if catalogue.severity(s, lang) in counts)
     out = _rows_total(len(rows), width, lang)
     out[[k for k, _, _ in F_COLS].index("message")] = text
     return out
@@ -166,11 +167,20 @@ def _rule_rows(code: str, rc, lang: str) -> list[list]:
 
 def _by_grade(v):
     """A speed's value: lengths by grade listed (``4 %: 700 m, …``), anything else as it is."""
-    return ", ".join(f"{g} %: {x:g} m" for g, x in v.items()) if isinstance(v, dict) else v
+    if isinstance(v, dict):
+        return ", ".join(f"{g} %: {x:g} m" for g, x in v.items()) or EMPTY
+    return v
+
+
+#: The Ruleset sheet's cell for a setting left empty (no steps, no speeds, no text).
+EMPTY = "—"
 
 
 def _setting(key: str, val, lang: str) -> str:
-    """A parameter's value as text: a severity and yes / no in the sheet's language."""
+    """A parameter's value as text: a severity and yes / no in the sheet's language; an empty
+    one (a list, a text) as a dash."""
+    if val is None or (isinstance(val, (str, list, tuple, dict)) and not val):
+        return EMPTY
     return (catalogue.severity(val, lang) if key == "general_severity" else
             _w("yes" if val else "no", lang) if isinstance(val, bool) else str(val))
 

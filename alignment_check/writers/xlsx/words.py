@@ -25,7 +25,8 @@ HEAD = {
     "station": ("桩号 m", "Station m"), "fwd": ("正向速度 km/h", "Forward speed km/h"),
     "rev": ("反向速度 km/h", "Reverse speed km/h"), "rev_station": ("反向桩号 m", "Reverse station m"),
     "grade_z": ("设计高程 m", "Grade line elevation m"), "pvi_x": ("变坡点桩号 m", "PVI station m"),
-    "pvi_z": ("变坡点高程 m", "PVI elevation m"), "size": ("大小 字节", "Size bytes"), "sha": ("SHA-256", "SHA-256"),
+    "pvi_z": ("变坡点高程 m", "PVI elevation m"), "pvi_drawn": ("变坡点桩号（图纸）", "PVI station as drawn"),
+    "size": ("大小 字节", "Size bytes"), "sha": ("SHA-256", "SHA-256"),
     "setting": ("取值", "Value"),
 }
 
@@ -41,7 +42,7 @@ WORDS = {
     "unreadable": ("无法读取", "cannot be read"), "profiles_n": ("{n} 个纵断面", "{n} profiles"),
     "profile_chart": ("纵断面示意图", "Vertical profile"), "speed_chart": ("模拟速度", "Simulated speed"),
     "grade_line": ("设计线（变坡点）", "Grade line (PVIs)"), "stretch": ("{s}段", "{s} stretches"),
-    "metres": ("高程 m", "Elevation m"),
+    "metres": ("高程 m", "Elevation m"), "axis_station": ("桩号（内部）m", "Station (internal) m"),
     "cover_title": ("纵断面审查报告", "Vertical alignment review"),
     "version": ("工具版本", "Tool version"), "date": ("生成时间", "Written at"), "command": ("命令行", "Command line"),
     "rs_name": ("规则集", "Ruleset"), "rs_source": ("规则集来源", "Ruleset source"), "rs_file": ("规则集文件", "Ruleset file"),
