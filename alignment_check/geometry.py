@@ -18,6 +18,7 @@ import math
 from operator import itemgetter
 
 from .model import PVI, Geometry, GradeSegment, Issue, Piece, Profile, Stationing, VerticalCurve
+from .words import issue
 
 #: Default grade tolerance [fraction] for merging PVIs and for the dense-point fit (0.05 %).
 MERGE_TOLERANCE = 0.0005
@@ -76,9 +77,8 @@ def _merge(pvis: list[PVI], tol: float, issues: list[Issue], k=Stationing().show
         g_in = (p.elevation_m - a.elevation_m) / (p.station_m - a.station_m)
         g_out = (b.elevation_m - p.elevation_m) / (b.station_m - p.station_m)
         if abs(g_out - g_in) < tol:
-            issues.append(Issue("PVI-MERGED", f"PVI at {k(p.station_m)} merged: grades "
-                                f"{100 * g_in:.3f} % and {100 * g_out:.3f} % differ by less than "
-                                f"{100 * tol:.3f} %", p.location or k(p.station_m), "info"))
+            issues.append(issue("PVI-MERGED", "pvi-merged", k(p.station_m), f"{100 * g_in:.3f}", f"{100 * g_out:.3f}",
+                                f"{100 * tol:.3f}", location=p.location or k(p.station_m)))
             continue
         kept.append(p)
     kept.append(pvis[-1])

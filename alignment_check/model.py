@@ -23,13 +23,16 @@ class Issue(NamedTuple):
     """Something a stage repaired, assumed or could not use.
 
     ``severity`` is ``info`` (a note), ``warning`` (repaired or assumed) or ``error`` (a
-    profile or part of the file could not be used).
+    profile or part of the file could not be used). ``words``: the message's template key and
+    arguments where it has a Chinese twin (``words.issue``; the writers render it in the
+    report's language), else empty.
     """
 
     code: str
     message: str
     location: str = ""
     severity: str = "warning"
+    words: tuple = ()
 
 
 class PVI(NamedTuple):

@@ -13,6 +13,7 @@ from . import climb, readers, segments
 from .errors import AlignCheckError, InputError
 from . import rules
 from .model import Issue, Profile, SpeedTrace, Vehicle
+from .words import issue
 from .report import FileReport, ProfileReport
 from .rules import Context
 from .ruleset import Ruleset
@@ -92,9 +93,8 @@ def resolve_speed(prof: Profile, ruleset: Ruleset, options: Options) -> tuple[fl
         raise InputError(prof.source, f"design speed {prof.design_speed_kmh:.1f} km/h from the file is not in "
                          f"ruleset {ruleset.name!r} (it has {speeds} km/h): give --design-speed",
                          f"alignment {prof.alignment!r}")
-    return float(ruleset.default_speed_kmh), "default", [Issue(
-        "SPEED-DEFAULT", f"no design speed given or found: the ruleset default {ruleset.default_speed_kmh} km/h "
-        f"is used ({ruleset.default_speed_reason})", "", "info")]
+    return float(ruleset.default_speed_kmh), "default", [issue(
+        "SPEED-DEFAULT", "speed-default", f"{ruleset.default_speed_kmh}", ruleset.default_speed_reason)]
 
 
 def context(prof: Profile, geometry, ruleset: Ruleset, speed_kmh: float, options: Options, traces=()) -> Context:

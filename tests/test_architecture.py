@@ -2,8 +2,9 @@
 (every import statement, at module level or inside a function, counts):
 
 - values (``model``, ``units``, ``errors``) import nothing of the package;
-- ``numbers`` and ``files`` are value-level helpers (number formatting; opening only regular
-  files; station notation is the ``Stationing`` value in ``model``): they import only values,
+- ``numbers``, ``files`` and ``words`` are value-level helpers (number formatting; opening only regular
+  files; issue messages in both languages; station notation is the ``Stationing`` value in
+  ``model``): they import only values,
   and whatever may import values may import them;
 - ``config`` imports only values;
 - readers, geometry (``segments``, ``geometry``), the fit (``fit``, ``fit_*``), ``climb`` and
@@ -32,7 +33,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "alignment_check"
 
 VALUES = {"model", "units", "errors"}
-HELPERS = {"numbers", "files"}
+HELPERS = {"numbers", "files", "words"}
 STAGES = {"readers", "segments", "geometry", "fit", "climb", "rules"}
 NOT_FOR_WRITERS = {"readers", "pipeline", "batch", "climb", "cli"}
 FRONT_ENDS = {"cli", "api", "__main__"}

@@ -8,6 +8,7 @@ import os
 from ..errors import InputError
 from ..files import check_regular, open_regular  # noqa: F401 (the readers' names for them)
 from ..model import PVI, Issue, Stationing
+from ..words import issue
 
 # Length units to metres. Exact by definition: international foot 0.3048 m, US survey foot
 # 1200/3937 m (US Metric Law of 1866), inch 0.0254 m, mile 1609.344 m.
@@ -114,7 +115,7 @@ def decode_text(data: bytes, path: str) -> tuple[str, list[Issue]]:
         text = data.decode("gb18030")
     except UnicodeDecodeError as exc:
         raise InputError(path, f"neither UTF-8 nor GBK/GB18030 text (bad byte at offset {exc.start})") from None
-    issues.append(Issue("ENCODING", "not UTF-8; read as GBK/GB18030", "", "info"))
+    issues.append(issue("ENCODING", "encoding-gbk"))
     return text, issues
 
 

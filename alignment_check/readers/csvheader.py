@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 
 from ..model import Issue
+from ..words import issue
 from ._common import CappedIssues
 
 # Header names as designers and their tools write them (compared by ``norm``: lower-case, a unit
@@ -51,7 +52,6 @@ _UNUSED_WHY = {
 _NO_DESIGN_VALUE = ("备注", "remark", "note", "说明", "description", "comment", "序号", "编号")
 _GROUND = ("地面", "原地", "ground", "existing")
 _NO_DESIGN_VALUE_EXACT = ("no", "no.", "id", "#", "nr", "nr.")
-_GROUND_WHY = "the ground line is not checked"
 
 _UNIT_SUFFIX = re.compile(r"\s*[\(\[（].*?[\)\]）]\s*$")
 # Words that mark a column as something else (ground, grade, remarks), never a design value.
@@ -79,30 +79,34 @@ def unused_columns(line: int, cells: list[str], cols: dict[str, int]) -> CappedI
         if not key or i in read_as:
             continue
         twin = next((f for f in cols if names_field(key, f)), None)
+        words = ""
         if twin is not None:
             why = f"column {cols[twin] + 1} {cells[cols[twin]]!r} is read as the {FIELD_NAMES[twin]}"
             if twin == "length" and key in BARE_LENGTH:
                 why += f" (a bare {cell[:20]!r} may be a segment's length)"
             severity = "warning"  # two columns for one field: the reader chose
         else:
-            why, severity = _why_unused(key)
-        issues.append(Issue("COLUMN-UNUSED", f"column {i + 1} {cell[:40]!r} is not read: {why}",
-                            f"line {line}, column {i + 1}", severity))
+            why, severity, words = _why_unused(key)
+        where = f"line {line}, column {i + 1}"
+        if words:
+            issues.append(issue("COLUMN-UNUSED", words, i + 1, repr(cell[:40]), location=where, severity=severity))
+        else:
+            issues.append(Issue("COLUMN-UNUSED", f"column {i + 1} {cell[:40]!r} is not read: {why}", where, severity))
     return issues
 
 
-def _why_unused(key: str) -> tuple[str, str]:
-    """Why a header cell no field takes is not read, and how much it matters: ``info`` for a
-    column known to hold no design value (or one the checker computes), ``warning`` for one it
-    does not know."""
+def _why_unused(key: str) -> tuple[str, str, str]:
+    """Why a header cell no field takes is not read, how much it matters (``info`` for a column
+    known to hold no design value or one the checker computes, ``warning`` for one it does not
+    know), and the message's key in ``words.ISSUES`` where it has one ("" otherwise)."""
     known = _UNUSED_WHY.get(key) or next((w for k, w in _UNUSED_WHY.items() if len(k) > 1 and k in key), None)
     if known is not None:  # a K value or tangent length defines a curve the checker then misses
-        return known, "info" if known.startswith("grades") else "warning"
+        return known, "info" if known.startswith("grades") else "warning", ""
     if any(w in key for w in _GROUND):
-        return _GROUND_WHY, "info"
+        return "", "info", "column-ground"
     if key in _NO_DESIGN_VALUE_EXACT or any(w in key for w in _NO_DESIGN_VALUE):
-        return "it holds no design value", "info"
-    return "the checker reads no such column", "warning"
+        return "", "info", "column-no-value"
+    return "", "warning", "column-unknown"
 
 
 def names_field(key: str, field: str) -> bool:

@@ -27,6 +27,7 @@ from itertools import islice
 
 from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation, Stationing
+from ..words import issue
 from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense, read_table_bytes
 from .csvheader import ALIASES, BARE_LENGTH, bare_length, match_columns, norm, unused_columns
 from .options import CsvOptions
@@ -134,8 +135,7 @@ def read(path: str, options: CsvOptions | None = None) -> ReadResult:
     kind = "pvi"
     if looks_dense(pvis):
         kind = "points"
-        issues.append(Issue("DENSE-POINTS", f"{len(pvis)} closely spaced points with no curves: read as a sampled "
-                            "grade line and fitted into tangents and vertical curves", "", "info"))
+        issues.append(issue("DENSE-POINTS", "dense", len(pvis)))
     alignment = name or os.path.splitext(os.path.basename(path))[0]
     return ReadResult((Profile(source=path, alignment=alignment, name="design", pvis=tuple(pvis), kind=kind,
                                stationing=stationing),), tuple(issues))
@@ -369,13 +369,13 @@ def _assumed_metres(numbered: _Rows, data_rows, i_sta: int, issues: list[Issue])
     every verdict), naming the stations that look like 100-ft stations where it has them."""
     stations = [_cell(r, i_sta) for _, r in data_rows[:200]]
     if any(s[:1] in "Kk" for s in stations) or any(_CJK.search(c) for _, r in numbered[:3] for c in r):
-        issues.append(Issue("UNITS-ASSUMED", "no units stated: read as metres (a Chinese or K-station table)",
-                            "", "info"))
+        issues.append(issue("UNITS-ASSUMED", "units-metric"))
         return
     plus = next((s for s in stations if _HUNDRED_FT.match(s)), None)
-    looks = f"; stations such as {plus[:20]!r} look like 100-ft stations" if plus else ""
-    issues.append(Issue("UNITS-ASSUMED", f"a table cannot state its units: read as metres{looks} "
-                        "(give --units ft|usft if it is in feet)", "", "warning"))
+    if plus is not None:
+        issues.append(issue("UNITS-ASSUMED", "units-assumed-100ft", repr(plus[:20]), severity="warning"))
+    else:
+        issues.append(issue("UNITS-ASSUMED", "units-assumed", severity="warning"))
 
 
 def _note_notation(data_rows, i_sta: int, stationing: Stationing, issues: list[Issue]) -> None:
@@ -384,11 +384,8 @@ def _note_notation(data_rows, i_sta: int, stationing: Stationing, issues: list[I
     example = next((s for s in stations if "+" in s or "＋" in s), None)
     if example is None:
         return
-    if stationing.notation == "100ft":
-        read_as = "100-ft stations (the table is in feet: 1131+00 = 113 100 ft; K-prefixed stations stay km+m)"
-    else:
-        read_as = "K notation (kilometres + metres: 12+345 = 12 345 m; for 100-ft stations give --units ft|usft)"
-    issues.append(Issue("STATION-NOTATION", f"stations such as {example!r} read as {read_as}", "", "info"))
+    key = "notation-100ft" if stationing.notation == "100ft" else "notation-k"
+    issues.append(issue("STATION-NOTATION", key, repr(example)))
 
 
 # --- station equations --------------------------------------------------------------------

@@ -15,6 +15,7 @@ from ..model import Vehicle
 from ..numbers import apart
 from ..report import Report
 from ..rules import catalogue, evidence, symbol
+from ..words import issue_text
 
 WORDS = {
     "failed": ("失败", "failed"),
@@ -60,7 +61,8 @@ def where(fr, pr, multi: bool) -> str:
 
 
 def _issue(at: str, i, lang: str) -> str:
-    return f"{at}: {catalogue.severity(i.severity, lang)}: {i.code}: {i.message}" + (f" [{i.location}]" if i.location else "")
+    return (f"{at}: {catalogue.severity(i.severity, lang)}: {i.code}: {issue_text(i, lang)}"
+            + (f" [{i.location}]" if i.location else ""))
 
 
 def _finding(at: str, pr, f, lang: str) -> str:

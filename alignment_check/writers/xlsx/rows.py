@@ -11,6 +11,7 @@ from typing import NamedTuple
 
 from ...report import Report
 from ...rules import catalogue, evidence
+from ...words import issue_text
 from .words import text as _t, word as _w
 
 
@@ -77,9 +78,9 @@ def finding_row(fr, pr, f, lang: str) -> list:
 
 def issue_rows(fr, lang: str) -> list[list]:
     sev = catalogue.severity
-    rows = [[fr.path, "", i.code, sev(i.severity, lang), i.location, i.message] for i in fr.issues]
+    rows = [[fr.path, "", i.code, sev(i.severity, lang), i.location, issue_text(i, lang)] for i in fr.issues]
     for pr in fr.profiles:
-        rows += [[fr.path, pr.alignment, i.code, sev(i.severity, lang), i.location, i.message] for i in pr.issues]
+        rows += [[fr.path, pr.alignment, i.code, sev(i.severity, lang), i.location, issue_text(i, lang)] for i in pr.issues]
         if pr.error:
             rows.append([fr.path, pr.alignment, "PROFILE-FAILED", sev("error", lang), "", pr.error])
     return rows

@@ -1,0 +1,53 @@
+"""Issue messages in both languages: an English and a Chinese template per kind of issue, with
+the same placeholders (a value-level helper: readers, geometry, the fit and the pipeline word
+their most common issues here; the text and workbook writers show them in the report's
+language; JSON keeps the English ``message``, as the interface says).
+
+Issues not listed here keep their English message in a Chinese report: what a reader repaired in
+a particular file is worded where it was found.
+"""
+
+from __future__ import annotations
+
+from .model import Issue
+
+#: key -> (English, Chinese); positional placeholders, the same in both.
+ISSUES: dict[str, tuple[str, str]] = {
+    "speed-default": ("no design speed given or found: the ruleset default {0} km/h is used ({1})",
+                      "未给出也未在文件中找到设计速度：采用规则集默认值 {0} km/h（{1}）"),
+    "units-metric": ("no units stated: read as metres (a Chinese or K-station table)",
+                     "未注明单位：按米读取（中文表或 K 桩号表）"),
+    "units-assumed": ("a table cannot state its units: read as metres (give --units ft|usft if it is in feet)",
+                      "表格无法注明单位：按米读取（如为英尺，请用 --units ft|usft）"),
+    "units-assumed-100ft": ("a table cannot state its units: read as metres; stations such as {0} look like 100-ft "
+                            "stations (give --units ft|usft if it is in feet)",
+                            "表格无法注明单位：按米读取；{0} 等桩号形似 100 英尺桩号（如为英尺，请用 --units ft|usft）"),
+    "notation-k": ("stations such as {0} read as K notation (kilometres + metres: 12+345 = 12 345 m; for "
+                   "100-ft stations give --units ft|usft)",
+                   "{0} 等桩号按 K 桩号读取（公里 + 米：12+345 = 12 345 m；100 英尺桩号请用 --units ft|usft）"),
+    "notation-100ft": ("stations such as {0} read as 100-ft stations (the table is in feet: 1131+00 = 113 100 ft; "
+                       "K-prefixed stations stay km+m)",
+                       "{0} 等桩号按 100 英尺桩号读取（表格为英尺：1131+00 = 113 100 ft；带 K 的桩号仍为公里 + 米）"),
+    "dense": ("{0} closely spaced points with no curves: read as a sampled grade line and fitted into tangents "
+              "and vertical curves",
+              "{0} 个密集点且无竖曲线：按设计线的采样点读取，拟合为直坡段与竖曲线"),
+    "encoding-gbk": ("not UTF-8; read as GBK/GB18030", "非 UTF-8 编码：按 GBK/GB18030 读取"),
+    "pvi-merged": ("PVI at {0} merged: grades {1} % and {2} % differ by less than {3} %",
+                   "变坡点 {0} 已合并：前后纵坡 {1}% 与 {2}% 之差小于 {3}%"),
+    "column-no-value": ("column {0} {1} is not read: it holds no design value", "第 {0} 列 {1} 未读取：该列不含设计数据"),
+    "column-ground": ("column {0} {1} is not read: the ground line is not checked", "第 {0} 列 {1} 未读取：不检查地面线"),
+    "column-unknown": ("column {0} {1} is not read: the checker reads no such column",
+                       "第 {0} 列 {1} 未读取：本程序不读取此列"),
+}
+
+
+def issue(code: str, key: str, *args, location: str = "", severity: str = "info") -> Issue:
+    """An issue worded from ``ISSUES[key]`` with ``args`` (strings or numbers as shown)."""
+    return Issue(code, ISSUES[key][0].format(*args), location, severity, (key, *args))
+
+
+def issue_text(i: Issue, lang: str = "en") -> str:
+    """The issue's message in ``lang``: its Chinese twin where it has one, else the English."""
+    if lang == "zh" and i.words and i.words[0] in ISSUES:
+        return ISSUES[i.words[0]][1].format(*i.words[1:])
+    return i.message
