@@ -258,7 +258,7 @@ def test_catalogue_renders_the_engines_findings_in_chinese():
     # JTG 40 km/h: 8.5 % × 400 m (MLS 7 %; LSL past the 8 % row), a 0.2 % flat, a curve-less PVI.
     fs = _engine_findings([(0, 100), (400, 134), (700, 134.6), (1000, 134.6)], 40)
     zh = {f.code: catalogue.message(f, "zh") for f in fs}
-    assert zh["MLS"] == "纵坡 +8.50% 大于最大纵坡 7.00%（设计速度 40 km/h 时 7%）"
+    assert zh["MLS"] == "纵坡 +8.50% 陡于最大纵坡 7.00%（设计速度 40 km/h 时 7%）"
     assert zh["LSL"] == "纵坡 +8.50% 的坡长 400.0 m，大于最大坡长 200.0 m（陡于表中末行：由 7% 与 8% 两行外推，40 km/h）"
     assert zh["VC-L"].endswith("未设竖曲线（40 km/h 时竖曲线最小长度 35.0 m）")
     assert all(catalogue.message(f, "en") == f.message for f in fs)

@@ -236,12 +236,13 @@ def _outside_alignment(pvis: list[PVI], base: Profile, where: str) -> list[Issue
     """Notes where the profile starts before its alignment's start or ends after its end."""
     out = []
     start_m, end_m = base.alignment_start_m, base.alignment_end_m
+    show = base.stationing.show  # the stations as the drawings write them
     if start_m is not None and pvis[0].station_m < start_m - 1e-3:
-        out.append(Issue("PROFILE-BEFORE-START", f"profile starts at {pvis[0].station_m:.3f} m, "
-                         f"before the alignment start {start_m:.3f} m", where, "info"))
+        out.append(Issue("PROFILE-BEFORE-START", f"profile starts at {show(pvis[0].station_m)}, "
+                         f"before the alignment start {show(start_m)}", where, "info"))
     if end_m is not None and pvis[-1].station_m > end_m + 1e-3:
-        out.append(Issue("PROFILE-AFTER-END", f"profile ends at {pvis[-1].station_m:.3f} m, "
-                         f"after the alignment end {end_m:.3f} m", where, "info"))
+        out.append(Issue("PROFILE-AFTER-END", f"profile ends at {show(pvis[-1].station_m)}, "
+                         f"after the alignment end {show(end_m)}", where, "info"))
     return out
 
 

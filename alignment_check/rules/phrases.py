@@ -113,7 +113,7 @@ def _text(value, lang: str):
 #: Chinese message templates by rule code (and variant ``CODE:variant``); the same placeholders
 #: as the English templates of the rule specs.
 ZH = {
-    "MLS": "纵坡 {sign}{value}% 大于最大纵坡 {limit}%（{why}）",
+    "MLS": "纵坡 {sign}{value}% 陡于最大纵坡 {limit}%（{why}）",  # 陡于: a downhill grade is steeper, not larger
     "LSL": "纵坡 {grade}% 的坡长 {value} m，大于最大坡长 {limit} m（{how}，{speed} km/h）",
     "LSL:none": "纵坡 {grade}% 的坡长 {value} m，此坡度不容许任何坡长（{how}至 {limit} m，{speed} km/h）",
     "MIN-LEN": "{from} 至 {to} 的纵坡 {grade}% 坡长 {value} m，小于 {speed} km/h 的最小坡长 {limit} m",

@@ -67,7 +67,7 @@ def _issue(at: str, i, lang: str) -> str:
 
 def _finding(at: str, pr, f, lang: str) -> str:
     unit = catalogue.word("unit", f.unit, lang)
-    unit = " %" if unit == "%" else f" {unit}"
+    unit = " %" if unit == "%" else ("" if f.unit == "share" else f" {unit}")  # a Σ L/Lmax ratio has no unit
     value, limit = apart(f.value, f.limit)
     side = f"; {evidence.describe(f, lang)}" if f.simulated else ""
     return (f"{at}:{pr.stationing.show(f.start_m)}–{pr.stationing.show(f.end_m)}: {f.code} {catalogue.severity(f.severity, lang)} "
