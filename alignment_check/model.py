@@ -69,6 +69,7 @@ class StationEquation:
     ahead_m: float
 
 
+_FEET_M = (0.3048, 1200.0 / 3937.0)  # international and US survey feet [m]
 _PLUS = re.compile(r"^\s*(-?)\s*([A-Za-z]{0,3})\s*(-?\d+)\s*\+\s*(\d+(?:\.\d*)?)\s*$")
 
 
@@ -95,8 +96,10 @@ class Stationing:
 
     @classmethod
     def for_unit(cls, unit_m: float, equations: tuple[StationEquation, ...] = ()) -> Stationing:
-        """The stationing of a file in ``unit_m`` metres: K notation in metres, else 100-ft stations."""
-        return cls(tuple(equations), "K" if unit_m == 1.0 else "100ft", unit_m)
+        """The stationing of a file in ``unit_m`` metres: 100-ft stations for international or US
+        survey feet, else K notation (metres, millimetres, kilometres: metric drawings show K)."""
+        feet = any(abs(unit_m - ft) <= 1e-9 for ft in _FEET_M)
+        return cls(tuple(equations), "100ft" if feet else "K", unit_m if feet else 1.0)
 
     def with_equations(self, equations: tuple[StationEquation, ...] | list[StationEquation]) -> Stationing:
         return replace(self, equations=tuple(equations))
@@ -185,7 +188,8 @@ def _plus(value: float, decimals: int, unit: int, prefix: str = "") -> str:
         major, minor = text[:-width], text[-width:]
     else:
         major, minor = "0", text.rjust(width, "0")
-    return ("-" if value < 0 else "") + prefix + major + "+" + minor
+    zero = not text.strip("0.")  # -0.0004 m shows as K0+000.000, not -K0+000.000
+    return ("-" if value < 0 and not zero else "") + prefix + major + "+" + minor
 
 
 @dataclass(frozen=True)

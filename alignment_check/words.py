@@ -26,8 +26,8 @@ ISSUES: dict[str, tuple[str, str]] = {
                    "100-ft stations give --units ft|usft)",
                    "{0} 等桩号按 K 桩号读取（公里 + 米：12+345 = 12 345 m；100 英尺桩号请用 --units ft|usft）"),
     "notation-100ft": ("stations such as {0} read as 100-ft stations (the table is in feet: 1131+00 = 113 100 ft; "
-                       "K-prefixed stations stay km+m)",
-                       "{0} 等桩号按 100 英尺桩号读取（表格为英尺：1131+00 = 113 100 ft；带 K 的桩号仍为公里 + 米）"),
+                       "a K-prefixed station counts thousands of feet: K1+131 = 1 131 ft)",
+                       "{0} 等桩号按 100 英尺桩号读取（表格为英尺：1131+00 = 113 100 ft；带 K 的桩号按千英尺计：K1+131 = 1 131 ft）"),
     "dense": ("{0} closely spaced points with no curves: read as a sampled grade line and fitted into tangents "
               "and vertical curves",
               "{0} 个密集点且无竖曲线：按设计线的采样点读取，拟合为直坡段与竖曲线"),

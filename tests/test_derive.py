@@ -141,3 +141,12 @@ def test_derive_out_is_a_new_toml_file_and_never_the_vehicle(run, tmp_path):
     assert code == 2 and "a ruleset file must end in .toml" in err and not (tmp_path / "new.txt").exists()
     code, _, err = run("derive", "--vehicle", veh, "--speeds", "40", "--out", veh)
     assert code == 2 and "names an input file" in err and veh.read_bytes() == before
+
+
+def test_derive_out_never_overwrites_a_bundled_vehicle_named_by_name(run):
+    from alignment_check.config.files import resolve
+
+    bundled = Path(str(resolve("jinlong-xmq6801g", "vehicles")))
+    before = bundled.read_bytes()
+    code, _, err = run("derive", "--vehicle", "jinlong-xmq6801g", "--speeds", "40", "--out", bundled)
+    assert code == 2 and "names an input file" in err and bundled.read_bytes() == before

@@ -123,3 +123,13 @@ def test_a_feet_landxml_reports_in_100ft_stations_throughout(run):
     assert "39+90.00–49+40.00: LSL-SUM error 1.01 > 1.00 (" in climb  # no "share" after the ratio
     (after,) = [ln for ln in out.splitlines() if "PROFILE-AFTER-END" in ln]
     assert "profile ends at 49+40.00, after the alignment end 49+00.40" in after
+
+
+def test_metric_units_other_than_metres_keep_k_notation():
+    """A LandXML or IFC in millimetres (common in IFC) or kilometres is metric: K notation over
+    metres, as before; only international and US survey feet write 100-ft stations."""
+    for unit_m in (0.001, 0.01, 1000.0, 1.0000001):
+        s = Stationing.for_unit(unit_m)
+        assert (s.notation, s.unit_m) == ("K", 1.0) and s.show(360.0) == "K0+360.000"
+    assert Stationing.for_unit(0.0254).notation == "K"  # inches: no 100-ft stations either
+    assert K.show(-0.0004) == "K0+000.000" and FT.show(-0.0001) == "0+00.00"  # no "-K0+000.000"

@@ -66,6 +66,9 @@ def test_a_grade_whose_extrapolated_length_reaches_zero_is_worded_as_allowing_no
     (f,) = run(geo(grades((0.0, 500), (12.5, 20), (0.0, 500))), 40, codes=("LSL",))
     assert (f.value, f.limit) == (20, 0) and f.severity == "error"
     assert "no length of it is allowed" in f.message and "more than" not in f.message
+    # Scenic 40 km/h, 11.9244 %: the line gives 0.038 m, shown "0.0": worded as allowing none too
+    (h,) = run(geo(grades((0.0, 500), (11.9244, 100), (0.0, 500))), 40, SCENIC, ("LSL",))
+    assert 0 < h.limit < 0.05 and "no length of it is allowed" in h.message
     (g,) = run(geo(grades((0.0, 500), (8.5, 250), (0.0, 500))), 40, codes=("LSL",))  # 8.5 %: 200 m, worded as before
     assert g.limit == pytest.approx(200) and "more than 200.0 m" in g.message
 

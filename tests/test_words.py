@@ -42,3 +42,12 @@ def test_the_common_reader_issues_of_a_chinese_table_read_in_chinese():
     assert texts["UNITS-ASSUMED"] == "未注明单位：按米读取（中文表或 K 桩号表）"
     assert texts["STATION-NOTATION"].startswith("'K0+000.000' 等桩号按 K 桩号读取")
     assert texts["COLUMN-UNUSED"] == "第 4 列 '备注' 未读取：该列不含设计数据"
+
+
+def test_the_capped_issues_summary_keeps_its_count_in_chinese(write):
+    """30 unknown columns: twenty are listed, the rest summed up in one issue whose count a
+    Chinese report must show too (it is worded in English: no twin hides it)."""
+    header = "station,elevation," + ",".join(f"Foo{k}" for k in range(30))
+    r = read(write("many.csv", header + "\n0,100\n300,106\n600,100\n"))
+    (more,) = [i for i in r.issues if i.code == "COLUMN-UNUSED" and "more COLUMN-UNUSED" in i.message]
+    assert words.issue_text(more, "zh") == more.message and more.message.startswith("10 more")

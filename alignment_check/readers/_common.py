@@ -293,8 +293,9 @@ class CappedIssues:
             self.last[issue.code] = issue
 
     def result(self) -> list[Issue]:
+        # words=(): the count is in the English message alone (the last one's Chinese twin would hide it)
         more = [i._replace(message=f"{self.counts[code] - self.per_code} more {code} issue(s) like the above "
-                           f"(the last: {i.message})") for code, i in self.last.items()]
+                           f"(the last: {i.message})", words=()) for code, i in self.last.items()]
         return self.items + more
 
 

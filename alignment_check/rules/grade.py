@@ -146,6 +146,9 @@ def grade_text(grade_percent: float, near: tuple = ()) -> str:
     return ("+" if grade_percent >= 0 else "-") + text
 
 
+LSL_DECIMALS = 1  # the lengths' decimals in LSL's messages
+
+
 def measure_lsl(ctx: Context, p: dict) -> Iterator[Measurement]:
     rows = lsl_grid(ctx, p)
     geometry = ctx.geometry
@@ -153,11 +156,12 @@ def measure_lsl(ctx: Context, p: dict) -> Iterator[Measurement]:
         g = 100 * seg.grade
         limit, how = slope_limit(rows, g, ctx.between_rows, ctx.beyond_last_row, ctx.tolerance)
         if limit is not None:
-            # A grade so far past the last row that the extrapolated length reaches 0 m: no
-            # length of it is allowed, and the message says so (not "more than 0.0 m").
+            # A grade so far past the last row that the extrapolated length reaches 0 m (as
+            # shown): no length of it is allowed, and the message says so (not "more than 0.0 m").
             yield Measurement(seg.start_m, seg.end_m, seg.length_m, (Tier(limit),),
                               {"grade": grade_text(g, how.args), "how": how, "speed": f"{ctx.speed_kmh:g}"},
-                              uncertainty=fitted.length(geometry, i), template="" if limit > 0 else "none")
+                              uncertainty=fitted.length(geometry, i),
+                              template="" if round(limit, LSL_DECIMALS) > 0 else "none")
 
 
 LSL = RuleSpec(
@@ -169,7 +173,7 @@ LSL = RuleSpec(
     lookup="the speed's rows by the look-up principle: a steeper grade never gets a longer length (a grade on a "
            "row takes it; up to free_grade_percent no limit; between rows the between_rows policy; past the "
            "last row the beyond_last_row policy)",
-    decimals=1, precision=1.0, summaries=("passing_speed", "longest_steep"))
+    decimals=LSL_DECIMALS, precision=1.0, summaries=("passing_speed", "longest_steep"))
 
 
 def measure_min_len(ctx: Context, p: dict) -> Iterator[Measurement]:
