@@ -36,6 +36,8 @@ ISSUES: dict[str, tuple[str, str]] = {
                    "变坡点 {0} 已合并：前后纵坡 {1}% 与 {2}% 之差小于 {3}%"),
     "column-no-value": ("column {0} {1} is not read: it holds no design value", "第 {0} 列 {1} 未读取：该列不含设计数据"),
     "column-ground": ("column {0} {1} is not read: the ground line is not checked", "第 {0} 列 {1} 未读取：不检查地面线"),
+    "column-horizontal": ("column {0} {1} is not read: the horizontal alignment is not checked",
+                          "第 {0} 列 {1} 未读取：不检查平面线形"),
     "column-unknown": ("column {0} {1} is not read: the checker reads no such column",
                        "第 {0} 列 {1} 未读取：本程序不读取此列"),
 }

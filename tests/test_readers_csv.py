@@ -360,3 +360,40 @@ def test_remarks_and_numbering_columns_are_notes_an_unknown_column_a_warning(wri
     r = read(write("c.csv", "序号,桩号,高程,竖曲线长度,备注,超高\n1,0,100,,,\n2,300,106,200,凸,\n3,600,100,,,\n"))
     unused = {i.message.split("'")[1]: i.severity for i in r.issues if i.code == "COLUMN-UNUSED"}
     assert unused == {"序号": "info", "备注": "info", "超高": "warning"}
+
+
+@pytest.mark.parametrize("header, curve", [
+    ("Station,EG Elevation,FG Elevation,Curve Length", 120),       # the existing ground is no design line
+    ("Chainage,Natural Surface Level,FG Level,VCL", 120),
+    ("Station,Elevation,Design Elevation,VCL", 120),                # the design column wins over the generic one
+    ("桩号,设计高程,平曲线长", 0),                                     # a horizontal curve is no vertical curve
+    ("Station,Elevation,Horizontal Curve Length", 0),
+])
+def test_the_design_line_and_the_vertical_curve_are_never_taken_from_another_column(write, header, curve):
+    """Review finding: the ground (EG, natural surface) was read as the design elevation, a
+    generic "Elevation" beat "Design Elevation", a horizontal curve's length was a vertical
+    curve. The other column is named in an issue."""
+    if header.count(",") == 2:  # station, design elevation, horizontal curve
+        rows = ["0,100,", "300,106,120", "600,100,"]
+    else:  # station, ground or generic elevation, design elevation, vertical curve
+        rows = ["0,99,100,", "300,104,106,120", "600,98,100,"]
+    r = read(write("h.csv", header + "\n" + "\n".join(rows) + "\n"))
+    (p,) = r.profiles
+    assert [v.elevation_m for v in p.pvis] == [100, 106, 100]
+    assert p.pvis[1].curve_length_m == curve
+    assert any(i.code == "COLUMN-UNUSED" for i in r.issues)
+
+
+def test_units_a_header_states_are_used_and_a_contradiction_refused(write):
+    path = write("f.csv", "Station (ft),Elevation (ft),VC Length (ft)\n1000+00,100,\n1003+00,106,300\n1006+00,100,\n")
+    r = read(path)
+    (p,) = r.profiles
+    assert p.pvis[1].station_m == pytest.approx(100300 * FT) and p.pvis[1].curve_length_m == pytest.approx(300 * FT)
+    assert p.stationing.notation == "100ft"
+    assert [i.severity for i in r.issues if i.code == "UNITS-FROM-HEADER"] == ["info"]
+    assert not [i for i in r.issues if i.code == "UNITS-ASSUMED"]
+    with pytest.raises(InputError, match="--units m, but column 1 'Station \\(ft\\)' states ft"):
+        read(path, units="m")
+    assert read(path, units="usft").profiles[0].pvis[1].station_m == pytest.approx(100300 * 1200 / 3937)
+    (m,) = read(write("m.csv", "桩号 (m),高程 (m)\n0,100\n300,106\n")).profiles
+    assert m.pvis[1].station_m == 300 and m.stationing.notation == "K"

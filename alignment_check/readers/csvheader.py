@@ -37,25 +37,36 @@ ALIASES = {
 # distance between PVIs, 坡长): read as the curve length only where no column names the curve
 # length outright, said in an issue, and refused where the values are the distances between PVIs.
 BARE_LENGTH = ("length", "l", "len", "len.")
-# Columns the checker knows and does not read: what the warning adds to say why.
+# Columns the checker knows and does not read: why, and how much it matters (a K value or a
+# tangent length defines a curve the checker then misses: a warning; what it computes: a note).
+_CURVE_NOT_READ = "warning"
+_COMPUTED = "info"
 _UNUSED_WHY = {
-    "k": "K values are not read (give the curve length or radius)",
-    "k value": "K values are not read (give the curve length or radius)",
-    "grade": "grades are computed from the stations and elevations",
-    "坡度": "grades are computed from the stations and elevations",
-    "t": "tangent lengths are not read (give the curve length or radius)",
-    "切线长": "tangent lengths are not read (give the curve length or radius)",
+    "k": ("K values are not read (give the curve length or radius)", _CURVE_NOT_READ),
+    "k value": ("K values are not read (give the curve length or radius)", _CURVE_NOT_READ),
+    "t": ("tangent lengths are not read (give the curve length or radius)", _CURVE_NOT_READ),
+    "tangent length": ("tangent lengths are not read (give the curve length or radius)", _CURVE_NOT_READ),
+    "切线长": ("tangent lengths are not read (give the curve length or radius)", _CURVE_NOT_READ),
+    "grade": ("grades are computed from the stations and elevations", _COMPUTED),
+    "坡度": ("grades are computed from the stations and elevations", _COMPUTED),
+    "坡长": ("slope lengths are computed from the stations", _COMPUTED),
+    "segment length": ("slope lengths are computed from the stations", _COMPUTED),
 }
 
 # Columns that hold no design value (remarks, numbering, the ground line): an info note, not a
 # warning; the warning is for a column the checker does not know, which may hold what it misses.
 _NO_DESIGN_VALUE = ("备注", "remark", "note", "说明", "description", "comment", "序号", "编号")
-_GROUND = ("地面", "原地", "ground", "existing")
+_GROUND = ("地面", "原地", "ground", "existing", "natural", "surface")
 _NO_DESIGN_VALUE_EXACT = ("no", "no.", "id", "#", "nr", "nr.")
 
 _UNIT_SUFFIX = re.compile(r"\s*[\(\[（].*?[\)\]）]\s*$")
 # Words that mark a column as something else (ground, grade, remarks), never a design value.
-_OTHER = ("地面", "原地", "ground", "existing", "坡度", "grade", "备注", "remark", "坡长")
+_OTHER = ("地面", "原地", "ground", "existing", "natural", "surface", "坡度", "grade", "备注", "remark", "坡长",
+          "平曲线", "horizontal")
+# Whole words that mark the ground line (existing/original/natural ground: EG, OG, NS, NGL).
+_OTHER_WORDS = frozenset(("eg", "og", "ns", "ngl", "egl", "ogl", "nsl"))
+# Words that mark the design line where two columns name one field ("Elevation", "FG Elevation").
+_DESIGN_WORDS = ("design", "设计", "fg", "fgl", "finished", "proposed", "pgl")
 # Substrings that identify a column when no alias matches exactly (e.g. "竖曲线半径R").
 _CONTAINS = {"station": ("桩号", "里程", "station", "chainage"),
              "elevation": ("设计高程", "高程", "标高", "elev", "level", "height"),
@@ -100,10 +111,12 @@ def _why_unused(key: str) -> tuple[str, str, str]:
     known to hold no design value or one the checker computes, ``warning`` for one it does not
     know), and the message's key in ``words.ISSUES`` where it has one ("" otherwise)."""
     known = _UNUSED_WHY.get(key) or next((w for k, w in _UNUSED_WHY.items() if len(k) > 1 and k in key), None)
-    if known is not None:  # a K value or tangent length defines a curve the checker then misses
-        return known, "info" if known.startswith("grades") else "warning", ""
-    if any(w in key for w in _GROUND):
+    if known is not None:
+        return known[0], known[1], ""
+    if any(w in key for w in _GROUND) or not _OTHER_WORDS.isdisjoint(key.split()):
         return "", "info", "column-ground"
+    if "平曲线" in key or "horizontal" in key:
+        return "", "info", "column-horizontal"
     if key in _NO_DESIGN_VALUE_EXACT or any(w in key for w in _NO_DESIGN_VALUE):
         return "", "info", "column-no-value"
     return "", "warning", "column-unknown"
@@ -114,7 +127,7 @@ def names_field(key: str, field: str) -> bool:
     contains, a bare length for the curve length)."""
     if key in ALIASES[field] or (field == "length" and key in BARE_LENGTH):
         return True
-    return any(part in key for part in _CONTAINS[field]) and not any(o in key for o in _OTHER)
+    return any(part in key for part in _CONTAINS[field]) and not is_other(key)
 
 
 FIELD_NAMES = {"station": "station", "elevation": "elevation", "length": "vertical curve length",
@@ -122,16 +135,32 @@ FIELD_NAMES = {"station": "station", "elevation": "elevation", "length": "vertic
 
 
 
+def is_other(key: str) -> bool:
+    """A column that holds something beside the design line (the ground, a horizontal curve, a
+    grade, a remark): never taken for a design field by a word it contains."""
+    return any(o in key for o in _OTHER) or not _OTHER_WORDS.isdisjoint(key.split())
+
+
+def _is_design(key: str) -> bool:
+    """A name marked as the design line: an English design word as a whole word ("FG Level"),
+    设计 anywhere ("设计高程")."""
+    words = key.split()
+    return any((w in words) if w.isascii() else (w in key) for w in _DESIGN_WORDS)
+
+
+def _design_first(normed: list[str]) -> list[int]:
+    """The columns in the order the aliases are tried: those marked as the design line first
+    ("FG Elevation" before "Elevation"), then the rest, each in table order."""
+    marked = [i for i, key in enumerate(normed) if _is_design(key)]
+    return marked + [i for i in range(len(normed)) if i not in marked]
+
+
 def match_columns(r: list[str]) -> dict[str, int]:
-    """The column of each field a row of names gives: by an alias, else by a word its name
-    contains; a bare "length" (``BARE_LENGTH``) is the curve length only where no column names
-    the curve length outright."""
+    """The column of each field a row of names gives: by an alias (the design line's columns
+    first), else by a word its name contains; a bare "length" (``BARE_LENGTH``) is the curve
+    length only where no column names the curve length outright."""
     normed = [norm(h) for h in r]
-    cols: dict[str, int] = {}
-    for i, key in enumerate(normed):
-        for field, names in ALIASES.items():
-            if key in names:
-                cols.setdefault(field, i)
+    cols = _by_alias(normed)
     for field, parts in _CONTAINS.items():
         if field not in cols:
             hit = column_containing(normed, parts, cols.values())
@@ -144,11 +173,29 @@ def match_columns(r: list[str]) -> dict[str, int]:
     return cols
 
 
+def _by_alias(normed: list[str]) -> dict[str, int]:
+    """The fields whose alias a column's name is ("FG Elevation" an elevation's), the columns
+    marked as the design line tried first."""
+    cols: dict[str, int] = {}
+    for i in _design_first(normed):
+        key = normed[i]
+        for field, names in ALIASES.items():
+            if key in names or (field == "elevation" and _strip_design(key) in names):
+                cols.setdefault(field, i)
+    return cols
+
+
+def _strip_design(key: str) -> str:
+    """``fg elevation`` → ``elevation``: the design word taken off an English name."""
+    words = key.split()
+    return " ".join(w for w in words if w not in _DESIGN_WORDS) if len(words) > 1 else key
+
+
 def column_containing(normed: list[str], parts, taken) -> int | None:
     """The first column not ``taken`` whose name contains one of ``parts`` (in turn) and no ``_OTHER``."""
     for part in parts:
         for i, h in enumerate(normed):
-            if part in h and i not in taken and not any(o in h for o in _OTHER):
+            if part in h and i not in taken and not is_other(h):
                 return i
     return None
 
@@ -174,3 +221,21 @@ def bare_length(pvis_raw, bare: tuple[int, int, str], issues: list[Issue]):
     issues.append(Issue("COLUMN-ASSUMED", f"column {col + 1} {cell[:40]!r} read as the vertical curve length "
                         "(a bare length; its values are not the distances between PVIs)", where, "info"))
     return pvis_raw
+
+
+# Units a header may state in brackets after a station or elevation name: "Station (ft)".
+_STATED = re.compile(r"[\(\[（]\s*([^\)\]）]*?)\s*[\)\]）]\s*$")
+_UNIT_WORDS = {"ft": "ft", "feet": "ft", "foot": "ft", "'": "ft", "英尺": "ft", "us ft": "usft", "usft": "usft",
+               "us survey ft": "usft", "survey ft": "usft", "us survey feet": "usft", "sft": "usft",
+               "m": "m", "metre": "m", "meter": "m", "metres": "m", "meters": "m", "米": "m"}
+
+
+def stated_unit(cells: list[str], cols: dict[str, int]) -> tuple[str, int] | None:
+    """(unit, column) that the station's (else the elevation's) header states in brackets:
+    ``m``, ``ft`` or ``usft``; None where neither states one the reader knows."""
+    for i in (cols[f] for f in ("station", "elevation") if f in cols and cols[f] < len(cells)):
+        m = _STATED.search(cells[i])
+        unit = _UNIT_WORDS.get(" ".join(m.group(1).lower().replace(".", " ").split())) if m else None
+        if unit:
+            return unit, i
+    return None

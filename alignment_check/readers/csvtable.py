@@ -29,7 +29,7 @@ from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation, Stationing
 from ..words import issue
 from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense, read_table_bytes
-from .csvheader import ALIASES, BARE_LENGTH, bare_length, match_columns, norm, unused_columns
+from .csvheader import ALIASES, BARE_LENGTH, bare_length, match_columns, norm, stated_unit, unused_columns
 from .options import CsvOptions
 
 _METRIC = Stationing()  # K notation in metres: what a table is read as unless --units says feet
@@ -121,6 +121,7 @@ def read(path: str, options: CsvOptions | None = None) -> ReadResult:
     if ifctable.matches(text):
         return ifctable.read_text(path, text, issues, units)
     numbered = _tokenize(text, path)
+    units = _header_units(path, numbered, units, issues)
     factor, stationing = _units(path, units, issues)
     name, cols, data_rows, equations_raw, bare = _locate(path, numbered, issues, stationing)
     pvis_raw = _parse_rows(path, data_rows, cols, stationing, issues)
@@ -149,6 +150,27 @@ def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, St
     if units not in ("m", "ft", "usft"):
         raise InputError(path, f"--units must be m, ft or usft, not {units!r}")
     return UNIT_TO_M[units], Stationing.for_unit(UNIT_TO_M[units])
+
+
+def _header_units(path: str, numbered: _Rows, units: str | None, issues: list[Issue]) -> str | None:
+    """The units a header states (``Station (ft)``): taken where --units gives none (said),
+    refused where --units says metres and the header feet or the other way round."""
+    header = _find_header(numbered)
+    if header is None:
+        return units
+    line, cells = numbered[header[0]]
+    stated = stated_unit(cells, header[1])
+    if stated is None:
+        return units
+    unit, col = stated
+    where = f"line {line}, column {col + 1}"
+    if units and (units == "m") != (unit == "m"):
+        raise InputError(path, f"--units {units}, but column {col + 1} {cells[col][:40]!r} states {unit}", where)
+    if units:
+        return units  # the option is the more precise (ft or US survey ft)
+    issues.append(Issue("UNITS-FROM-HEADER", f"units from the header: column {col + 1} {cells[col][:40]!r} "
+                        f"states {unit}", where, "info"))
+    return unit
 
 
 # --- locate columns -----------------------------------------------------------------------
