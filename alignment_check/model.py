@@ -128,7 +128,7 @@ class Stationing:
                 raise ValueError(f"station {_quoted(text)} is not a station") from None
             return _finite(value, text)
         minus, prefix, major, minor = m.groups()
-        unit = 1000.0 if prefix.upper().startswith("K") else self.plus_unit
+        unit = 1000.0 if "K" in prefix.upper() else self.plus_unit  # K, YK, ZK (右线, 左线): kilometres
         if float(minor) >= unit:
             raise ValueError(f"station {_quoted(text)}: the part after '+' must be below {unit:g}")
         sign = -1.0 if minus or major.startswith("-") else 1.0

@@ -36,6 +36,8 @@ def test_parse_rejects(bad):
     ("K1+131", FT, 1131.0),           # a K prefix is km + m in either notation
     ("-2+50", FT, -250.0),
     ("-0+01.55", FT, -1.55),          # what show() writes below zero
+    ("YK1+131", FT, 1131.0),          # right-line and left-line K stations (右线 YK, 左线 ZK) count kilometres too
+    ("ZK2+000.5", K, 2000.5),
 ])
 def test_parse_in_either_notation(text, stationing, expected):
     assert stationing.parse(text) == pytest.approx(expected)
