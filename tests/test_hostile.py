@@ -775,3 +775,24 @@ def test_good_files_reported_whatever_is_mixed_in(tmp_path):
                "entity.xml", "truncated.zdm"]
     assert all(files[n]["status"] == "failed" and files[n]["error"] for n in hostile)
     assert sorted(files) == sorted(good + ["good-scenic.xml", "caf\\xe9.zdm", "esc\x1b[31m.zdm"] + hostile)
+
+
+def test_a_closed_pipe_under_any_command_is_the_same_one_line(monkeypatch, capsys):
+    """`aligncheck rules | head`: the reader closed stdout; said as `check` says it, exit 2."""
+    import sys
+
+    from alignment_check.cli import main
+
+    class Closed:
+        encoding = "utf-8"
+
+        def write(self, text):
+            raise BrokenPipeError(32, "Broken pipe")
+
+        def flush(self):
+            pass
+
+    monkeypatch.setattr(sys, "stdout", Closed())
+    code = main(["rules"])
+    err = capsys.readouterr().err
+    assert code == 2 and err.strip() == "aligncheck: stdout was closed by its reader (broken pipe): output cut short"

@@ -142,6 +142,11 @@ def _failure(exc: Exception, verbose: bool) -> int:
     """One line for an exception no one else handled (exit 1 means only an error-level
     finding): an OSError names the file; anything else is an internal error, its traceback
     shown under -v."""
+    if isinstance(exc, BrokenPipeError) and not exc.filename:  # `aligncheck rules | head`: as check says it
+        from .output import BROKEN_PIPE
+
+        _err(f"aligncheck: {BROKEN_PIPE}")
+        return 2
     if isinstance(exc, OSError):
         where = f" {exc.filename}" if exc.filename else ""
         _err(f"aligncheck: cannot read or write{where}: {exc.strerror or exc}")

@@ -22,6 +22,9 @@ def err(msg: str) -> None:
         pass  # stderr closed: nowhere left to say it
 
 
+BROKEN_PIPE = "stdout was closed by its reader (broken pipe): output cut short"
+
+
 class Output:
     """stdout for the report: the first failed write (closed pipe, full disk, closed stdout)
     is kept, not raised, so the workbook is still written; the run then ends with exit 2 and
@@ -33,7 +36,7 @@ class Output:
     def _fail(self, exc: BaseException | None) -> None:
         if self.error is None:
             if isinstance(exc, BrokenPipeError):
-                self.error = "stdout was closed by its reader (broken pipe): output cut short"
+                self.error = BROKEN_PIPE
             elif exc is None:
                 self.error = "stdout is closed: nothing printed"
             else:
