@@ -287,13 +287,11 @@ def test_every_unread_header_column_is_an_issue(write):
             "1,0,100,,,,\n2,300,106,2,50,200,crest\n3,600,100,-2,,,\n")
     r = read(write("t.csv", text))
     unused = [i for i in r.issues if i.code == "COLUMN-UNUSED"]
-    assert [i.location for i in unused] == ["line 1, column 1", "line 1, column 4", "line 1, column 5",
+    assert [i.location for i in unused] == ["line 1, column 1", "line 1, column 4",
                                             "line 1, column 7"]  # the empty trailing cell names nothing
-    # numbering and remarks hold no design value, grades are computed: notes; a K value defines
-    # a curve the checker does not read: a warning
-    assert [i.severity for i in unused] == ["info", "info", "warning", "info"]
+    # numbering and remarks hold no design value, grades are computed: notes (the K value is read)
+    assert [i.severity for i in unused] == ["info", "info", "info"]
     assert "'Grade In (%)'" in unused[1].message and "grades are computed" in unused[1].message
-    assert "K values are not read" in unused[2].message
     assert r.profiles[0].pvis[1].curve_length_m == 200
 
 
@@ -397,3 +395,17 @@ def test_units_a_header_states_are_used_and_a_contradiction_refused(write):
     assert read(path, units="usft").profiles[0].pvis[1].station_m == pytest.approx(100300 * 1200 / 3937)
     (m,) = read(write("m.csv", "桩号 (m),高程 (m)\n0,100\n300,106\n")).profiles
     assert m.pvis[1].station_m == 300 and m.stationing.notation == "K"
+
+
+def test_a_k_value_column_gives_the_curve_length(write):
+    """K = L/A (AASHTO, Civil 3D's "K Value"): +2 % to −2 % (A = 4 %) at K 50 is a 200 m curve,
+    a parabola; a row with its own length keeps it; said once."""
+    text = ("PVI Station,PVI Elevation,K Value,Curve Length\n0,100,,\n300,106,50,\n600,100,30,90\n"
+            "900,106,,\n")
+    r = read(write("k.csv", text))
+    pvis = r.profiles[0].pvis
+    assert pvis[1].curve_length_m == pytest.approx(200) and pvis[1].curve_type == "parabolic"
+    assert pvis[2].curve_length_m == 90  # its own length, not K 30 × 4 % = 120
+    (note,) = [i for i in r.issues if i.code == "K-VALUE"]
+    assert note.severity == "info" and "1 curve length(s)" in note.message
+    assert not [i for i in r.issues if i.code == "COLUMN-UNUSED"]

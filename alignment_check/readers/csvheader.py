@@ -29,6 +29,8 @@ ALIASES = {
                "vert curve length", "vert. curve length", "profile curve length", "pvi curve length",
                "length of curve", "length of vertical curve", "vc l",
                "竖曲线长度", "曲线长", "竖曲线长", "曲线长度", "竖曲线长度l", "曲线长l"],
+    # K = L/A, the length per percent of grade change (AASHTO; Civil 3D's "K Value"): L = K·|A|.
+    "k": ["k", "k value", "k-value", "kvalue", "k factor", "rate of vertical curvature"],
     "radius": ["radius", "r", "curve radius", "vc radius", "vc r", "vertical curve radius", "vertical radius",
                "vert curve radius", "profile curve radius", "pvi curve radius",
                "竖曲线半径", "半径", "竖曲线半径r", "半径r"],
@@ -42,8 +44,6 @@ BARE_LENGTH = ("length", "l", "len", "len.")
 _CURVE_NOT_READ = "warning"
 _COMPUTED = "info"
 _UNUSED_WHY = {
-    "k": ("K values are not read (give the curve length or radius)", _CURVE_NOT_READ),
-    "k value": ("K values are not read (give the curve length or radius)", _CURVE_NOT_READ),
     "t": ("tangent lengths are not read (give the curve length or radius)", _CURVE_NOT_READ),
     "tangent length": ("tangent lengths are not read (give the curve length or radius)", _CURVE_NOT_READ),
     "切线长": ("tangent lengths are not read (give the curve length or radius)", _CURVE_NOT_READ),
@@ -70,7 +70,7 @@ _DESIGN_WORDS = ("design", "设计", "fg", "fgl", "finished", "proposed", "pgl")
 # Substrings that identify a column when no alias matches exactly (e.g. "竖曲线半径R").
 _CONTAINS = {"station": ("桩号", "里程", "station", "chainage"),
              "elevation": ("设计高程", "高程", "标高", "elev", "level", "height"),
-             "length": ("曲线长", "curve length"), "radius": ("半径", "radius")}
+             "length": ("曲线长", "curve length"), "radius": ("半径", "radius"), "k": ()}
 
 def norm(h: str) -> str:
     """A header cell as the aliases are written: lower-case, a unit in brackets removed, "_" and
@@ -131,7 +131,7 @@ def names_field(key: str, field: str) -> bool:
 
 
 FIELD_NAMES = {"station": "station", "elevation": "elevation", "length": "vertical curve length",
-                "radius": "vertical curve radius"}
+                "radius": "vertical curve radius", "k": "K value"}
 
 
 
@@ -153,6 +153,15 @@ def _design_first(normed: list[str]) -> list[int]:
     ("FG Elevation" before "Elevation"), then the rest, each in table order."""
     marked = [i for i, key in enumerate(normed) if _is_design(key)]
     return marked + [i for i in range(len(normed)) if i not in marked]
+
+
+def find_header(numbered: list[tuple[int, list[str]]]) -> tuple[int, dict[str, int]] | None:
+    """(index, columns) of the first of the first ten rows that names a station and an elevation."""
+    for at, (_, r) in enumerate(numbered[:10]):
+        cols = match_columns(r)
+        if "station" in cols and "elevation" in cols:
+            return at, cols
+    return None
 
 
 def match_columns(r: list[str]) -> dict[str, int]:
@@ -239,3 +248,27 @@ def stated_unit(cells: list[str], cols: dict[str, int]) -> tuple[str, int] | Non
         if unit:
             return unit, i
     return None
+
+
+def k_lengths(pvis_raw, data_rows, k_col: tuple[int, int, str], number, issues: list[Issue]):
+    """The rows with a K value (K = L/A: the curve length per percent of grade change) and
+    neither a curve length nor a radius given: their curve length L = K·|A|, A the grade change
+    [%] between the rows either side; said once. ``number(text, line, col, what)`` reads a cell.
+    A row with a length or radius keeps it; a profile's end rows have no curve (they are ignored
+    and said so by the geometry)."""
+    line, col, cell = k_col
+    out, used = list(pvis_raw), 0
+    for k in range(1, len(pvis_raw) - 1):
+        (s0, z0), (s1, z1, length, radius, n), (s2, z2) = pvis_raw[k - 1][:2], pvis_raw[k], pvis_raw[k + 1][:2]
+        r = data_rows[k][1]
+        text = r[col].strip() if col < len(r) else ""
+        if not text or length or radius or not s0 < s1 < s2:
+            continue  # no K, the row's own curve, or stations out of order (the checks name them)
+        a_percent = 100 * abs((z2 - z1) / (s2 - s1) - (z1 - z0) / (s1 - s0))
+        out[k] = (s1, z1, abs(number(text, n, col, "K value")) * a_percent, radius, n)
+        used += 1
+    if used:
+        issues.append(Issue("K-VALUE", f"column {col + 1} {cell[:40]!r} read as K = L/A (length per % of grade "
+                            f"change): {used} curve length(s) L = K·|A| where the row gives no length or radius",
+                            f"line {line}, column {col + 1}", "info"))
+    return out

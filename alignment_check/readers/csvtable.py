@@ -6,14 +6,13 @@ decode (``_common.decode_text``) → tokenize (``_tokenize``) → locate columns
 a header by its aliases, else the header-less layout) → parse rows (``_parse_rows``) →
 station equations (``_apply_equations``) → clean (``_common.clean_pvis``).
 
-Columns are found by header aliases (``csvheader``; a header cell not read is a warning); a
-table with no header is read as (station, elevation [, curve length]) unless its columns prove another layout (the FreeCAD Trails layout
-station, curve length, elevation, grade in %, grade out %, recognised by its grades agreeing
-with the elevations). The optional columns (curve length, radius) may be missing from any
-row, the first and the last included: such a row is a PVI without a curve. Every assumption
-becomes an issue. Stations must increase; a table that restarts its stations is accepted only
-where a station-equation row explains it. The IFC segment table (IFC 4.3 tooling's CSV export)
-is recognised by its header and read by ``ifctable``.
+Columns are found by header aliases (``csvheader``: each header cell not read is an issue; a K
+column gives L = K·|A|); a table with no header is (station, elevation [, curve length]) unless
+its grades prove the FreeCAD Trails layout (station, curve length, elevation, grade in %, grade
+out %). The optional columns may be missing from any row, the first and last included: a PVI
+without a curve. Every assumption becomes an issue. Stations must increase; a restart is accepted
+only where a station-equation row explains it. The IFC segment table (IFC 4.3 tooling's CSV
+export) is recognised by its header and read by ``ifctable``.
 """
 
 from __future__ import annotations
@@ -29,7 +28,8 @@ from ..errors import InputError
 from ..model import PVI, Issue, Profile, ReadResult, StationEquation, Stationing
 from ..words import issue
 from ._common import UNIT_TO_M, clean_pvis, decode_text, looks_dense, read_table_bytes
-from .csvheader import ALIASES, BARE_LENGTH, bare_length, match_columns, norm, stated_unit, unused_columns
+from .csvheader import (ALIASES, BARE_LENGTH, bare_length, find_header, k_lengths, match_columns, norm,
+                        stated_unit, unused_columns)
 from .options import CsvOptions
 
 _METRIC = Stationing()  # K notation in metres: what a table is read as unless --units says feet
@@ -129,6 +129,10 @@ def read(path: str, options: CsvOptions | None = None) -> ReadResult:
         _assumed_metres(numbered, data_rows, cols["station"], issues)
     if bare is not None:
         pvis_raw = bare_length(pvis_raw, bare, issues)
+    if "k" in cols:  # only a header names a K column
+        line, cells = numbered[(find_header(numbered) or (0,))[0]]
+        pvis_raw = k_lengths(pvis_raw, data_rows, (line, cols["k"], cells[cols["k"]]),
+                             lambda t, n, c, what: _num(t, path, n, c, what), issues)
     pvis, equations = _apply_equations(pvis_raw, equations_raw, factor, issues)
     stationing = stationing.with_equations(equations)
     pvis, more = clean_pvis(pvis, path, "table", stationing)
@@ -155,7 +159,7 @@ def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, St
 def _header_units(path: str, numbered: _Rows, units: str | None, issues: list[Issue]) -> str | None:
     """The units a header states (``Station (ft)``): taken where --units gives none (said),
     refused where --units says metres and the header feet or the other way round."""
-    header = _find_header(numbered)
+    header = find_header(numbered)
     if header is None:
         return units
     line, cells = numbered[header[0]]
@@ -178,7 +182,7 @@ def _header_units(path: str, numbered: _Rows, units: str | None, issues: list[Is
 def _locate(path, numbered, issues, stationing):
     """(name, columns, data rows, station-equation rows, the bare-named curve-length column
     (line, column, name) or None) of the table, header or not."""
-    header = _find_header(numbered)
+    header = find_header(numbered)
     if header is None:
         _refuse_unmatched_header(path, numbered)
         return (*_headerless(path, numbered, issues, stationing), None)
@@ -193,15 +197,6 @@ def _locate(path, numbered, issues, stationing):
     if "length" in cols and norm(cells[cols["length"]]) in BARE_LENGTH:
         bare = (line, cols["length"], cells[cols["length"]])
     return name, cols, numbered[at + 1:], [], bare
-
-
-def _find_header(numbered: _Rows) -> tuple[int, dict[str, int]] | None:
-    """(index, columns) of the first of the first ten rows that names a station and an elevation."""
-    for at, (_, r) in enumerate(numbered[:10]):
-        cols = match_columns(r)
-        if "station" in cols and "elevation" in cols:
-            return at, cols
-    return None
 
 
 def _refuse_unmatched_header(path, numbered) -> None:
@@ -324,7 +319,7 @@ def _parse_rows(path, data_rows, cols, stationing, issues):
     """(station, elevation, curve length, radius, line) of each data row, in the file's unit."""
     if not data_rows:
         raise InputError(path, "no data rows")
-    if "length" not in cols and "radius" not in cols:
+    if not {"length", "radius", "k"} & cols.keys():
         fast = _plain_rows(data_rows, cols["station"], cols["elevation"])
         if fast is not None:
             return fast
