@@ -121,18 +121,15 @@ def read(path: str, options: CsvOptions | None = None) -> ReadResult:
     if ifctable.matches(text):
         return ifctable.read_text(path, text, issues, units)
     numbered = _tokenize(text, path)
-    units = _header_units(path, numbered, units, issues)
+    header = find_header(numbered)  # (index, columns) or None: found once, used by each stage
+    units = _header_units(path, numbered, header, units, issues)
     factor, stationing = _units(path, units, issues)
-    name, cols, data_rows, equations_raw, bare = _locate(path, numbered, issues, stationing)
+    name, cols, data_rows, equations_raw = _locate(path, numbered, header, issues, stationing)
     pvis_raw = _parse_rows(path, data_rows, cols, stationing, issues)
     if not units:
         _assumed_metres(numbered, data_rows, cols["station"], issues)
-    if bare is not None:
-        pvis_raw = bare_length(pvis_raw, bare, issues)
-    if "k" in cols:  # only a header names a K column
-        line, cells = numbered[(find_header(numbered) or (0,))[0]]
-        pvis_raw = k_lengths(pvis_raw, data_rows, (line, cols["k"], cells[cols["k"]]),
-                             lambda t, n, c, what: _num(t, path, n, c, what), issues)
+    if header is not None:
+        pvis_raw = _header_lengths(path, numbered[header[0]], cols, pvis_raw, data_rows, issues)
     pvis, equations = _apply_equations(pvis_raw, equations_raw, factor, issues)
     stationing = stationing.with_equations(equations)
     pvis, more = clean_pvis(pvis, path, "table", stationing)
@@ -156,10 +153,9 @@ def _units(path: str, units: str | None, issues: list[Issue]) -> tuple[float, St
     return UNIT_TO_M[units], Stationing.for_unit(UNIT_TO_M[units])
 
 
-def _header_units(path: str, numbered: _Rows, units: str | None, issues: list[Issue]) -> str | None:
+def _header_units(path: str, numbered: _Rows, header, units: str | None, issues: list[Issue]) -> str | None:
     """The units a header states (``Station (ft)``): taken where --units gives none (said),
     refused where --units says metres and the header feet or the other way round."""
-    header = find_header(numbered)
     if header is None:
         return units
     line, cells = numbered[header[0]]
@@ -179,13 +175,12 @@ def _header_units(path: str, numbered: _Rows, units: str | None, issues: list[Is
 
 # --- locate columns -----------------------------------------------------------------------
 
-def _locate(path, numbered, issues, stationing):
-    """(name, columns, data rows, station-equation rows, the bare-named curve-length column
-    (line, column, name) or None) of the table, header or not."""
-    header = find_header(numbered)
+def _locate(path, numbered, header, issues, stationing):
+    """(name, columns, data rows, station-equation rows) of the table, header (``find_header``'s)
+    or not."""
     if header is None:
         _refuse_unmatched_header(path, numbered)
-        return (*_headerless(path, numbered, issues, stationing), None)
+        return _headerless(path, numbered, issues, stationing)
     at, cols = header
     name = None
     for _, r in numbered[:at]:  # the name: the last row above the header that starts with a word
@@ -193,10 +188,19 @@ def _locate(path, numbered, issues, stationing):
             name = r[0]
     line, cells = numbered[at]
     issues.extend(unused_columns(line, cells, cols).result())
-    bare = None
+    return name, cols, numbered[at + 1:], []
+
+
+def _header_lengths(path, header_row, cols, pvis_raw, data_rows, issues):
+    """The curve lengths the header's columns imply: a bare "length" column's (``bare_length``:
+    a curve's or a segment's?) and a K column's (``k_lengths``: L = K·|A|)."""
+    line, cells = header_row
     if "length" in cols and norm(cells[cols["length"]]) in BARE_LENGTH:
-        bare = (line, cols["length"], cells[cols["length"]])
-    return name, cols, numbered[at + 1:], [], bare
+        pvis_raw = bare_length(pvis_raw, (line, cols["length"], cells[cols["length"]]), issues)
+    if "k" in cols:
+        pvis_raw = k_lengths(pvis_raw, data_rows, (line, cols["k"], cells[cols["k"]]),
+                             lambda t, n, c, what: _num(t, path, n, c, what), issues)
+    return pvis_raw
 
 
 def _refuse_unmatched_header(path, numbered) -> None:
