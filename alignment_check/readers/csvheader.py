@@ -56,15 +56,16 @@ _UNUSED_WHY = {
 # Columns that hold no design value (remarks, numbering, the ground line): an info note, not a
 # warning; the warning is for a column the checker does not know, which may hold what it misses.
 _NO_DESIGN_VALUE = ("备注", "remark", "note", "说明", "description", "comment", "序号", "编号")
+# The ground line (existing, original, natural ground): by a word it contains, or a whole word.
 _GROUND = ("地面", "原地", "ground", "existing", "natural", "surface")
+_GROUND_WORDS = frozenset(("eg", "og", "ns", "ngl", "egl", "ogl", "nsl"))
+_HORIZONTAL = ("平曲线", "horizontal")
 _NO_DESIGN_VALUE_EXACT = ("no", "no.", "id", "#", "nr", "nr.")
 
 _UNIT_SUFFIX = re.compile(r"\s*[\(\[（].*?[\)\]）]\s*$")
-# Words that mark a column as something else (ground, grade, remarks), never a design value.
-_OTHER = ("地面", "原地", "ground", "existing", "natural", "surface", "坡度", "grade", "备注", "remark", "坡长",
-          "平曲线", "horizontal")
-# Whole words that mark the ground line (existing/original/natural ground: EG, OG, NS, NGL).
-_OTHER_WORDS = frozenset(("eg", "og", "ns", "ngl", "egl", "ogl", "nsl"))
+# Words that mark a column as something else (ground, a horizontal curve, grade, remarks), never
+# a design value.
+_OTHER = _GROUND + _HORIZONTAL + ("坡度", "grade", "备注", "remark", "坡长")
 # Words that mark the design line where two columns name one field ("Elevation", "FG Elevation").
 _DESIGN_WORDS = ("design", "设计", "fg", "fgl", "finished", "proposed", "pgl")
 # Substrings that identify a column when no alias matches exactly (e.g. "竖曲线半径R").
@@ -113,9 +114,9 @@ def _why_unused(key: str) -> tuple[str, str, str]:
     known = _UNUSED_WHY.get(key) or next((w for k, w in _UNUSED_WHY.items() if len(k) > 1 and k in key), None)
     if known is not None:
         return known[0], known[1], ""
-    if any(w in key for w in _GROUND) or not _OTHER_WORDS.isdisjoint(key.split()):
+    if _is_ground(key):
         return "", "info", "column-ground"
-    if "平曲线" in key or "horizontal" in key:
+    if any(w in key for w in _HORIZONTAL):
         return "", "info", "column-horizontal"
     if key in _NO_DESIGN_VALUE_EXACT or any(w in key for w in _NO_DESIGN_VALUE):
         return "", "info", "column-no-value"
@@ -138,7 +139,12 @@ FIELD_NAMES = {"station": "station", "elevation": "elevation", "length": "vertic
 def is_other(key: str) -> bool:
     """A column that holds something beside the design line (the ground, a horizontal curve, a
     grade, a remark): never taken for a design field by a word it contains."""
-    return any(o in key for o in _OTHER) or not _OTHER_WORDS.isdisjoint(key.split())
+    return any(o in key for o in _OTHER) or _is_ground(key)
+
+
+def _is_ground(key: str) -> bool:
+    """A name of the ground line ("EG Elevation", "地面高程", "Natural Surface Level")."""
+    return any(w in key for w in _GROUND) or not _GROUND_WORDS.isdisjoint(key.split())
 
 
 def _is_design(key: str) -> bool:
