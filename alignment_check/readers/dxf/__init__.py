@@ -67,8 +67,8 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
         profiles = [_profile_drawing(path, layer, pieces, axes, issues)]
     else:  # 3d
         profiles = _centreline_profiles(path, layer, pieces, o, issues)
-    if unit in (INSUNITS_M[2], INSUNITS_M[21]):  # a drawing in feet writes 100-ft stations
-        profiles = [replace(p, stationing=Stationing.for_unit(unit)) for p in profiles]
+    stationing = Stationing.for_unit(unit)  # a drawing in feet writes 100-ft stations, a metric one K
+    profiles = [replace(p, stationing=stationing) for p in profiles]
     return ReadResult(tuple(profiles), tuple(issues))
 
 

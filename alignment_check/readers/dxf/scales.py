@@ -9,7 +9,6 @@ from typing import NamedTuple
 from ...errors import InputError
 from ...model import Issue, Stationing
 from .._common import ELEVATION_RANGE_M
-from .load import INSUNITS_M
 
 
 class Axis(NamedTuple):
@@ -24,7 +23,7 @@ def _axes(path, texts, unit, origin, station0, datum, hscale, vscale, issues) ->
     """The station axis and the elevation axis: each from its options or the drawing's labels."""
     # Labels are in the drawing's length unit where it is a foot (stations as 100-ft stations,
     # 11+00 = 1100 ft), in metres otherwise (K notation).
-    label_m = unit if unit in (INSUNITS_M[2], INSUNITS_M[21]) else 1.0
+    label_m = Stationing.for_unit(unit).unit_m
     x_axis = _axis(path, "station", texts, 0, hscale, origin, station0, unit, issues, label_m)
     y_axis = _axis(path, "elevation", texts, 1, vscale, origin, datum, unit, issues, label_m)
     return x_axis, y_axis
