@@ -276,11 +276,13 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
     rendered: list[tuple | None] = [None] * len(per_file)
     started = time.monotonic()
     todo = _failed_rows(settings, results)
-    counter = _Progress(progress, len(per_file), started)
+    # with --alignment over several files a file without it may yet fail (no file has it)
+    counter = _Progress(progress, len(per_file), started,
+                        hold_end=any(p[2].alignment_anywhere for p in per_file))
     counter.add(len(per_file) - len(todo), len(per_file) - len(todo))
     if jobs <= 1 or len(todo) <= 1:
         _check_all_here(todo, per_file, results, counter, meanwhile)
-        _alignment_nowhere(per_file, results, rendered)
+        counter.end(_alignment_nowhere(per_file, results, rendered))
         return RunReport(ruleset, tuple(r for r in results if r is not None), skipped,
                          **row_inputs(settings, ruleset))
     for i, fr, parts in _in_workers([(i, *per_file[i]) for i in todo], jobs,
@@ -289,7 +291,7 @@ def run_batch(files: list[str], ruleset: Ruleset, options: Options, jobs: int = 
             fr = row_report(fr, per_file[i][3])
         results[i], rendered[i] = fr, parts
         counter.add(1, fr.failures)
-    _alignment_nowhere(per_file, results, rendered)
+    counter.end(_alignment_nowhere(per_file, results, rendered))
     report = _gathered(ruleset, results, rendered, per_file, skipped, renderers, detail_sheets)
     return replace(report, **row_inputs(settings, ruleset))
 
@@ -321,16 +323,20 @@ def _check_all_here(todo: list[int], per_file: list, results: list, counter: _Pr
         counter.add(1, fr.failures)
 
 
-def _alignment_nowhere(per_file: list, results: list, rendered: list) -> None:
+def _alignment_nowhere(per_file: list, results: list, rendered: list) -> int:
     """Where no file checked with ``--alignment`` over several files has that alignment, each
     file's ALIGNMENT-ABSENT note becomes its failure (as for a single file), rendered anew
-    by the parent: the name was wrong, not the files."""
+    by the parent: the name was wrong, not the files. Returns the failures it added."""
     anywhere = [i for i, fr in enumerate(results) if fr is not None and per_file[i][2].alignment_anywhere]
     if any(results[i].profiles for i in anywhere):
-        return
+        return 0
+    added = 0
     for i in anywhere:
         if any(issue.code == "ALIGNMENT-ABSENT" for issue in results[i].issues):
+            before = results[i].failures
             results[i], rendered[i] = absent_failed(results[i]), None
+            added += results[i].failures - before
+    return added
 
 
 def _failed_rows(settings: list, results: list) -> list[int]:
@@ -405,14 +411,24 @@ class _Progress:
     """Calls ``progress(done, total, failed, started)`` at most every 2 s, and at the end;
     ``failed`` counts as the summary does (:attr:`FileReport.failures`: files and profiles)."""
 
-    def __init__(self, progress, total: int, started: float):
+    def __init__(self, progress, total: int, started: float, hold_end: bool = False):
         self.progress, self.total, self.started = progress, total, started
         self.done = self.failed = 0
         self.last = 0.0
+        self.hold_end = hold_end
 
     def add(self, done: int, failed: int) -> None:
         self.done += done
         self.failed += failed
-        if self.progress and self.total > 1 and done and (time.monotonic() - self.last > 2 or self.done == self.total):
+        end = self.done == self.total
+        if self.progress and self.total > 1 and done and not (end and self.hold_end) and (
+                time.monotonic() - self.last > 2 or end):
             self.progress(self.done, self.total, self.failed, self.started)
             self.last = time.monotonic()
+
+    def end(self, failed: int) -> None:
+        """The last line of a run whose files' failures were decided after they were all
+        checked (``--alignment`` naming no file's alignment: :func:`_alignment_nowhere`)."""
+        self.failed += failed
+        if self.progress and self.total > 1 and self.hold_end:
+            self.progress(self.done, self.total, self.failed, self.started)

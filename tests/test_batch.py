@@ -161,6 +161,8 @@ def test_alignment_over_a_folder_checks_the_files_that_have_it(run_json, run, tm
     assert _absent(rep["files"]) == [[], [], []]
     assert rep["files"][0]["error"] == "no alignment named 'Nope' (the file has: Scenic-A)"
     assert rep["summary"]["failed"] == 3
+    # the progress line's last count is the summary's (it said "0 failed" before the files failed)
+    assert [x for x in err.splitlines() if "files," in x][-1].startswith("aligncheck: 3/3 files, 3 failed")
     # one file: a name it lacks is its failure, as before
     code, rep, _ = run_json(tmp_path / "scenic.zdm", "--alignment", "Scenic-A")
     assert code == 2 and rep["files"][0]["status"] == "failed"
