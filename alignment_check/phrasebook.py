@@ -2440,6 +2440,9 @@ BOOK: dict[str, tuple[str, str]] = {
         "aligncheck：{done}/{total} 个文件，{failed} 个失败，预计还需 {eta:.0f} 秒"),
     # argparse's usage errors: the English is argparse's own (matched to word them in Chinese)
     "argparse.error": ("{prog}: error: {message}", "{prog}：错误：{message}"),
+    # "usage: " is 7 columns wide; "用法：" is 6 in a terminal (two-column characters): a space
+    # after it keeps argparse's continuation lines under the first option
+    "argparse.usage": ("usage: ", "用法： "),
     "argparse.argument": ("argument {0}: {1}", "参数 {0}：{1}"),
     "argparse.not-number": ("{0} is not a number", "{0} 不是数值"),
     "argparse.not-whole": ("{0} is not a whole number", "{0} 不是整数"),

@@ -508,5 +508,11 @@ def test_argparse_usage_errors_are_chinese_under_lang_zh(run, args, said):
 
     code, _, err = run(SAMPLES / "huashan-scenic.xml", "--lang", "zh", *args)
     assert code == 2 and err.rstrip().splitlines()[-1] == said
+    # the usage line above it too (the fourth trial: "usage:" stayed English), its options'
+    # continuation lines under the first option as in English
+    zh_usage = err.splitlines()[:2]
     code, _, err = run(SAMPLES / "huashan-scenic.xml", *args)
     assert code == 2 and err.rstrip().splitlines()[-1].startswith("aligncheck: error: ")
+    en_usage = err.splitlines()[:2]
+    assert zh_usage[0] == "用法： " + en_usage[0].removeprefix("usage: ")
+    assert zh_usage[1] == en_usage[1]

@@ -102,7 +102,10 @@ class _Parser(argparse.ArgumentParser):
         if self.lang == "zh":
             from ..phrasebook import say
 
-            self.print_usage(sys.stderr)
+            usage = self.format_usage()
+            if usage.startswith("usage: "):  # argparse's own word; the phrasebook's as wide
+                usage = say("argparse.usage", "zh") + usage[len("usage: "):]
+            self._print_message(usage, sys.stderr)
             self.exit(2, say("argparse.error", "zh", prog=self.prog, message=argparse_zh(message)) + "\n")
         super().error(message)
 
