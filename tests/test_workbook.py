@@ -5,6 +5,7 @@ the inputs' SHA-256 from hashlib, the IVL/MVL lines from the paper (10 km/h, 50 
 """
 
 import hashlib
+import os
 import re
 import zipfile
 
@@ -110,10 +111,9 @@ def test_cover_names_every_input_with_its_size_and_sha256(zh_batch, submissions)
     paths = [f["path"] for f in rep["files"]]
     assert [r[1] for r in listed[:len(paths)]] == paths and listed[-1][1].endswith("scenic.toml")
     failed = {f["path"] for f in rep["files"] if f["status"] == "failed"}
+    assert failed and all(os.path.isfile(p) for p in failed)
     for _no, path, size, digest in listed:
-        if path in failed:  # not opened again (it may be a FIFO, a device, a link out of the folder)
-            assert size == "未读取：检查失败" and not digest
-            continue
+        # a plain file that failed is hashed too: what was submitted (the fourth trial)
         data = open(path, "rb").read()
         assert size == len(data) and digest == hashlib.sha256(data).hexdigest()
 
@@ -689,3 +689,26 @@ def test_no_sight_line_series_without_sight_findings_and_no_sight_chart_without_
     bare = detail_data(fr, replace(pr, sight=()), rep.ruleset, "en")
     assert bare.sight_m is None
     assert not any(k.startswith(("sight", "required")) for k in bare.series)
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="no FIFOs here")
+def test_cover_hashes_a_failed_plain_file_but_opens_no_fifo_or_link_again(run, tmp_path):
+    """A file that failed is hashed where it is a plain file (what was submitted); a FIFO, or a
+    link (it may lead out of the folder), that failed is named "not read" and not opened again."""
+    from openpyxl import load_workbook
+
+    broken = tmp_path / "broken.xml"
+    broken.write_bytes(b"<LandXML><Alignments>")
+    fifo = tmp_path / "pipe.xml"
+    os.mkfifo(fifo)
+    link = tmp_path / "link.xml"
+    link.symlink_to(broken)
+    out = tmp_path / "r.xlsx"
+    code, _, _ = run(broken, fifo, link, SAMPLES / "huashan-scenic.xml", "--out", out, "-q")
+    assert code == 2
+    rows = cells(load_workbook(out).worksheets[0])
+    head = next(i for i, r in enumerate(rows) if r[1:4] == ["File", "Size bytes", "SHA-256"])
+    listed = {r[1]: (r[2], r[3]) for r in rows[head + 1:]}
+    assert listed[str(broken)] == (len(broken.read_bytes()), hashlib.sha256(broken.read_bytes()).hexdigest())
+    assert listed[str(fifo)] == ("not read: its check failed", "")
+    assert listed[str(link)] == ("not read: its check failed", "")

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 
 import hashlib
+import os
+import stat
 import math
 import time
 from typing import TYPE_CHECKING, cast
@@ -105,7 +107,8 @@ def _review(book: Book, ws, r: int) -> int:
 
 
 def _input_table(book: Book, ws, r: int, report: RunReport) -> None:
-    """Every input from row ``r``: number, path, size, SHA-256 (a failed file is not read again)."""
+    """Every input from row ``r``: number, path, size, SHA-256 (a failed file only where it is a
+    plain file: :func:`_plain`)."""
     lang = book.lang
     ws.write_string(r, 0, _w("inputs", lang), book.bold)
     r += 1
@@ -113,8 +116,9 @@ def _input_table(book: Book, ws, r: int, report: RunReport) -> None:
         ws.write_string(r, c, _t(key, lang), book.head)
     ws.repeat_rows(r, r)
     # a file checked on any row is read (a manifest may list it on a row that failed too); one
-    # that failed on every row is not opened again
-    failed = {fr.path for fr in report.files if fr.status == "failed"} - {
+    # that failed on every row is hashed where it is a plain file (what was submitted, named by
+    # its hash as the others are), not opened again otherwise
+    failed = {fr.path for fr in report.files if fr.status == "failed" and not _plain(fr.path)} - {
         fr.path for fr in report.files if fr.status == "ok"}
     n = 0
     for n, path in enumerate(_inputs(report), start=1):
@@ -168,6 +172,15 @@ def _shown(path: str, report: RunReport) -> str:
     one without the install path)."""
     rs = report.ruleset
     return getattr(rs, "shown_path", path) if rs is not None and path == str(rs.path) else path
+
+
+def _plain(path: str) -> bool:
+    """A regular file itself, not a link to one (a failed input that is a FIFO, a device or a
+    link out of its folder is not opened again to be hashed)."""
+    try:
+        return stat.S_ISREG(os.lstat(path).st_mode)
+    except (OSError, ValueError):
+        return False
 
 
 def _digest(path: str, read: bool = True) -> tuple[int | None, str]:
