@@ -348,7 +348,8 @@ def _failed_rows(settings: list, results: list) -> list[int]:
             results[i] = row_report(_failed(shown(f), "file.as-given", Both(shown(error.en), shown(error.zh)),
                                          ruleset=rs.label if rs else None), row, named=True)
         elif error:
-            results[i] = row_report(FileReport(shown(f), "failed", shown(error), ruleset=rs.label if rs else None),
+            results[i] = row_report(FileReport(shown(f), "failed", shown(error),
+                                               ruleset=rs.label if rs else None),
                                  row, named=True)
         else:
             todo.append(i)

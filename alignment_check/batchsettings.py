@@ -37,13 +37,15 @@ def settings(files: list[str], ruleset: Ruleset, options: Options,
 def _row_settings(m: ManifestRow, ruleset: Ruleset, options: Options, cache: dict):
     """A manifest row's (ruleset, options, error)."""
     if m.error:
-        return (None if m.ruleset else ruleset), options, m.error_both or m.error
+        return (None if m.ruleset_written else ruleset), options, m.error_both or m.error
     where = both("manifest.where", m.manifest, m.line)
     try:
         rs = _row_ruleset(m.ruleset, ruleset, cache)
     except AlignCheckError as exc:
-        return None, options, both("manifest.row-ruleset", where, shown(m.ruleset or ""),
-                                   said_both(exc))
+        said, path = said_both(exc), shown(m.ruleset or "")
+        if path in said.en:  # the file's own error names it: not twice
+            return None, options, both("manifest.row-said", where, said)
+        return None, options, both("manifest.row-ruleset", where, path, said)
     if m.design_speed_kmh is not None and not rs.has_speed(m.design_speed_kmh):
         return rs, options, both("manifest.row-speed", where, f"{m.design_speed_kmh:g}",
                                  repr(rs.name), ", ".join(map(str, rs.speeds_kmh)))

@@ -32,6 +32,8 @@ class ManifestRow:
     manifest: str = ""  # the manifest's own path, for messages
     #: the error in both languages (``words.Both``), None where the row has none
     error_both: Both | None = None
+    #: the ruleset cell as the manifest writes it (a failed row's label names it)
+    ruleset_written: str = ""
 
 
 _MANIFEST_COLUMNS = {"path": "path", "file": "path", "文件": "path", "路径": "path",
@@ -152,7 +154,8 @@ def _manifest_row(manifest: str, base: str, n: int, p: str, speed: str, ruleset:
     error = error or speed_error or rs_error
     if error:
         error = both("manifest.row", manifest, n, error)
-    return ManifestRow(full, speed_v, rs, alignment or None, error.en if error else None, n, manifest, error)
+    return ManifestRow(full, speed_v, rs, alignment or None, error.en if error else None, n, manifest, error,
+                       ruleset)
 
 
 def _leaves(path: str, base: str) -> bool:
@@ -174,16 +177,18 @@ def _row_speed(speed: str) -> tuple[float | None, Both | None]:
 
 
 def _row_ruleset(base: str, ruleset: str) -> tuple[str | None, Both | None]:
-    """A bundled name (scenic, jtg) as it is; anything else a ruleset file relative to the
-    manifest (not the working folder), which must stay inside its folder like the paths."""
+    """A bundled name (scenic, jtg; in any case: JTG) as it is; anything else a ruleset file
+    relative to the manifest (not the working folder), which must stay inside its folder like
+    the paths; a name that is neither is the row's error, named as the row writes it."""
     if not ruleset:
         return None, None
-    if ruleset in ruleset_mod.bundled("rulesets") and not os.path.exists(os.path.join(base, ruleset)):
-        return ruleset, None
     rs = os.path.join(base, ruleset)
-    if _leaves(rs, base):
-        return rs, both("manifest.ruleset-leaves", repr(ruleset))
-    return rs, None
+    if os.path.exists(rs) or ruleset.lower().endswith(".toml"):
+        return rs, both("manifest.ruleset-leaves", repr(ruleset)) if _leaves(rs, base) else None
+    names = ruleset_mod.bundled("rulesets")
+    if ruleset.lower() in names:
+        return ruleset.lower(), None
+    return None, both("manifest.ruleset-unknown", repr(ruleset[:80]), ", ".join(names))
 
 
 def row_report(fr: FileReport, row: ManifestRow | None, named: bool = False) -> FileReport:
@@ -192,7 +197,8 @@ def row_report(fr: FileReport, row: ManifestRow | None, named: bool = False) -> 
     (``named``: it names it already, an error of the row itself)."""
     if row is None:
         return fr
-    fr = replace(fr, manifest_line=row.line, manifest_speed_kmh=row.design_speed_kmh)
+    fr = replace(fr, manifest_line=row.line, manifest_speed_kmh=row.design_speed_kmh,
+                 manifest_ruleset=row.ruleset_written or None)
     if named:
         return fr
     if fr.status == "failed":

@@ -1749,11 +1749,15 @@ BOOK: dict[str, tuple[str, str]] = {
     "manifest.path-leaves": (
         "path {0} leaves the manifest's folder (symlinks resolved)",
         "路径 {0} 超出清单文件所在的文件夹（已解析符号链接）"),
+    "manifest.ruleset-unknown": (
+        "ruleset {0} is neither a file in the manifest's folder nor a bundled ruleset ({1})",
+        "规则集 {0} 既不是清单文件所在文件夹中的文件，也不是内置规则集（{1}）"),
     "manifest.ruleset-leaves": (
         "ruleset {0} leaves the manifest's folder (symlinks resolved)",
         "规则集 {0} 超出清单文件所在的文件夹（已解析符号链接）"),
     "manifest.speed": ("design speed {0} is not a positive number", "设计速度 {0} 不是正数"),
     "manifest.row-ruleset": ("{0}: ruleset {1}: {2}", "{0}：规则集 {1}：{2}"),
+    "manifest.row-said": ("{0}: {1}", "{0}：{1}"),
     "manifest.row-speed": (
         "{0}: design speed {1} km/h is not in ruleset {2} ({3} km/h)",
         "{0}：设计速度 {1} km/h 不在规则集 {2} 中（该规则集有 {3} km/h）"),

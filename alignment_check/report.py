@@ -98,6 +98,8 @@ class FileReport:
     #: a manifest row's line (0: not a manifest's row) and its design speed (None: the row gives none)
     manifest_line: int = 0
     manifest_speed_kmh: float | None = None
+    #: a manifest row's ruleset cell as written (the label of a row whose ruleset failed names it)
+    manifest_ruleset: str | None = None
 
     def row_label(self, lang: str = "en") -> str:
         """The file's path, and for a manifest's row its line, ruleset and speed
@@ -108,7 +110,8 @@ class FileReport:
             return self.path
         speed = say("text.row_speed", lang, speed=f"{self.manifest_speed_kmh:g}") \
             if self.manifest_speed_kmh is not None else ""
-        return self.path + say("text.row", lang, line=self.manifest_line, ruleset=self.ruleset or "-",
+        return self.path + say("text.row", lang, line=self.manifest_line,
+                               ruleset=self.ruleset or self.manifest_ruleset or "-",
                                speed=speed)
 
     @property

@@ -387,3 +387,31 @@ def test_a_dxf_scale_without_its_origin_over_a_labelled_axis_is_a_warning(run):
                                   "the drawing's station labels put it")
     _, out, _ = run(dxf, "--dxf-origin", "100,50", "--design-speed", "40")
     assert _has(out.splitlines(), ": info: DXF-OPTION-IGNORED: station axis read from its labels")
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_a_manifests_folder_row_and_ruleset_names_are_worded_as_written(run, tmp_path, jobs):
+    """The fourth trial: a row naming a folder said "unsupported file type '(none)'"; a row's
+    "JTG" was taken for a file and its error named the path twice; a failed row's label read
+    "[line 3, -, 40 km/h]". A bundled name is taken in any case (on the command line too), a
+    folder is said to be one, a name that is neither file nor bundled ruleset is said as written,
+    and a failed row's label names the ruleset it wrote."""
+    (tmp_path / "sub").mkdir()
+    shutil.copy(HUASHAN, tmp_path / "h.xml")
+    m = _manifest(tmp_path, "path,design speed,ruleset\nsub,40,\nh.xml,40,JTG\nh.xml,40,JTGX\n"
+                            "h.xml,,x.toml\n")
+    code, out, _ = run("--manifest", m, "--jobs", jobs, "-q")
+    lines, h = out.splitlines(), f"{tmp_path}/h.xml"
+    at = f"failed: manifest {m}, line"
+    assert f"{tmp_path}/sub: {at} 2: a folder, not a regular file: not opened" in lines
+    assert any(ln.startswith(f"{h} [line 3, jtg, 40 km/h]:Scenic-A:") for ln in lines)
+    assert (f"{h} [line 4, JTGX, 40 km/h]: {at} 4: ruleset 'JTGX' is neither a "
+            "file in the manifest's folder nor a bundled ruleset (jtg, scenic)") in lines
+    assert f"{h} [line 5, x.toml]: {at} 5: ruleset file {tmp_path}/x.toml not found" in lines
+    # the failed rows' names are no rulesets used (the folder's row is the batch's, scenic)
+    assert lines[-1].endswith("[rulesets: scenic 1 file(s), jtg 1 file(s)]")
+    _, out, _ = run("--manifest", m, "--jobs", jobs, "-q", "--lang", "zh")
+    assert (f"{h} [第 4 行，JTGX，40 km/h]: 失败: 清单文件 {m} 第 4 行：规则集 'JTGX' "
+            "既不是清单文件所在文件夹中的文件，也不是内置规则集（jtg, scenic）") in out.splitlines()
+    code, out, _ = run(HUASHAN, "--ruleset", "JTG", "-q")
+    assert code == 1 and out.splitlines()[-1].endswith("[ruleset jtg, next-steeper]")

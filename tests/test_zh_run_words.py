@@ -278,13 +278,14 @@ def test_a_manifests_rows_fail_in_chinese(run, tmp_path):
                         "h.xml,55,\n")
     _, out, _ = run("--manifest", manifest, "--lang", "zh", "-q", "--jobs", "1")
     lines = out.splitlines()
-    at, h, nope = f"失败: 清单文件 {manifest}", f"{tmp_path}/h.xml", f"{tmp_path}/nope"
+    at, h = f"失败: 清单文件 {manifest}", f"{tmp_path}/h.xml"
     assert (f"{tmp_path}/../x.xml: {at} 第 2 行：路径 '../x.xml' "
             "超出清单文件所在的文件夹（已解析符号链接）") in lines
     # h.xml's three rows told apart by their line, ruleset and speed
     assert f"{h} [第 3 行，scenic]: {at} 第 3 行：设计速度 'fast' 不是正数" in lines
-    assert (f"{h} [第 4 行，-]: {at} 第 4 行：规则集 {nope}：未知的规则集 '{nope}'；"
-            "内置的有：jtg, scenic（或给出 .toml 文件的路径）") in lines
+    # the row's ruleset as it wrote it, named once (it read "[第 4 行，-]", the path twice)
+    assert (f"{h} [第 4 行，nope]: {at} 第 4 行：规则集 'nope' 既不是清单文件所在文件夹中的文件，"
+            "也不是内置规则集（jtg, scenic）") in lines
     assert (f"{h} [第 5 行，scenic，55 km/h]: {at} 第 5 行：设计速度 55 km/h 不在规则集 'scenic' 中"
             "（该规则集有 60, 50, 40, 30 km/h）") in lines
     _, out, _ = run("--manifest", manifest, "-q", "--jobs", "1")

@@ -119,6 +119,8 @@ def resolve(name_or_path: str, kind: str) -> Traversable:
             raise config_error("config.not-found", _kind(kind), name_or_path)
         return p
     found = bundled(kind)
+    if name_or_path not in found and name_or_path.lower() in found:  # JTG is jtg: no file says otherwise
+        name_or_path = name_or_path.lower()
     if name_or_path not in found:
         raise config_error("config.unknown", _kind(kind), repr(name_or_path), ", ".join(found))
     return found[name_or_path]

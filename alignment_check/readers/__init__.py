@@ -39,7 +39,8 @@ def _format(path: str) -> tuple[str, type[Options]]:
     suffix = os.path.splitext(str(path))[1].lower()
     found = FORMATS.get(suffix)
     if found is None:
-        if not os.path.lexists(path):  # a mistyped name: say that, not what its suffix is
+        # a mistyped name, or a folder (a manifest's row): say that, not what its suffix is
+        if not os.path.lexists(path) or os.path.isdir(path):
             from ..files import check_regular
             check_regular(str(path))
         raise failure(str(path), "file.unsupported", repr(suffix or "(none)"),
