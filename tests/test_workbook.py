@@ -712,3 +712,20 @@ def test_cover_hashes_a_failed_plain_file_but_opens_no_fifo_or_link_again(run, t
     assert listed[str(broken)] == (len(broken.read_bytes()), hashlib.sha256(broken.read_bytes()).hexdigest())
     assert listed[str(fifo)] == ("not read: its check failed", "")
     assert listed[str(link)] == ("not read: its check failed", "")
+
+
+def test_summary_ruleset_cell_wraps_a_ruleset_named_with_its_path(run, tmp_path):
+    """A ruleset file of one's own is named with its path ("scenic (/…/own.toml)"): the Summary's
+    cell wraps it, as tall as it takes, instead of cutting it at the column's edge (the fourth
+    trial)."""
+    from openpyxl import load_workbook
+
+    own = tmp_path / "own.toml"
+    own.write_bytes((SAMPLES.parent / "rulesets" / "scenic.toml").read_bytes())
+    out = tmp_path / "r.xlsx"
+    run(SAMPLES / "huashan-scenic.xml", "--ruleset", own, "--out", out, "-q")
+    ws = load_workbook(out)["Summary"]
+    col = next(c.column for c in ws[1] if c.value == "Ruleset")
+    cell = ws.cell(row=2, column=col)
+    assert cell.value == f"scenic ({own})" and cell.alignment.wrap_text
+    assert ws.row_dimensions[2].height and ws.row_dimensions[2].height > 15

@@ -31,7 +31,7 @@ I_COLS = [("file", 26, "wrap"), ("alignment", 14, "wrap"), ("code", 18, "wrap"),
 
 
 S_COLS = [("file", 22, "wrap"), ("alignment", 12, "wrap"), ("profile", 8, "wrap"), ("speed", 8, "num0"),
-          ("speed_source", 12, "wrap"), ("ruleset", 8, "text"), ("segments", 9, "int"), ("steepest", 9, "num2"),
+          ("speed_source", 12, "wrap"), ("ruleset", 10, "wrap"), ("segments", 9, "int"), ("steepest", 9, "num2"),
           ("longest", 11, "num1"), ("errors", 7, "int"), ("warnings", 9, "int"), ("min_speed", 11, "num1"),
           ("truck_min_speed", 11, "num1"), ("passing", 10, "num0"), ("status", 7, "text"), ("detail", 14, "wrap")]
 
