@@ -2296,8 +2296,9 @@ BOOK: dict[str, tuple[str, str]] = {
         "Plan and profile: vertical radius small for the horizontal curve it meets",
         "平纵组合：竖曲线半径相对于与其相交的平曲线过小"),
     "spec.COMBO-RATIO-LOW.measures": (
-        "vertical radius / smallest horizontal radius of the curve it overlaps most",
-        "竖曲线半径 / 与其重叠最多的平曲线的最小半径"),
+        "vertical radius / the largest radius of the horizontal curve's arcs it overlaps "
+        "(of the curve it overlaps most)",
+        "竖曲线半径 / 与其重叠最多的平曲线中与其重叠的圆曲线的最大半径"),
     "spec.COMBO-RATIO-LOW.lookup": (
         "one value; the standard's guidance (confidence C)",
         "单一数值；规范的设计要求（置信度 C）"),
@@ -2305,8 +2306,9 @@ BOOK: dict[str, tuple[str, str]] = {
         "Plan and profile: vertical radius large for the horizontal curve it meets",
         "平纵组合：竖曲线半径相对于与其相交的平曲线过大"),
     "spec.COMBO-RATIO-HIGH.measures": (
-        "vertical radius / smallest horizontal radius of the curve it overlaps most",
-        "竖曲线半径 / 与其重叠最多的平曲线的最小半径"),
+        "vertical radius / the smallest radius of the horizontal curve's arcs it overlaps "
+        "(of the curve it overlaps most)",
+        "竖曲线半径 / 与其重叠最多的平曲线中与其重叠的圆曲线的最小半径"),
     "spec.COMBO-RATIO-HIGH.lookup": (
         "one value; the standard's guidance (confidence C)",
         "单一数值；规范的设计要求（置信度 C）"),

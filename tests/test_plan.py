@@ -427,3 +427,21 @@ def test_a_plan_over_part_of_the_profile_says_where_combo_is_checked(run_json, w
     assert not _combo(p["findings"])
     _, rep, _ = run_json(write("whole.xml", _landxml(HAND_PLAN, HAND_PVIS)), "--ruleset", "jtg")
     assert not [i for i in rep["files"][0]["profiles"][0]["issues"] if "COMBO" in i["message"]]
+
+
+def test_combo_ratio_on_a_compound_curve_judges_the_arcs_it_overlaps(run, run_json, write):
+    """A compound curve left, R 300 m on 200–350 and R 600 m on 350–500; a crest at 430
+    (+1.25 % to −1.25 %, L 100 m: R = 100/0.025 = 4000 m) on 380–480 lies on the R 600 arc only:
+    4000/600 = 6.67 < 10, a COMBO-RATIO-LOW warning (the curve's smallest radius gave 4000/300 =
+    13.3 and no finding, the fourth trial: the curve was named by its smallest radius alone);
+    the curve is named by both its radii."""
+    plan = ('<CoordGeom><Line staStart="0" length="200"/><Curve rot="ccw" radius="300" length="150" staStart="200"/>'
+            '<Curve rot="ccw" radius="600" length="150" staStart="350"/><Line staStart="500" length="500"/>'
+            '</CoordGeom>')
+    pvis = '<PVI>0 100</PVI><ParaCurve length="100">430 105.375</ParaCurve><PVI>1000 98.25</PVI>'
+    _, rep, _ = run_json(write("c.xml", _landxml(plan, pvis)), "--ruleset", "jtg", "--design-speed", "40")
+    found = [f for f in rep["files"][0]["profiles"][0]["findings"] if f["code"].startswith("COMBO-RATIO")]
+    assert [(f["code"], round(f["value"], 2), f["limit"]) for f in found] == [("COMBO-RATIO-LOW", 6.67, 10.0)]
+    assert "(R 300.0–600.0 m, left)" in found[0]["message"]
+    _, out, _ = run(write("c.xml", _landxml(plan, pvis)), "--ruleset", "jtg", "--design-speed", "40", "--lang", "zh")
+    assert "平曲线 K0+200.000–K0+500.000（R 300.0–600.0 m，左偏）" in out

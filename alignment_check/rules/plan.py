@@ -174,7 +174,11 @@ def _top(c) -> float | None:
 
 def _hc_words(ctx: Context, h: HorizontalCurve) -> Phrase:
     show = ctx.stationing.show
-    return Phrase("hcurve", (show(h.start_m), show(h.end_m), f"{h.radius_m:.1f}", Phrase("left" if h.sense > 0 else "right")))
+    # a compound curve's arcs by their smallest and largest radius (its smallest alone read as
+    # the whole curve's)
+    radius = f"{h.radius_m:.1f}" if f"{h.largest_radius_m:.1f}" == f"{h.radius_m:.1f}" \
+        else f"{h.radius_m:.1f}–{h.largest_radius_m:.1f}"
+    return Phrase("hcurve", (show(h.start_m), show(h.end_m), radius, Phrase("left" if h.sense > 0 else "right")))
 
 
 def _vc_words(ctx: Context, c) -> Phrase:
@@ -212,7 +216,10 @@ def measure_ratio(ctx: Context, p: dict, low: bool) -> Iterator[Measurement]:
         h = _met(ctx, c, curves)
         if h is None:
             continue
-        yield Measurement(c.start_m, c.end_m, c.radius_m / h.radius_m, (Tier(bound),),
+        # of a compound curve, the arcs the vertical curve overlaps, the one that strains the
+        # bound most (the largest radius for the least ratio, the smallest for the greatest)
+        radii = h.arc_radii_over(c.start_m, c.end_m) or [h.radius_m]
+        yield Measurement(c.start_m, c.end_m, c.radius_m / (max(radii) if low else min(radii)), (Tier(bound),),
                           {"vc": _vc_words(ctx, c), "hc": _hc_words(ctx, h)}, plan_m=(h.start_m, h.end_m))
 
 
@@ -296,13 +303,13 @@ COMBO_CONTAIN = RuleSpec(
 
 COMBO_RATIO_LOW = RuleSpec(
     code="COMBO-RATIO-LOW", family="combo", summary="Plan and profile: vertical radius small for the horizontal curve it meets",
-    measures="vertical radius / smallest horizontal radius of the curve it overlaps most", unit="×", comparison=MIN, func=measure_ratio_low,
+    measures="vertical radius / the largest radius of the horizontal curve's arcs it overlaps (of the curve it overlaps most)", unit="×", comparison=MIN, func=measure_ratio_low,
     params={"min_ratio": FLOAT},
     lookup=f"one value; {_CONF}", decimals=1, notes=_combo_notes)
 
 COMBO_RATIO_HIGH = RuleSpec(
     code="COMBO-RATIO-HIGH", family="combo", summary="Plan and profile: vertical radius large for the horizontal curve it meets",
-    measures="vertical radius / smallest horizontal radius of the curve it overlaps most", unit="×", comparison=MAX, func=measure_ratio_high,
+    measures="vertical radius / the smallest radius of the horizontal curve's arcs it overlaps (of the curve it overlaps most)", unit="×", comparison=MAX, func=measure_ratio_high,
     params={"max_ratio": FLOAT},
     lookup=f"one value; {_CONF}", decimals=1, notes=_combo_notes)
 

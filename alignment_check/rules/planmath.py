@@ -36,6 +36,18 @@ class HorizontalCurve(NamedTuple):
     radius_m: float
     elements: tuple[PlanElement, ...]
 
+    @property
+    def largest_radius_m(self) -> float:
+        """The largest radius of its arcs [m] (a compound curve's two or more differ; its
+        smallest where it has no arc)."""
+        arcs = [abs(e.start_radius_m) for e in self.elements if e.kind == "arc" and e.start_radius_m]
+        return max(arcs) if arcs else self.radius_m
+
+    def arc_radii_over(self, start_m: float, end_m: float) -> list[float]:
+        """The radii [m] of its arcs that overlap [start_m, end_m] (a vertical curve's stretch)."""
+        return [abs(e.start_radius_m) for e in self.elements
+                if e.kind == "arc" and e.start_radius_m and min(e.end_m, end_m) > max(e.start_m, start_m)]
+
 
 def _sense(e: PlanElement) -> int:
     k = e.curvature_at((e.start_m + e.end_m) / 2)
