@@ -619,13 +619,13 @@ BOOK: dict[str, tuple[str, str]] = {
         "{vc}与{hc}相交，但有 {outside} m 位于平曲线之外：仅 {value}% 在内，宜为 {limit}%（平包竖"
         "，平曲线略长于竖曲线）"),
     "finding.COMBO-RATIO-LOW": (
-        "{vc} on {hc}: the vertical radius is {value} times the horizontal, below the {limit} "
-        "the guidance gives",
-        "{hc}上的{vc}：竖曲线半径为平曲线半径的 {value} 倍，小于宜取的 {limit} 倍"),
+        "{vc} on {hc}: the vertical radius is {value} times the horizontal ({radius} m), below "
+        "the {limit} the guidance gives",
+        "{hc}上的{vc}：竖曲线半径为平曲线半径（{radius} m）的 {value} 倍，小于宜取的 {limit} 倍"),
     "finding.COMBO-RATIO-HIGH": (
-        "{vc} on {hc}: the vertical radius is {value} times the horizontal, above the {limit} "
-        "the guidance gives",
-        "{hc}上的{vc}：竖曲线半径为平曲线半径的 {value} 倍，大于宜取的 {limit} 倍"),
+        "{vc} on {hc}: the vertical radius is {value} times the horizontal ({radius} m), above "
+        "the {limit} the guidance gives",
+        "{hc}上的{vc}：竖曲线半径为平曲线半径（{radius} m）的 {value} 倍，大于宜取的 {limit} 倍"),
     "finding.COMBO-TOP-RADIUS": (
         "{vc} has its {top} at {at} on {hc}, where the horizontal radius is {value} m, below "
         "{limit} m ({speed} km/h)",

@@ -442,6 +442,6 @@ def test_combo_ratio_on_a_compound_curve_judges_the_arcs_it_overlaps(run, run_js
     _, rep, _ = run_json(write("c.xml", _landxml(plan, pvis)), "--ruleset", "jtg", "--design-speed", "40")
     found = [f for f in rep["files"][0]["profiles"][0]["findings"] if f["code"].startswith("COMBO-RATIO")]
     assert [(f["code"], round(f["value"], 2), f["limit"]) for f in found] == [("COMBO-RATIO-LOW", 6.67, 10.0)]
-    assert "(R 300.0–600.0 m, left)" in found[0]["message"]
+    assert "(R 300.0–600.0 m, left): the vertical radius is 6.7 times the horizontal (600.0 m)" in found[0]["message"]
     _, out, _ = run(write("c.xml", _landxml(plan, pvis)), "--ruleset", "jtg", "--design-speed", "40", "--lang", "zh")
     assert "平曲线 K0+200.000–K0+500.000（R 300.0–600.0 m，左偏）" in out

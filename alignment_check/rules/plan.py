@@ -219,8 +219,10 @@ def measure_ratio(ctx: Context, p: dict, low: bool) -> Iterator[Measurement]:
         # of a compound curve, the arcs the vertical curve overlaps, the one that strains the
         # bound most (the largest radius for the least ratio, the smallest for the greatest)
         radii = h.arc_radii_over(c.start_m, c.end_m) or [h.radius_m]
-        yield Measurement(c.start_m, c.end_m, c.radius_m / (max(radii) if low else min(radii)), (Tier(bound),),
-                          {"vc": _vc_words(ctx, c), "hc": _hc_words(ctx, h)}, plan_m=(h.start_m, h.end_m))
+        radius = max(radii) if low else min(radii)
+        yield Measurement(c.start_m, c.end_m, c.radius_m / radius, (Tier(bound),),
+                          {"vc": _vc_words(ctx, c), "hc": _hc_words(ctx, h), "radius": f"{radius:.1f}"},
+                          plan_m=(h.start_m, h.end_m))
 
 
 def measure_ratio_low(ctx: Context, p: dict) -> Iterator[Measurement]:
