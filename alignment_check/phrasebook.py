@@ -1731,6 +1731,11 @@ BOOK: dict[str, tuple[str, str]] = {
         "parse",
         "IfcOpenShell 读取该文件时崩溃（退出码 {0}）：文件损坏，超出其解析能力"),
     "file.ifc-cannot-read": ("IfcOpenShell cannot read it: {0}", "IfcOpenShell 无法读取：{0}"),
+    "file.ifc-bad-token": (
+        "not valid STEP: the value {0} cannot be read (IfcOpenShell stops reading there: every "
+        "instance after it would be lost)",
+        "不是有效的 STEP 文件：无法读取数值 {0}"
+        "（IfcOpenShell 在此停止读取：其后的所有实例都将丢失）"),
     "file.internal-reading": ("internal error while reading ({0})", "读取时发生内部错误（{0}）"),
     "file.internal": ("internal error ({0})", "内部错误（{0}）"),
     "file.stopped": (

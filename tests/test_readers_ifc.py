@@ -482,3 +482,31 @@ def test_a_horizontal_length_that_is_no_finite_number_gives_no_extent():
     assert _summed_length([seg(SegmentLength=100.0), seg(SegmentLength=50.0)]) == 150.0
     assert _summed_length([seg(SegmentLength=100.0), seg(SegmentLength=float("inf"))]) is None
     assert _summed_length([seg(SegmentLength=float("nan"))]) is None
+
+
+@pytest.mark.parametrize("token", ["1.#INF", "-1.#IND", "1.#QNAN", "1e400", "12.5.3"])
+@pytest.mark.parametrize("name,entity", [
+    ("UT_Georeferencing_Alignment_Tin_12d_1_Map_Coords_1.ifc", "#119"),  # a vertical segment
+    ("UT_Alignment_12d_7.ifc", "#29"),  # a horizontal segment
+])
+def test_a_value_ifcopenshell_cannot_lex_fails_the_file_naming_it(tmp_path, run_json, name, entity, token):
+    """The fourth trial: MSVC's infinity (1.#INF) or 12.5.3 in one segment made IfcOpenShell stop
+    reading there: three of five alignments, the units and the links after it vanished, named
+    nowhere (the report said 2 profiles, 1 failed), or a false "no IfcAlignmentVertical". The file
+    now fails, naming the value and its line."""
+    text = (IFC / name).read_text()
+    start = text.index(f"\n{entity} = ") + 1
+    line = text.count("\n", 0, start) + 1
+    end = text.index(";", start)
+    head, args = text[start:end].split("(", 1)
+    parts = args.rsplit(")", 1)[0].split(", ")
+    number = next(i for i, p in enumerate(parts) if re.fullmatch(r"-?\d+\.\d+", p))  # its first plain number
+    parts[number] = token
+    bad = tmp_path / name
+    bad.write_text(text[:start] + head + "(" + ", ".join(parts) + ")" + text[end:])
+    code, rep, _ = run_json(bad)
+    assert code == 2
+    (f,) = rep["files"]
+    assert f["status"] == "failed" and not f["profiles"]
+    assert f["error"] == (f"line {line}: not valid STEP: the value '{token}' cannot be read (IfcOpenShell "
+                          "stops reading there: every instance after it would be lost)")

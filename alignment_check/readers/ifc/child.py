@@ -72,14 +72,20 @@ def _child(send, path: str, text: str, schema: str, header_at: tuple[int, int]) 
 def _parse(path: str, text: str, schema: str, header_at: tuple[int, int]) -> ReadResult:
     issues: list[Issue] = []
     model, raw, log = _open(text, schema, header_at, path, issues)
+    error: Exception | None = None
     try:
         profiles, failed = read_model(model, raw, path, issues)
-    except RuntimeError as exc:  # IfcOpenShell: an instance it cannot parse, when it is first used
-        problems = log.finish(raw=True)
-        raise failure(path, "file.ifc-cannot-read", problems[-1] if problems else exc) from None
-    finally:
-        # IfcOpenShell parses instances as they are first used: its log is complete only now.
-        logged = log.finish()
+    except Exception as exc:  # said below, once IfcOpenShell's log is read
+        error = exc
+    # IfcOpenShell parses instances as they are first used: its log is complete only now.
+    logged = log.finish()
+    if log.bad_token:  # its lexer stops at the token: every instance after it is lost, so any
+        token, line = log.bad_token  # other failure (no vertical alignment...) follows from it
+        raise failure(path, "file.ifc-bad-token", repr(token), location=f"line {line}")
+    if isinstance(error, RuntimeError):  # IfcOpenShell: an instance it cannot parse, when first used
+        raise failure(path, "file.ifc-cannot-read", log.problems[-1] if log.problems else error) from None
+    if error is not None:
+        raise error
     if not profiles:  # nothing to check: the file fails, naming each alignment and why
         raise failure(path, "file.as-given", joined([both("file.ifc-alignment-failed", repr(f.alignment),
                                                           detail_both(f.location, f.reason, f.words)) for f in failed],
@@ -100,6 +106,9 @@ def _open(text: str, schema: str, at: tuple[int, int], path: str, issues: list[I
         model.by_type("IfcProject")  # a header IfcOpenShell could not use leaves no schema loaded
     except Exception as exc:  # IfcOpenShell raises RuntimeError and its own error classes
         problems = log.finish(raw=True)
+        if log.bad_token:
+            token, line = log.bad_token
+            raise failure(path, "file.ifc-bad-token", repr(token), location=f"line {line}") from None
         why = problems[0] if problems else str(exc)
         raise failure(path, "file.ifc-cannot-read", why, location="HEADER") from None
     return model, RawStep(text), log

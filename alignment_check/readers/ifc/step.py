@@ -51,12 +51,18 @@ class Log:
 
     _EXTRA = re.compile(r"Expected (\d+) attribute values, found (\d+) for instance #(\d+)")
     _OFFSET = re.compile(r" at offset (\d+)$")
+    #: a token IfcOpenShell's lexer cannot read (``1.#INF``, ``12.5.3``): it stops reading there
+    _TOKEN = re.compile(r"^token (.*) at offset (\d+) invalid")
     _SHOWN = 12  # problems listed one by one; the rest counted
 
     def __init__(self, text: str, header_end: int, shift: int):
         import ifcopenshell
 
         self.text, self.header_end, self.shift = text, header_end, shift
+        #: (token, line) of the first token IfcOpenShell could not read, else None
+        self.bad_token: tuple[str, int] | None = None
+        #: the problems logged (their messages placed), known once :meth:`finish` has run
+        self.problems: list[str] = []
         ifcopenshell.get_log()  # empties it
         ifcopenshell.ifcopenshell_wrapper.set_log_format_json()
 
@@ -70,10 +76,14 @@ class Log:
         problems: list[str] = []
         for e in entries:
             m = self._EXTRA.search(e["message"])
+            token = self._TOKEN.match(e["message"])
+            if token and self.bad_token is None:
+                self.bad_token = (token.group(1)[:40], self._line(int(token.group(2))))
             if m:
                 extra.add(int(m.group(3)))
             elif e["level"] == "error":
                 problems.append(self._placed(e["message"]))
+        self.problems = problems
         if raw:
             return problems
         return self._attribute_issues(sorted(extra)) + self._problem_issues(problems)
@@ -90,9 +100,11 @@ class Log:
         off = self._OFFSET.search(msg)
         if not off:
             return msg
-        at = int(off.group(1))  # an offset into the text IfcOpenShell read (the schema name replaced)
-        at -= self.shift if at > self.header_end else 0
-        return msg[:off.start()] + f" (line {line_at(self.text, at)})"
+        return msg[:off.start()] + f" (line {self._line(int(off.group(1)))})"
+
+    def _line(self, at: int) -> int:
+        """The file's line of an offset into the text IfcOpenShell read (the schema name replaced)."""
+        return line_at(self.text, at - (self.shift if at > self.header_end else 0))
 
     def _problem_issues(self, problems: list[str]) -> list[Issue]:
         out = []
