@@ -47,7 +47,8 @@ def build(profile: Profile, merge_tolerance: float | None = None) -> Geometry:
         deviation = grade_line_deviation_m(pieces, xz[:, 0], xz[:, 1])
         errors = standard_errors(pvis, xz[:, 0], xz[:, 1])
     return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues), deviation, tuple(drawn), drawn_curves,
-                    errors, None if points else profile.precision)
+                    errors, None if points else profile.precision,
+                    tuple(pvis[i].station_m for i in shortened))
 
 
 #: Relative to the profile's largest station: how far curves may overrun each other and still

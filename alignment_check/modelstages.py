@@ -111,6 +111,23 @@ class Geometry:
     #: PVI files: how finely the file writes its values (``Profile.precision``), from which the
     #: rules take the rounding a value may carry (None: not recorded, or fitted points).
     precision: Precision | None = None
+    #: The PVI stations [m] whose curves the grade line shortens (overlapping curves, beyond
+    #: the float noise of curves that meet end to end): ``curves`` has them shortened.
+    shortened_m: tuple[float, ...] = ()
+
+    @property
+    def curves_as_drawn(self) -> tuple[VerticalCurve, ...]:
+        """The curves as the file draws them: the ones every rule on a curve judges and every
+        report shows (``curves`` in a Geometry made without ``drawn_curves``)."""
+        return self.drawn_curves or self.curves
+
+    def shortened_curves(self) -> dict[float, VerticalCurve]:
+        """The grade line's curve at each PVI whose drawn curve it shortens (overlapping
+        curves, for the simulation), by the PVI's station rounded to 6 decimals."""
+        if not self.shortened_m:
+            return {}
+        at = {round(x, 6) for x in self.shortened_m}
+        return {round(c.pvi_m, 6): c for c in self.curves if round(c.pvi_m, 6) in at}
 
     @property
     def start_m(self) -> float:

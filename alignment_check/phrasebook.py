@@ -1088,6 +1088,10 @@ BOOK: dict[str, tuple[str, str]] = {
     "book.chain_slope": (
         "; the slope {a} to {b} is {length} long on the road (its stations differ by {diff})",
         "；坡段 {a} 至 {b} 的坡长为实际长度 {length}（两端桩号之差 {diff}）"),
+    "book.shortened": (
+        "curve as drawn; it overlaps its neighbour: the grade line shortens it to {length} m "
+        "(for the simulation only)",
+        "竖曲线按图纸所示；与相邻竖曲线重叠：设计线将其缩短为 {length} m（仅用于仿真）"),
     "book.unsym": (
         "Unsymmetric curves: the T column is T₁ / T₂ (horizontal length before / after the PVI), "
         "E = T₁·T₂·|Δi| / (2(T₁+T₂))",

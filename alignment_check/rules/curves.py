@@ -26,7 +26,7 @@ def _tiers(p: dict, ctx: Context, prefix: str) -> tuple[Tier, Tier]:
 
 def drawn_curves(ctx: Context):
     """The curves as the file draws them (before overlapping ones are shortened to meet)."""
-    return ctx.geometry.drawn_curves or ctx.geometry.curves
+    return ctx.geometry.curves_as_drawn
 
 
 def _curve_words(ctx: Context, c) -> dict:

@@ -8,7 +8,10 @@ where the outer half turns level in a superelevation transition, I is the grade 
 
 The COMBO rules take a vertical curve's *top* (a crest) or *bottom* (a sag) as its point of zero
 grade; a curve whose grades do not change sign has none, and the rules about tops and bottoms
-pass it by. A vertical curve *meets* a horizontal curve where their stretches overlap.
+pass it by. A vertical curve *meets* a horizontal curve where their stretches overlap. The
+vertical curves are the ones the file draws (``Geometry.curves_as_drawn``: its radii, the
+design's intent, as VC-R judges them), not the ones the grade line shortens where curves overlap
+(VC-OVERLAP is that error).
 """
 
 from __future__ import annotations
@@ -198,7 +201,7 @@ def _met(ctx: Context, c, curves: list[HorizontalCurve]) -> HorizontalCurve | No
 
 def measure_contain(ctx: Context, p: dict) -> Iterator[Measurement]:
     curves = horizontal_curves(ctx.horizontal)
-    for c in ctx.geometry.curves:
+    for c in ctx.geometry.curves_as_drawn:
         h = _met(ctx, c, curves)
         if h is None or c.length_m <= 0:
             continue
@@ -212,7 +215,7 @@ def measure_contain(ctx: Context, p: dict) -> Iterator[Measurement]:
 def measure_ratio(ctx: Context, p: dict, low: bool) -> Iterator[Measurement]:
     curves = horizontal_curves(ctx.horizontal)
     bound = float(p["min_ratio"] if low else p["max_ratio"])
-    for c in ctx.geometry.curves:
+    for c in ctx.geometry.curves_as_drawn:
         h = _met(ctx, c, curves)
         if h is None:
             continue
@@ -236,7 +239,7 @@ def measure_ratio_high(ctx: Context, p: dict) -> Iterator[Measurement]:
 def measure_top_radius(ctx: Context, p: dict) -> Iterator[Measurement]:
     limit = float(speed_value(p["min_radius_m"], ctx.speed_kmh))
     curves = horizontal_curves(ctx.horizontal)
-    for c in ctx.geometry.curves:
+    for c in ctx.geometry.curves_as_drawn:
         top = _top(c)
         e = None if top is None else element_at(ctx.horizontal, top)
         k = 0.0 if e is None or top is None else e.curvature_at(top)
@@ -251,7 +254,7 @@ def measure_top_radius(ctx: Context, p: dict) -> Iterator[Measurement]:
 
 def measure_top_reversal(ctx: Context, p: dict) -> Iterator[Measurement]:
     reversals = reversal_points(horizontal_curves(ctx.horizontal))
-    for c in ctx.geometry.curves:
+    for c in ctx.geometry.curves_as_drawn:
         top = _top(c)
         if top is None:
             continue
@@ -269,7 +272,7 @@ def measure_repeat(ctx: Context, p: dict) -> Iterator[Measurement]:
     """Per horizontal curve: how many vertical curves have their PVI within it."""
     show = ctx.stationing.show
     for h in horizontal_curves(ctx.horizontal):
-        inside = [c for c in ctx.geometry.curves if h.start_m <= c.pvi_m <= h.end_m]
+        inside = [c for c in ctx.geometry.curves_as_drawn if h.start_m <= c.pvi_m <= h.end_m]
         if len(inside) < 2:
             continue
         names = Phrases(tuple(part for i, c in enumerate(inside)

@@ -140,7 +140,7 @@ def curve_bounds(geometry: Geometry) -> dict[int, tuple]:
     """Per curve drawn (by ``id``: the geometry's own): the band and the rounding [m] of its
     radius, then of its length."""
     out = {}
-    curves = geometry.drawn_curves or geometry.curves
+    curves = geometry.curves_as_drawn
     if geometry.precision is None and geometry.fit_errors is None:  # neither a rounding nor a band
         return {id(c): (None, None, None, None) for c in curves}
     # Each segment's grade rounding once (a curve's grade change takes the two either side), each

@@ -14,7 +14,7 @@ import orjson
 
 from ..version import __version__
 from ..model import GROUND_TOLERANCE_M, Finding, Ground, Issue, PlanElement, SpeedTrace
-from ..numbers import rounded_parts
+from ..numbers import rounded, rounded_parts
 from ..report import FileReport, ProfileReport, RunReport
 from . import ruleset_version
 
@@ -110,6 +110,20 @@ def _to_4_decimals(p: ProfileReport, segments) -> list[list[float]]:
     return rounded_parts([[100 * s.grade for s in segments], [v for f in p.findings for v in (f.value, f.limit)]], 4)
 
 
+def _curve_dicts(g, curves, curve3: list[float]) -> list[dict]:
+    """The interface's ``curves``: each as drawn, its numbers rounded already (``curve3``); where
+    the grade line shortens it (overlapping curves), ``shortened_length_m`` the length it has
+    there (the one the simulation drives; VC-OVERLAP is the error)."""
+    out = [{"pvi_m": pvi, "start_m": a, "end_m": b, "length_m": length, "radius_m": radius, "kind": c.kind,
+            "type": c.curve_type} for c, (pvi, a, b, length, radius) in zip(curves, _rows(curve3, 5))]
+    shortened = g.shortened_curves() if g else {}
+    for d, c in zip(out, curves):
+        built = shortened.get(round(c.pvi_m, 6))
+        if built is not None:
+            d["shortened_length_m"] = rounded([built.length_m], 3)[0]
+    return out
+
+
 def ground_dict(g: Ground) -> dict:
     """The interface's ``ground`` block: the ground line's points to 1 cm (:meth:`Ground.simplified`),
     stations and elevations to 3 decimals, and where the file has it."""
@@ -121,7 +135,8 @@ def ground_dict(g: Ground) -> dict:
 
 def profile_dict(p: ProfileReport) -> dict:
     g = p.geometry
-    segments, curves = (g.segments, g.curves) if g else ((), ())
+    # the curves as drawn (what VC-R and VC-L judge); a shortened one also says its shortened length
+    segments, curves = (g.segments, g.curves_as_drawn) if g else ((), ())
     k = p.stationing.show
     # Every number of the profile rounded in two passes: to 3 decimals (stations, lengths,
     # elevations, radii, speeds) and to 4 (grades, finding values).
@@ -134,8 +149,7 @@ def profile_dict(p: ProfileReport) -> dict:
         "segments": [{"start_m": a, "end_m": b, "start_display": k(s.start_m), "end_display": k(s.end_m),
                       "grade_percent": gp, "length_m": length, "start_elevation_m": za, "end_elevation_m": zb}
                      for s, (a, b, length, za, zb), gp in zip(segments, _rows(seg3, 5), grades)],
-        "curves": [{"pvi_m": pvi, "start_m": a, "end_m": b, "length_m": length, "radius_m": radius, "kind": c.kind,
-                    "type": c.curve_type} for c, (pvi, a, b, length, radius) in zip(curves, _rows(curve3, 5))],
+        "curves": _curve_dicts(g, curves, curve3),
         "findings": [finding_dict(f, a, b, value, limit, k)
                      for f, (a, b), (value, limit) in zip(p.findings, _rows(find3, 2), _rows(find4, 2))],
         "max_passing_speed_kmh": p.max_passing_speed_kmh,

@@ -62,18 +62,32 @@ def grade_rows(pr, lang: str) -> tuple[list[list], bool]:
     parabola's external distance; for a circular curve the same to the small-angle order the
     grades have). An unsymmetric curve shows T₁ / T₂ and E = T₁·T₂·|Δi| / (2(T₁+T₂)), the
     parabola's offset at the PVI.
+
+    The curves are the ones the file draws (what VC-R and VC-L judge); where curves overlap and
+    the grade line shortens one, its row says so and the length it has there.
     """
     g = pr.geometry
-    curves = {round(c.pvi_m, 6): c for c in g.curves}
+    curves = {round(c.pvi_m, 6): c for c in g.curves_as_drawn}
+    shortened = g.shortened_curves()
     on = _findings_by_pvi(g, pr.findings, lang)
     rows, unsym = [], False
     # The slope before and after each PVI (None before the first, after the last).
     for k, (p, before, after) in enumerate(zip(g.pvis, (None, *g.segments), (*g.segments, None))):
         c = curves.get(round(p.station_m, 6))
         rows.append([k + 1, pr.stationing.show(p.station_m), round(p.elevation_m, 3), *_slope_cells(before, after),
-                     *_curve_cells(pr, c, lang), on.get(k, "")])
+                     *_curve_cells(pr, c, lang), _on_pvi(on.get(k, ""), shortened.get(round(p.station_m, 6)), lang)])
         unsym |= c is not None and c.curve_type == "unsymmetric"
     return _with_chains(rows, pr, lang), unsym
+
+
+def _on_pvi(findings: str, built, lang: str) -> str:
+    """A row's last cell: the findings on it, then, where the grade line shortens its curve
+    (``built``, the curve it has there), that the row's curve is as drawn and how long the
+    grade line's is."""
+    if built is None:
+        return findings
+    note = _w("shortened", lang, length=f"{settled(built.length_m, 3):.3f}")
+    return _t("clauses", lang, SEP).join(filter(None, (findings, note)))
 
 
 def _with_chains(rows: list[list], pr, lang: str) -> list[list]:
