@@ -303,3 +303,53 @@ def test_the_grades_sheet_says_which_profiles_it_leaves_out(run, tmp_path):
     run(SAMPLES / "huashan-scenic.xml", "-q", "--out", out)
     rows = [r[0] for r in load_workbook(out)["Grades"].iter_rows(values_only=True) if r[0]]
     assert not any("not tabulated" in str(r) for r in rows)
+
+
+def _plan_labels(xml):
+    """The curvature band's labels on a profile chart: (point index, text, position or "")."""
+    series = next(s for s in re.findall(r"<c:ser>.*?</c:ser>", xml) if "<c:v>Plan curvature" in s)
+    out = []
+    for label in re.findall(r"<c:dLbl>(.*?)</c:dLbl>", series):
+        text = re.search(r"<a:t>([^<]*)</a:t>", label)
+        if text:
+            pos = re.search(r'<c:dLblPos val="(\w+)"/>', label)
+            out.append((int(re.search(r'<c:idx val="(\d+)"/>', label).group(1)), text.group(1),
+                        pos.group(1) if pos else ""))
+    return out
+
+
+def test_curvature_band_labels_do_not_run_together(write, tmp_path):
+    """Three right arcs R 100 m 100 m apart on a 2000 m profile (2000 m over the plot's 904 px:
+    2.2 m a pixel; "R=100 (right)" about 61 px, 134 m, and a 9 px gap, 21 m): the one at 300 is
+    labelled to its right (to 434 m), the one at 400 would run into it and is labelled above its
+    point instead, the one at 500 clears the first (454 m) and is to its right again. A compound
+    curve (R 300 then R 600 left) is one curve: one label, both radii (it had one an arc, the
+    second running into the first: issue #23's "R=76 (right)R=76 (right)…")."""
+    import alignment_check
+
+    from test_plan import _landxml
+
+    def arc(start, radius, length=50, rot="cw"):
+        return (f'<Curve rot="{rot}" radius="{radius}" length="{length}" staStart="{start}">'
+                '<Start>0 0</Start><Center>0 0</Center><End>0 0</End></Curve>')
+
+    def line(start, length):
+        return f'<Line staStart="{start}" length="{length}"><Start>0 0</Start><End>0 0</End></Line>'
+
+    plan = "".join(("<CoordGeom>", line(0, 300), arc(300, 100), line(350, 50), arc(400, 100),
+                    line(450, 50), arc(500, 100), line(550, 650), arc(1200, 300, 100, "ccw"),
+                    arc(1300, 600, 100, "ccw"), line(1400, 600), "</CoordGeom>"))
+    text = _landxml(plan, "<PVI>0 100</PVI><PVI>2000 120</PVI>", length=2000)
+    out = tmp_path / "b.xlsx"
+    alignment_check.check(write("b.xml", text), ruleset="jtg").to_excel(out)
+    profile = next(x for x in _charts(out).values() if "<c:v>Plan curvature" in x)
+    labels = _plan_labels(profile)
+    # each element two points: the arcs' first points are 2, 6, 10 and 14 (the compound's first)
+    assert [(i, t, p) for i, t, p in labels] == [
+        (2, "R=100 (right)", ""), (6, "R=100 (right)", "t"), (10, "R=100 (right)", ""),
+        (14, "R=300–600 (left)", "")]
+    from alignment_check.writers.xlsx.detail import label_px
+
+    m_per_px = 2000 / 904
+    first_end = 300 + label_px("R=100 (right)") * m_per_px
+    assert first_end < 500 and 400 - label_px("R=100 (right)") / 2 * m_per_px < first_end

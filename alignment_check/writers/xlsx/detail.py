@@ -250,6 +250,21 @@ def plot_layout(height: float, bottom: int = PLOT_BOTTOM) -> dict:
             "height": round(1 - (PLOT_TOP + bottom) / height, 4)}
 
 
+def _rounded_range(d: DetailData) -> tuple[float, float]:
+    """The profile's stations [m] to the mm (+ 0.0: no "-0" at a start of -1e-14)."""
+    x0, x1 = (round(x, 3) + 0.0 for x in d.x_range_m)
+    return x0, x1
+
+
+def station_range(d: DetailData) -> tuple[float, float]:
+    """The station axis's minimum and maximum [m] as :func:`_axes` sets them: from the round
+    station at or before the profile's start where its ticks are a step apart."""
+    x0, x1 = _rounded_range(d)
+    if d.ticks is not None and d.ticks.num_format is not None:
+        return station_axis_start(x0, d.ticks.step_m), x1
+    return x0, x1
+
+
 def _axes(chart, book: Book, name: str, d: DetailData, y_title: str, y_range,
           height: float = CHART_H, bottom: int = PLOT_BOTTOM, f: float = 1.0) -> None:
     """The station axis (in the stations the rest of the workbook shows: K notation, 100-ft
@@ -259,7 +274,7 @@ def _axes(chart, book: Book, name: str, d: DetailData, y_title: str, y_range,
     the plot's edges), their ticks on round values; the plot area in its fixed place; at the
     chart's scale ``f``."""
     lang = book.lang
-    x0, x1 = (round(x, 3) + 0.0 for x in d.x_range_m)  # + 0.0: no "-0" at a start of -1e-14
+    x0, x1 = _rounded_range(d)
     grid = {"visible": True, "line": {"color": "#E0E0E0", "width": _pt(0.75, f)}}
     ticks = d.ticks
     feet = ticks is not None and ticks.notation == "100ft"
@@ -269,7 +284,7 @@ def _axes(chart, book: Book, name: str, d: DetailData, y_title: str, y_range,
         x_axis.update(num_format=axis_format(x1 - x0), major_gridlines=grid)
     elif ticks.num_format is not None:  # the ticks from a round station on, a step apart
         x_axis.update(num_format=ticks.num_format, major_unit=ticks.step_m, major_gridlines=grid,
-                      min=station_axis_start(x0, ticks.step_m))
+                      min=station_range(d)[0])
     else:  # the ticks drawn where the drawn stations fall, the axis's own labels and lines off
         # Its title below the ticks' labels (an equation's may take two lines).
         x_axis.update(num_format=";;;", major_gridlines={"visible": False}, major_tick_mark="none",
@@ -337,10 +352,12 @@ def _curvature_band(chart, book: Book, name: str, d: DetailData, f: float = 1.0)
     straight = not any(ks)
     series = _line(book, name, d, "plan", _w("plan_straight" if straight else "curvature", lang), 1.25, f=f)
     series["y2_axis"] = True
+    xs = d.columns[d.series["plan"][0]][1]
+    x_min, x_max = station_range(d)
     labels = ([{"value": _w("plan_straight_label", lang)}] + [{"delete": True}] * (len(ks) - 1) if straight
-              else arc_labels(ks, lang))
+              else arc_labels(xs, ks, lang, (x_max - x_min) / (CHART_W - PLOT_LEFT - PLOT_RIGHT)))
     series["data_labels"] = {"value": True, "position": "above" if straight else "right",
-                             "font": _font(7, f), "custom": labels}
+                             "font": _font(PLAN_LABEL_PT, f), "custom": labels}
     chart.add_series(series)
     top = max((abs(k) for k in ks if k is not None), default=0.0) or 1.0
     if straight:  # the axis there (it places the line) but nothing of it drawn: no title, no scale
@@ -353,19 +370,71 @@ def _curvature_band(chart, book: Book, name: str, d: DetailData, f: float = 1.0)
                        "major_gridlines": {"visible": False}})
 
 
-def arc_labels(ks: list, lang: str) -> list:
-    """The curvature band's custom data labels: at the first point of each circular arc (an
-    element whose two points have the same curvature, not zero) its radius and side; the other
-    points unlabelled."""
-    out: list[dict] = []
-    for k in range(0, len(ks) - 1, 2):  # two points an element: its start and its end
+#: The curvature band's labels: their font [pt]; to tell where two would overlap, a character's
+#: width [em] (a CJK one's a whole em) and the room kept clear after a label [em].
+PLAN_LABEL_PT, LATIN_EM, LABEL_GAP_EM = 7, 0.5, 1.0
+
+
+def label_px(text: str, pt: float = PLAN_LABEL_PT) -> float:
+    """About how wide [px, at 96 px an inch] ``text`` prints at ``pt``: wide enough to keep
+    labels apart (Calibri's and Carlito's Latin letters average well under half an em)."""
+    em_px = pt * 4 / 3
+    return em_px * sum(1.0 if ord(ch) >= 0x2E80 else LATIN_EM for ch in text)
+
+
+def arc_labels(xs: list, ks: list, lang: str, m_per_px: float) -> list:
+    """The curvature band's custom data labels: one a horizontal curve (a run of elements
+    curving the same way) with a circular arc, at its first arc's first point, its radius (a
+    compound curve's smallest to largest) and side; the other points unlabelled. The band's
+    points are its elements' ends (``xs`` [m], ``ks`` [1/km], two an element); ``m_per_px``
+    the chart's scale. A label that would run into the one before it (closer than its text's
+    width, at that scale) is written above its point instead of to its right; where both places
+    are taken it is left out (the band still shows the curve: as deep as its curvature)."""
+    out: list[dict] = [{"delete": True} for _ in ks]
+    ends = {"right": -math.inf, "above": -math.inf}  # where each row's last label ends [m]
+    for first, radii, sense in _plan_curves(ks):
+        x = xs[first]
+        text = _w("plan_arc", lang, r=_radii(radii), side=_w("left" if sense > 0 else "right", lang))
+        width_m = label_px(text) * m_per_px
+        gap_m = PLAN_LABEL_PT * 4 / 3 * LABEL_GAP_EM * m_per_px
+        spans = {"right": (x, x + width_m), "above": (x - width_m / 2, x + width_m / 2)}
+        row = next((r for r in ("right", "above") if spans[r][0] >= ends[r] + gap_m), None)
+        if row is None:
+            continue
+        out[first] = {"value": text} if row == "right" else {"value": text, "position": row}
+        ends[row] = spans[row][1]
+    return out
+
+
+def _plan_curves(ks: list) -> list[tuple[int, list[float], int]]:
+    """The band's horizontal curves that have a circular arc: (the index of the first arc's
+    first point, the arcs' radii [m] in order, +1 left or −1 right). An element is two points
+    of ``ks`` (its start and end curvature [1/km]); an arc, one whose two are equal, not zero;
+    a horizontal curve, a run of elements curving the same way."""
+    out: list[tuple[int, list[float], int]] = []
+    prev = 0  # the sense of the element before
+    current: tuple[int, list[float], int] | None = None  # the run's entry, once it has an arc
+    for k in range(0, len(ks) - 1, 2):
         a, b = ks[k], ks[k + 1]
-        if a and b and abs(a - b) <= 1e-9 * abs(a):
-            side = _w("left" if a > 0 else "right", lang)
-            out += [{"value": _w("plan_arc", lang, r=f"{1000 / abs(a):.0f}", side=side)}, {"delete": True}]
-        else:
-            out += [{"delete": True}, {"delete": True}]
-    return out + [{"delete": True}] * (len(ks) - len(out))
+        big = a if abs(a or 0) >= abs(b or 0) else b
+        sense = 0 if not big else (1 if big > 0 else -1)
+        if sense != prev:
+            current = None
+        prev = sense
+        if not (a and b and abs(a - b) <= 1e-9 * abs(a)):
+            continue
+        if current is None:
+            current = (k, [], sense)
+            out.append(current)
+        current[1].append(1000 / abs(a))
+    return out
+
+
+def _radii(radii: list[float]) -> str:
+    """A horizontal curve's radius as its label writes it [m, whole]: a compound curve's
+    smallest to largest (its smallest alone read as the whole curve's)."""
+    lo, hi = f"{min(radii):.0f}", f"{max(radii):.0f}"
+    return lo if lo == hi else f"{lo}–{hi}"
 
 
 def _speed_chart(book: Book, name: str, d: DetailData, f: float = 1.0, height: float = CHART_H):
