@@ -414,6 +414,9 @@ BOOK: dict[str, tuple[str, str]] = {
     "issue.sight-class": (
         "{0} not checked: it is for road classes {1} (give --road-class)",
         "未检查 {0}：适用于 {1} 级公路，未给出公路等级"),
+    "issue.sight-speed": (
+        "{0} not checked at {2} km/h: it is for design speeds up to {1} km/h (road classes {3})",
+        "未检查 {0}：适用于设计速度不超过 {1} km/h 的公路（{3} 级），本纵断面为 {2} km/h"),
     "issue.sight-eye": (
         "{0}: the ruleset takes the driver's eye height from the vehicle, and no vehicle with "
         "one is loaded: {1} m is used",

@@ -560,3 +560,17 @@ def test_a_run_with_no_sample_is_the_general_paths(direction, cap):
     for start, end in ((0.0, 1234.5), (0, 800.0), (-987.25, -0.0), (12.0, 12.5), (5.0, 5.0)):
         assert (repr(run_from(KIND, direction, cap, start, end, []))
                 == repr(run_from(KIND, direction, cap, start, end, [(start, cap, math.nan)])))
+
+
+def test_msd_above_its_classes_speeds_is_said_not_checked():
+    """The second trial: with --road-class 2 at 100 km/h MSD was left out in silence (it is for
+    classes 2-4, whose design speeds go to 80 km/h). It is said, shown by default since the
+    class was asked for; at 80 km/h MSD runs and nothing is said."""
+    tight = [PVI(0, 100), PVI(1000, 130, radius_m=1500), PVI(2000, 100)]
+    rep = _findings(tight, 100, road_class=2)
+    assert not [f for f in rep.findings if f.code == "MSD"]
+    (note,) = [i for i in rep.issues if i.code == "SIGHT-CLASS"]
+    assert note.message == "MSD not checked at 100 km/h: it is for design speeds up to 80 km/h (road classes 2, 3, 4)"
+    assert note.asked
+    rep = _findings(tight, 80, road_class=2)
+    assert [f for f in rep.findings if f.code == "MSD"] and not [i for i in rep.issues if i.code == "SIGHT-CLASS"]

@@ -93,8 +93,14 @@ def issues(ruleset, ctx: Context) -> list[Issue]:
     out = [issue("SIGHT-SCOPE", "sight-scope", ", ".join(c for c in KIND if KIND[c] in kinds))] if kinds else []
     for code in enabled:
         p = ruleset.rules[code].params
+        classes = ", ".join(f"{c:g}" for c in p.get("road_classes", ()))
         if p.get("needs_class") and ctx.options.get("road_class") is None:
-            out.append(issue("SIGHT-CLASS", "sight-class", code, ", ".join(f"{c:g}" for c in p["road_classes"])))
+            out.append(issue("SIGHT-CLASS", "sight-class", code, classes))
+        elif _classes(ctx, p) and "max_speed_kmh" in p and ctx.speed_kmh > p["max_speed_kmh"]:
+            # the classes it is for have no such design speed: not checked, and said by default
+            # (it was silent: --road-class asked for the rule)
+            out.append(issue("SIGHT-CLASS", "sight-speed", code, f"{p['max_speed_kmh']:g}",
+                             f"{ctx.speed_kmh:g}", classes, asked=ctx.options.get("road_class") is not None))
         if p.get("eye_height_from_vehicle") and not ctx.options.get("driver_eye_height_m"):
             # shown by default: the eye height behind a verdict changes with an option
             # (--no-simulation or a vehicle without one)
