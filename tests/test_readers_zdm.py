@@ -48,3 +48,15 @@ def test_zdm_radius_signs_are_said(write):
     assert [p.radius_m for p in r.profiles[0].pvis[1:3]] == [1000, 1500]
     r = read(write("c.zdm", "HINTCAD5.83_ZDM_SHUJU\n4\n0 100 0\n200 104 -1000\n500 101 1500\n800 106 0\n"))
     assert [i.severity for i in r.issues if i.code == "RADIUS-SIGN"] == ["info"]
+
+
+@pytest.mark.parametrize("end", ["\r", "\r\n", "\n"])
+def test_zdm_lines_may_end_in_cr_alone(write, end):
+    """The second trial: a .zdm with old-Mac line ends (CR alone) failed as "first line is not
+    HINTCAD…" (the CSV reader took it); every line end reads the same rows."""
+    text = end.join(["HINTCAD6.00_ZDM_SHUJU", "3", "0.000 100.000 0 0", "300.000 112.000 2000 0 0",
+                     "700.000 104.000 0", ""])
+    (p,) = read(write("a.zdm", text)).profiles  # written as bytes: the line ends kept
+    assert [(v.station_m, v.elevation_m, v.radius_m) for v in p.pvis] == [
+        (0.0, 100.0, None), (300.0, 112.0, 2000.0), (700.0, 104.0, None)]
+    assert [v.location for v in p.pvis] == ["line 3", "line 4", "line 5"]

@@ -34,7 +34,7 @@ def read(path: str, options: ZdmOptions | None = None) -> ReadResult:
     issues = [*issues, *units_not_applied((options or ZdmOptions()).units, 1.0, both("arg.zdm-metres"))]
     # Lines one at a time (a list of them would hold one object per line: 256 MB of blank
     # lines would be gigabytes), and no more than the columns used split off a line.
-    lines = io.StringIO(text)
+    lines = io.StringIO(text, newline=None)  # universal newlines: \r alone ends a line too (old Mac)
     count = _header(lines, path)
     pvis, precision, signed = _pvi_rows(lines, path)
     radius_signs(signed, issues)  # what a radius's sign marked, said (the PVIs hold magnitudes)
