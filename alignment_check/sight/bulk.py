@@ -103,7 +103,7 @@ def zone_arrays(ev: Evaluator, zones: list[tuple[int, float, float]],
     jumps = _jumps(np, pts)
     i = _pairs(np, pts, crossed & jumps)
     at_jumps = changes_arrays(ev, zrun[zone[i]], _sides(pts, i), required[zone[i]],
-                              END_TOLERANCE_M)
+                              END_TOLERANCE_M, once=True)
     n = _pairs(np, pts, crossed & ~jumps)
     ends = ends_arrays(ev, zrun[zone[n]], _sides(pts, n), required[zone[n]])
     zone, s, d, o = _merged(np, pts, [_two_sides(np, zone[i], at_jumps),

@@ -44,29 +44,31 @@ def _grid(lo: float, hi: float) -> list[float]:
     return [lo + step * j for j in range(1, SPLIT + 1)]
 
 
-def changes_between(ev: Evaluator, brackets: list,
-                    tolerance_m: float) -> list[list[tuple[float, float, float]]]:
+def changes_between(ev: Evaluator, brackets: list, tolerance_m: float,
+                    once: bool = False) -> list[list[tuple[float, float, float]]]:
     """For each bracket ``(run, a, fa, b, fb, threshold)`` (``fa``, ``fb`` a sample's
     (distance, object)), the two samples either side of where ``distance < threshold`` changes
     between a and b, to ``tolerance_m``: each round divides every bracket still wider into
     :data:`SPLIT` + 1 and keeps the first part where the test changes (one evaluation of every
     bracket's stations a round; :func:`_changes_v` the same with numpy for many brackets).
     Where the distance jumps (a new hidden stretch appearing nearer) no interpolation helps:
-    the jumps are searched so."""
-    if brackets and ev.vectorised(len(brackets) * SPLIT):
-        return _changes_v(ev, brackets, tolerance_m)
+    the jumps are searched so.
+
+    ``once``: the test changes once between a and b (a stretch's end between two samples:
+    :mod:`.zones`), so a round evaluates a bracket's first and last station, and the others
+    only where the change lies between those two (:func:`_round_points`): the same parts kept
+    as evaluating every station, where it does change once."""
+    if brackets and ev.vectorised(len(brackets) * (2 if once else SPLIT)):
+        return _changes_v(ev, brackets, tolerance_m, once)
     state: list[list] = [[(a, *fa), (b, *fb), t, r] for r, a, fa, b, fb, t in brackets]
     while True:
         todo = [x for x in state if x[1][0] - x[0][0] > tolerance_m]
         if not todo:
             break
-        stations = [s for x in todo for s in _grid(x[0][0], x[1][0])]
-        values = ev.many([x[3] for x in todo for _ in range(SPLIT)], stations)
-        for n, x in enumerate(todo):
+        for x, points in zip(todo, _round_points(ev, todo, once)):
             t: float = x[2]
             low, prev = x[0][1] < t, x[0]
-            for j in range(n * SPLIT, (n + 1) * SPLIT):
-                pt = (stations[j], *values[j])
+            for pt in points:
                 if (pt[1] < t) != low:
                     x[1] = pt
                     break
@@ -75,11 +77,38 @@ def changes_between(ev: Evaluator, brackets: list,
     return [[x[0], x[1]] for x in state]
 
 
-def _changes_v(ev: Evaluator, brackets: list,
-               tolerance_m: float) -> list[list[tuple[float, float, float]]]:
+def _round_points(ev: Evaluator, todo: list, once: bool) -> list[list[tuple[float, float, float]]]:
+    """The (s, d, object) evaluated in a round of :func:`changes_between` for each bracket
+    ``[a sample, b sample, threshold, run]`` of ``todo``, in station order: its :data:`SPLIT`
+    stations (:func:`_grid`), or with ``once`` its first and last, and the others only where
+    the test changes between those two."""
+    grids = [_grid(x[0][0], x[1][0]) for x in todo]
+    if not once:
+        values = ev.many([x[3] for x in todo for _ in range(SPLIT)], [s for g in grids for s in g])
+        return [[(s, *v) for s, v in zip(g, values[n * SPLIT:(n + 1) * SPLIT])]
+                for n, g in enumerate(grids)]
+    ends = ev.many([x[3] for x in todo for _ in range(2)],
+                   [s for g in grids for s in (g[0], g[-1])])
+    out, middle = [], []
+    for n, (x, g) in enumerate(zip(todo, grids)):
+        first, last = (g[0], *ends[2 * n]), (g[-1], *ends[2 * n + 1])
+        low = x[0][1] < x[2]
+        if (first[1] < x[2]) == low and (last[1] < x[2]) != low:  # between them: every station
+            middle.append(n)
+        out.append([first, last])
+    inner = SPLIT - 2
+    values = ev.many([todo[n][3] for n in middle for _ in range(inner)],
+                     [s for n in middle for s in grids[n][1:-1]])
+    for m, n in enumerate(middle):
+        out[n][1:1] = [(s, *v) for s, v in zip(grids[n][1:-1], values[m * inner:(m + 1) * inner])]
+    return out
+
+
+def _changes_v(ev: Evaluator, brackets: list, tolerance_m: float,
+               once: bool) -> list[list[tuple[float, float, float]]]:
     """:func:`changes_between` with numpy: the same stations, the same parts kept."""
     runs, sides, t = _bracket_arrays(brackets)
-    a, da, oa, b, db, ob = changes_arrays(ev, runs, sides, t, tolerance_m)
+    a, da, oa, b, db, ob = changes_arrays(ev, runs, sides, t, tolerance_m, once)
     return [[(x, y, z), (u, v, w)] for x, y, z, u, v, w in
             zip(a.tolist(), da.tolist(), oa.tolist(), b.tolist(), db.tolist(), ob.tolist())]
 
@@ -96,14 +125,16 @@ def _bracket_arrays(brackets: list) -> tuple:
     return runs, (a, da, oa, b, db, ob), t
 
 
-def changes_arrays(ev: Evaluator, runs, sides: tuple, t, tolerance_m: float) -> tuple:
+def changes_arrays(ev: Evaluator, runs, sides: tuple, t, tolerance_m: float,
+                   once: bool = False) -> tuple:
     """:func:`changes_between` on numpy columns (each bracket's run, a and its (distance,
-    object), b and its, the threshold), numpy's rounds: (a, da, oa, b, db, ob) of the two
-    samples either side of each change (the columns are changed in place)."""
+    object), b and its, the threshold; ``once`` as there), numpy's rounds: (a, da, oa, b, db,
+    ob) of the two samples either side of each change (the columns are changed in place)."""
     import numpy as np
 
     a, da, oa, b, db, ob = sides
-
+    if once:
+        _speculated(np, ev, runs, sides, t, tolerance_m)
     j = np.arange(1, SPLIT + 1, dtype=float)
     while True:
         todo = np.flatnonzero(b - a > tolerance_m)
@@ -111,8 +142,11 @@ def changes_arrays(ev: Evaluator, runs, sides: tuple, t, tolerance_m: float) -> 
             break
         lo = a[todo]
         grid = lo[:, None] + ((b[todo] - lo) / (SPLIT + 1))[:, None] * j
-        d, o = (v.reshape(grid.shape)
-                for v in ev.arrays(np.repeat(runs[todo], SPLIT), grid.ravel()))
+        if once:
+            d, o = _once_values(np, ev, runs[todo], grid, da[todo], t[todo])
+        else:
+            d, o = (v.reshape(grid.shape)
+                    for v in ev.arrays(np.repeat(runs[todo], SPLIT), grid.ravel()))
         changed = (d < t[todo, None]) != (da[todo] < t[todo])[:, None]
         found = changed.any(axis=1)
         first = np.where(found, changed.argmax(axis=1), SPLIT)  # SPLIT: the change is before b
@@ -125,6 +159,73 @@ def changes_arrays(ev: Evaluator, runs, sides: tuple, t, tolerance_m: float) -> 
         kept = rows[moved]
         a[na], da[na], oa[na] = grid[kept, before], d[kept, before], o[kept, before]
     return a, da, oa, b, db, ob
+
+
+def _speculated(np, ev: Evaluator, runs, sides: tuple, t, tolerance_m: float) -> None:
+    """The rounds of :func:`changes_arrays` with ``once`` in one evaluation where they all keep
+    the same end: every round's stations are known beforehand where every round finds the
+    change next to a (its first station, which then ends the bracket) or every round next to b
+    (its first and last, the last then starting it), so both sequences are evaluated together
+    and each bracket whose one sequence holds is solved as its rounds would solve it, the same
+    floats (``sides`` changed in place); the others are left to the rounds."""
+    a, da, oa, b, db, ob = sides
+    rows = np.flatnonzero(b - a > tolerance_m)
+    if not rows.size:
+        return
+    owners, stations, kinds = [], [], []  # kinds: 0 next to a, 1 and 2 next to b (first, last)
+    r, hi = rows, b[rows]  # next to a: [a, first station] each round
+    while r.size:
+        lo = a[r]
+        g = lo + ((hi - lo) / (SPLIT + 1)) * 1.0
+        owners.append(r)
+        stations.append(g)
+        kinds.append(np.zeros(r.size, dtype=np.int8))
+        more = g - lo > tolerance_m
+        r, hi = r[more], g[more]
+    r, lo = rows, a[rows]  # next to b: [last station, b] each round
+    while r.size:
+        step = (b[r] - lo) / (SPLIT + 1)
+        first, last = lo + step * 1.0, lo + step * float(SPLIT)
+        owners += [r, r]
+        stations += [first, last]
+        kinds += [np.ones(r.size, dtype=np.int8), np.full(r.size, 2, dtype=np.int8)]
+        more = b[r] - last > tolerance_m
+        r, lo = r[more], last[more]
+    owner, s, kind = (np.concatenate(c) for c in (owners, stations, kinds))
+    d, o = ev.arrays(runs[owner], s)
+    changed = (d < t[owner]) != (da[owner] < t[owner])
+    wrong = np.where(kind == 0, ~changed, changed)  # a sequence's station that does not hold
+    failed_a = np.bincount(owner[wrong & (kind == 0)], minlength=a.size) > 0
+    failed_b = np.bincount(owner[wrong & (kind > 0)], minlength=a.size) > 0
+    n = np.arange(s.size)
+    end_a = np.full(a.size, -1)  # each bracket's last station of each sequence
+    end_b = np.full(a.size, -1)
+    np.maximum.at(end_a, owner[kind == 0], n[kind == 0])
+    np.maximum.at(end_b, owner[kind == 2], n[kind == 2])
+    ok_a = rows[~failed_a[rows]]
+    ok_b = rows[~failed_b[rows] & failed_a[rows]]
+    e = end_a[ok_a]
+    b[ok_a], db[ok_a], ob[ok_a] = s[e], d[e], o[e]
+    e = end_b[ok_b]
+    a[ok_b], da[ok_b], oa[ok_b] = s[e], d[e], o[e]
+
+
+def _once_values(np, ev: Evaluator, runs, grid, da, t) -> tuple:
+    """:func:`_round_points` on numpy columns: the (distance, object) of each bracket's grid
+    stations (a row each) where evaluated; elsewhere its a side's distance (the test unchanged)
+    and NaN."""
+    n = grid.shape[0]
+    d, o = np.repeat(da[:, None], SPLIT, axis=1), np.full(grid.shape, np.nan)
+    ends = grid[:, [0, SPLIT - 1]]
+    de, oe = (v.reshape(n, 2) for v in ev.arrays(np.repeat(runs, 2), ends.ravel()))
+    d[:, [0, SPLIT - 1]], o[:, [0, SPLIT - 1]] = de, oe
+    low = da < t
+    mid = np.flatnonzero(((de[:, 0] < t) == low) & ((de[:, 1] < t) != low))
+    if mid.size:
+        dm, om = (v.reshape(mid.size, SPLIT - 2) for v in
+                  ev.arrays(np.repeat(runs[mid], SPLIT - 2), grid[mid, 1:-1].ravel()))
+        d[mid, 1:-1], o[mid, 1:-1] = dm, om
+    return d, o
 
 
 #: A stretch end is solved to this [m] (:func:`ends_between`): a quarter of :data:`TOLERANCE_M`.

@@ -158,7 +158,7 @@ def zone_samples(ev: Evaluator, zones: list[tuple[int, float, float]],
                 else:
                     crossings.append(x)
                     owners.append(z)
-    stage(changes_between(ev, at_jumps, END_TOLERANCE_M), jump_owners)
+    stage(changes_between(ev, at_jumps, END_TOLERANCE_M, once=True), jump_owners)
     stage(ends_between(ev, crossings), owners)
     return pts
 
