@@ -108,7 +108,7 @@ def poly_roots(c: list[float], lo: float, hi: float) -> list[float]:
     if deg <= 2:
         return [r for r in quadratic_roots(c[2] if deg == 2 else 0.0, c[1], c[0]) if lo <= r <= hi]
     c = c[:deg + 1]
-    if _no_root(c, lo, hi):
+    if no_root(c, lo, hi):
         return []
     turns = poly_roots([j * c[j] for j in range(1, deg + 1)], lo, hi)
     out = []
@@ -125,7 +125,7 @@ def poly_roots(c: list[float], lo: float, hi: float) -> list[float]:
     return out
 
 
-def _no_root(c: list[float], lo: float, hi: float) -> bool:
+def no_root(c: list[float], lo: float, hi: float) -> bool:
     """Whether c has surely no root in [lo, hi]: its value at the middle exceeds what its
     other Taylor terms there can reach over the half-width (a bound, rounding allowed for)."""
     m, w = 0.5 * (lo + hi), 0.5 * (hi - lo)

@@ -379,18 +379,48 @@ def test_the_fast_path_finds_what_the_reference_found(pvis, kind, direction):
 def test_numpy_and_one_at_a_time_give_the_same_floats(pvis, kind, direction):
     """Whether a search's stations are evaluated with numpy (many at once) or one by one (a
     small profile, which does not import numpy) changes no bit of the result."""
-    from alignment_check.sight import evaluate
+    from alignment_check.sight import evaluate, events
 
     pieces = _geometry(pvis).pieces
-    saved = evaluate.VECTOR_MIN
+    saved = evaluate.VECTOR_MIN, events.ARC_VECTOR_MIN
     try:
-        evaluate.VECTOR_MIN = 0
+        evaluate.VECTOR_MIN = events.ARC_VECTOR_MIN = 0
         vector = analyse(pieces, kind, direction)
-        evaluate.VECTOR_MIN = 10**9
+        evaluate.VECTOR_MIN = events.ARC_VECTOR_MIN = 10**9
         scalar = analyse(pieces, kind, direction)
     finally:
-        evaluate.VECTOR_MIN = saved
+        evaluate.VECTOR_MIN, events.ARC_VECTOR_MIN = saved
     assert vector == scalar
+
+
+@settings(max_examples=60, deadline=None)
+@given(_profiles(), st.sampled_from([KIND, TRUCK, MEETING]), st.sampled_from([1.0, 3.0]))
+def test_the_crest_arcs_quartics_with_numpy_are_the_scalar_ones(pvis, kind, cap_factor):
+    """The candidate stations of the crest arcs' quartics (``ArcWork``) solved with numpy for
+    many zones at once (``sight.arcs``) are the scalar code's, bit for bit (in another order)."""
+    from alignment_check.sight import events
+    from alignment_check.sight.lines import extended
+    from alignment_check.sightevents import Line
+
+    pieces = _geometry(pvis).pieces
+    cap = cap_factor * kind.required_m
+    line = Line(extended(pieces, cap))
+    work = events.ArcWork()
+    lo, hi = pieces[0].start_m, pieces[-1].end_m
+    zones = [(lo, hi), (lo, 0.5 * (lo + hi)), (0.5 * (lo + hi), hi)]
+    for z, (a, b) in enumerate(zones):
+        work.zone = z
+        events.sight_events(line, kind.eye_m, kind.object_m, kind.required_m, cap, a, b, work)
+    saved = events.ARC_VECTOR_MIN
+    try:
+        found = []
+        for least in (0, 10**9):
+            events.ARC_VECTOR_MIN = least
+            found.append([[] for _ in zones])
+            work.solve(found[-1])
+    finally:
+        events.ARC_VECTOR_MIN = saved
+    assert [sorted(x) for x in found[0]] == [sorted(x) for x in found[1]]
 
 
 @settings(max_examples=20, deadline=None)

@@ -45,8 +45,12 @@ def _between(x: float, lo: float, hi: float) -> bool:
 
 
 def sight_events(line: Line, h1: float, h2: float, required_m: float, cap_m: float,
-                 lo: float, hi: float) -> list[float]:
-    """The candidate eye stations in [lo, hi] of a line of sight (see the module docstring)."""
+                 lo: float, hi: float, work: ArcWork | None = None) -> list[float]:
+    """The candidate eye stations in [lo, hi] of a line of sight (see the module docstring).
+
+    With ``work`` the quartics' part (a crest arc's tangent line grazing the object at s + R)
+    is not solved here but left in it, for :meth:`ArcWork.solve` (every zone's together): the
+    rest is returned."""
     out: list[float] = []
     r = required_m
     for kind, a, b, j in line.elements(True, lo - SLACK_M, hi + cap_m):
@@ -67,6 +71,9 @@ def sight_events(line: Line, h1: float, h2: float, required_m: float, cap_m: flo
                 continue
             if kind == "arc":
                 dd = [e0 + h1 - c0, e1 - c1, e2 - c2]
+                if work is not None:
+                    work.add(line, (c0, c1, c2), (e0, e1, e2, h1, h2), b - a, r, x0, i_lo, i_hi)
+                    continue
                 spans = _tangent_within(dd, c2, b - a, r, i_lo - x0, i_hi - x0)
                 if not spans:
                     continue
@@ -81,19 +88,7 @@ def sight_events(line: Line, h1: float, h2: float, required_m: float, cap_m: flo
                 ao = [o0 + o1 * r + o2 * r * r + h2 - e0 - h1, o1 + 2.0 * o2 * r - e1, o2 - e2]
                 if kind == "arc":
                     pp = [ao[0] - r * c1, ao[1] - 2.0 * r * c2, ao[2]]
-                    below = [-pp[0], -pp[1], -pp[2]]
-                    q: list[float] = []
-                    for w_lo, w_hi in spans:
-                        v = (max(w_lo, o_lo - x0), min(w_hi, o_hi - x0))
-                        for v_lo, v_hi in kept([below], *v):
-                            q = q or quartic(pp, 4.0 * r * r * c2, dd)
-                            for x in poly_roots(q, v_lo, v_hi):
-                                dv = value(dd, x)
-                                if dv <= 0.0:
-                                    continue
-                                u = x + math.sqrt(-dv / c2)
-                                if _between(u, 0.0, b - a) and u < x + r + SLACK_M:
-                                    out.append(x0 + x)
+                    out += _grazing(spans, o_lo - x0, o_hi - x0, pp, dd, c2, b - a, r, x0)
                 else:
                     bb = [zv - e0 - h1, -e1, -e2]
                     q = add(mul([0.0, -1.0], ao), [-r * v for v in bb])
@@ -112,6 +107,95 @@ def sight_events(line: Line, h1: float, h2: float, required_m: float, cap_m: flo
                     if i_lo - x0 <= x <= i_hi - x0:
                         out.append(x0 + x)
     return out
+
+
+def _grazing(spans: list[tuple[float, float]], o_lo: float, o_hi: float, pp: list[float],
+             dd: list[float], c2: float, length_m: float, r: float, x0: float) -> list[float]:
+    """The eye stations x0 + x where the object at x + R on one object piece (o_lo ≤ x ≤ o_hi)
+    grazes a crest arc's tangent line from the eye: the roots of the quartic pp² + 4R²c₂·dd
+    within the eye stations ``spans`` (:func:`_tangent_within`) where the object is below the
+    line's parabola (pp ≤ 0), the tangent point on the arc (its length ``length_m``) and short
+    of the object (C's coordinate x = station − x0)."""
+    out: list[float] = []
+    below = [-pp[0], -pp[1], -pp[2]]
+    q: list[float] = []
+    for w_lo, w_hi in spans:
+        v = (max(w_lo, o_lo), min(w_hi, o_hi))
+        for v_lo, v_hi in kept([below], *v):
+            q = q or quartic(pp, 4.0 * r * r * c2, dd)
+            for x in poly_roots(q, v_lo, v_hi):
+                dv = value(dd, x)
+                if dv <= 0.0:
+                    continue
+                u = x + math.sqrt(-dv / c2)
+                if _between(u, 0.0, length_m) and u < x + r + SLACK_M:
+                    out.append(x0 + x)
+    return out
+
+
+class ArcWork:
+    """The quartics of many zones' crest arcs, eye pieces and object pieces, left by
+    :func:`sight_events` to be solved together (:meth:`solve`): per (arc, eye piece) its
+    :func:`_tangent_within` inputs and what the loop over its object pieces needs
+    (``pairs``: x0, dd, c₂, length, R, the eye stations' bounds in x, length², its grade
+    line's index in ``lines``, the bounds in stations, e₀, e₁, e₂, h₁, h₂, c₁), and the zone
+    each pair's stations go to."""
+
+    def __init__(self) -> None:
+        self.pairs: list[tuple[float, ...]] = []
+        self.lines: list[Line] = []
+        self.zone = 0  # the zone being listed (an index into solve's lists)
+        self.zones: list[int] = []
+        self._line_index: dict[int, int] = {}
+
+    def add(self, line: Line, arc: tuple[float, float, float],
+            eye: tuple[float, float, float, float, float], length_m: float, r: float, x0: float,
+            i_lo: float, i_hi: float) -> None:
+        """List one crest arc's and eye piece's quartics (:func:`sight_events`, not solved):
+        ``arc`` its (c₀, c₁, c₂), ``eye`` (e₀, e₁, e₂, h₁, h₂), the same operations."""
+        c0, c1, c2 = arc
+        e0, e1, e2, h1, h2 = eye
+        n = self._line_index.setdefault(id(line), len(self.lines))
+        if n == len(self.lines):
+            self.lines.append(line)
+        self.pairs.append((x0, e0 + h1 - c0, e1 - c1, e2 - c2, c2, length_m, r, i_lo - x0,
+                           i_hi - x0, length_m ** 2, n, i_lo, i_hi, e0, e1, e2, h1, h2, c1))
+        self.zones.append(self.zone)
+
+    def solve(self, found: list[list[float]]) -> None:
+        """Add each zone's stations to ``found`` (one list per zone): with numpy
+        (:func:`.arcs.grazing_all`, the same floats) for many, else one by one."""
+        if self.pairs and len(self.pairs) >= ARC_VECTOR_MIN:
+            from .arcs import grazing_all
+
+            done = grazing_all(self.pairs, self.lines)
+            if done is not None:
+                for k, x in zip(*done):
+                    found[self.zones[k]].append(x)
+                return
+        for k, p in enumerate(self.pairs):
+            x0, dd0, dd1, dd2, c2, length_m, r, lo, hi = p[:9]
+            dd = [dd0, dd1, dd2]
+            spans = _tangent_within(dd, c2, length_m, r, lo, hi)
+            if not spans:
+                continue
+            line, (i_lo, i_hi, e0, e1, e2, h1, h2, c1) = self.lines[int(p[10])], p[11:]
+            for jo in line.over(i_lo + r, i_hi + r):
+                # a root on the join of two object pieces is kept by both: each a little wider
+                o_lo = max(i_lo, line.p[jo][0] - r - SLACK_M)
+                o_hi = min(i_hi, line.p[jo][1] - r + SLACK_M)
+                if o_hi < o_lo:
+                    continue
+                o0, o1, o2 = local(line.p[jo], x0)
+                ao = [o0 + o1 * r + o2 * r * r + h2 - e0 - h1, o1 + 2.0 * o2 * r - e1, o2 - e2]
+                pp = [ao[0] - r * c1, ao[1] - 2.0 * r * c2, ao[2]]
+                found[self.zones[k]] += _grazing(spans, o_lo - x0, o_hi - x0, pp, dd, c2,
+                                                 length_m, r, x0)
+
+
+#: :meth:`ArcWork.solve` solves at least this many (arc, eye piece) pairs' quartics with numpy
+#: (fewer one by one: a small profile does not import numpy).
+ARC_VECTOR_MIN = 64
 
 
 def _tangent_within(dd: list[float], c2: float, length_m: float, r: float,

@@ -9,7 +9,7 @@ from bisect import bisect_right
 from itertools import pairwise
 
 from ..sightevents import Line
-from .events import beam_events, sight_events
+from .events import ArcWork, beam_events, sight_events
 from .evaluate import Evaluator, Job
 from .lines import INF, KINK, Sighting, extended, mirrored
 from .record import Run, run_from, run_of
@@ -341,12 +341,15 @@ def _sampled(pieces, requests: list[tuple[Sighting, str]], caps: list[float]) ->
     if zones:
         grade_lines: dict[tuple[int, float], Line] = {}
         events = []
-        for n, lo, hi in zones:
+        work = ArcWork()  # the crest arcs' quartics, solved for every zone at once
+        for z, (n, lo, hi) in enumerate(zones):
             pcs, sighting, cap = jobs[n]
             key = (id(pcs), cap)
             if key not in grade_lines:
                 grade_lines[key] = Line(extended(pcs, cap))
-            events.append(_events(grade_lines[key], sighting, cap, lo, hi))
+            work.zone = z
+            events.append(_events(grade_lines[key], sighting, cap, lo, hi, work))
+        work.solve(events)
         ev = Evaluator(jobs)
         if ev.vectorised(sum(max(1, math.ceil((hi - lo) / STEP_M)) for _, lo, hi in zones)
                          + sum(len(x) for x in events)):  # the same with numpy
@@ -361,10 +364,12 @@ def _sampled(pieces, requests: list[tuple[Sighting, str]], caps: list[float]) ->
     return [run_of(job, direction, zp) for job, (_, direction), zp in zip(jobs, requests, found)]
 
 
-def _events(line: Line, sighting: Sighting, cap_m: float, lo: float, hi: float) -> list[float]:
-    """The candidate eye stations of a zone [lo, hi] [m] (:mod:`.events`)."""
+def _events(line: Line, sighting: Sighting, cap_m: float, lo: float, hi: float,
+            work: ArcWork) -> list[float]:
+    """The candidate eye stations of a zone [lo, hi] [m] (:mod:`.events`; a line of sight's
+    quartics left in ``work``)."""
     if sighting.beam_deg is None:
         return sight_events(line, sighting.eye_m, sighting.object_m, sighting.required_m, cap_m,
-                            lo, hi)
+                            lo, hi, work)
     return beam_events(line, sighting.eye_m, math.tan(math.radians(sighting.beam_deg)),
                        sighting.required_m, cap_m, lo, hi)
