@@ -61,11 +61,12 @@ def value(c: list[float], x: float) -> float:
     return v
 
 
-def _bracketed(c: list[float], a: float, b: float, fa: float, fb: float) -> float:
+def bracketed(c: list[float], a: float, b: float, fa: float, fb: float, side: int = 0,
+              rounds: int = 200) -> float:
     """The root of c in [a, b] (fa, fb of opposite signs): regula falsi (Illinois), bisecting
-    where a round does not shrink the bracket by half."""
-    side = 0
-    for _ in range(200):
+    where a round does not shrink the bracket by half; at most ``rounds`` rounds, ``side`` the
+    side moved last (1: a, 2: b; 0 at the start: a search resumed elsewhere goes on so)."""
+    for _ in range(rounds):
         if b - a <= ROOT_TOLERANCE_M:
             break
         width = b - a
@@ -120,7 +121,7 @@ def poly_roots(c: list[float], lo: float, hi: float) -> list[float]:
         if fb == 0.0:
             out.append(b)
         elif fa != 0.0 and (fa < 0.0) != (fb < 0.0):
-            out.append(_bracketed(c, a, b, fa, fb))
+            out.append(bracketed(c, a, b, fa, fb))
         a, fa = b, fb
     return out
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 from itertools import chain
 from typing import Any
 
-from ..sightevents import ROOT_TOLERANCE_M, SLACK_M, no_root, quartic, value
+from ..sightevents import ROOT_TOLERANCE_M, SLACK_M, bracketed, no_root, quartic, value
 
 
 def grazing_all(pairs: list[tuple[float, ...]],
@@ -216,18 +216,28 @@ def _monotone_roots(np, c: list, lo, hi) -> tuple:
     return keep[np.concatenate(rows)], np.concatenate(roots)
 
 
+#: :func:`_bracketed_v` finishes this many rows or fewer one by one (a round of numpy
+#: operations costs more than a few rows' scalar rounds).
+SCALAR_TAIL = 12
+
+
 def _bracketed_v(np, c: list, a, b, fa, fb):
-    """:func:`..sightevents._bracketed` elementwise (its regula falsi's rounds, each row until
+    """:func:`..sightevents.bracketed` elementwise (its regula falsi's rounds, each row until
     its own end)."""
     a, b, fa, fb = a.copy(), b.copy(), fa.copy(), fb.copy()
     side = np.zeros(a.size, dtype=np.int8)
     out = np.full(a.size, np.nan)
     act = np.arange(a.size)
-    for _ in range(200):
-        if not act.size:
-            break
+    for done_rounds in range(200):
+        if act.size <= SCALAR_TAIL:  # the last few rows' rounds one by one: the same floats
+            for n in act.tolist():
+                out[n] = bracketed([float(v[n]) for v in c], float(a[n]), float(b[n]),
+                                   float(fa[n]), float(fb[n]), int(side[n]), 200 - done_rounds)
+            return out
         done = b[act] - a[act] <= ROOT_TOLERANCE_M
         if done.any():
+            end = act[done]
+            out[end] = 0.5 * (a[end] + b[end])
             act = act[~done]
         if not act.size:
             break
@@ -255,6 +265,5 @@ def _bracketed_v(np, c: list, a, b, fa, fb):
         out[act[found2]] = m2[fm2 == 0.0]
         a[act], b[act], fa[act], fb[act], side[act] = na, nb, nfa, nfb, ns
         act = act[~found & ~found2]
-    rest = np.isnan(out)
-    out[rest] = 0.5 * (a[rest] + b[rest])
+    out[act] = 0.5 * (a[act] + b[act])
     return out
