@@ -12,21 +12,23 @@ from typing import Any
 from ..sightevents import ROOT_TOLERANCE_M, SLACK_M, bracketed, no_root, quartic, value
 
 
-def grazing_all(pairs: list[tuple[float, ...]],
+def grazing_all(arcs: list[tuple[float, ...]],
                 lines: list) -> tuple[list[int], list[float]] | None:
     """The stations of :func:`.events._grazing` for every object piece (:func:`_triples_v`) of
-    every pair of :class:`.events.ArcWork` (``pairs``, on ``lines``): (each station's pair, the
-    stations); None where a value is not finite (left to the scalar code, whose comparisons
-    decide it)."""
+    every eye piece (:func:`_pairs_v`) of every crest arc of :class:`.events.ArcWork` (``arcs``,
+    on ``lines``): (each station's arc, the stations); None where a value is not finite (left
+    to the scalar code, whose comparisons decide it)."""
     import numpy as np
 
-    pc = np.fromiter(chain.from_iterable(pairs), dtype=float,
-                     count=len(pairs) * len(pairs[0])).reshape(len(pairs), -1).T
-    if not np.isfinite(pc).all():
+    ac = np.fromiter(chain.from_iterable(arcs), dtype=float,
+                     count=len(arcs) * len(arcs[0])).reshape(len(arcs), -1).T
+    tables = [np.array(line.p, dtype=float).T for line in lines]
+    if not (np.isfinite(ac).all() and all(np.isfinite(t).all() for t in tables)):
         return None
-    x0, dd0, dd1, dd2, c2, length, r, lo, hi, length2 = pc[:10]
     with np.errstate(all="ignore"):
-        pair, o_lo_x, o_hi_x, *pp = _triples_v(np, pc, lines)
+        pc = _pairs_v(np, ac, tables)
+        arc, x0, dd0, dd1, dd2, c2, length, r, lo, hi, length2 = pc[:11]
+        pair, o_lo_x, o_hi_x, *pp = _triples_v(np, pc, tables)
         span_owner, w_lo, w_hi = _tangent_within_v(np, dd0, dd1, dd2, c2, length, length2, r, lo,
                                                      hi)
         # every span of each triple's pair (spans are sorted by pair)
@@ -51,25 +53,53 @@ def grazing_all(pairs: list[tuple[float, ...]],
         u = x + np.sqrt(-dv / c2[k])
         ok = ((dv > 0.0) & (0.0 - SLACK_M <= u) & (u <= length[k] + SLACK_M)
               & (u < x + r[k] + SLACK_M))
-    return k[ok].tolist(), (x0[k] + x)[ok].tolist()
+    return arc[k[ok]].astype(np.intp).tolist(), (x0[k] + x)[ok].tolist()
 
 
-def _triples_v(np, pc, lines: list) -> tuple:
+def _pairs_v(np, ac, tables: list) -> tuple:
+    """Each arc's eye pieces as :meth:`.events.ArcWork.pairs` lists them, its columns, from the
+    arcs' columns and each grade line's pieces' (start, end, z0, g0, k) columns ``tables``."""
+    which, x0, c0, c1, c2, h1, h2, r, length, length2, s_lo, s_hi, near = ac
+    out = []
+    for n, piece in enumerate(tables):
+        m = np.flatnonzero(which == n)
+        first = np.maximum(np.searchsorted(piece[0], s_lo[m], side="right") - 1, 0)
+        last = np.maximum(np.searchsorted(piece[0], s_hi[m], side="left"), first + 1)
+        k, i = _expand(np, m, first, last)
+        a0, b0, z0, g0, kk = piece[:, i]
+        i_lo = np.where(a0 > near[k], a0, near[k])  # max(near, start), Python's
+        i_hi = np.where(b0 < s_hi[k], b0, s_hi[k])  # min(s_hi, end)
+        keep = ~(i_hi < i_lo)
+        k, i_lo, i_hi, a0, z0, g0, kk = (v[keep] for v in (k, i_lo, i_hi, a0, z0, g0, kk))
+        xk = x0[k]
+        d = a0 - xk
+        e0, e1, e2 = z0 - g0 * d + 0.5 * kk * d * d, g0 - kk * d, 0.5 * kk
+        out.append((k.astype(float), xk, e0 + h1[k] - c0[k], e1 - c1[k], e2 - c2[k], c2[k],
+                    length[k], r[k], i_lo - xk, i_hi - xk, length2[k], which[k], i_lo, i_hi,
+                    e0, e1, e2, h1[k], h2[k], c1[k]))
+    return tuple(np.concatenate(c) for c in zip(*out))
+
+
+def _expand(np, rows, first, last) -> tuple:
+    """(row, index) for every index in [first, last) of each row."""
+    reps = last - first
+    row = np.repeat(rows, reps)
+    return row, np.repeat(first, reps) + np.arange(row.size) - np.repeat(np.cumsum(reps) - reps,
+                                                                         reps)
+
+
+def _triples_v(np, pc, tables: list) -> tuple:
     """Each pair's object pieces as :meth:`.events.ArcWork.solve` loops over them: (pair,
     o_lo − x0, o_hi − x0, pp₀, pp₁, pp₂) columns, the same operations."""
-    x0, c2, r = pc[0], pc[4], pc[6]
-    which, i_lo, i_hi, e0, e1, e2, h1, h2, c1 = pc[10:]
+    x0, c2, r = pc[1], pc[5], pc[7]
+    which, i_lo, i_hi, e0, e1, e2, h1, h2, c1 = pc[11:]
     out = []
-    for n, line in enumerate(lines):
+    for n, piece in enumerate(tables):
         m = np.flatnonzero(which == n)
-        piece = np.array(line.p, dtype=float).T
-        starts = piece[0]
         rm = r[m]
-        first = np.maximum(np.searchsorted(starts, i_lo[m] + rm, side="right") - 1, 0)
-        last = np.maximum(np.searchsorted(starts, i_hi[m] + rm, side="left"), first + 1)
-        reps = last - first
-        p = np.repeat(m, reps)
-        jo = np.repeat(first, reps) + np.arange(p.size) - np.repeat(np.cumsum(reps) - reps, reps)
+        first = np.maximum(np.searchsorted(piece[0], i_lo[m] + rm, side="right") - 1, 0)
+        last = np.maximum(np.searchsorted(piece[0], i_hi[m] + rm, side="left"), first + 1)
+        p, jo = _expand(np, m, first, last)
         a0, b0, z0, g0, k = piece[:, jo]
         rp, lo_p, hi_p = r[p], i_lo[p], i_hi[p]
         up, down = a0 - rp - SLACK_M, b0 - rp + SLACK_M

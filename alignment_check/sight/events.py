@@ -61,19 +61,20 @@ def sight_events(line: Line, h1: float, h2: float, required_m: float, cap_m: flo
         near = max(s_lo, a - r)  # the object at s + R lies beyond C's start
         if kind == "arc":
             c0, c1, c2 = local(line.p[j], x0)
+            if work is not None:  # its quartics for later, its eye pieces too
+                work.add(line, (c0, c1, c2), (h1, h2, r), b - a, x0, (s_lo, s_hi, near))
+                out += _bitangent_eyes(line, kind, j, x0, h1, h2, cap_m, s_lo, s_hi, None)
+                continue
         else:
             zv = line.vertex(j)
             g_in, g_out = line.kink_grades(j)
-        eyes = [(i, local(line.p[i], x0)) for i in line.over(s_lo, s_hi)]
+        eyes = _eyes(line, x0, s_lo, s_hi)
         for i, (e0, e1, e2) in eyes:
             i_lo, i_hi = max(near, line.p[i][0]), min(s_hi, line.p[i][1])
             if i_hi < i_lo:
                 continue
             if kind == "arc":
                 dd = [e0 + h1 - c0, e1 - c1, e2 - c2]
-                if work is not None:
-                    work.add(line, (c0, c1, c2), (e0, e1, e2, h1, h2), b - a, r, x0, i_lo, i_hi)
-                    continue
                 spans = _tangent_within(dd, c2, b - a, r, i_lo - x0, i_hi - x0)
                 if not spans:
                     continue
@@ -97,15 +98,32 @@ def sight_events(line: Line, h1: float, h2: float, required_m: float, cap_m: flo
                             m = (zv - value([e0 + h1, e1, e2], x)) / -x
                             if g_out - SLACK_GRADE <= m <= g_in + SLACK_GRADE:
                                 out.append(x0 + x)
-        for line_m, line_b, xc, xs in _bitangents(line, kind, j, x0, h2, s_hi + cap_m):
-            for i, (e0, e1, e2) in eyes:
-                i_lo = max(s_lo, line.p[i][0], x0 + xs - cap_m)
-                i_hi = min(s_hi, line.p[i][1], x0 + xc)
-                if i_hi < i_lo:
-                    continue
-                for x in quadratic_roots(e2, e1 - line_m, e0 + h1 - line_b):
-                    if i_lo - x0 <= x <= i_hi - x0:
-                        out.append(x0 + x)
+        out += _bitangent_eyes(line, kind, j, x0, h1, h2, cap_m, s_lo, s_hi, eyes)
+    return out
+
+
+def _eyes(line: Line, x0: float, s_lo: float, s_hi: float) -> list:
+    """The eye pieces over [s_lo, s_hi], each (index, its (e₀, e₁, e₂) in x = station − x0)."""
+    return [(i, local(line.p[i], x0)) for i in line.over(s_lo, s_hi)]
+
+
+def _bitangent_eyes(line: Line, kind: str, j: int, x0: float, h1: float, h2: float,
+                    cap_m: float, s_lo: float, s_hi: float, eyes: list | None) -> list[float]:
+    """The eye stations in [s_lo, s_hi] where a line touching the crest element (``kind``, piece
+    ``j``) and the object curve at a sag beyond meets the eye (:func:`_bitangents`): ``eyes``
+    (:func:`_eyes`) made only where there is such a line, if not given."""
+    out: list[float] = []
+    for line_m, line_b, xc, xs in _bitangents(line, kind, j, x0, h2, s_hi + cap_m):
+        if eyes is None:
+            eyes = _eyes(line, x0, s_lo, s_hi)
+        for i, (e0, e1, e2) in eyes:
+            i_lo = max(s_lo, line.p[i][0], x0 + xs - cap_m)
+            i_hi = min(s_hi, line.p[i][1], x0 + xc)
+            if i_hi < i_lo:
+                continue
+            for x in quadratic_roots(e2, e1 - line_m, e0 + h1 - line_b):
+                if i_lo - x0 <= x <= i_hi - x0:
+                    out.append(x0 + x)
     return out
 
 
@@ -135,51 +153,61 @@ def _grazing(spans: list[tuple[float, float]], o_lo: float, o_hi: float, pp: lis
 
 class ArcWork:
     """The quartics of many zones' crest arcs, eye pieces and object pieces, left by
-    :func:`sight_events` to be solved together (:meth:`solve`): per (arc, eye piece) its
-    :func:`_tangent_within` inputs and what the loop over its object pieces needs
-    (``pairs``: x0, dd, c₂, length, R, the eye stations' bounds in x, length², its grade
-    line's index in ``lines``, the bounds in stations, e₀, e₁, e₂, h₁, h₂, c₁), and the zone
-    each pair's stations go to."""
+    :func:`sight_events` to be solved together (:meth:`solve`): per crest arc (``arcs``) its
+    grade line's index in ``lines``, x0, (c₀, c₁, c₂), h₁, h₂, R, its length and length², the
+    eye stations' bounds (s_lo, s_hi, near), and the zone its stations go to (``zones``)."""
 
     def __init__(self) -> None:
-        self.pairs: list[tuple[float, ...]] = []
+        self.arcs: list[tuple[float, ...]] = []
         self.lines: list[Line] = []
         self.zone = 0  # the zone being listed (an index into solve's lists)
         self.zones: list[int] = []
         self._line_index: dict[int, int] = {}
 
-    def add(self, line: Line, arc: tuple[float, float, float],
-            eye: tuple[float, float, float, float, float], length_m: float, r: float, x0: float,
-            i_lo: float, i_hi: float) -> None:
-        """List one crest arc's and eye piece's quartics (:func:`sight_events`, not solved):
-        ``arc`` its (c₀, c₁, c₂), ``eye`` (e₀, e₁, e₂, h₁, h₂), the same operations."""
-        c0, c1, c2 = arc
-        e0, e1, e2, h1, h2 = eye
+    def add(self, line: Line, arc: tuple[float, float, float], heights: tuple[float, float, float],
+            length_m: float, x0: float, bounds: tuple[float, float, float]) -> None:
+        """List one crest arc's quartics (:func:`sight_events`, not solved): ``heights``
+        (h₁, h₂, R), ``bounds`` (s_lo, s_hi, near) [m]."""
         n = self._line_index.setdefault(id(line), len(self.lines))
         if n == len(self.lines):
             self.lines.append(line)
-        self.pairs.append((x0, e0 + h1 - c0, e1 - c1, e2 - c2, c2, length_m, r, i_lo - x0,
-                           i_hi - x0, length_m ** 2, n, i_lo, i_hi, e0, e1, e2, h1, h2, c1))
+        self.arcs.append((n, x0, *arc, *heights, length_m, length_m ** 2, *bounds))
         self.zones.append(self.zone)
+
+    def pairs(self) -> list[tuple[float, ...]]:
+        """Each arc's eye pieces as :func:`sight_events` loops over them: per (arc, eye piece)
+        (arc's index, x0, dd, c₂, length, R, i_lo − x0, i_hi − x0, length², grade line, i_lo,
+        i_hi, e₀, e₁, e₂, h₁, h₂, c₁), the same operations."""
+        out: list[tuple[float, ...]] = []
+        for k, (n, x0, c0, c1, c2, h1, h2, r, length_m, length2, s_lo, s_hi, near) in \
+                enumerate(self.arcs):
+            line = self.lines[int(n)]
+            for i, (e0, e1, e2) in _eyes(line, x0, s_lo, s_hi):
+                i_lo, i_hi = max(near, line.p[i][0]), min(s_hi, line.p[i][1])
+                if i_hi < i_lo:
+                    continue
+                out.append((k, x0, e0 + h1 - c0, e1 - c1, e2 - c2, c2, length_m, r, i_lo - x0,
+                            i_hi - x0, length2, n, i_lo, i_hi, e0, e1, e2, h1, h2, c1))
+        return out
 
     def solve(self, found: list[list[float]]) -> None:
         """Add each zone's stations to ``found`` (one list per zone): with numpy
         (:func:`.arcs.grazing_all`, the same floats) for many, else one by one."""
-        if self.pairs and len(self.pairs) >= ARC_VECTOR_MIN:
+        if self.arcs and len(self.arcs) >= ARC_VECTOR_MIN:
             from .arcs import grazing_all
 
-            done = grazing_all(self.pairs, self.lines)
+            done = grazing_all(self.arcs, self.lines)
             if done is not None:
-                for k, x in zip(*done):
-                    found[self.zones[k]].append(x)
+                for arc, x in zip(*done):
+                    found[self.zones[arc]].append(x)
                 return
-        for k, p in enumerate(self.pairs):
-            x0, dd0, dd1, dd2, c2, length_m, r, lo, hi = p[:9]
+        for p in self.pairs():
+            k, x0, dd0, dd1, dd2, c2, length_m, r, lo, hi = p[:10]
             dd = [dd0, dd1, dd2]
             spans = _tangent_within(dd, c2, length_m, r, lo, hi)
             if not spans:
                 continue
-            line, (i_lo, i_hi, e0, e1, e2, h1, h2, c1) = self.lines[int(p[10])], p[11:]
+            line, (i_lo, i_hi, e0, e1, e2, h1, h2, c1) = self.lines[int(p[11])], p[12:]
             for jo in line.over(i_lo + r, i_hi + r):
                 # a root on the join of two object pieces is kept by both: each a little wider
                 o_lo = max(i_lo, line.p[jo][0] - r - SLACK_M)
@@ -189,13 +217,13 @@ class ArcWork:
                 o0, o1, o2 = local(line.p[jo], x0)
                 ao = [o0 + o1 * r + o2 * r * r + h2 - e0 - h1, o1 + 2.0 * o2 * r - e1, o2 - e2]
                 pp = [ao[0] - r * c1, ao[1] - 2.0 * r * c2, ao[2]]
-                found[self.zones[k]] += _grazing(spans, o_lo - x0, o_hi - x0, pp, dd, c2,
-                                                 length_m, r, x0)
+                found[self.zones[int(k)]] += _grazing(spans, o_lo - x0, o_hi - x0, pp, dd, c2,
+                                                      length_m, r, x0)
 
 
-#: :meth:`ArcWork.solve` solves at least this many (arc, eye piece) pairs' quartics with numpy
-#: (fewer one by one: a small profile does not import numpy).
-ARC_VECTOR_MIN = 64
+#: :meth:`ArcWork.solve` solves at least this many crest arcs' quartics with numpy (fewer one
+#: by one: a small profile does not import numpy).
+ARC_VECTOR_MIN = 24
 
 
 def _tangent_within(dd: list[float], c2: float, length_m: float, r: float,
