@@ -66,19 +66,47 @@ class Evaluator:
         d, o = self.arrays(np.array(runs, dtype=np.intp), np.array(stations, dtype=float))
         return list(zip(stations, d.tolist(), o.tolist()))
 
-    def arrays(self, runs, s):
-        """(distances [m], object stations [m]) of numpy arrays of run indexes and eye stations
-        [m]."""
+    def pieces(self, runs, s):
+        """The index in the table (:func:`run_tables`) of the piece holding each eye station [m]
+        of the runs (numpy arrays), as :func:`distance_function` finds it."""
         import numpy as np
 
         if self.tables is None:
             self.tables = run_tables(np, self.jobs)
-        table, parts, per_run = self.tables
-        which, eye, obj, reach, beam, tan_beta = (c[runs] for c in per_run)
+        _, parts, per_run = self.tables
+        which = per_run[0][runs]
         p = np.empty(len(s), dtype=np.intp)
         for n, (offset, a0s, last) in enumerate(parts):  # each grade line's own pieces
             m = np.flatnonzero(which == n)
             p[m] = offset + np.clip(np.searchsorted(a0s, s[m], side="right") - 1, 0, last)
+        return p
+
+    def grid(self, runs, lo, hi, grid):
+        """:meth:`arrays` of a grid of eye stations (a row per bracket [lo, hi] [m] of the run
+        ``runs``, every station in it), as rows: a row's pieces from its ends where both lie on
+        one piece (the piece is monotone in the station), else station by station."""
+        import numpy as np
+
+        shape = grid.shape
+        p_lo, p_hi = self.pieces(runs, lo), self.pieces(runs, hi)
+        p = np.repeat(p_lo, shape[1]).reshape(shape)
+        split = np.flatnonzero(p_lo != p_hi)
+        if split.size:
+            p[split] = self.pieces(np.repeat(runs[split], shape[1]),
+                                   grid[split].ravel()).reshape(split.size, shape[1])
+        d, o = self.arrays(np.repeat(runs, shape[1]), grid.ravel(), p.ravel())
+        return d.reshape(shape), o.reshape(shape)
+
+    def arrays(self, runs, s, p=None):
+        """(distances [m], object stations [m]) of numpy arrays of run indexes and eye stations
+        [m] (``p`` their pieces, :meth:`pieces`, if known)."""
+        import numpy as np
+
+        if p is None:
+            p = self.pieces(runs, s)
+        assert self.tables is not None
+        table, _, per_run = self.tables
+        _, eye, obj, reach, beam, tan_beta = (c[runs] for c in per_run)
         dist, o = np.empty(len(s)), np.empty(len(s))
         for flag in (False, True):
             m = np.flatnonzero(beam == flag)

@@ -145,8 +145,7 @@ def changes_arrays(ev: Evaluator, runs, sides: tuple, t, tolerance_m: float,
         if once:
             d, o = _once_values(np, ev, runs[todo], grid, da[todo], t[todo])
         else:
-            d, o = (v.reshape(grid.shape)
-                    for v in ev.arrays(np.repeat(runs[todo], SPLIT), grid.ravel()))
+            d, o = ev.grid(runs[todo], lo, b[todo], grid)
         changed = (d < t[todo, None]) != (da[todo] < t[todo])[:, None]
         found = changed.any(axis=1)
         first = np.where(found, changed.argmax(axis=1), SPLIT)  # SPLIT: the change is before b
@@ -222,8 +221,7 @@ def _once_values(np, ev: Evaluator, runs, grid, da, t) -> tuple:
     low = da < t
     mid = np.flatnonzero(((de[:, 0] < t) == low) & ((de[:, 1] < t) != low))
     if mid.size:
-        dm, om = (v.reshape(mid.size, SPLIT - 2) for v in
-                  ev.arrays(np.repeat(runs[mid], SPLIT - 2), grid[mid, 1:-1].ravel()))
+        dm, om = ev.grid(runs[mid], grid[mid, 0], grid[mid, -1], grid[mid, 1:-1])
         d[mid, 1:-1], o[mid, 1:-1] = dm, om
     return d, o
 
@@ -403,8 +401,7 @@ def lowest_arrays(ev: Evaluator, runs, lo, hi) -> tuple:
     while todo.size:
         a = lo[todo]
         grid = a[:, None] + ((hi[todo] - a) / (SPLIT + 1))[:, None] * j
-        d, o = (v.reshape(grid.shape)
-                for v in ev.arrays(np.repeat(runs[todo], SPLIT), grid.ravel()))
+        d, o = ev.grid(runs[todo], a, hi[todo], grid)
         rows = np.arange(todo.size)
         at = d.argmin(axis=1)
         better = d[rows, at] < best_d[todo]
