@@ -199,8 +199,9 @@ def run_arrays(job: Job, direction: str, s, d, o) -> Run:
     s = np.concatenate(([pcs[0].start_m], s, [pcs[-1].end_m]))
     d = np.concatenate(([cap], np.minimum(d, cap), [cap]))
     o = np.concatenate((nan, o, nan))
-    order = np.lexsort((d, s))  # stable: as Python sorts the (s, d, o) samples
-    s, d, o = s[order], d[order], o[order]
+    if not (s[1:] > s[:-1]).all():  # (no two at one station, in order: nothing to sort)
+        order = np.lexsort((d, s))  # stable: as Python sorts the (s, d, o) samples
+        s, d, o = s[order], d[order], o[order]
     one = np.concatenate(([True], s[1:] != s[:-1]))  # the first (lowest) at each station
     s, d, o = s[one], d[one], o[one]
     required = sighting.required_m
@@ -223,11 +224,16 @@ def _run_lowest(np, inside, d) -> tuple:
     its lowest the first sample where ``d`` is lowest."""
     edges = np.diff(np.concatenate(([False], inside, [False])).astype(np.int8))
     first, end = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)
+    if not first.size:
+        return first, end - 1, first
     members = np.flatnonzero(inside)
-    runs = np.repeat(np.arange(first.size), end - first)
-    at = np.lexsort((d[members], runs))  # by run, then distance; stable: the first lowest
-    r = runs[at]
-    return first, end - 1, members[at[np.concatenate(([True], r[1:] != r[:-1]))]] if at.size else at
+    dm = d[members]
+    starts = np.cumsum(end - first) - (end - first)  # each run's first member
+    low = np.minimum.reduceat(dm, starts)
+    at = np.flatnonzero(dm == np.repeat(low, end - first))  # every sample at its run's lowest
+    runs = np.searchsorted(starts, at, side="right") - 1
+    lowest = at[np.concatenate(([True], runs[1:] != runs[:-1]))]  # the first in each run
+    return first, end - 1, members[lowest]
 
 
 def _record(np, s, d, cap: float, required: float, keep) -> list[tuple[float, float]]:
