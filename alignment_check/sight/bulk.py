@@ -90,12 +90,12 @@ def zone_arrays(ev: Evaluator, zones: list[tuple[int, float, float]],
     i = _pairs(np, pts, _jumps(np, pts))
     found = changes_arrays(ev, zrun[zone[i]], _sides(pts, i), 0.5 * (d[i] + d[i + 1]),
                            JUMP_TOLERANCE_M)
-    pts = _merged(np, pts, [_two_sides(np, zone[i], found)])
+    pts = _inserted(np, pts, np.repeat(i + 1, 2), _two_sides(np, zone[i], found))
     # the lowest value of each dip
     zone, s, d, o = pts
     j, lo, hi = _dips(np, pts, cap, required + MARGIN_M)
     low = lowest_arrays(ev, zrun[zone[j]], s[lo], s[hi])
-    pts = _merged(np, pts, [(zone[j], *low)])
+    pts = _inserted(np, pts, _place(np, s, lo, hi, low[0]), (zone[j], *low))
     # each crossing of the required distance: at a jump between its sides, else by regula falsi
     zone, s, d, o = pts
     t = required[zone[:-1]]
@@ -106,8 +106,9 @@ def zone_arrays(ev: Evaluator, zones: list[tuple[int, float, float]],
                               END_TOLERANCE_M, once=True)
     n = _pairs(np, pts, crossed & ~jumps)
     ends = ends_arrays(ev, zrun[zone[n]], _sides(pts, n), required[zone[n]])
-    zone, s, d, o = _merged(np, pts, [_two_sides(np, zone[i], at_jumps),
-                                      _two_sides(np, zone[n], ends)])
+    sides = [_two_sides(np, zone[i], at_jumps), _two_sides(np, zone[n], ends)]
+    zone, s, d, o = _inserted(np, pts, np.repeat(np.concatenate((i, n)) + 1, 2),
+                              tuple(np.concatenate(c) for c in zip(*sides)))
     run = zrun[zone]
     cut = np.searchsorted(run, np.arange(len(need) + 1))
     return [(s[a:b], d[a:b], o[a:b]) for a, b in zip(cut[:-1], cut[1:])]
@@ -138,12 +139,23 @@ def _two_sides(np, zone, found) -> tuple:
     return (np.repeat(zone, 2), *(np.stack(c, axis=1).ravel() for c in pairs))
 
 
-def _merged(np, pts, extra: list) -> tuple:
-    """The samples with ``extra`` ones, sorted by zone and station (a stable sort: the order of
-    samples at one station, all alike, as Python's sort of the samples leaves them)."""
-    cols = [np.concatenate([c, *(x[n] for x in extra)]) for n, c in enumerate(pts)]
-    order = np.lexsort((cols[1], cols[0]))
-    return tuple(c[order] for c in cols)
+def _inserted(np, pts, at, extra) -> tuple:
+    """The samples with ``extra`` ones (zone, station, distance, object columns), each inserted
+    before the index ``at`` (a search between samples i and i + 1 found it: i + 1), so still
+    sorted by zone and station: every sample found lies in its bracket, and samples at one
+    station are alike (one station, one evaluation), so this is the order a sort would give."""
+    order = np.argsort(at, kind="stable")
+    return tuple(np.insert(c, at[order], x[order]) for c, x in zip(pts, extra))
+
+
+def _place(np, s, lo, hi, found):
+    """Where each station ``found`` inside its bracket of samples (``lo``, ``hi``: their
+    indexes, of one zone) goes among them: the index after the last sample at or before it."""
+    at = lo + 1
+    for step in range(1, int((hi - lo).max(initial=0)) + 1):
+        k = lo + step
+        at += (k <= hi) & (s[np.minimum(k, len(s) - 1)] <= found)
+    return at
 
 
 def _dips(np, pts, cap, below):
