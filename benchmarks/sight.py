@@ -7,7 +7,8 @@ read once; then, taking turns, best of N: the whole profile check (``pipeline.ch
 JTG, --road-class 3 so that every sight kind runs, with and without the scenic simulation) and
 the sight computation alone (``rules.sight.runs``: SSD, SSD-TRUCK, MSD, HSD, both directions),
 and the same with the computation as it was before it was vectorised (``tests/sight_reference.py``,
-the before of docs/performance.md, checked to give the same stretches). CPU seconds of this
+the before of docs/performance.md, checked to give the same stretches: their ends to 10 µm, their
+lowest values to 1 µm). CPU seconds of this
 process (``time.process_time``), so that the other core's load counts less.
 """
 
@@ -68,7 +69,8 @@ def main():
 
     old = before()
     assert [len(r.stretches) for r in old] == [len(r.stretches) for r in runs]
-    assert all(abs(x.lowest_m - y.lowest_m) < 1e-3 and abs(x.start_m - y.start_m) < 1e-3 and abs(x.end_m - y.end_m) < 1e-3
+    # the same stretches: ends to 10 µm (each solved to 1 µm or better), lowest values to 1 µm
+    assert all(abs(x.lowest_m - y.lowest_m) < 1e-6 and abs(x.start_m - y.start_m) < 1e-5 and abs(x.end_m - y.end_m) < 1e-5
                for p, q in zip(runs, old) for x, y in zip(p.stretches, q.stretches))
     times = {"check (JTG, no simulation)": [], "check (JTG + bus simulated both ways)": [], "sight alone": [],
              "sight alone, before (tests/sight_reference.py)": []}

@@ -62,12 +62,16 @@ candidates, not ends: each stretch's end is solved on the exact distance between
 either side, every bracket of every run of a profile (both directions, every kind:
 :func:`analyse_all`) in one evaluation a round: an end as the root of distance − required by a
 safeguarded regula falsi (the distance is smooth between the grade line's breakpoints) to
-0.25 µm, or where it lies at a jump by dividing the jump's bracket into 16 parts a round. The
+0.25 µm, or where it lies at a jump by dividing the jump's bracket into 16 parts a round (as the
+verdict changes only at a candidate, it changes once between the two samples, next to one of
+them: a round evaluates its first and last part's station and the others only where the change
+lies between those two, the same parts kept as evaluating all). The
 lowest value of each stretch is searched (its station to 10 µm, 16 parts a round; a corner is
 found as surely as a smooth minimum) around every sample lower than its neighbours, a zone's
 ends included: this search is not proven to find the lowest of two minima between two samples
 (the samples are at most :data:`STEP_M` apart, closer at every candidate). A large evaluation
-is done with numpy, station by station the same floats as one at a time. The bound
+is done with numpy, station by station the same floats as one at a time, and so are the crest
+arcs' quartics of many zones (:mod:`.arcs`: the same candidate stations). The bound
 that lets a crest go unsampled: where the road's curvature is nowhere sharper than 1/R
 (concave), every sight line clears at least
 
@@ -97,8 +101,8 @@ The package, by what its modules hold: :mod:`.lines` (one eye station's distance
 pieces), :mod:`.evaluate` (many stations of many runs at once, numpy for many), :mod:`.search`
 (the searches between samples), :mod:`.events` (the candidate stations), :mod:`.zones` (the
 zones, their samples, :func:`analyse_all`), :mod:`.record` (a run's stretches and its chart's
-record) and :mod:`.bulk` (the zones' samples and the runs' records as numpy columns, for many
-samples).
+record), :mod:`.bulk` (the zones' samples and the runs' records as numpy columns, for many
+samples) and :mod:`.arcs` (the crest arcs' quartics of many zones with numpy).
 """
 
 from .evaluate import Evaluator, Job
