@@ -222,8 +222,8 @@ class ArcWork:
 
 
 #: :meth:`ArcWork.solve` solves at least this many crest arcs' quartics with numpy (fewer one
-#: by one: a small profile does not import numpy).
-ARC_VECTOR_MIN = 24
+#: by one, which is faster below about a hundred; a small profile does not import numpy).
+ARC_VECTOR_MIN = 96
 
 
 def _tangent_within(dd: list[float], c2: float, length_m: float, r: float,
