@@ -170,8 +170,7 @@ def _dips(np, pts, cap, below):
     starts = under & ((idx == first) | ~np.concatenate(([False], under[:-1])))
     runs = np.cumsum(starts) - 1
     u = np.flatnonzero(under)
-    order = u[np.lexsort((d[u], runs[u]))]
-    lowest = order[np.concatenate(([True], runs[order][1:] != runs[order][:-1]))] if u.size else u
+    lowest = u[_first_lowest(np, runs[u], d[u])] if u.size else u
     # every sample below ``below`` lower than both its neighbours by a millimetre
     c = np.flatnonzero(under & (d < below[zone]))
     lo, hi = _neighbours(np, s, first, last, c)
@@ -239,13 +238,18 @@ def _run_lowest(np, inside, d) -> tuple:
     if not first.size:
         return first, end - 1, first
     members = np.flatnonzero(inside)
-    dm = d[members]
-    starts = np.cumsum(end - first) - (end - first)  # each run's first member
-    low = np.minimum.reduceat(dm, starts)
-    at = np.flatnonzero(dm == np.repeat(low, end - first))  # every sample at its run's lowest
-    runs = np.searchsorted(starts, at, side="right") - 1
-    lowest = at[np.concatenate(([True], runs[1:] != runs[:-1]))]  # the first in each run
-    return first, end - 1, members[lowest]
+    return first, end - 1, members[_first_lowest(np, np.repeat(np.arange(first.size),
+                                                                 end - first), d[members])]
+
+
+def _first_lowest(np, group, d):
+    """The index of the first lowest ``d`` of each group of consecutive equal ``group`` values
+    (as a stable sort by group and value takes it; ``d`` not NaN)."""
+    starts = np.flatnonzero(np.concatenate(([True], group[1:] != group[:-1])))
+    sizes = np.diff(np.append(starts, group.size))
+    at = np.flatnonzero(d == np.repeat(np.minimum.reduceat(d, starts), sizes))
+    owner = np.searchsorted(starts, at, side="right") - 1
+    return at[np.concatenate(([True], owner[1:] != owner[:-1]))]
 
 
 def _record(np, s, d, cap: float, required: float, keep) -> list[tuple[float, float]]:
