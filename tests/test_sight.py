@@ -393,6 +393,29 @@ def test_numpy_and_one_at_a_time_give_the_same_floats(pvis, kind, direction):
     assert vector == scalar
 
 
+@settings(max_examples=40, deadline=None)
+@given(_profiles(), st.sampled_from([KIND, BEAM, MEETING]), st.sampled_from(["forward", "reverse"]),
+       st.booleans())
+def test_a_stretch_end_at_a_jump_searched_once_is_the_full_searchs(pvis, kind, direction, many):
+    """A stretch's end at a jump lies next to one of its two samples (they hold every candidate
+    station): the search that evaluates a round's first and last station first (``once``) keeps
+    the parts that evaluating all of them keeps, with numpy (``many``) or one by one."""
+    from alignment_check.sight import bulk, evaluate, zones
+
+    pieces = _geometry(pvis).pieces
+    saved = evaluate.VECTOR_MIN, zones.changes_between, bulk.changes_arrays
+    try:
+        evaluate.VECTOR_MIN = 0 if many else 10**9
+        once = analyse(pieces, kind, direction)
+        zones.changes_between = lambda ev, brackets, tol, once=False: saved[1](ev, brackets, tol)
+        bulk.changes_arrays = lambda ev, runs, sides, t, tol, once=False: saved[2](ev, runs, sides,
+                                                                                 t, tol)
+        full = analyse(pieces, kind, direction)
+    finally:
+        evaluate.VECTOR_MIN, zones.changes_between, bulk.changes_arrays = saved
+    assert once == full
+
+
 @settings(max_examples=60, deadline=None)
 @given(_profiles(), st.sampled_from([KIND, TRUCK, MEETING]), st.sampled_from([1.0, 3.0]))
 def test_the_crest_arcs_quartics_with_numpy_are_the_scalar_ones(pvis, kind, cap_factor):
