@@ -90,12 +90,12 @@ def zone_arrays(ev: Evaluator, zones: list[tuple[int, float, float]],
     i = _pairs(np, pts, _jumps(np, pts))
     found = changes_arrays(ev, zrun[zone[i]], _sides(pts, i), 0.5 * (d[i] + d[i + 1]),
                            JUMP_TOLERANCE_M)
-    pts = _merged(np, pts, [_two_sides(np, zone[i], found)])
+    pts = _inserted(np, pts, np.repeat(i + 1, 2), _two_sides(np, zone[i], found))
     # the lowest value of each dip
     zone, s, d, o = pts
     j, lo, hi = _dips(np, pts, cap, required + MARGIN_M)
     low = lowest_arrays(ev, zrun[zone[j]], s[lo], s[hi])
-    pts = _merged(np, pts, [(zone[j], *low)])
+    pts = _inserted(np, pts, _place(np, s, lo, hi, low[0]), (zone[j], *low))
     # each crossing of the required distance: at a jump between its sides, else by regula falsi
     zone, s, d, o = pts
     t = required[zone[:-1]]
@@ -103,11 +103,12 @@ def zone_arrays(ev: Evaluator, zones: list[tuple[int, float, float]],
     jumps = _jumps(np, pts)
     i = _pairs(np, pts, crossed & jumps)
     at_jumps = changes_arrays(ev, zrun[zone[i]], _sides(pts, i), required[zone[i]],
-                              END_TOLERANCE_M)
+                              END_TOLERANCE_M, once=True)
     n = _pairs(np, pts, crossed & ~jumps)
     ends = ends_arrays(ev, zrun[zone[n]], _sides(pts, n), required[zone[n]])
-    zone, s, d, o = _merged(np, pts, [_two_sides(np, zone[i], at_jumps),
-                                      _two_sides(np, zone[n], ends)])
+    sides = [_two_sides(np, zone[i], at_jumps), _two_sides(np, zone[n], ends)]
+    zone, s, d, o = _inserted(np, pts, np.repeat(np.concatenate((i, n)) + 1, 2),
+                              tuple(np.concatenate(c) for c in zip(*sides)))
     run = zrun[zone]
     cut = np.searchsorted(run, np.arange(len(need) + 1))
     return [(s[a:b], d[a:b], o[a:b]) for a, b in zip(cut[:-1], cut[1:])]
@@ -138,12 +139,23 @@ def _two_sides(np, zone, found) -> tuple:
     return (np.repeat(zone, 2), *(np.stack(c, axis=1).ravel() for c in pairs))
 
 
-def _merged(np, pts, extra: list) -> tuple:
-    """The samples with ``extra`` ones, sorted by zone and station (a stable sort: the order of
-    samples at one station, all alike, as Python's sort of the samples leaves them)."""
-    cols = [np.concatenate([c, *(x[n] for x in extra)]) for n, c in enumerate(pts)]
-    order = np.lexsort((cols[1], cols[0]))
-    return tuple(c[order] for c in cols)
+def _inserted(np, pts, at, extra) -> tuple:
+    """The samples with ``extra`` ones (zone, station, distance, object columns), each inserted
+    before the index ``at`` (a search between samples i and i + 1 found it: i + 1), so still
+    sorted by zone and station: every sample found lies in its bracket, and samples at one
+    station are alike (one station, one evaluation), so this is the order a sort would give."""
+    order = np.argsort(at, kind="stable")
+    return tuple(np.insert(c, at[order], x[order]) for c, x in zip(pts, extra))
+
+
+def _place(np, s, lo, hi, found):
+    """Where each station ``found`` inside its bracket of samples (``lo``, ``hi``: their
+    indexes, of one zone) goes among them: the index after the last sample at or before it."""
+    at = lo + 1
+    for step in range(1, int((hi - lo).max(initial=0)) + 1):
+        k = lo + step
+        at += (k <= hi) & (s[np.minimum(k, len(s) - 1)] <= found)
+    return at
 
 
 def _dips(np, pts, cap, below):
@@ -158,8 +170,7 @@ def _dips(np, pts, cap, below):
     starts = under & ((idx == first) | ~np.concatenate(([False], under[:-1])))
     runs = np.cumsum(starts) - 1
     u = np.flatnonzero(under)
-    order = u[np.lexsort((d[u], runs[u]))]
-    lowest = order[np.concatenate(([True], runs[order][1:] != runs[order][:-1]))] if u.size else u
+    lowest = u[_first_lowest(np, runs[u], d[u])] if u.size else u
     # every sample below ``below`` lower than both its neighbours by a millimetre
     c = np.flatnonzero(under & (d < below[zone]))
     lo, hi = _neighbours(np, s, first, last, c)
@@ -199,8 +210,9 @@ def run_arrays(job: Job, direction: str, s, d, o) -> Run:
     s = np.concatenate(([pcs[0].start_m], s, [pcs[-1].end_m]))
     d = np.concatenate(([cap], np.minimum(d, cap), [cap]))
     o = np.concatenate((nan, o, nan))
-    order = np.lexsort((d, s))  # stable: as Python sorts the (s, d, o) samples
-    s, d, o = s[order], d[order], o[order]
+    if not (s[1:] > s[:-1]).all():  # (no two at one station, in order: nothing to sort)
+        order = np.lexsort((d, s))  # stable: as Python sorts the (s, d, o) samples
+        s, d, o = s[order], d[order], o[order]
     one = np.concatenate(([True], s[1:] != s[:-1]))  # the first (lowest) at each station
     s, d, o = s[one], d[one], o[one]
     required = sighting.required_m
@@ -223,11 +235,21 @@ def _run_lowest(np, inside, d) -> tuple:
     its lowest the first sample where ``d`` is lowest."""
     edges = np.diff(np.concatenate(([False], inside, [False])).astype(np.int8))
     first, end = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)
+    if not first.size:
+        return first, end - 1, first
     members = np.flatnonzero(inside)
-    runs = np.repeat(np.arange(first.size), end - first)
-    at = np.lexsort((d[members], runs))  # by run, then distance; stable: the first lowest
-    r = runs[at]
-    return first, end - 1, members[at[np.concatenate(([True], r[1:] != r[:-1]))]] if at.size else at
+    return first, end - 1, members[_first_lowest(np, np.repeat(np.arange(first.size),
+                                                                 end - first), d[members])]
+
+
+def _first_lowest(np, group, d):
+    """The index of the first lowest ``d`` of each group of consecutive equal ``group`` values
+    (as a stable sort by group and value takes it; ``d`` not NaN)."""
+    starts = np.flatnonzero(np.concatenate(([True], group[1:] != group[:-1])))
+    sizes = np.diff(np.append(starts, group.size))
+    at = np.flatnonzero(d == np.repeat(np.minimum.reduceat(d, starts), sizes))
+    owner = np.searchsorted(starts, at, side="right") - 1
+    return at[np.concatenate(([True], owner[1:] != owner[:-1]))]
 
 
 def _record(np, s, d, cap: float, required: float, keep) -> list[tuple[float, float]]:
