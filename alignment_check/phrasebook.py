@@ -1983,6 +1983,18 @@ BOOK: dict[str, tuple[str, str]] = {
     "config.free-grade": (
         "{0}: free_grade_percent.{1} = {2} % lies above the first row ({3} %) of {4}",
         "{0}：free_grade_percent.{1} = {2}% 高于 {4} 的第一行（{3}%）"),
+    "config.out-of-range": (
+        "{0}: {1}: key {2}{3}: {4} must be {5}", "{0}：{1}：键 {2}{3}：{4} 须{5}"),
+    # a ruleset value's place and range (ruleset._check_ranges)
+    "range.item": (", item {0}", "，第 {0} 项"),
+    "range.at-speed": (", {0} km/h", "，{0} km/h"),
+    "range.at-grade": (", {0} km/h, {1} %", "，{0} km/h、{1}%"),
+    "range.above": ("above {0}", "大于 {0}"),
+    "range.at-least": ("at least {0}", "不小于 {0}"),
+    "range.below": ("below {0}", "小于 {0}"),
+    "range.at-most": ("at most {0}", "不大于 {0}"),
+    "range.and": (" and ", " 且"),
+    "range.finite": ("a finite number", "有限数值"),
     "arg.ruleset": ("ruleset", "规则集"),
     "arg.vehicle": ("vehicle", "车辆"),
 

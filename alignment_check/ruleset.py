@@ -13,16 +13,17 @@ rule and the key. Finding and reading the files and the table checks are ``confi
 
 from __future__ import annotations
 
+import math
 import os
 import re
 from .frozen import dataclass, field
 
 from .config import Table, bundled, check, check_choices, check_value, data_dir, read_toml, resolve
 from .config.files import bundled_file, config_error, read_bytes, sha256_hex
-from .phrasebook import say
+from .phrasebook import Both, say
 from .rules import COMMON_PARAMS, FLOAT, INT, OPTIONAL_COMMON, SEVERITIES, SPEED_GRADE_TABLE, SPEED_TABLE, STR, load_all
 from .rules.lookup import BETWEEN_ROWS, BEYOND_LAST_ROW
-from .rules.spec import RuleSpec
+from .rules.spec import Range, RuleSpec
 
 POLICIES = BETWEEN_ROWS
 #: The largest tolerance a ruleset may state: 0.1 % of a limit.
@@ -314,6 +315,7 @@ def _checked_rules(rules: dict[str, RuleConfig], specs: dict[str, RuleSpec], spe
     notes: list[str] = []
     for code, rc in rules.items():
         check(rc.origin, _rule_table(specs[code]), rc.params)
+        _check_ranges(rc.origin, specs[code], rc.params)
         filled = _fill_speeds(rc, specs[code], speeds, column_map, set(rules_data.get(code, {})))
         notes += [note for note, _ in filled]
         for _, (speed, src, parent, key) in filled:
@@ -321,6 +323,48 @@ def _checked_rules(rules: dict[str, RuleConfig], specs: dict[str, RuleSpec], spe
             borrowed[code][speed] = (src0, parent0, (*keys, key))
         _check_rows(f"{rc.origin}: [rules.{code}]", rc.params)
     return notes
+
+
+def _check_ranges(where: str, spec: RuleSpec, params: dict) -> None:
+    """Every number of the rule's parameters within its spec's range (``RuleSpec.ranges``: a
+    grade, a length, a speed above 0, a fraction of a speed at most 1, ...): a value out of it
+    is the file's error, naming the rule's table, the key, the entry and the value."""
+    for key, value in params.items():
+        allowed = spec.ranges.get(key)
+        if allowed is None:
+            continue
+        for place, number in _numbers(value):
+            if not allowed.holds(number):
+                raise config_error("config.out-of-range", where, f"[rules.{spec.code}]", repr(key), place,
+                                   repr(number), _range_words(allowed, number))
+
+
+def _numbers(value) -> list[tuple[Both | str, float]]:
+    """The numbers of a parameter's value, each with its place in it (a list's item, a speed
+    table's speed and grade) in both languages: a number alone has none."""
+    if isinstance(value, list):
+        return [(_both("range.item", i), v) for i, v in enumerate(value, start=1)]
+    if isinstance(value, dict):
+        return [(_both("range.at-grade", s, g), v) if isinstance(row, dict) else (_both("range.at-speed", s), row)
+                for s, row in value.items()
+                for g, v in (row.items() if isinstance(row, dict) else [("", row)])]
+    return [("", value)]
+
+
+def _range_words(allowed: Range, number: float) -> Both:
+    """What a value must be, in both languages: its bounds (``above 0 and at most 1``), or a
+    finite number (``inf``, ``nan``)."""
+    if not math.isfinite(number):
+        return _both("range.finite")
+    bounds = [_both("range.at-least" if allowed.low_closed else "range.above", f"{allowed.low:g}")]
+    if math.isfinite(allowed.high):
+        bounds.append(_both("range.at-most" if allowed.high_closed else "range.below", f"{allowed.high:g}"))
+    return Both(*(say("range.and", lang).join(b.zh if lang == "zh" else b.en for b in bounds)
+                  for lang in ("en", "zh")))
+
+
+def _both(key: str, *args) -> Both:
+    return Both(say(key, "en", *args), say(key, "zh", *args))
 
 
 def _rule_table(spec: RuleSpec) -> Table:

@@ -116,3 +116,58 @@ def test_a_child_that_changes_a_parents_values_does_not_cite_the_parent_for_them
     assert rs.rules["LSL"].params["clause"] == jtg.rules["LSL"].params["clause"]
     scenic = ruleset.load("scenic")
     assert scenic.rules["SSD"].params["clause"] == jtg.rules["SSD"].params["clause"]
+
+
+CHILD = ('[ruleset]\nname="mine"\ntitle="t"\nsource="s"\nextends="jtg"\nspeeds_kmh=[40]\n'
+         'default_speed_kmh=40\ndefault_speed_reason="r"\n')
+
+
+@pytest.mark.parametrize("table,match", [
+    # #23: an MLS of -9.7 % judged grades ("MLS error 6.00 % > -9.70 %"), an MVL of -0.5 fractions
+    ('[rules.MLS]\nmax_grade_percent={ "40" = -9.7 }', r"\[rules.MLS\]: key 'max_grade_percent', 40 km/h: -9.7 must be above 0$"),
+    ("[rules.MVL]\nmvl_fraction = -0.5", r"\[rules.MVL\]: key 'mvl_fraction': -0.5 must be above 0 and at most 1$"),
+    ("[rules.MVL]\nmvl_fraction = 1.5", r"key 'mvl_fraction': 1.5 must be above 0 and at most 1$"),
+    ("[rules.IVL]\nivl_kmh = -10", r"\[rules.IVL\]: key 'ivl_kmh': -10 must be above 0$"),
+    ("[rules.IVL]\nivl_kmh = 0", r"key 'ivl_kmh': 0 must be above 0$"),
+    ("[rules.IVL]\nivl_kmh = nan", r"key 'ivl_kmh': nan must be a finite number$"),
+    ("[rules.SSD]\nstopping_m = { \"40\" = inf }", r"key 'stopping_m', 40 km/h: inf must be a finite number$"),
+    ('[rules.LSL.max_length_m]\n"40" = { "7" = -5 }', r"\[rules.LSL\]: key 'max_length_m', 40 km/h, 7 %: -5 must be above 0$"),
+    ("[rules.AVG]\nroad_classes = [2, 5]", r"key 'road_classes', item 2: 5 must be at least 1 and at most 4$"),
+    ("[rules.HSD]\nbeam_angle_deg = 90", r"key 'beam_angle_deg': 90 must be at least 0 and below 90$"),
+    ("[rules.COMBO-CONTAIN]\nmin_inside_percent = 101", r"must be above 0 and at most 100$"),
+])
+def test_a_value_out_of_its_range_is_the_files_error(tmp_path, table, match):
+    """A ruleset value no rule can mean (a negative grade, an MVL fraction above the whole speed,
+    a road class 5) is refused, naming the file, the rule's table, the key, the entry and the
+    value; in Chinese too."""
+    from alignment_check.words import said
+
+    path = tmp_path / "mine.toml"
+    path.write_text(CHILD + table + "\n")
+    with pytest.raises(ConfigError, match=match) as exc:
+        ruleset.load(str(path))
+    assert str(exc.value).startswith(f"{path}: [rules.")
+    zh = said(exc.value, "zh")
+    assert zh.startswith(f"{path}：[rules.") and "须" in zh and "must" not in zh
+
+
+def test_the_edges_of_the_ranges_are_allowed(tmp_path):
+    """What the bundled files state at an edge (an object on the road, no rounding excused, a
+    window with no least height) and the ends a closed range takes (the whole speed, 100 %)."""
+    path = tmp_path / "mine.toml"
+    path.write_text(CHILD + "[rules.MVL]\nmvl_fraction = 1\n[rules.COMBO-CONTAIN]\nmin_inside_percent = 100\n"
+                    "[rules.SSD]\nobject_height_m = 0\n[rules.AVG]\nroad_classes = [1, 4]\n")
+    rs = ruleset.load(str(path))
+    assert rs.rules["MVL"].params["mvl_fraction"] == 1
+    assert rs.rules["AVG"].params["window_min_height_m"] == 0
+
+
+def test_every_numeric_parameter_declares_its_range():
+    """Each spec's numeric parameters (numbers, lists, speed tables) have a range, declared once
+    in the spec; a range names only a parameter of its spec."""
+    from alignment_check.rules import FLOAT, FLOAT_LIST, INT, SPEED_GRADE_TABLE, SPEED_TABLE, load_all
+
+    numeric = {FLOAT, FLOAT_LIST, INT, SPEED_GRADE_TABLE, SPEED_TABLE}
+    for code, spec in load_all().items():
+        params = {**spec.params, **spec.optional}
+        assert {k for k, kind in params.items() if kind in numeric} == set(spec.ranges), code

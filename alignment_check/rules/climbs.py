@@ -18,6 +18,7 @@ from .phrases import Phrase
 from .grade import LSL, lsl_grid
 from .lookup import slope_limit, speed_value
 from .spec import FLOAT, FLOAT_LIST, MAX, SPEED_GRADE_TABLE, SPEED_TABLE, Context, Measurement, RuleSpec, Tier
+from .spec import ALLOWANCE, GRADE, LENGTH, NON_NEGATIVE, ROAD_CLASS  # the parameters' ranges
 
 DIRECTIONS = (("forward", 1.0), ("reverse", -1.0))
 
@@ -150,7 +151,10 @@ LSL_SUM = RuleSpec(
            "and at least relief_min_length_m long) ends the climb; reported where two or more steep grades "
            "together pass 1; a grade of which no length is allowed is counted at the maximum grade (MLS's "
            "max_grade_percent, shared)", precision=0.01,
-    shared={"max_length_m": "LSL", "free_grade_percent": "LSL", "max_grade_percent": "MLS"})
+    shared={"max_length_m": "LSL", "free_grade_percent": "LSL", "max_grade_percent": "MLS"},
+    ranges={"max_length_m": LENGTH, "free_grade_percent": ALLOWANCE,
+            "relief_max_grade_percent": GRADE, "relief_min_length_m": LENGTH,
+            "max_grade_percent": GRADE})
 
 
 def _sign_blocks(segments) -> list[tuple[int, list[int]]]:
@@ -307,4 +311,7 @@ AVG = RuleSpec(
     lookup="the height difference's step (height_steps_m → max_average_percent); the window applies to climbs "
            "at least window_m long whose height difference exceeds window_min_height_m; a counter-grade no longer "
            "than the minimum slope length (MIN-LEN's table) does not end a climb",
-    shared={"min_length_m": "MIN-LEN"})
+    shared={"min_length_m": "MIN-LEN"},
+    ranges={"height_steps_m": LENGTH, "max_average_percent": GRADE, "window_m": LENGTH,
+            "window_max_percent": GRADE, "window_min_height_m": NON_NEGATIVE,
+            "road_classes": ROAD_CLASS, "min_length_m": LENGTH})

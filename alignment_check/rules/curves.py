@@ -17,6 +17,7 @@ from . import rounding
 from .phrases import Phrase
 from .lookup import speed_value
 from .spec import MAX, MIN, SPEED_TABLE, STR, Context, Measurement, RuleSpec, Tier
+from .spec import LENGTH  # the parameters' ranges
 
 
 def _tiers(p: dict, ctx: Context, prefix: str) -> tuple[Tier, Tier]:
@@ -51,7 +52,9 @@ VC_R = RuleSpec(
     measures="radius of the vertical curve (L/|Δg| of the curve as drawn)", unit="m", comparison=MIN, func=measure_vc_radius,
     params={"crest_general_m": SPEED_TABLE, "crest_limit_m": SPEED_TABLE, "sag_general_m": SPEED_TABLE,
      "sag_limit_m": SPEED_TABLE, "general_severity": STR},
-    lookup="the speed's column, crest or sag by the grades either side", decimals=1, precision=1.0, about="curve")
+    lookup="the speed's column, crest or sag by the grades either side", decimals=1, precision=1.0, about="curve",
+    ranges={"crest_general_m": LENGTH, "crest_limit_m": LENGTH, "sag_general_m": LENGTH,
+            "sag_limit_m": LENGTH})
 
 
 def measure_vc_length(ctx: Context, p: dict) -> Iterator[Measurement]:
@@ -81,7 +84,8 @@ VC_L = RuleSpec(
     "change with no curve is a curve of length 0",
     measures="length of the vertical curve (horizontal, start to end)", unit="m", comparison=MIN, func=measure_vc_length,
     params={"length_general_m": SPEED_TABLE, "length_limit_m": SPEED_TABLE, "general_severity": STR},
-    lookup="the speed's column", decimals=1, precision=1.0, about="curve")
+    lookup="the speed's column", decimals=1, precision=1.0, about="curve",
+    ranges={"length_general_m": LENGTH, "length_limit_m": LENGTH})
 
 
 def measure_overlap(ctx: Context, p: dict) -> Iterator[Measurement]:

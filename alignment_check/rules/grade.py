@@ -17,6 +17,7 @@ from .phrases import Phrase, Phrases
 from .lookup import grid, slope_limit, speed_value
 from .spec import BOOL, FLOAT, FLOAT_LIST, MAX, MIN, SPEED_GRADE_TABLE, SPEED_TABLE, STR, Context, Measurement, \
     RuleSpec, Tier
+from .spec import ALLOWANCE, ALTITUDE, GRADE, LENGTH, SPEED  # the parameters' ranges
 
 #: The allowances of JTG §8.2 an option can ask for: (option, parameter prefix, words).
 ALLOWANCES = (("reconstruction", "reconstruction", "what_reconstruction"),
@@ -137,7 +138,13 @@ MLS = RuleSpec(
               "reconstruction_allowance_percent": FLOAT, "reconstruction_speeds_kmh": FLOAT_LIST,
               "justified_allowance_percent": FLOAT, "justified_speeds_kmh": FLOAT_LIST,
               "class4_altitude_m": FLOAT, "class4_max_grade_percent": FLOAT},
-    summaries=("passing_speed",), notes=mls_notes)
+    summaries=("passing_speed",), notes=mls_notes,
+    ranges={"max_grade_percent": GRADE, "altitude_steps_m": ALTITUDE,
+            "altitude_reduction_percent": ALLOWANCE, "altitude_floor_percent": GRADE,
+            "altitude_note_above_m": ALTITUDE, "reconstruction_allowance_percent": ALLOWANCE,
+            "reconstruction_speeds_kmh": SPEED, "justified_allowance_percent": ALLOWANCE,
+            "justified_speeds_kmh": SPEED, "class4_altitude_m": ALTITUDE,
+            "class4_max_grade_percent": GRADE})
 
 
 def lsl_grid(ctx: Context, p: dict):
@@ -185,7 +192,8 @@ LSL = RuleSpec(
     lookup="the speed's rows by the look-up principle: a steeper grade never gets a longer length (a grade on a "
            "row takes it; up to free_grade_percent no limit; between rows the between_rows policy; past the "
            "last row the beyond_last_row policy)",
-    decimals=LSL_DECIMALS, precision=1.0, summaries=("passing_speed", "longest_steep"))
+    decimals=LSL_DECIMALS, precision=1.0, summaries=("passing_speed", "longest_steep"),
+    ranges={"max_length_m": LENGTH, "free_grade_percent": ALLOWANCE})
 
 
 def measure_min_len(ctx: Context, p: dict) -> Iterator[Measurement]:
@@ -210,7 +218,8 @@ MIN_LEN = RuleSpec(
     measures="slope length (PVI to PVI, horizontal)", unit="m", comparison=MIN, func=measure_min_len,
     params={"min_length_m": SPEED_TABLE},
     lookup="the speed's column; the first and last segments end where the file ends and are checked only with "
-           "include_end_segments", decimals=1, precision=1.0, optional={"include_end_segments": BOOL})
+           "include_end_segments", decimals=1, precision=1.0, optional={"include_end_segments": BOOL},
+    ranges={"min_length_m": LENGTH})
 
 
 def measure_drain(ctx: Context, p: dict) -> Iterator[Measurement]:
@@ -227,4 +236,5 @@ def measure_drain(ctx: Context, p: dict) -> Iterator[Measurement]:
 DRAIN = RuleSpec(
     code="DRAIN", family="grade", summary="Drainage: a grade flatter than the minimum (cuts, low fills, poorly drained sections)",
     measures="grade magnitude", unit="%", comparison=MIN, func=measure_drain, params={"min_grade_percent": FLOAT},
-    lookup="one value for every speed")
+    lookup="one value for every speed",
+    ranges={"min_grade_percent": GRADE})

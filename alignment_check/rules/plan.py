@@ -32,6 +32,7 @@ from .planmath import (
     stretches,
 )
 from .spec import FLOAT, MAX, MIN, SPEED_TABLE, Context, Measurement, RuleSpec, Tier
+from .spec import COUNT, GRADE, LENGTH, PERCENT_SHARE, RATIO  # the parameters' ranges
 
 # -- "not checked": one note for every rule that lacks the same thing --------------------------
 
@@ -154,13 +155,15 @@ CG = RuleSpec(
     params={"max_composite_percent": SPEED_TABLE},
     lookup="the speed's column; with --snow-ice the snow-and-ice maximum where it is lower; where the "
            "superelevation is known (the file's, or --superelevation FILE), linear between its stations",
-    optional={"snow_ice_max_percent": FLOAT}, notes=_cg_max_notes)
+    optional={"snow_ice_max_percent": FLOAT}, notes=_cg_max_notes,
+    ranges={"max_composite_percent": GRADE, "snow_ice_max_percent": GRADE})
 
 CG_MIN = RuleSpec(
     code="CG-MIN", family="plan", summary="Composite grade below the drainage minimum (superelevation transitions on flat grades)",
     measures="composite grade √(i_h² + i_z²) of the flatter half of the carriageway", unit="%", comparison=MIN, func=measure_cg_min,
     params={"min_composite_percent": FLOAT},
-    lookup="one value for every speed; where the superelevation is known", notes=_cg_notes)
+    lookup="one value for every speed; where the superelevation is known", notes=_cg_notes,
+    ranges={"min_composite_percent": GRADE})
 
 
 # -- COMBO: the plan and the profile together --------------------------------------------------
@@ -301,26 +304,30 @@ COMBO_CONTAIN = RuleSpec(
     code="COMBO-CONTAIN", family="combo", summary="Plan and profile: a vertical curve to lie within the horizontal curve it meets (平包竖)",
     measures="share of the vertical curve's length within the horizontal curve it overlaps most", unit="%", comparison=MIN, func=measure_contain,
     params={"min_inside_percent": FLOAT},
-    lookup=f"one value; {_CONF}", decimals=1, notes=_combo_notes)
+    lookup=f"one value; {_CONF}", decimals=1, notes=_combo_notes,
+    ranges={"min_inside_percent": PERCENT_SHARE})
 
 COMBO_RATIO_LOW = RuleSpec(
     code="COMBO-RATIO-LOW", family="combo", summary="Plan and profile: vertical radius small for the horizontal curve it meets",
     measures="vertical radius / the largest radius of the horizontal curve's arcs it overlaps (of the curve it overlaps most)", unit="×", comparison=MIN, func=measure_ratio_low,
     params={"min_ratio": FLOAT},
-    lookup=f"one value; {_CONF}", decimals=1, notes=_combo_notes)
+    lookup=f"one value; {_CONF}", decimals=1, notes=_combo_notes,
+    ranges={"min_ratio": RATIO})
 
 COMBO_RATIO_HIGH = RuleSpec(
     code="COMBO-RATIO-HIGH", family="combo", summary="Plan and profile: vertical radius large for the horizontal curve it meets",
     measures="vertical radius / the smallest radius of the horizontal curve's arcs it overlaps (of the curve it overlaps most)", unit="×", comparison=MAX, func=measure_ratio_high,
     params={"max_ratio": FLOAT},
-    lookup=f"one value; {_CONF}", decimals=1, notes=_combo_notes)
+    lookup=f"one value; {_CONF}", decimals=1, notes=_combo_notes,
+    ranges={"max_ratio": RATIO})
 
 COMBO_TOP_RADIUS = RuleSpec(
     code="COMBO-TOP-RADIUS", family="combo", summary="Plan and profile: a small horizontal radius at the top of a crest or the "
     "bottom of a sag",
     measures="horizontal radius at the vertical curve's point of zero grade", unit="m", comparison=MIN, func=measure_top_radius,
     params={"min_radius_m": SPEED_TABLE},
-    lookup=f"the speed's column; {_CONF}", decimals=1, precision=1.0, notes=_combo_notes)
+    lookup=f"the speed's column; {_CONF}", decimals=1, precision=1.0, notes=_combo_notes,
+    ranges={"min_radius_m": LENGTH})
 
 COMBO_TOP_REVERSAL = RuleSpec(
     code="COMBO-TOP-REVERSAL", family="combo", summary="Plan and profile: a plan reversal point within a crest or sag curve",
@@ -333,7 +340,8 @@ COMBO_REPEAT = RuleSpec(
     code="COMBO-REPEAT", family="combo", summary="Plan and profile: repeated crests and sags within one horizontal curve",
     measures="vertical curves whose PVI lies within the horizontal curve", unit="curves", comparison=MAX, func=measure_repeat,
     params={"max_vertical_curves": FLOAT},
-    lookup=f"one value; {_CONF}", decimals=0, precision=1.0, notes=_combo_notes)
+    lookup=f"one value; {_CONF}", decimals=0, precision=1.0, notes=_combo_notes,
+    ranges={"max_vertical_curves": COUNT})
 
 COMBO_BROKEN_BACK = RuleSpec(
     code="COMBO-BROKEN-BACK", family="combo", summary="Plan: a short tangent between two horizontal curves of the same sense "
@@ -341,7 +349,8 @@ COMBO_BROKEN_BACK = RuleSpec(
     measures="tangent length between two same-sense horizontal curves", unit="m", comparison=MIN, func=measure_broken_back,
     params={"min_tangent_per_kmh": FLOAT},
     lookup="min_tangent_per_kmh times the speed (km/h) in metres, over the profile's extent", decimals=1,
-    precision=1.0, notes=_combo_notes)
+    precision=1.0, notes=_combo_notes,
+    ranges={"min_tangent_per_kmh": LENGTH})
 
 # -- what the plan-and-profile guidance asks that is not checked, and why ------------------------
 

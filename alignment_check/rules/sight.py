@@ -30,6 +30,7 @@ from .spec import (
     RuleSpec,
     Tier,
 )
+from .spec import ANGLE, HEIGHT, LENGTH, OBJECT_HEIGHT, RATIO, ROAD_CLASS, SHARE, SPEED  # the parameters' ranges
 
 DIRECTIONS = ("forward", "reverse")
 #: The kind of sight each rule checks (the ``sight`` record's ``kind``).
@@ -167,13 +168,17 @@ SSD = RuleSpec(
     params={"stopping_m": SPEED_TABLE, "eye_height_m": FLOAT, "object_height_m": FLOAT},
     lookup=_LOOKUP + "; short by no more than table_rounding_fraction: rounding_severity", decimals=1, precision=1.0,
     optional={"eye_height_from_vehicle": BOOL, "table_rounding_fraction": SPEED_TABLE,
-              "rounding_severity": STR})
+              "rounding_severity": STR},
+    ranges={"stopping_m": LENGTH, "eye_height_m": HEIGHT, "object_height_m": OBJECT_HEIGHT,
+            "table_rounding_fraction": SHARE})
 
 SSD_TRUCK = RuleSpec(
     code="SSD-TRUCK", family="sight", summary="Truck stopping sight distance over crests below the required (truck driver's eye)",
     measures="available truck stopping sight distance (eye to the first hidden object)", unit="m", comparison=MIN, func=measure_truck,
     params={"truck_stopping_m": SPEED_TABLE, "eye_height_m": FLOAT, "object_height_m": FLOAT, "road_classes": FLOAT_LIST},
-    lookup=_LOOKUP + "; for the road classes named (and where no class is given)", decimals=1, precision=1.0)
+    lookup=_LOOKUP + "; for the road classes named (and where no class is given)", decimals=1, precision=1.0,
+    ranges={"truck_stopping_m": LENGTH, "eye_height_m": HEIGHT, "object_height_m": OBJECT_HEIGHT,
+            "road_classes": ROAD_CLASS})
 
 MSD = RuleSpec(
     code="MSD", family="sight", summary="Meeting sight distance (twice the stopping sight distance) over crests below the required",
@@ -181,11 +186,14 @@ MSD = RuleSpec(
     params={"stopping_m": SPEED_TABLE, "ssd_factor": FLOAT, "eye_height_m": FLOAT, "object_height_m": FLOAT,
      "road_classes": FLOAT_LIST, "max_speed_kmh": FLOAT, "needs_class": BOOL},
     lookup="ssd_factor times the SSD rule's stopping distance at the speed, on the road classes named (--road-class), "
-           "up to max_speed_kmh", decimals=1, precision=1.0, shared={"stopping_m": "SSD"})
+           "up to max_speed_kmh", decimals=1, precision=1.0, shared={"stopping_m": "SSD"},
+    ranges={"stopping_m": LENGTH, "ssd_factor": RATIO, "eye_height_m": HEIGHT,
+            "object_height_m": OBJECT_HEIGHT, "road_classes": ROAD_CLASS, "max_speed_kmh": SPEED})
 
 HSD = RuleSpec(
     code="HSD", family="sight", summary="Headlight sight distance on sags below the stopping sight distance (night)",
     measures="headlight sight distance (headlight to where the beam's upper edge meets the road)", unit="m", comparison=MIN, func=measure_hsd,
     params={"stopping_m": SPEED_TABLE, "headlight_height_m": FLOAT, "beam_angle_deg": FLOAT},
     lookup="the SSD rule's stopping distance at the speed; the beam's upper edge at beam_angle_deg above the "
-           "vehicle's axis", decimals=1, precision=1.0, shared={"stopping_m": "SSD"})
+           "vehicle's axis", decimals=1, precision=1.0, shared={"stopping_m": "SSD"},
+    ranges={"stopping_m": LENGTH, "headlight_height_m": HEIGHT, "beam_angle_deg": ANGLE})

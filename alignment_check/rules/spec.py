@@ -17,6 +17,8 @@ another caller (MLS's limits, ``suggest``), it returns them all.
 
 from __future__ import annotations
 
+import math
+
 from ..frozen import dataclass, field
 from enum import StrEnum
 from ..frozen import NamedTuple
@@ -41,6 +43,48 @@ class Kind(StrEnum):
 
 FLOAT, INT, BOOL, STR = Kind.FLOAT, Kind.INT, Kind.BOOL, Kind.STR
 FLOAT_LIST, SPEED_TABLE, SPEED_GRADE_TABLE = Kind.FLOAT_LIST, Kind.SPEED_TABLE, Kind.SPEED_GRADE_TABLE
+
+class Range(NamedTuple):
+    """The values a numeric parameter may take (every number of it: a list's items, a speed
+    table's entries): finite, above ``low`` (at least it where ``low_closed``) and at most
+    ``high`` (below it where not ``high_closed``). The ruleset validator refuses any other value
+    as the file's error (``ruleset._check_ranges``)."""
+
+    low: float = 0.0
+    low_closed: bool = False
+    high: float = math.inf
+    high_closed: bool = True
+
+    def holds(self, value: float) -> bool:
+        if not math.isfinite(value):
+            return False
+        above = value >= self.low if self.low_closed else value > self.low
+        below = value <= self.high if self.high_closed else value < self.high
+        return above and below
+
+
+# The ranges by what a parameter is (each numeric parameter of a spec declares one in its
+# ``ranges``; tests/test_ruleset.py checks that every one does).
+#: a grade [%], a length or radius [m], a height above the road [m] (an eye, a headlight), a speed
+#: or speed loss [km/h], a ratio or factor: above 0
+POSITIVE = Range()
+GRADE = LENGTH = HEIGHT = SPEED = RATIO = POSITIVE
+#: may be 0 (none): an allowance or reduction of grade [%], a free grade [%], an object's height
+#: [m] (on the road), an altitude [m], a length that may be none (a counter-grade, a window's least
+#: height difference), a count
+NON_NEGATIVE = Range(low_closed=True)
+ALLOWANCE = ALTITUDE = COUNT = OBJECT_HEIGHT = NON_NEGATIVE
+#: a fraction of a speed (MVL's bound): above 0, at most the whole speed
+SPEED_FRACTION = Range(high=1.0)
+#: a share of a distance that may be 0 (the sight table's rounding): 0 or more, below the whole
+SHARE = Range(low_closed=True, high=1.0, high_closed=False)
+#: a share in percent of a length (a vertical curve within its horizontal curve): above 0, at most 100
+PERCENT_SHARE = Range(high=100.0)
+#: a beam's angle above the vehicle's axis [°]: 0 or more, below a right angle
+ANGLE = Range(low_closed=True, high=90.0, high_closed=False)
+#: a JTG road class (``--road-class``): 1 to 4
+ROAD_CLASS = Range(low=1.0, low_closed=True, high=4.0)
+
 
 #: Keys every rule table has. ``enabled`` is optional (default true).
 COMMON_PARAMS = {"severity": STR, "clause": STR, "source": STR}
@@ -175,6 +219,8 @@ class RuleSpec:
     precision: float = 0.1
     optional: dict[str, str] = field(default_factory=dict)
     needs_simulation: bool = False
+    #: the values each numeric parameter (``params``, ``optional``) may take
+    ranges: dict[str, Range] = field(default_factory=dict)
     #: parameters taken from another rule of the same ruleset when the rule's table lacks them
     shared: dict[str, str] = field(default_factory=dict)
     summaries: tuple[str, ...] = ()

@@ -14,6 +14,7 @@ from ..hermite import crossing
 from ..model import SpeedTrace
 from .phrases import Phrase
 from .spec import FLOAT, MAX, Context, Measurement, RuleSpec, Tier
+from .spec import SPEED, SPEED_FRACTION  # the parameters' ranges
 
 
 def stretches_below(trace: SpeedTrace, threshold_kmh: float) -> list[tuple[float, float, float, float | None]]:
@@ -87,12 +88,14 @@ def measure_mvl(ctx: Context, p: dict) -> Iterator[Measurement]:
 IVL = RuleSpec(
     code="IVL", family="speed", summary="Ideal velocity loss: the simulated speed falls more than ivl_kmh below the operating speed",
     measures="simulated speed loss below the operating speed", unit="km/h", comparison=MAX, func=measure_ivl, params={"ivl_kmh": FLOAT},
-    lookup="one value for every speed", decimals=1, needs_simulation=True)
+    lookup="one value for every speed", decimals=1, needs_simulation=True,
+    ranges={"ivl_kmh": SPEED})
 
 MVL = RuleSpec(
     code="MVL", family="speed", summary="Maximum velocity loss: the simulated speed falls below (1 − mvl_fraction) of the operating speed",
     measures="simulated speed loss below the operating speed", unit="km/h", comparison=MAX, func=measure_mvl, params={"mvl_fraction": FLOAT},
-    lookup="a fraction of the operating speed", decimals=1, needs_simulation=True)
+    lookup="a fraction of the operating speed", decimals=1, needs_simulation=True,
+    ranges={"mvl_fraction": SPEED_FRACTION})
 
 
 def thresholds_kmh(specs: dict, ruleset, speed_kmh: float) -> dict[str, float]:

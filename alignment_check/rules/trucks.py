@@ -25,6 +25,7 @@ from collections.abc import Iterator
 from .climbs import runs
 from .phrases import Phrase
 from .spec import BOOL, FLOAT, FLOAT_LIST, MAX, MIN, STR, Context, Measurement, RuleSpec, Tier
+from .spec import GRADE, LENGTH, NON_NEGATIVE, ROAD_CLASS, SPEED  # the parameters' ranges
 from .speed import stretches_below
 
 
@@ -86,7 +87,10 @@ CLIMB_LANE = RuleSpec(
            "simulate_truck = true) and on the road classes named",
     decimals=1, precision=1.0,
     optional={"simulate_truck": BOOL, "entry_speed_reason": STR, "truck_reason": STR},
-    notes=truck_notes)
+    notes=truck_notes,
+    ranges={"design_speeds_kmh": SPEED, "min_speed_kmh": SPEED, "entry_speed_kmh": SPEED,
+            "road_classes": ROAD_CLASS, "critical_speed_loss_kmh": SPEED,
+            "critical_grades_percent": GRADE})
 
 
 def measure_downgrade(ctx: Context, p: dict) -> Iterator[Measurement]:
@@ -132,7 +136,8 @@ DOWNGRADE = RuleSpec(
            "maximum average grade (max_average_percent); no table: not checked",
     optional={"lengths_m": FLOAT_LIST, "max_average_percent": FLOAT_LIST,
               "counter_grade_max_m": FLOAT},
-    notes=downgrade_notes)
+    notes=downgrade_notes,
+    ranges={"lengths_m": LENGTH, "max_average_percent": GRADE, "counter_grade_max_m": NON_NEGATIVE})
 
 
 def _truck_rule(ruleset) -> dict | None:
