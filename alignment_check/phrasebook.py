@@ -1952,6 +1952,8 @@ BOOK: dict[str, tuple[str, str]] = {
     "config.source-changed": (
         "values set by {1} (not the parent's); the parent's: {0}",
         "数值按 {1} 设定（非父规则集的数值）；父规则集的来源：{0}"),
+    "config.extends-unknown": (
+        "{0}: [ruleset]: key 'extends': {1}", "{0}：[ruleset]：键 'extends'：{1}"),
     "config.extends-loop": ("{0}: 'extends' loops back to itself", "{0}：'extends' 循环引用了自身"),
     "config.zh-table": ("{0}: [zh] must be a table of texts", "{0}：[zh] 须为文本表"),
     "config.zh-no-text": (

@@ -20,7 +20,9 @@ from .frozen import dataclass, field
 
 from .config import Table, bundled, check, check_choices, check_value, data_dir, read_toml, resolve
 from .config.files import bundled_file, config_error, read_bytes, sha256_hex
+from .errors import ConfigError
 from .phrasebook import Both, say
+from .words import said
 from .rules import COMMON_PARAMS, FLOAT, INT, OPTIONAL_COMMON, SEVERITIES, SPEED_GRADE_TABLE, SPEED_TABLE, STR, load_all
 from .rules.lookup import BETWEEN_ROWS, BEYOND_LAST_ROW
 from .rules.spec import Range, RuleSpec
@@ -217,7 +219,12 @@ def _parent(where: str, head: dict, seen: tuple[str, ...]) -> Ruleset | None:
     if "extends" not in head:
         return None
     check_value(where, HEADER.name, "extends", head["extends"], STR)
-    return load(head["extends"], seen)
+    name = head["extends"]
+    try:  # a parent not found is this file's error: the file that names it, and the key
+        bundled_file(name, "rulesets") or resolve(name, "rulesets")
+    except ConfigError as exc:
+        raise config_error("config.extends-unknown", where, Both(said(exc), said(exc, "zh"))) from None
+    return load(name, seen)
 
 
 def _header(where: str, head: dict, parent: Ruleset | None) -> dict:

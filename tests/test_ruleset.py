@@ -171,3 +171,17 @@ def test_every_numeric_parameter_declares_its_range():
     for code, spec in load_all().items():
         params = {**spec.params, **spec.optional}
         assert {k for k, kind in params.items() if kind in numeric} == set(spec.ranges), code
+
+
+@pytest.mark.parametrize("parent,reason", [("nosuch", "unknown ruleset 'nosuch'"),
+                                           ("nosuch.toml", "ruleset file nosuch.toml not found")])
+def test_a_parent_not_found_names_the_file_that_extends_it(tmp_path, parent, reason):
+    """#23: `extends = "nosuch"` said "unknown ruleset 'nosuch'" without the file saying it."""
+    from alignment_check.words import said
+
+    path = tmp_path / "my2.toml"
+    path.write_text(CHILD.replace('extends="jtg"', f'extends="{parent}"'))
+    with pytest.raises(ConfigError) as exc:
+        ruleset.load(str(path))
+    assert str(exc.value).startswith(f"{path}: [ruleset]: key 'extends': {reason}")
+    assert said(exc.value, "zh").startswith(f"{path}：[ruleset]：键 'extends'：")
