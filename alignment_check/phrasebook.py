@@ -2059,9 +2059,8 @@ BOOK: dict[str, tuple[str, str]] = {
         "Switched off by ruleset {0} (not checked; a simulation rule runs where a vehicle is "
         "given): {1}",
         "规则集 {0} 停用的规则（不检查；模拟类规则在指定车辆时运行）：{1}"),
-    "rules.switched-off": (
-        "SWITCHED OFF by this ruleset: not checked (the values below are not applied)",
-        "本规则集已停用：不检查（以下数值不适用）"),
+    "rules.switched-off": ("SWITCHED OFF by this ruleset: not checked", "本规则集已停用：不检查"),
+    "rules.not-applied": (" (the values below are not applied)", "（以下数值不适用）"),
     "rules.switched-off-speed": (
         "SWITCHED OFF by this ruleset: run only where a vehicle is given (--vehicle)",
         "本规则集已停用：仅在指定车辆（--vehicle）时运行"),
@@ -2414,6 +2413,7 @@ BOOK: dict[str, tuple[str, str]] = {
         "  speeds {0} km/h, default {1}; between rows: {2}; vehicle: {3}",
         "  速度 {0} km/h，默认 {1}；表列之间：{2}；车辆：{3}"),
     "list.none": ("none", "无"),
+    "list.rule-off": ("{0}; {1}", "{0}；{1}"),
     "list.source": ("  source: {0}", "  来源：{0}"),
 
     # Why suggest cannot rewrite an IFC file's vertical segments (suggest.ifc)

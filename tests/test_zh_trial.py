@@ -296,6 +296,25 @@ def test_rulesets_are_listed_in_chinese(run):
     assert "between rows: next-steeper; vehicle: none" in en
 
 
+def test_rulesets_mark_the_rules_a_ruleset_switches_off(run):
+    """#23: `rulesets` listed scenic's SSD-TRUCK, CLIMB-LANE, DOWNGRADE and jtg's IVL/MVL with a
+    severity and nothing more, where `rules` says SWITCHED OFF; now in the same words."""
+    _, en, _ = run("rulesets")
+    jtg, scenic = en.split("\nscenic (extends jtg): ")
+    off = "; SWITCHED OFF by this ruleset: not checked"
+    speed = "; SWITCHED OFF by this ruleset: run only where a vehicle is given (--vehicle)"
+    def line(listing: str, code: str) -> str:
+        return next(x for x in listing.splitlines() if x.startswith(f"  {code} "))
+
+    for code in ("IVL", "MVL"):
+        assert line(jtg, code).endswith(speed) and "SWITCHED" not in line(scenic, code)
+    for code in ("SSD-TRUCK", "CLIMB-LANE", "DOWNGRADE"):
+        assert line(scenic, code).endswith(off) and "SWITCHED" not in line(jtg, code)
+    assert sum("SWITCHED OFF" in x for x in en.splitlines()) == 5
+    _, zh, _ = run("rulesets", "--lang", "zh")
+    assert "  SSD-TRUCK 警告       JTG D20-2017 §7.9；本规则集已停用：不检查" in zh.splitlines()
+
+
 USAGE = [
     (("derive", "--vehicle", "jinlong-xmq6801g", "--speeds", "4x"),
      "aligncheck：--speeds 须为以逗号分隔的整数 km/h，而不是 '4x'"),

@@ -216,9 +216,10 @@ def cmd_calibrate(args: argparse.Namespace, command_line: list[str]) -> int:
 
 def cmd_rulesets(args: argparse.Namespace, command_line: list[str]) -> int:
     from .. import ruleset as rs_mod
-    from ..rules import catalogue
+    from ..rules import catalogue, load_all
+    from ..rules.engine import state_key
 
-    lang = args.lang
+    lang, specs = args.lang, load_all()
     for name, path in rs_mod.bundled("rulesets").items():
         rs = rs_mod.load(str(path))
         ext = say("list.extends", lang, rs.extends) if rs.extends else ""
@@ -228,7 +229,9 @@ def cmd_rulesets(args: argparse.Namespace, command_line: list[str]) -> int:
         print(say("list.source", lang, rs.text(rs.source, lang)))
         for code, rc in rs.rules.items():
             severity = catalogue.severity(rc.params["severity"], lang)
-            print(f"  {code:8s} {severity:8s} {rs.text(rc.params['clause'], lang)}")
+            line = f"  {code:8s} {severity:8s} {rs.text(rc.params['clause'], lang)}"
+            state = state_key(rc.params, specs[code].needs_simulation)  # a rule off says so, as in `rules`
+            print(line if state == "rules.enabled" else say("list.rule-off", lang, line, say(state, lang)))
     return 0
 
 

@@ -229,13 +229,22 @@ def _spec_lines(spec, lang: str = "en") -> list[str]:
                                                     for k, t in params))]
 
 
+def state_key(params: dict, speed_rule: bool = False) -> str:
+    """The phrasebook's id of a rule's state in a ruleset: enabled, switched off (not checked)
+    or, for a simulation rule (``speed_rule``), switched off but run where a vehicle is given
+    (``aligncheck rules`` and ``aligncheck rulesets`` say it alike)."""
+    if params.get("enabled", True):
+        return "rules.enabled"
+    return "rules.switched-off-speed" if speed_rule else "rules.switched-off"
+
+
 def _values_lines(rc, ruleset, lang: str = "en", speed_rule: bool = False) -> list[str]:
     """A rule's state and values under ``ruleset``. A rule the ruleset switches off says so: not
     checked, its values not applied; a simulation rule (``speed_rule``) runs all the same where
     a vehicle is given (``--vehicle``)."""
-    on = rc.params.get("enabled", True)
-    state = "rules.enabled" if on else "rules.switched-off-speed" if speed_rule else "rules.switched-off"
-    lines = [say("rules.state", lang, say(state, lang),
+    state = state_key(rc.params, speed_rule)
+    words = say(state, lang) + (say("rules.not-applied", lang) if state == "rules.switched-off" else "")
+    lines = [say("rules.state", lang, words,
                  _word("severity", rc.params["severity"], lang), ruleset.text(rc.params["clause"], lang))]
     speeds = {str(v) for v in ruleset.speeds_kmh}
     for key, value in rc.params.items():
