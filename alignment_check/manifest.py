@@ -64,9 +64,18 @@ def _manifest_cells(path: str) -> list[list[str]]:
     if path.lower().endswith(".xlsx"):
         return _xlsx_cells(path, data)
     try:
-        return list(csv.reader(io.StringIO(data.decode("utf-8-sig"), newline="")))
+        text = data.decode("utf-8-sig")
+        return list(csv.reader(io.StringIO(text, newline=""), delimiter=_delimiter(text)))
     except (UnicodeDecodeError, csv.Error) as exc:
         raise usage("usage.manifest-cannot-read", path, str(exc)) from None
+
+
+def _delimiter(text: str) -> str:
+    """The manifest's delimiter, sniffed as a PVI table's is (``readers.csvrows.delimiter``: a
+    comma, semicolon or tab on every line but a few); a comma where none is (one column)."""
+    from .readers.csvrows import delimiter, first_lines
+
+    return delimiter(first_lines(text))[0] or ","
 
 
 def _xlsx_cells(path: str, data: bytes) -> list[list[str]]:

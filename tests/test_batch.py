@@ -40,6 +40,22 @@ def test_manifest_speeds_rulesets_alignments(run_json, submissions):
     assert sum(x["code"] == "MLS" for x in files[0]["profiles"][0]["findings"]) == 1
 
 
+@pytest.mark.parametrize("sep", [";", "\t"])
+def test_a_semicolon_or_tab_manifest_is_read_as_a_pvi_table_is(run_json, submissions, sep):
+    """#23: a semicolon-separated manifest was "unknown column 'path;design speed'", where a PVI
+    table with semicolons is read: the manifest's delimiter is sniffed the same way (a path
+    holding a comma stays one cell)."""
+    (submissions / "institute-a" / "b,2.csv").write_bytes((submissions / "institute-a" / "b.csv").read_bytes())
+    m = submissions / "manifest.csv"
+    m.write_text(sep.join(("path", "design speed", "ruleset")) + "\n"
+                 + sep.join(("institute-a/road1/a.xml", "30", "scenic")) + "\n"
+                 + sep.join(("institute-a/b,2.csv", "40", "jtg")) + "\n", encoding="utf-8-sig")
+    code, rep, _ = run_json("--manifest", m)
+    assert [f["status"] for f in rep["files"]] == ["ok", "ok"]
+    assert [f["profiles"][0]["design_speed_kmh"] for f in rep["files"]] == [30, 40]
+    assert rep["files"][1]["path"].endswith("b,2.csv") and rep["summary"]["rulesets"] == {"scenic": 1, "jtg": 1}
+
+
 def test_manifest_path_escape_refused(run, submissions):
     """A row leaving the manifest's folder is a failed row naming its line; the others are checked."""
     m = submissions / "manifest.csv"

@@ -39,7 +39,7 @@ class Repeat:
 def split_rows(text: str, path: str) -> tuple[list[tuple[int, list[str]]], list[Repeat]]:
     """(line, cells) of each row, repeats of a data row dropped, and the repeats dropped."""
     text = text.replace("\r\n", "\n").replace("\r", "\n")
-    sample = "\n".join(islice((ln for ln in _lines(text) if ln.strip()), 50))  # the first 50 that hold anything
+    sample = first_lines(text)
     if not sample:
         raise failure(path, "file.empty-table")
     delim, name = delimiter(sample)
@@ -92,6 +92,12 @@ def _collapsed(rows: Iterable[tuple[int, list[str]]]) -> tuple[list[tuple[int, l
 def _starts_with_number(r: list[str]) -> bool:
     first = next((c for c in r if c), "")
     return is_number(first)
+
+
+def first_lines(text: str, n: int = 50) -> str:
+    """The first ``n`` lines of ``text`` that hold anything: the sample :func:`delimiter` is
+    sniffed on (a PVI table's, a manifest's)."""
+    return "\n".join(islice((ln for ln in _lines(text) if ln.strip()), n))
 
 
 def delimiter(sample: str) -> tuple[str | None, str]:
