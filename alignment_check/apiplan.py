@@ -5,6 +5,7 @@ its run (:func:`run`: ``batch.run_batch`` with the writers' per-file render step
 from __future__ import annotations
 
 import os
+import stat
 from .frozen import dataclass
 from typing import TYPE_CHECKING
 from collections.abc import Iterable
@@ -28,43 +29,91 @@ class Plan:
     options: Options
     manifest: tuple | None   # manifest.ManifestRow per manifest line
     refused: tuple = ()      # (path, reason) of what a folder walk found but must not open
+    repeated: tuple = ()     # (path, the path it was first reached as) of each file left out
 
 
-def collect(paths: Iterable[PathLike],
-            refused: dict[str, str] | None = None) -> tuple[list[str], int]:
+def collect(paths: Iterable[PathLike], refused: dict[str, str] | None = None,
+            repeated: dict[str, str] | None = None) -> tuple[list[str], int]:
     """Files to check, in a stable order, and how many other files a folder walk skipped.
 
     ``refused`` (filled when given) maps what a walk found but must not read to the reason:
     a sub-folder that cannot be read, a file whose real path (symlinks resolved) leaves the
     folder given — a submission's symlink to a secret elsewhere is never opened. Both are put
-    in the list so that they become failed rows."""
+    in the list so that they become failed rows. A file that a path reaches which an earlier
+    path reached already (the same real file: named twice, a folder given twice or spelt two
+    ways, a file in a folder given too, a symlink to it) is checked once, where first reached,
+    and counted once among the skipped; ``repeated`` (filled when given) maps each later name
+    to the first (:func:`once`). Within one folder every name is its own (a symlink inside it
+    to a file beside it is walked as a file of the folder)."""
+    refused = {} if refused is None else refused
+    groups = [_reached(os.fsdecode(q), refused) for q in paths]
+    files = once([found for found, _ in groups], refused, {} if repeated is None else repeated)
+    return files, len(once([others for _, others in groups], {}, {}))
+
+
+def _reached(p: str, refused: dict[str, str]) -> tuple[list[str], list[str]]:
+    """What one path given reaches: the files to check (the path itself where it is no folder)
+    and the other files its walk skips (:func:`collect`)."""
     from .manifest import inside
     from .readers import WALKED_SUFFIXES
 
-    files, skipped = [], 0
-    refused = {} if refused is None else refused
-    for p in [os.fsdecode(q) for q in paths]:
-        if not os.path.isdir(p):
-            files.append(p)
-            continue
+    if not os.path.isdir(p):
+        return [p], []
+    files: list[str] = []
+    skipped: list[str] = []
 
-        def unreadable(exc: OSError, top=p) -> None:
-            folder = exc.filename or top
-            files.append(folder)
-            refused[folder] = (f"a folder that cannot be read ({exc.strerror or exc}): "
-                               "its files are not checked")
+    def unreadable(exc: OSError) -> None:
+        folder = exc.filename or p
+        files.append(folder)
+        refused[folder] = (f"a folder that cannot be read ({exc.strerror or exc}): "
+                           "its files are not checked")
 
-        for root, dirs, names in walk(p, unreadable):
-            dirs.sort()
-            for n in sorted(names):
-                if not n.lower().endswith(WALKED_SUFFIXES):
-                    skipped += 1
-                    continue
-                f = os.path.join(root, n)
-                files.append(f)
-                if os.path.islink(f) and not inside(f, p):
-                    refused[f] = f"a symlink to {os.path.realpath(f)}, outside {p}: not opened"
+    for root, dirs, names in walk(p, unreadable):
+        dirs.sort()
+        for n in sorted(names):
+            f = os.path.join(root, n)
+            if not n.lower().endswith(WALKED_SUFFIXES):
+                skipped.append(f)
+                continue
+            files.append(f)
+            if os.path.islink(f) and not inside(f, p):
+                refused[f] = f"a symlink to {os.path.realpath(f)}, outside {p}: not opened"
     return files, skipped
+
+
+def once(groups: list[list[str]], refused: dict[str, str], repeated: dict[str, str]) -> list[str]:
+    """The files of ``groups`` (what each path given reaches) in order, less each that an
+    earlier group reached already; a name left out goes into ``repeated`` (name -> the name it
+    was first reached as). The same real file: the same device and inode (symlinks followed,
+    hard links too), or where it cannot be stat'ed (missing) the same path, symlinks resolved.
+    What is ``refused``, and a FIFO, device or socket, stays as it is (a failed row each)."""
+    seen: dict[object, str] = {}
+    out = []
+    for group in groups:
+        mine: dict[object, str] = {}
+        for f in group:
+            key = None if f in refused else _identity(f)
+            if key is not None and key in seen:
+                repeated.setdefault(f, seen[key])
+                continue
+            out.append(f)
+            if key is not None:
+                mine.setdefault(key, f)
+        for key, f in mine.items():
+            seen.setdefault(key, f)
+    return out
+
+
+def _identity(path: str) -> object:
+    """What tells one real file from another (:func:`once`); None for what is not a regular
+    file (never opened: each name its own failed row) or a name no path can be (a NUL byte)."""
+    try:
+        st = os.stat(path)
+    except ValueError:
+        return None
+    except OSError:
+        return os.path.realpath(path)
+    return (st.st_dev, st.st_ino) if stat.S_ISREG(st.st_mode) else None
 
 
 def walk(top: str, onerror):
@@ -124,8 +173,9 @@ def prepare(paths: Iterable[PathLike], ruleset: str = "scenic",
                    road_class=road_class, reader_options=ReaderOptions.of(reader_options),
                    verbose=verbose, snow_ice=snow_ice,
                    **_superelevation(superelevation, ReaderOptions.of(reader_options).units))
-    files, skipped, rows, refused = _inputs(paths, manifest)
-    return Plan(tuple(files), skipped, rs, opts, rows, tuple(refused.items()))
+    files, skipped, rows, refused, repeated = _inputs(paths, manifest)
+    return Plan(tuple(files), skipped, rs, opts, rows, tuple(refused.items()),
+                tuple(repeated.items()))
 
 
 def _superelevation(path: PathLike | None, units: str | None = None) -> dict:
@@ -162,15 +212,18 @@ def _truck(rs: Ruleset, truck: str | None, simulation: bool = True):
     return vehicles.load(truck or design)
 
 
-def _inputs(paths: Iterable[PathLike],
-            manifest: PathLike | None) -> tuple[list[str], int, tuple | None, dict[str, str]]:
+def _inputs(paths: Iterable[PathLike], manifest: PathLike | None
+            ) -> tuple[list[str], int, tuple | None, dict[str, str], dict[str, str]]:
     """The files to check (the manifest's rows first), how many a folder walk skipped, the
-    manifest's rows and what must not be opened (:func:`collect`); none at all is an error."""
+    manifest's rows, what must not be opened and the paths' files reached more than once
+    (:func:`collect`: checked once; a manifest's rows are each a check of their own, a file
+    listed twice checked twice); none at all is an error."""
     paths = list(paths)
     if not paths and not manifest:
         raise usage("usage.no-paths")
     refused: dict[str, str] = {}
-    files, skipped = collect(paths, refused)
+    repeated: dict[str, str] = {}
+    files, skipped = collect(paths, refused, repeated)
     rows = None
     if manifest:
         from .manifest import read_manifest
@@ -183,7 +236,7 @@ def _inputs(paths: Iterable[PathLike],
         looked = ", ".join(shown(os.fspath(p)) for p in [*paths, *([manifest] if manifest else [])])
         raise usage("usage.no-files-in", looked,
                     both("usage.files-skipped", skipped) if skipped else "")
-    return files, skipped, rows, refused
+    return files, skipped, rows, refused, repeated
 
 
 def run(plan: Plan, *, jobs: int = 0, progress=None, encode_json: bool = False,

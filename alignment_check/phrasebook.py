@@ -2480,6 +2480,15 @@ BOOK: dict[str, tuple[str, str]] = {
     "cli.dxf-options-unused": (
         "aligncheck: {0}: no file of this run is a DXF drawing; the option changes nothing",
         "aligncheck：{0}：本次运行没有 DXF 图形文件，此选项不起作用"),
+    "cli.given-twice": (
+        "aligncheck: {0}: the same file as {1}, given before: checked once",
+        "aligncheck：{0}：与前面给出的 {1} 为同一文件：只检查一次"),
+    "cli.given-again": (
+        "aligncheck: {0}: given more than once: checked once",
+        "aligncheck：{0}：给出了不止一次：只检查一次"),
+    "cli.given-twice-more": (
+        "aligncheck: and {0} more file(s) given more than once: each checked once",
+        "aligncheck：另有 {0} 个文件给出了不止一次：各只检查一次"),
     "cli.workbook-written": (
         "aligncheck: workbook written to {out}", "aligncheck：审查报告已写入 {out}"),
     "cli.ruleset-written": (

@@ -1,5 +1,6 @@
 """Batches: nested folders, manifests, parallel runs in a stable order, one workbook."""
 
+import os
 import shutil
 
 import pytest
@@ -272,3 +273,37 @@ def test_a_manifest_rows_own_ruleset_and_alignment_over_the_options_are_said(run
                      "not --alignment 'scenic-a'"]
     _, out, _ = run("--manifest", m)
     assert "-ROW:" not in out
+
+
+def test_a_file_the_command_line_reaches_twice_is_checked_once(run, run_json, tmp_path):
+    """#23: `aligncheck samples samples/scenic.zdm` said 5 files for 4, `samples
+    ./samples/../samples` 8: the same real file (named again, through another spelling of its
+    folder, or a symlink) is checked once, where first reached, and stderr says so; order kept."""
+    folder = tmp_path / "samples"
+    shutil.copytree(SAMPLES, folder)
+    os.symlink(folder / "scenic.zdm", tmp_path / "link.zdm")
+    (folder / "notes.txt").write_text("not a profile")  # skipped, and counted once
+    code, rep, err = run_json(folder, folder / "scenic.zdm", f"{folder}/../samples", tmp_path / "link.zdm",
+                              folder / "scenic.zdm")
+    names = sorted(p.name for p in folder.iterdir() if p.suffix != ".txt")
+    assert [os.path.basename(f["path"]) for f in rep["files"]] == names
+    assert rep["summary"]["files"] == 4 and rep["summary"]["skipped"] == 1
+    notes = [x for x in err.splitlines() if "checked once" in x]
+    zdm = folder / "scenic.zdm"
+    assert notes[0] == f"aligncheck: {zdm}: given more than once: checked once"  # said once a name
+    assert notes[1] == f"aligncheck: {folder}/../samples/huashan-profile.dxf: the same file as " \
+        f"{folder}/huashan-profile.dxf, given before: checked once"
+    assert notes[-1] == f"aligncheck: {tmp_path / 'link.zdm'}: the same file as {zdm}, given before: checked once"
+    assert len(notes) == 1 + 4 + 1
+    _, _, quiet = run(folder, folder, "-q")
+    assert "checked once" not in quiet
+
+
+def test_a_manifest_row_and_a_path_of_the_same_file_are_each_checked(run_json, tmp_path):
+    """A manifest's rows are checks of their own, on purpose: only the command line's paths are
+    checked once each."""
+    shutil.copy(SAMPLES / "scenic.zdm", tmp_path / "a.zdm")
+    m = tmp_path / "m.csv"
+    m.write_text("path\na.zdm\na.zdm\n")
+    _, rep, err = run_json("--manifest", m, tmp_path / "a.zdm")
+    assert rep["summary"]["files"] == 3 and "checked once" not in err

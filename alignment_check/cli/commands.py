@@ -32,6 +32,7 @@ def cmd_check(args: argparse.Namespace, command_line: list[str]) -> int:
                        verbose=args.verbose, superelevation=args.superelevation, snow_ice=args.snow_ice,
                        truck=args.truck)
     _dxf_options_unused(args, plan.files)
+    _given_twice(args, plan.repeated)
     if args.ruleset is not None:  # given (not the default): a manifest row's own over it is said
         plan = replace(plan, options=replace(cast("Options", plan.options), ruleset_given=True))
     check_out(args.out, list(plan.files) + [args.manifest] * bool(args.manifest))
@@ -54,6 +55,22 @@ def _dxf_options_unused(args: argparse.Namespace, files) -> None:
              if getattr(args, key, None) not in (None, "auto")]  # --dxf-mode's default: auto
     if given and not any(str(f).lower().endswith(".dxf") for f in files) and not args.quiet:
         err(say("cli.dxf-options-unused", args.lang, ", ".join(given)))
+
+
+#: The files given more than once that stderr names one by one; past them, how many more.
+NAMED_REPEATS = 10
+
+
+def _given_twice(args: argparse.Namespace, repeated) -> None:
+    """Said on stderr: each file the command line's paths reach more than once (checked once,
+    where first reached; ``api.collect``), the first few by name, then how many more."""
+    if args.quiet or not repeated:
+        return
+    for path, first in repeated[:NAMED_REPEATS]:
+        err(say("cli.given-again", args.lang, path) if path == first
+            else say("cli.given-twice", args.lang, path, first))
+    if len(repeated) > NAMED_REPEATS:
+        err(say("cli.given-twice-more", args.lang, len(repeated) - NAMED_REPEATS))
 
 
 def _emit(report, args: argparse.Namespace) -> int:
