@@ -176,14 +176,20 @@ class RunReport:
 
     def rulesets_used(self) -> dict[str, int]:
         """How many files each ruleset checked, by name, the batch's first (a manifest row may
-        name its own); a file whose own ruleset could not be loaded counts under none."""
+        name its own): the files that were read and checked; a failed file (or manifest row)
+        was checked by none, whatever ruleset it names — the summaries count it as failed, and
+        say how many where they name the rulesets (:meth:`not_checked`)."""
         batch = self.ruleset.label if self.ruleset is not None else None
         used = {batch: 0} if batch is not None else {}
         for f in self.files:
-            name = f.ruleset or (batch if f.status == "ok" else None)
-            if name is not None:
+            name = f.ruleset or batch
+            if f.status == "ok" and name is not None:
                 used[name] = used.get(name, 0) + 1
         return {k: n for k, n in used.items() if n}
+
+    def not_checked(self) -> int:
+        """The files (manifest rows) that failed, which no ruleset checked (:meth:`rulesets_used`)."""
+        return sum(f.status != "ok" for f in self.files)
 
     def other_rulesets(self) -> bool:
         """Whether a ruleset other than the batch's checked a file (a manifest row's own): the

@@ -408,10 +408,44 @@ def test_a_manifests_folder_row_and_ruleset_names_are_worded_as_written(run, tmp
     assert (f"{h} [line 4, JTGX, 40 km/h]: {at} 4: ruleset 'JTGX' is neither a "
             "file in the manifest's folder nor a bundled ruleset (jtg, scenic)") in lines
     assert f"{h} [line 5, x.toml]: {at} 5: ruleset file {tmp_path}/x.toml not found" in lines
-    # the failed rows' names are no rulesets used (the folder's row is the batch's, scenic)
-    assert lines[-1].endswith("[rulesets: scenic 1 file(s), jtg 1 file(s)]")
+    # the failed rows' names are no rulesets used, nor is the batch's (its one row, the folder's,
+    # failed): a ruleset counts the files it checked; the failed rows are said apart (#23)
+    assert lines[-1].endswith("[rulesets: jtg 1 file(s); not checked (failed): 3 file(s)]")
     _, out, _ = run("--manifest", m, "--jobs", jobs, "-q", "--lang", "zh")
     assert (f"{h} [第 4 行，JTGX，40 km/h]: 失败: 清单文件 {m} 第 4 行：规则集 'JTGX' "
             "既不是清单文件所在文件夹中的文件，也不是内置规则集（jtg, scenic）") in out.splitlines()
     code, out, _ = run(HUASHAN, "--ruleset", "JTG", "-q")
     assert code == 1 and out.splitlines()[-1].endswith("[ruleset jtg, next-steeper]")
+
+
+def test_a_manifests_rulesets_count_the_rows_they_checked(run, run_json, tmp_path):
+    """#23, second look: "rulesets: scenic 3, jtg 7" for 13 rows, a failed jtg row (a missing
+    file) counted and a failed row with a bad speed or ruleset not; the Summary sheet's Ruleset
+    said "scenic" for a row whose ruleset was `nosuchruleset`. A ruleset counts the rows it
+    checked, whatever failed is counted apart (text, JSON, cover alike), and a failed row's
+    Ruleset cell is the ruleset it named, as written."""
+    from openpyxl import load_workbook
+
+    shutil.copy(HUASHAN, tmp_path / "h.xml")
+    m = _manifest(tmp_path, "path,design speed,ruleset\nh.xml,40,jtg\nmissing.xml,40,jtg\n"
+                            "h.xml,abc,scenic\nh.xml,40,nosuchruleset\nh.xml,40,\nh.xml,40,scenic\n")
+    out = tmp_path / "r.xlsx"
+    code, text, _ = run("--manifest", m, "-q", "--out", out)
+    last = text.splitlines()[-1]
+    assert last.startswith("aligncheck: 6 file(s), 3 profile(s), 3 failed, ")
+    assert last.endswith("[rulesets: scenic 2 file(s), jtg 1 file(s); "
+                         "not checked (failed): 3 file(s)]")
+    _, doc, _ = run_json("--manifest", m)
+    assert doc["summary"]["rulesets"] == {"scenic": 2, "jtg": 1}
+    book = load_workbook(out)
+    summary = {r[0].value: r[5].value for r in book["Summary"].iter_rows(min_row=2)
+               if r[0].value != "Total"}
+    h, mi = f"{tmp_path}/h.xml", f"{tmp_path}/missing.xml"
+    assert summary == {f"{h} [line 2, jtg, 40 km/h]": "jtg",
+                       f"{h} [line 6, scenic, 40 km/h]": "scenic",
+                       f"{h} [line 7, scenic, 40 km/h]": "scenic",
+                       f"{mi} [line 3, jtg, 40 km/h]": "jtg", f"{h} [line 4, scenic]": "scenic",
+                       f"{h} [line 5, nosuchruleset, 40 km/h]": "nosuchruleset"}
+    cover = {r[0].value: r[1].value for r in book.worksheets[0].iter_rows() if r[0].value}
+    assert cover["Rulesets used"] == \
+        "scenic: 2 file(s), jtg: 1 file(s); not checked (failed): 3 file(s)"

@@ -702,7 +702,8 @@ def test_cover_hashes_a_failed_plain_file_but_opens_no_fifo_or_link_again(run, t
     fifo = tmp_path / "pipe.xml"
     os.mkfifo(fifo)
     link = tmp_path / "link.xml"
-    link.symlink_to(broken)
+    (tmp_path / "broken2.xml").write_bytes(b"<LandXML><Alignments>")
+    link.symlink_to(tmp_path / "broken2.xml")  # not broken.xml: the same file twice is checked once
     out = tmp_path / "r.xlsx"
     code, _, _ = run(broken, fifo, link, SAMPLES / "huashan-scenic.xml", "--out", out, "-q")
     assert code == 2

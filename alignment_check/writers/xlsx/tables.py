@@ -97,7 +97,10 @@ def summary_sheet(book: Book, report: RunReport, names: dict, detail_sheets: int
     # A manifest row's own ruleset; a profile that could not be checked: why, in its row.
     rows = [_summary_row(fr, pr, fr.ruleset or rs.label, lang, _detail_text(pr, names.get(i), lang, detail_sheets))
             for i, (fr, pr) in enumerate(profiles)]
-    rows += [_failed_row(fr, fr.ruleset or rs.label, lang) for fr in report.files if fr.status == "failed"]
+    # A failed row's ruleset: the one it named, as written where it could not be loaded (as
+    # its label names it), else the batch's.
+    rows += [_failed_row(fr, fr.ruleset or fr.manifest_ruleset or rs.label, lang)
+             for fr in report.files if fr.status == "failed"]
     ws = book.table(_t("summary", lang, SHEETS), S_COLS, rows, status_key="status",
                     totals=_summary_totals([p for _, p in profiles], lang))
     _link_details(book, ws, names, len(profiles))
