@@ -22,7 +22,7 @@ from .config import Table, bundled, check, check_choices, check_value, data_dir,
 from .config.files import bundled_file, config_error, read_bytes, sha256_hex
 from .errors import ConfigError
 from .phrasebook import Both, say
-from .words import said
+from .words import both, said_both
 from .rules import COMMON_PARAMS, FLOAT, INT, OPTIONAL_COMMON, SEVERITIES, SPEED_GRADE_TABLE, SPEED_TABLE, STR, load_all
 from .rules.lookup import BETWEEN_ROWS, BEYOND_LAST_ROW
 from .rules.spec import Range, RuleSpec
@@ -223,7 +223,7 @@ def _parent(where: str, head: dict, seen: tuple[str, ...]) -> Ruleset | None:
     try:  # a parent not found is this file's error: the file that names it, and the key
         bundled_file(name, "rulesets") or resolve(name, "rulesets")
     except ConfigError as exc:
-        raise config_error("config.extends-unknown", where, Both(said(exc), said(exc, "zh"))) from None
+        raise config_error("config.extends-unknown", where, said_both(exc)) from None
     return load(name, seen)
 
 
@@ -350,9 +350,9 @@ def _numbers(value) -> list[tuple[Both | str, float]]:
     """The numbers of a parameter's value, each with its place in it (a list's item, a speed
     table's speed and grade) in both languages: a number alone has none."""
     if isinstance(value, list):
-        return [(_both("range.item", i), v) for i, v in enumerate(value, start=1)]
+        return [(both("range.item", i), v) for i, v in enumerate(value, start=1)]
     if isinstance(value, dict):
-        return [(_both("range.at-grade", s, g), v) if isinstance(row, dict) else (_both("range.at-speed", s), row)
+        return [(both("range.at-grade", s, g), v) if isinstance(row, dict) else (both("range.at-speed", s), row)
                 for s, row in value.items()
                 for g, v in (row.items() if isinstance(row, dict) else [("", row)])]
     return [("", value)]
@@ -362,16 +362,12 @@ def _range_words(allowed: Range, number: float) -> Both:
     """What a value must be, in both languages: its bounds (``above 0 and at most 1``), or a
     finite number (``inf``, ``nan``)."""
     if not math.isfinite(number):
-        return _both("range.finite")
-    bounds = [_both("range.at-least" if allowed.low_closed else "range.above", f"{allowed.low:g}")]
+        return both("range.finite")
+    bounds = [both("range.at-least" if allowed.low_closed else "range.above", f"{allowed.low:g}")]
     if math.isfinite(allowed.high):
-        bounds.append(_both("range.at-most" if allowed.high_closed else "range.below", f"{allowed.high:g}"))
+        bounds.append(both("range.at-most" if allowed.high_closed else "range.below", f"{allowed.high:g}"))
     return Both(*(say("range.and", lang).join(b.zh if lang == "zh" else b.en for b in bounds)
                   for lang in ("en", "zh")))
-
-
-def _both(key: str, *args) -> Both:
-    return Both(say(key, "en", *args), say(key, "zh", *args))
 
 
 def _rule_table(spec: RuleSpec) -> Table:
