@@ -906,7 +906,6 @@ BOOK: dict[str, tuple[str, str]] = {
     "text.ruleset": (" [ruleset {name}, {policy}]", " [规则集 {name}，表列之间{policy}]"),
     "text.rulesets": (" [rulesets: {used}]", " [规则集：{used}]"),
     "text.files_n": ("{name} {n} file(s)", "{name} {n} 个文件"),
-    "text.not_checked": ("; not checked (failed): {n} file(s)", "；未检查（失败）：{n} 个文件"),
     "text.trace": (
         "{direction}: {vehicle} enters at {entry:g} km/h, minimum {low:.2f} km/h at {at}, "
         "largest loss {drop:.2f} km/h",
@@ -1061,7 +1060,6 @@ BOOK: dict[str, tuple[str, str]] = {
     "book.rs_version": ("version {v}", "版本 {v}"),
     "book.rs_used": ("Rulesets used", "所用规则集"),
     "book.rs_files": ("{name}: {n} file(s)", "{name}：{n} 个文件"),
-    "book.rs_not_checked": ("; not checked (failed): {n} file(s)", "；未检查（失败）：{n} 个文件"),
     "book.rs_policy": ("Grades between table rows", "表列之间的坡度"),
     "book.vehicle": ("Simulated vehicle", "模拟车辆"),
     "book.n_files": ("Files", "文件"),

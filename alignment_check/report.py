@@ -114,6 +114,13 @@ class FileReport:
                                ruleset=self.ruleset or self.manifest_ruleset or "-",
                                speed=speed)
 
+    def ruleset_named(self, batch: str | None) -> str | None:
+        """The ruleset the file was checked with, or was to be: its own (a manifest row's, by
+        its label), else the row's ruleset cell as written where it could not be loaded (a
+        failed row), else the batch's ``batch`` (the summaries count it so; the workbook's
+        Summary shows it)."""
+        return self.ruleset or self.manifest_ruleset or batch
+
     @property
     def failures(self) -> int:
         """What the summaries count as failed of this file: the file, or its profiles that
@@ -175,21 +182,17 @@ class RunReport:
         return sum(p.disagreements for _, p in self.profiles)
 
     def rulesets_used(self) -> dict[str, int]:
-        """How many files each ruleset checked, by name, the batch's first (a manifest row may
-        name its own): the files that were read and checked; a failed file (or manifest row)
-        was checked by none, whatever ruleset it names — the summaries count it as failed, and
-        say how many where they name the rulesets (:meth:`not_checked`)."""
+        """How many files each ruleset checked or was to check, by name, the batch's first: every
+        file under the ruleset it named (:meth:`FileReport.ruleset_named`; a manifest row may
+        name its own), failed or not, so that they add up to the files (#23: a failed row was
+        counted where its ruleset had been loaded, not where the row itself was wrong)."""
         batch = self.ruleset.label if self.ruleset is not None else None
         used = {batch: 0} if batch is not None else {}
         for f in self.files:
-            name = f.ruleset or batch
-            if f.status == "ok" and name is not None:
+            name = f.ruleset_named(batch)
+            if name is not None:
                 used[name] = used.get(name, 0) + 1
         return {k: n for k, n in used.items() if n}
-
-    def not_checked(self) -> int:
-        """The files (manifest rows) that failed, which no ruleset checked (:meth:`rulesets_used`)."""
-        return sum(f.status != "ok" for f in self.files)
 
     def other_rulesets(self) -> bool:
         """Whether a ruleset other than the batch's checked a file (a manifest row's own): the

@@ -408,9 +408,10 @@ def test_a_manifests_folder_row_and_ruleset_names_are_worded_as_written(run, tmp
     assert (f"{h} [line 4, JTGX, 40 km/h]: {at} 4: ruleset 'JTGX' is neither a "
             "file in the manifest's folder nor a bundled ruleset (jtg, scenic)") in lines
     assert f"{h} [line 5, x.toml]: {at} 5: ruleset file {tmp_path}/x.toml not found" in lines
-    # the failed rows' names are no rulesets used, nor is the batch's (its one row, the folder's,
-    # failed): a ruleset counts the files it checked; the failed rows are said apart (#23)
-    assert lines[-1].endswith("[rulesets: jtg 1 file(s); not checked (failed): 3 file(s)]")
+    # every row counted under the ruleset it named, as written where it could not be loaded
+    # (the folder's row is the batch's, scenic), failed or not: the counts add up to the rows (#23)
+    assert lines[-1].endswith("[rulesets: scenic 1 file(s), jtg 1 file(s), JTGX 1 file(s), "
+                              "x.toml 1 file(s)]")
     _, out, _ = run("--manifest", m, "--jobs", jobs, "-q", "--lang", "zh")
     assert (f"{h} [第 4 行，JTGX，40 km/h]: 失败: 清单文件 {m} 第 4 行：规则集 'JTGX' "
             "既不是清单文件所在文件夹中的文件，也不是内置规则集（jtg, scenic）") in out.splitlines()
@@ -418,12 +419,13 @@ def test_a_manifests_folder_row_and_ruleset_names_are_worded_as_written(run, tmp
     assert code == 1 and out.splitlines()[-1].endswith("[ruleset jtg, next-steeper]")
 
 
-def test_a_manifests_rulesets_count_the_rows_they_checked(run, run_json, tmp_path):
+def test_a_manifests_rulesets_count_every_row_under_the_ruleset_it_named(run, run_json, tmp_path):
     """#23, second look: "rulesets: scenic 3, jtg 7" for 13 rows, a failed jtg row (a missing
     file) counted and a failed row with a bad speed or ruleset not; the Summary sheet's Ruleset
-    said "scenic" for a row whose ruleset was `nosuchruleset`. A ruleset counts the rows it
-    checked, whatever failed is counted apart (text, JSON, cover alike), and a failed row's
-    Ruleset cell is the ruleset it named, as written."""
+    said "scenic" for a row whose ruleset was `nosuchruleset`. Every row counts under the ruleset
+    it named (as written where it could not be loaded; the batch's where it names none), failed
+    or not, in the text, the JSON and the cover alike, and the Summary's Ruleset cell says the
+    same: the counts add up to the rows."""
     from openpyxl import load_workbook
 
     shutil.copy(HUASHAN, tmp_path / "h.xml")
@@ -433,10 +435,9 @@ def test_a_manifests_rulesets_count_the_rows_they_checked(run, run_json, tmp_pat
     code, text, _ = run("--manifest", m, "-q", "--out", out)
     last = text.splitlines()[-1]
     assert last.startswith("aligncheck: 6 file(s), 3 profile(s), 3 failed, ")
-    assert last.endswith("[rulesets: scenic 2 file(s), jtg 1 file(s); "
-                         "not checked (failed): 3 file(s)]")
+    assert last.endswith("[rulesets: scenic 3 file(s), jtg 2 file(s), nosuchruleset 1 file(s)]")
     _, doc, _ = run_json("--manifest", m)
-    assert doc["summary"]["rulesets"] == {"scenic": 2, "jtg": 1}
+    assert doc["summary"]["rulesets"] == {"scenic": 3, "jtg": 2, "nosuchruleset": 1}
     book = load_workbook(out)
     summary = {r[0].value: r[5].value for r in book["Summary"].iter_rows(min_row=2)
                if r[0].value != "Total"}
@@ -447,5 +448,4 @@ def test_a_manifests_rulesets_count_the_rows_they_checked(run, run_json, tmp_pat
                        f"{mi} [line 3, jtg, 40 km/h]": "jtg", f"{h} [line 4, scenic]": "scenic",
                        f"{h} [line 5, nosuchruleset, 40 km/h]": "nosuchruleset"}
     cover = {r[0].value: r[1].value for r in book.worksheets[0].iter_rows() if r[0].value}
-    assert cover["Rulesets used"] == \
-        "scenic: 2 file(s), jtg: 1 file(s); not checked (failed): 3 file(s)"
+    assert cover["Rulesets used"] == "scenic: 3 file(s), jtg: 2 file(s), nosuchruleset: 1 file(s)"

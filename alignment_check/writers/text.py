@@ -130,8 +130,7 @@ def summary_line(report: RunReport, lang: str = "en") -> str:
     used = report.rulesets_used()
     if report.other_rulesets():  # a manifest whose rows name other rulesets: each, with its files
         names = say("sep.list", lang).join(_w("files_n", lang, name=k, n=v) for k, v in used.items())
-        failed = _w("not_checked", lang, n=n_failed) if (n_failed := report.not_checked()) else ""
-        rulesets = _w("rulesets", lang, used=names + failed)
+        rulesets = _w("rulesets", lang, used=names)
     else:
         rs = report.ruleset  # a file of one's own named with its path (Ruleset.label)
         rulesets = _w("ruleset", lang, name=rs.label, policy=catalogue.word("policy", rs.between_rows, lang))

@@ -91,9 +91,8 @@ def _used(report: RunReport, lang: str) -> list[tuple[str, str | int]]:
     used = report.rulesets_used()
     if not report.other_rulesets():
         return []
-    failed = _w("rs_not_checked", lang, n=n_failed) if (n_failed := report.not_checked()) else ""
     return [("rs_used", _t("list", lang, SEP).join(_w("rs_files", lang, name=k, n=n)
-                                                             for k, n in used.items()) + failed)]
+                                                             for k, n in used.items()))]
 
 
 def _review(book: Book, ws, r: int) -> int:

@@ -95,11 +95,12 @@ def count_totals(rows, sev_col: int, width: int, lang: str) -> list:
 def summary_sheet(book: Book, report: RunReport, names: dict, detail_sheets: int) -> None:
     lang, rs, profiles = book.lang, cast("Ruleset", report.ruleset), report.profiles
     # A manifest row's own ruleset; a profile that could not be checked: why, in its row.
-    rows = [_summary_row(fr, pr, fr.ruleset or rs.label, lang, _detail_text(pr, names.get(i), lang, detail_sheets))
+    # Each row's ruleset as the summaries count it (a failed row's as it wrote it, where it could
+    # not be loaded: FileReport.ruleset_named).
+    rows = [_summary_row(fr, pr, fr.ruleset_named(rs.label) or "", lang,
+                         _detail_text(pr, names.get(i), lang, detail_sheets))
             for i, (fr, pr) in enumerate(profiles)]
-    # A failed row's ruleset: the one it named, as written where it could not be loaded (as
-    # its label names it), else the batch's.
-    rows += [_failed_row(fr, fr.ruleset or fr.manifest_ruleset or rs.label, lang)
+    rows += [_failed_row(fr, fr.ruleset_named(rs.label) or "", lang)
              for fr in report.files if fr.status == "failed"]
     ws = book.table(_t("summary", lang, SHEETS), S_COLS, rows, status_key="status",
                     totals=_summary_totals([p for _, p in profiles], lang))
