@@ -1964,6 +1964,8 @@ BOOK: dict[str, tuple[str, str]] = {
     "config.source-changed": (
         "values set by {1} (not the parent's); the parent's: {0}",
         "数值按 {1} 设定（非父规则集的数值）；父规则集的来源：{0}"),
+    "config.extends-unknown": (
+        "{0}: [ruleset]: key 'extends': {1}", "{0}：[ruleset]：键 'extends'：{1}"),
     "config.extends-loop": ("{0}: 'extends' loops back to itself", "{0}：'extends' 循环引用了自身"),
     "config.zh-table": ("{0}: [zh] must be a table of texts", "{0}：[zh] 须为文本表"),
     "config.zh-no-text": (
@@ -1995,6 +1997,18 @@ BOOK: dict[str, tuple[str, str]] = {
     "config.free-grade": (
         "{0}: free_grade_percent.{1} = {2} % lies above the first row ({3} %) of {4}",
         "{0}：free_grade_percent.{1} = {2}% 高于 {4} 的第一行（{3}%）"),
+    "config.out-of-range": (
+        "{0}: {1}: key {2}{3}: {4} must be {5}", "{0}：{1}：键 {2}{3}：{4} 须{5}"),
+    # a ruleset value's place and range (ruleset._check_ranges)
+    "range.item": (", item {0}", "，第 {0} 项"),
+    "range.at-speed": (", {0} km/h", "，{0} km/h"),
+    "range.at-grade": (", {0} km/h, {1} %", "，{0} km/h、{1}%"),
+    "range.above": ("above {0}", "大于 {0}"),
+    "range.at-least": ("at least {0}", "不小于 {0}"),
+    "range.below": ("below {0}", "小于 {0}"),
+    "range.at-most": ("at most {0}", "不大于 {0}"),
+    "range.and": (" and ", " 且"),
+    "range.finite": ("a finite number", "有限数值"),
     "arg.ruleset": ("ruleset", "规则集"),
     "arg.vehicle": ("vehicle", "车辆"),
 
@@ -2057,9 +2071,8 @@ BOOK: dict[str, tuple[str, str]] = {
         "Switched off by ruleset {0} (not checked; a simulation rule runs where a vehicle is "
         "given): {1}",
         "规则集 {0} 停用的规则（不检查；模拟类规则在指定车辆时运行）：{1}"),
-    "rules.switched-off": (
-        "SWITCHED OFF by this ruleset: not checked (the values below are not applied)",
-        "本规则集已停用：不检查（以下数值不适用）"),
+    "rules.switched-off": ("SWITCHED OFF by this ruleset: not checked", "本规则集已停用：不检查"),
+    "rules.not-applied": (" (the values below are not applied)", "（以下数值不适用）"),
     "rules.switched-off-speed": (
         "SWITCHED OFF by this ruleset: run only where a vehicle is given (--vehicle)",
         "本规则集已停用：仅在指定车辆（--vehicle）时运行"),
@@ -2412,6 +2425,7 @@ BOOK: dict[str, tuple[str, str]] = {
         "  speeds {0} km/h, default {1}; between rows: {2}; vehicle: {3}",
         "  速度 {0} km/h，默认 {1}；表列之间：{2}；车辆：{3}"),
     "list.none": ("none", "无"),
+    "list.rule-off": ("{0}; {1}", "{0}；{1}"),
     "list.source": ("  source: {0}", "  来源：{0}"),
 
     # Why suggest cannot rewrite an IFC file's vertical segments (suggest.ifc)
@@ -2478,6 +2492,15 @@ BOOK: dict[str, tuple[str, str]] = {
     "cli.dxf-options-unused": (
         "aligncheck: {0}: no file of this run is a DXF drawing; the option changes nothing",
         "aligncheck：{0}：本次运行没有 DXF 图形文件，此选项不起作用"),
+    "cli.given-twice": (
+        "aligncheck: {0}: the same file as {1}, given before: checked once",
+        "aligncheck：{0}：与前面给出的 {1} 为同一文件：只检查一次"),
+    "cli.given-again": (
+        "aligncheck: {0}: given more than once: checked once",
+        "aligncheck：{0}：给出了不止一次：只检查一次"),
+    "cli.given-twice-more": (
+        "aligncheck: and {0} more file(s) given more than once: each checked once",
+        "aligncheck：另有 {0} 个文件给出了不止一次：各只检查一次"),
     "cli.workbook-written": (
         "aligncheck: workbook written to {out}", "aligncheck：审查报告已写入 {out}"),
     "cli.ruleset-written": (

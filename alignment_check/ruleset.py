@@ -13,16 +13,19 @@ rule and the key. Finding and reading the files and the table checks are ``confi
 
 from __future__ import annotations
 
+import math
 import os
 import re
 from .frozen import dataclass, field
 
 from .config import Table, bundled, check, check_choices, check_value, data_dir, read_toml, resolve
 from .config.files import bundled_file, config_error, read_bytes, sha256_hex
-from .phrasebook import say
+from .errors import ConfigError
+from .phrasebook import Both, say
+from .words import both, said_both
 from .rules import COMMON_PARAMS, FLOAT, INT, OPTIONAL_COMMON, SEVERITIES, SPEED_GRADE_TABLE, SPEED_TABLE, STR, load_all
 from .rules.lookup import BETWEEN_ROWS, BEYOND_LAST_ROW
-from .rules.spec import RuleSpec
+from .rules.spec import Range, RuleSpec
 
 POLICIES = BETWEEN_ROWS
 #: The largest tolerance a ruleset may state: 0.1 % of a limit.
@@ -216,7 +219,12 @@ def _parent(where: str, head: dict, seen: tuple[str, ...]) -> Ruleset | None:
     if "extends" not in head:
         return None
     check_value(where, HEADER.name, "extends", head["extends"], STR)
-    return load(head["extends"], seen)
+    name = head["extends"]
+    try:  # a parent not found is this file's error: the file that names it, and the key
+        bundled_file(name, "rulesets") or resolve(name, "rulesets")
+    except ConfigError as exc:
+        raise config_error("config.extends-unknown", where, said_both(exc)) from None
+    return load(name, seen)
 
 
 def _header(where: str, head: dict, parent: Ruleset | None) -> dict:
@@ -314,6 +322,7 @@ def _checked_rules(rules: dict[str, RuleConfig], specs: dict[str, RuleSpec], spe
     notes: list[str] = []
     for code, rc in rules.items():
         check(rc.origin, _rule_table(specs[code]), rc.params)
+        _check_ranges(rc.origin, specs[code], rc.params)
         filled = _fill_speeds(rc, specs[code], speeds, column_map, set(rules_data.get(code, {})))
         notes += [note for note, _ in filled]
         for _, (speed, src, parent, key) in filled:
@@ -321,6 +330,44 @@ def _checked_rules(rules: dict[str, RuleConfig], specs: dict[str, RuleSpec], spe
             borrowed[code][speed] = (src0, parent0, (*keys, key))
         _check_rows(f"{rc.origin}: [rules.{code}]", rc.params)
     return notes
+
+
+def _check_ranges(where: str, spec: RuleSpec, params: dict) -> None:
+    """Every number of the rule's parameters within its spec's range (``RuleSpec.ranges``: a
+    grade, a length, a speed above 0, a fraction of a speed at most 1, ...): a value out of it
+    is the file's error, naming the rule's table, the key, the entry and the value."""
+    for key, value in params.items():
+        allowed = spec.ranges.get(key)
+        if allowed is None:
+            continue
+        for place, number in _numbers(value):
+            if not allowed.holds(number):
+                raise config_error("config.out-of-range", where, f"[rules.{spec.code}]", repr(key), place,
+                                   repr(number), _range_words(allowed, number))
+
+
+def _numbers(value) -> list[tuple[Both | str, float]]:
+    """The numbers of a parameter's value, each with its place in it (a list's item, a speed
+    table's speed and grade) in both languages: a number alone has none."""
+    if isinstance(value, list):
+        return [(both("range.item", i), v) for i, v in enumerate(value, start=1)]
+    if isinstance(value, dict):
+        return [(both("range.at-grade", s, g), v) if isinstance(row, dict) else (both("range.at-speed", s), row)
+                for s, row in value.items()
+                for g, v in (row.items() if isinstance(row, dict) else [("", row)])]
+    return [("", value)]
+
+
+def _range_words(allowed: Range, number: float) -> Both:
+    """What a value must be, in both languages: its bounds (``above 0 and at most 1``), or a
+    finite number (``inf``, ``nan``)."""
+    if not math.isfinite(number):
+        return both("range.finite")
+    bounds = [both("range.at-least" if allowed.low_closed else "range.above", f"{allowed.low:g}")]
+    if math.isfinite(allowed.high):
+        bounds.append(both("range.at-most" if allowed.high_closed else "range.below", f"{allowed.high:g}"))
+    return Both(*(say("range.and", lang).join(b.zh if lang == "zh" else b.en for b in bounds)
+                  for lang in ("en", "zh")))
 
 
 def _rule_table(spec: RuleSpec) -> Table:

@@ -1,5 +1,6 @@
 """Batches: nested folders, manifests, parallel runs in a stable order, one workbook."""
 
+import os
 import shutil
 
 import pytest
@@ -38,6 +39,22 @@ def test_manifest_speeds_rulesets_alignments(run_json, submissions):
     # jtg for b.csv: MLS at 7 %, so three MLS findings; scenic at 30 km/h for a.xml: MLS 10.2 % → one
     assert sum(x["code"] == "MLS" for x in files[1]["profiles"][0]["findings"]) == 3
     assert sum(x["code"] == "MLS" for x in files[0]["profiles"][0]["findings"]) == 1
+
+
+@pytest.mark.parametrize("sep", [";", "\t"])
+def test_a_semicolon_or_tab_manifest_is_read_as_a_pvi_table_is(run_json, submissions, sep):
+    """#23: a semicolon-separated manifest was "unknown column 'path;design speed'", where a PVI
+    table with semicolons is read: the manifest's delimiter is sniffed the same way (a path
+    holding a comma stays one cell)."""
+    (submissions / "institute-a" / "b,2.csv").write_bytes((submissions / "institute-a" / "b.csv").read_bytes())
+    m = submissions / "manifest.csv"
+    m.write_text(sep.join(("path", "design speed", "ruleset")) + "\n"
+                 + sep.join(("institute-a/road1/a.xml", "30", "scenic")) + "\n"
+                 + sep.join(("institute-a/b,2.csv", "40", "jtg")) + "\n", encoding="utf-8-sig")
+    code, rep, _ = run_json("--manifest", m)
+    assert [f["status"] for f in rep["files"]] == ["ok", "ok"]
+    assert [f["profiles"][0]["design_speed_kmh"] for f in rep["files"]] == [30, 40]
+    assert rep["files"][1]["path"].endswith("b,2.csv") and rep["summary"]["rulesets"] == {"scenic": 1, "jtg": 1}
 
 
 def test_manifest_path_escape_refused(run, submissions):
@@ -256,3 +273,37 @@ def test_a_manifest_rows_own_ruleset_and_alignment_over_the_options_are_said(run
                      "not --alignment 'scenic-a'"]
     _, out, _ = run("--manifest", m)
     assert "-ROW:" not in out
+
+
+def test_a_file_the_command_line_reaches_twice_is_checked_once(run, run_json, tmp_path):
+    """#23: `aligncheck samples samples/scenic.zdm` said 5 files for 4, `samples
+    ./samples/../samples` 8: the same real file (named again, through another spelling of its
+    folder, or a symlink) is checked once, where first reached, and stderr says so; order kept."""
+    folder = tmp_path / "samples"
+    shutil.copytree(SAMPLES, folder)
+    os.symlink(folder / "scenic.zdm", tmp_path / "link.zdm")
+    (folder / "notes.txt").write_text("not a profile")  # skipped, and counted once
+    code, rep, err = run_json(folder, folder / "scenic.zdm", f"{folder}/../samples", tmp_path / "link.zdm",
+                              folder / "scenic.zdm")
+    names = sorted(p.name for p in folder.iterdir() if p.suffix != ".txt")
+    assert [os.path.basename(f["path"]) for f in rep["files"]] == names
+    assert rep["summary"]["files"] == 4 and rep["summary"]["skipped"] == 1
+    notes = [x for x in err.splitlines() if "checked once" in x]
+    zdm = folder / "scenic.zdm"
+    assert notes[0] == f"aligncheck: {zdm}: given more than once: checked once"  # said once a name
+    assert notes[1] == f"aligncheck: {folder}/../samples/huashan-profile.dxf: the same file as " \
+        f"{folder}/huashan-profile.dxf, given before: checked once"
+    assert notes[-1] == f"aligncheck: {tmp_path / 'link.zdm'}: the same file as {zdm}, given before: checked once"
+    assert len(notes) == 1 + 4 + 1
+    _, _, quiet = run(folder, folder, "-q")
+    assert "checked once" not in quiet
+
+
+def test_a_manifest_row_and_a_path_of_the_same_file_are_each_checked(run_json, tmp_path):
+    """A manifest's rows are checks of their own, on purpose: only the command line's paths are
+    checked once each."""
+    shutil.copy(SAMPLES / "scenic.zdm", tmp_path / "a.zdm")
+    m = tmp_path / "m.csv"
+    m.write_text("path\na.zdm\na.zdm\n")
+    _, rep, err = run_json("--manifest", m, tmp_path / "a.zdm")
+    assert rep["summary"]["files"] == 3 and "checked once" not in err
