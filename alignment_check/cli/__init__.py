@@ -289,6 +289,11 @@ def entry() -> None:
         pass  # its reader closed the pipe (`| head`): the report's code, quietly
     except (OSError, ValueError, AttributeError):
         code = code or 2
+    # The interpreter's last cyclic collection, as it exits, walks every object still alive (the
+    # modules' functions and tables, the caches): 27 M instructions of the 100 km road's 580 M.
+    # Frozen, they are passed over; the rest of the exit is as before (atexit, files flushed and
+    # closed as their objects go, which needs no collection: what the command wrote is closed).
+    gc.freeze()
     _quiet_exit(code)
 
 
