@@ -15,7 +15,7 @@ from .pipeline import Options, absent_failed, check_file
 from .render import FileRenderer, findings_needed
 from .report import FileReport, RunReport, escaped, shown
 from .ruleset import Ruleset
-from .workersignals import die_with_parent, signals_held
+from .workersignals import before_fork, die_with_parent, signals_held
 # The manifest's names, where callers have always found them.
 from .manifest import (MAX_MANIFEST_BYTES, MAX_MANIFEST_INFLATED_BYTES, ManifestRow, inside,  # noqa: F401
                        read_manifest, row_report)
@@ -106,6 +106,7 @@ class _Pool:
 
         # fork where it is safe (Linux): the workers start in milliseconds with the modules loaded.
         self._ctx = mp.get_context("fork" if sys.platform.startswith("linux") else None)
+        before_fork()
         self._args = (os.getpid(), configs, render)
         self._workers = workers
         self.deaths: dict[int, int] = {}       # task index -> workers it killed
@@ -391,6 +392,7 @@ def _in_workers(todo: list[tuple[int, str, Ruleset, Options, ManifestRow | None]
         size = max(1, min(16, (len(tasks) - k) // (workers * 4)))
         chunks.append(tasks[k:k + size])
         k += size
+    _load_readers(f for _, f, _, _ in tasks)
     pool = _Pool(workers, configs, render)
     try:  # Ctrl-C, SIGTERM or an error here: the workers are ended, none is left behind
         pool.begin(chunks)
@@ -399,6 +401,24 @@ def _in_workers(todo: list[tuple[int, str, Ruleset, Options, ManifestRow | None]
         yield from pool.results()
     finally:
         pool.close()
+
+
+def _load_readers(paths) -> None:
+    """The reader modules of the files' formats imported here, before the workers fork, so that
+    they start with them loaded as with the rest of the package: each worker imported them
+    itself (LandXML's, the table's and .zdm's with expat and defusedxml: about 60 M
+    instructions a worker). A reader that will not import is left to the workers, which fail
+    its files as before."""
+    import importlib
+
+    from .readers import FORMATS
+
+    for suffix in sorted({os.path.splitext(p)[1].lower() for p in paths}):
+        if suffix in FORMATS:
+            try:
+                importlib.import_module(f"{__package__}.readers.{FORMATS[suffix][0]}")
+            except Exception:  # said per file by the worker that meets it
+                pass
 
 
 class _Progress:

@@ -33,6 +33,17 @@ class signals_held:
             signal.pthread_sigmask(signal.SIG_SETMASK, self._old)
 
 
+def before_fork() -> None:
+    """In the parent, before its workers fork: what :func:`die_with_parent` loads (``ctypes``,
+    about 10 M instructions), loaded once here rather than in every worker."""
+    import sys
+
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        ctypes.CDLL(None, use_errno=True)
+
+
 def die_with_parent(parent: int) -> None:
     """In a worker: end when the parent ends, even by SIGKILL (Linux: the kernel's parent-death
     signal; elsewhere a thread watching the parent), so that no worker is ever orphaned."""
