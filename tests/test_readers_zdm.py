@@ -1,4 +1,6 @@
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from alignment_check.errors import InputError
 from alignment_check.readers import read
@@ -48,3 +50,23 @@ def test_zdm_radius_signs_are_said(write):
     assert [p.radius_m for p in r.profiles[0].pvis[1:3]] == [1000, 1500]
     r = read(write("c.zdm", "HINTCAD5.83_ZDM_SHUJU\n4\n0 100 0\n200 104 -1000\n500 101 1500\n800 106 0\n"))
     assert [i.severity for i in r.issues if i.code == "RADIUS-SIGN"] == ["info"]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.one_of(st.floats(allow_nan=True, allow_infinity=True).map(repr),
+                 st.text(alphabet="0123456789.eE+-_ainfINF", max_size=12), st.text(max_size=8)))
+def test_a_rows_number_reads_as_parse_number_reads_it(text):
+    """``zdm._number`` (the place worded only for an error) gives what ``units.parse_number``
+    gives for a cell split off a row: the same float, or the same error at the same place."""
+    from alignment_check.readers.units import parse_number
+    from alignment_check.readers.zdm import _number
+
+    cell = text.split()[0] if text.split() else "x"  # cells have no whitespace (split)
+
+    def outcome(f, *args):
+        try:
+            return ("value", f(cell, "f.zdm", *args))
+        except InputError as exc:
+            return ("error", str(exc), exc.words)
+
+    assert outcome(_number, 7, 2) == outcome(parse_number, "line 7, column 2")

@@ -75,6 +75,7 @@ def _pvi_rows(lines: io.StringIO, path: str) -> tuple[list[PVI], Precision, list
     pvis = []
     signed = []  # (station, elevation, 0, signed radius or None, line): radius_signs' rows
     steps = [math.inf, math.inf, math.inf]
+    new = tuple.__new__  # every PVI field in its order: no keyword matching (a row each)
     for n, line in enumerate(lines, start=3):
         parts = line.replace(",", " ").split(None, 3)
         if not parts:
@@ -85,11 +86,26 @@ def _pvi_rows(lines: io.StringIO, path: str) -> tuple[list[PVI], Precision, list
             sta = stationing.parse(parts[0])
         except ValueError:
             raise failure(path, "file.not-a-station", repr(parts[0][:30]), location=f"line {n}") from None
-        z = parse_number(parts[1], path, f"line {n}, column 2")
-        r_signed = parse_number(parts[2], path, f"line {n}, column 3")
+        z, r_signed = _number(parts[1], path, n, 2), _number(parts[2], path, n, 3)
         r = abs(r_signed)
+        location = f"line {n}"
         signed.append((sta, z, 0.0, r_signed or None, n))
-        pvis.append(PVI(sta, z, 0.0, 0.0, r if r > 0 else None, "circular" if r > 0 else None, f"line {n}"))
-        steps = [min(a, written_step(t)) for a, t in zip(steps, parts)]
+        pvis.append(new(PVI, (sta, z, 0.0, 0.0, r if r > 0 else None, "circular" if r > 0 else None, location)))
+        for k in range(3):  # the finest step of each column so far
+            step = written_step(parts[k])
+            if step < steps[k]:
+                steps[k] = step
     sta_m, z_m, r_m = (v if math.isfinite(v) else None for v in steps)
     return pvis, Precision(sta_m, z_m, None, r_m), signed
+
+
+def _number(text: str, path: str, n: int, column: int) -> float:
+    """A row's number (:func:`units.parse_number`, the place worded only for an error: the
+    cell is split off already, so ``float`` reads it as ``parse_number`` does)."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if math.isfinite(value):
+        return value
+    return parse_number(text, path, f"line {n}, column {column}")  # raises, naming the place
