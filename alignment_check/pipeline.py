@@ -328,8 +328,8 @@ def _rule_scope(ruleset: Ruleset, ctx: Context, speed: float, tabulated: bool) -
     """The rules that apply (None: all the ruleset's) and the issues that say so: at a tabulated
     speed the rules' notes; at another only the simulation rules."""
     if tabulated:
-        return None, tuple(issue("RULE-NOTE", "as-given", Both(en, zh), asked=asked) for (en, asked), (zh, _) in
-                           zip(rules.noted(ruleset, ctx), rules.noted(ruleset, ctx, "zh")))
+        return None, tuple(issue("RULE-NOTE", "as-given", Both(en, zh), asked=asked)
+                           for (en, zh), asked in rules.noted_in(ruleset, ctx, ("en", "zh")))
     # Only `simulate` lets an untabulated speed through: the table rules cannot apply.
     codes = rules.simulation_codes()
     return codes, (Issue("SPEED-NOT-TABULATED", f"{speed:g} km/h is not in ruleset {ruleset.name!r}: only the "

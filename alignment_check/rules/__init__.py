@@ -89,17 +89,25 @@ def notes(ruleset, ctx: Context, lang: str = "en") -> list[str]:
 
 def noted(ruleset, ctx: Context, lang: str = "en") -> list[tuple[str, bool]]:
     """:func:`notes`, each with whether it answers an option the user gave (``ASKED_NOTES``)."""
-    out: list[tuple[str, bool]] = []
+    return [(texts[0], asked) for texts, asked in noted_in(ruleset, ctx, (lang,))]
+
+
+def noted_in(ruleset, ctx: Context, langs: tuple[str, ...]) -> list[tuple[tuple[str, ...], bool]]:
+    """:func:`noted` in each of ``langs`` from one run of the rules' note hooks (the pipeline
+    words every profile's notes in English and Chinese): each note's texts in those languages,
+    and whether it answers an option the user gave."""
+    out: list[tuple[tuple[str, ...], bool]] = []
     seen: set[str] = set()
     for code, rc in ruleset.rules.items():
         hook = RULES[code].notes
         if hook is not None and rc.params.get("enabled", True):
             for n in hook(ctx, rc.params):
-                english = n.text("en") if hasattr(n, "text") else n
+                worded = hasattr(n, "text")
+                english = n.text("en") if worded else n
                 if english in seen:  # once each: rules that share a reason not to run (no plan) share its note
                     continue
                 seen.add(english)
-                out.append((ruleset.translated(n.text(lang) if hasattr(n, "text") else n, lang),
+                out.append((tuple(ruleset.translated(n.text(lang) if worded else n, lang) for lang in langs),
                             getattr(n, "key", None) in ASKED_NOTES))
     return out
 
