@@ -287,3 +287,21 @@ def test_curve_bounds_are_the_per_curve_functions_values():
                 assert rounding.curve_radius(g, c) == bounds[id(c)][1]
                 checked += any(v is not None for v in bounds[id(c)])
     assert checked > 20  # roundings and bands there to compare, not only None
+
+
+_CELL = st.one_of(
+    st.floats(allow_nan=False, allow_infinity=False).map(repr),         # 1e-05, 123.25, 1.5e+16
+    st.decimals(min_value=-10**12, max_value=10**12, allow_nan=False, allow_infinity=False).map(str),  # 0.0010, 1E+3
+    st.from_regex(r"\A\s*-?K?\d{1,3}(\+\d{3})?(\.\d{0,6})?\s*\Z"),  # stations, "12.", " 7 "
+    st.sampled_from(["", " ", "1e", "2E-3", "1.5e3", "x", "."]))
+
+
+@given(st.lists(_CELL, max_size=12))
+def test_finest_step_is_the_least_written_step(texts):
+    """``units.finest_step`` (the most decimals, no call a cell) is the least ``written_step``
+    of the cells that are not blank, the same float, or None where every cell is blank."""
+    from alignment_check.model import written_step
+    from alignment_check.readers.units import finest_step
+
+    steps = [written_step(t) for t in texts if t.strip()]
+    assert finest_step(texts) == (min(steps) if steps else None)

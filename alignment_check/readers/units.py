@@ -69,9 +69,35 @@ def column_precision(rows, cols: dict, factor: float) -> Precision:
     out = []
     for key in ("station", "elevation", "length", "radius"):
         i = cols.get(key)
-        steps = [written_step(r[i]) for r in rows if i is not None and i < len(r) and r[i].strip()]
-        out.append(min(steps) * factor if steps else None)
+        step = None if i is None else finest_step(r[i] for r in rows if i < len(r))
+        out.append(None if step is None else step * factor)
     return Precision(*out)
+
+
+def finest_step(texts) -> float | None:
+    """The least ``model.written_step`` of the texts that are not blank (None where all are),
+    without a call a cell: a number written without an exponent steps 10^-decimals, and the
+    least of those is the one of the most decimals (``10.0 ** -d`` falls as d rises); a number
+    with one takes ``written_step`` (tested against the least of ``written_step``)."""
+    most = -1  # the most decimals of a number written without an exponent
+    least = math.inf  # the least step of one written with an exponent
+    for text in texts:
+        t = text.strip()
+        if not t:
+            continue
+        if "e" in t or "E" in t:
+            step = written_step(t)
+            if step < least:
+                least = step
+            continue
+        dot = t.rfind(".")
+        decimals = len(t) - dot - 1 if dot >= 0 else 0
+        if decimals > most:
+            most = decimals
+    if most < 0:
+        return None if least == math.inf else least
+    plain = 10.0 ** -most
+    return least if least < plain else plain
 
 
 def units_not_applied(units: str | None, factor_m: float, stated: str | Both,
