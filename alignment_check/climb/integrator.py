@@ -195,8 +195,9 @@ def _full_power(road: _Road, run: _Run) -> State:
     while s < length - _EPS_M:
         if k1 is None:
             k1 = rhs(s, V)
-        h = h_asked = min(h, hmax)
-        h = min(h, length - s)
+        h = h_asked = hmax if hmax < h else h  # min(h, hmax), min(h, length - s): no calls
+        if length - s < h:
+            h = length - s
         k2 = rhs(s + 0.5 * h, V + 0.5 * h * k1)
         k3 = rhs(s + 0.75 * h, V + 0.75 * h * k2)
         V_next = V + h * (b1 * k1 + b2 * k2 + b3 * k3)
@@ -236,21 +237,17 @@ def _full_power(road: _Road, run: _Run) -> State:
             slopes.append((k_start, k_end))
             if V < stall:
                 return STALLED
-        h = _next_step(h, h_asked, err, atol)
+        # The next step size from this step's error estimate (3rd order: the cube root), within a
+        # factor 0.2-5 of this one; after a step cut short by the piece's end and accepted, at
+        # least the size asked for before the cut. (Inline: a call a step.)
+        fac = 0.9 * (atol / err) ** (1.0 / 3.0) if err > 0 else 5.0
+        grown = h * (5.0 if fac > 5.0 else (0.2 if fac < 0.2 else fac))
+        h = (h_asked if h_asked > grown else grown) if h < h_asked and err <= atol else grown
         if accepted and V >= target - _EPS_KMH:
             run.s, run.V, run.h, run.k1 = s, V, h, k1
             return HOLD
     run.s, run.V, run.h, run.k1 = s, V, h, k1
     return PIECE
-
-
-def _next_step(h: float, h_asked: float, err: float, atol: float) -> float:
-    """The next step size [m] from this step's error estimate (3rd order: the cube root), within
-    a factor 0.2-5 of this one; after a step cut short by the piece's end and accepted, at least
-    the size asked for before the cut."""
-    fac = 0.9 * (atol / err) ** (1.0 / 3.0) if err > 0 else 5.0
-    grown = h * (5.0 if fac > 5.0 else (0.2 if fac < 0.2 else fac))
-    return max(grown, h_asked) if h < h_asked and err <= atol else grown
 
 
 def _turn_sample(road: _Road, run: _Run, s: float, V: float, V_next: float, k0: float, k1: float, h: float,
