@@ -209,10 +209,13 @@ def wheel_work_j(trace: SpeedTrace, pieces: Sequence[Piece], v: Vehicle) -> tupl
     f0 = min(pt / max(vs[0], 1e-6), fmax)
     for i in range(len(xs) - 1):
         x0, x1, v0, v1 = xs[i], xs[i + 1], vs[i], vs[i + 1]
-        f1 = min(pt / max(v1, 1e-6), fmax)
+        f1 = pt / (1e-6 if 1e-6 > v1 else v1)  # min(pt / max(v1, 1e-6), fmax), no calls
+        if fmax < f1:
+            f1 = fmax
         if x0 != x1:
             if v0 == target and v1 == target:
-                p, m = _held_work_j(c, pieces, starts, min(x0, x1), max(x0, x1), sign, target)
+                lo, hi = x1 if x1 < x0 else x0, x1 if x1 > x0 else x0  # min(x0, x1), max(x0, x1)
+                p, m = _held_work_j(c, pieces, starts, lo, hi, sign, target)
                 plus += p
                 minus += m
             else:  # full power: trapezoidal rule between the samples
@@ -235,8 +238,10 @@ def _held_work_j(c: Coefficients, pieces: Sequence[Piece], starts: list[float], 
         start, end, z0, g0, k = pieces[j]
         if start >= hi:
             break
-        a = max(lo - start, 0.0)
-        b = min(end, hi) - start
+        a = lo - start
+        if 0.0 > a:  # max(lo - start, 0.0), min(end, hi): no calls a piece
+            a = 0.0
+        b = (hi if hi < end else end) - start
         if b <= a:
             continue
         c0, c1, c2 = base - axi * z0 + gs * g0, gs * k - axi * g0, -0.5 * axi * k
