@@ -447,6 +447,75 @@ def test_held_runs_match_the_integrated_resistance(parts, curve_m, regen, direct
     )
 
 
+def _wheel_work_with_min_max(trace, pieces, v):
+    """``energy.wheel_work_j`` as it was written with min() and max() (the reference the
+    comparisons in its loops must equal bit for bit)."""
+    import bisect
+
+    from alignment_check.climb.encoding import coefficients
+    from alignment_check.climb.energy import split_work_j
+
+    c = coefficients(v)
+    sign = 1.0 if trace.direction == "forward" else -1.0
+    starts = [pc.start_m for pc in pieces]
+    xs, vs, target = trace.station_m, trace.speed_kmh, trace.entry_speed_kmh
+    air = c.air_term * target * target
+    axi, gs, base = air * c.xi, c.grade_term_n * sign, air + c.roll0_n + c.roll1 * target
+
+    def held(lo, hi):
+        plus = minus = 0.0
+        for j in range(max(bisect.bisect_right(starts, lo) - 1, 0), len(pieces)):
+            start, end, z0, g0, k = pieces[j]
+            if start >= hi:
+                break
+            a, b = max(lo - start, 0.0), min(end, hi) - start
+            if b <= a:
+                continue
+            c0, c1, c2 = base - axi * z0 + gs * g0, gs * k - axi * g0, -0.5 * axi * k
+            f_a, f_b = c0 + a * (c1 + c2 * a), c0 + b * (c1 + c2 * b)
+            if f_a * f_b > 0.0 and (c2 == 0.0 or not a < -0.5 * c1 / c2 < b):
+                w = c0 * (b - a) + 0.5 * c1 * (b * b - a * a) + c2 * (b * b * b - a * a * a) / 3.0
+                plus, minus = (plus + w, minus) if f_a > 0.0 else (plus, minus - w)
+            else:
+                p, m = split_work_j(c0, c1, c2, a, b)
+                plus, minus = plus + p, minus + m
+        return plus, minus
+
+    plus = minus = 0.0
+    f0 = min(c.power_term / max(vs[0], 1e-6), c.traction_max_n)
+    for i in range(len(xs) - 1):
+        x0, x1, v0, v1 = xs[i], xs[i + 1], vs[i], vs[i + 1]
+        f1 = min(c.power_term / max(v1, 1e-6), c.traction_max_n)
+        if x0 != x1:
+            if v0 == target and v1 == target:
+                p, m = held(min(x0, x1), max(x0, x1))
+                plus, minus = plus + p, minus + m
+            else:
+                plus += 0.5 * (f0 + f1) * abs(x1 - x0)
+        f0 = f1
+    return plus, minus
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.floats(30, 800), st.floats(-0.09, 0.09)), min_size=1, max_size=12),
+       st.floats(0, 400), st.sampled_from([20.0, 30.0, 40.0, 60.0]),
+       st.sampled_from(["forward", "reverse"]))
+def test_wheel_work_is_the_min_max_form_bit_for_bit(parts, curve_m, speed, direction):
+    """The comparisons that replaced min() and max() in ``wheel_work_j``'s loops give the same
+    floats as those calls, on random profiles at every speed, held and at full power."""
+    from alignment_check.climb.energy import wheel_work_j
+
+    x, z, pvis = 0.0, 300.0, [PVI(0.0, 300.0)]
+    for length, grade in parts:
+        x, z = x + length, z + grade * length
+        pvis.append(PVI(x, z, curve_m / 2, curve_m / 2))
+    pvis[-1] = PVI(x, z)
+    geo = build_geometry(Profile("t", "A", "FG", tuple(pvis)))
+    v = vehicles.load("jinlong-xmq6801g")
+    t = climb.simulate(geo.pieces, v, speed, direction)
+    assert wheel_work_j(t, geo.pieces, v) == _wheel_work_with_min_max(t, geo.pieces, v)
+
+
 def test_every_simulation_states_its_energy(run_json, run):
     _, rep, _ = run_json(SAMPLES / "huashan-scenic.xml")
     sims = rep["files"][0]["profiles"][0]["simulations"]
