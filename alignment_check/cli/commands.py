@@ -57,15 +57,17 @@ def _dxf_options_unused(args: argparse.Namespace, files) -> None:
 
 
 def _emit(report, args: argparse.Namespace) -> int:
-    from ..writers import text
-
     out = Output(args.lang)
-    if args.format == "json":
+    if args.format == "json":  # the text writer only for the summary line (none under -q)
         from ..writers import json as json_writer
         out.data(json_writer.render(report))
         if not args.quiet:
+            from ..writers import text
+
             err(text.summary_line(report, args.lang))
     else:
+        from ..writers import text
+
         out.lines(text.render(report, verbose=args.verbose, lang=args.lang))
     if args.out:
         write_workbook(report, args.out, lang=args.lang, detail_sheets=args.detail_sheets,
