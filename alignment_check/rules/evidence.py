@@ -108,26 +108,37 @@ def climb_direction(f: Finding, geometry: Geometry | None) -> str | None:
 
 def block(trace: SpeedTrace, start_m: float, end_m: float, agrees: bool) -> dict:
     """The interface's ``simulated`` block for one run over one stretch."""
-    vmin = min_speed_on(trace, start_m, end_m)
+    return _block(trace, min_speed_on(trace, start_m, end_m), agrees)
+
+
+def _block(trace: SpeedTrace, vmin: float, agrees: bool) -> dict:
+    """:func:`block` with the stretch's lowest speed known already."""
     return {"vehicle": trace.vehicle, "direction": trace.direction, "min_speed_kmh": vmin,
             "loss_kmh": trace.entry_speed_kmh - vmin, "agrees": bool(agrees)}
 
 
 def table_evidence(f: Finding, traces: dict[str, SpeedTrace], bounds: dict[str, float],
-                   geometry: Geometry | None) -> dict | None:
-    """The block of an MLS/LSL/LSL-SUM finding: the climbing run (or the worse one when level)."""
+                   geometry: Geometry | None, direction: str | None | bool = False) -> dict | None:
+    """The block of an MLS/LSL/LSL-SUM finding: the climbing run (or the worse one when level).
+    ``direction``: the finding's :func:`climb_direction` where the caller has it (False: not)."""
     bound = bounds.get(BOUND_OF[f.code])
     if bound is None or not traces:
         return None
-    direction = climb_direction(f, geometry)
+    if direction is False:
+        direction = climb_direction(f, geometry)
     if direction is None:
         candidates = list(traces.values())
     elif direction in traces:
         candidates = [traces[direction]]
     else:
         return None  # the climbing direction was not simulated
-    trace = min(candidates, key=lambda t: min_speed_on(t, f.start_m, f.end_m))
-    return block(trace, f.start_m, f.end_m, min_speed_on(trace, f.start_m, f.end_m) < bound)
+    # Each run's lowest speed on the stretch once; the first of the lowest, as min() with a key.
+    vmin, trace = min(((min_speed_on(t, f.start_m, f.end_m), t) for t in candidates), key=_first)
+    return _block(trace, vmin, vmin < bound)
+
+
+def _first(pair: tuple):
+    return pair[0]
 
 
 def _overlaps(a: Finding, b: Finding) -> bool:
@@ -155,20 +166,17 @@ def attach(findings, traces, ruleset, speed_kmh: float, geometry: Geometry | Non
     runs = {t.direction: t for t in traces}
     bounds = thresholds(ruleset, speed_kmh)
     table = [(f, climb_direction(f, geometry)) for f in findings if f.code in TABLE_CODES]
+    directions = iter([d for _, d in table])  # the table findings' in their order, found once
     out = []
     for f in findings:
-        sim = _evidence(f, runs, bounds, table, geometry)
+        if f.code in TABLE_CODES:
+            sim = table_evidence(f, runs, bounds, geometry, next(directions))
+        elif f.code in SPEED_CODES:
+            sim = speed_evidence(f, runs, table)
+        else:
+            sim = None
         out.append(f._replace(simulated=sim) if sim is not None else f)
     return out
-
-
-def _evidence(f: Finding, runs: dict[str, SpeedTrace], bounds, table, geometry: Geometry | None) -> dict | None:
-    """A finding's ``simulated`` block: a table finding's or a simulation finding's (None: neither)."""
-    if f.code in TABLE_CODES:
-        return table_evidence(f, runs, bounds, geometry)
-    if f.code in SPEED_CODES:
-        return speed_evidence(f, runs, table)
-    return None
 
 
 def disagrees(f: Finding) -> bool:
