@@ -48,6 +48,11 @@ def grid(rows: dict, free_percent: float) -> Grid:
     return Grid(tuple(g for g, _ in pairs), tuple(v for _, v in pairs), float(free_percent))
 
 
+#: A phrase built as a plain tuple (every field given, in order): a named tuple's own ``__new__`` is
+#: a Python function, and a batch looks up tens of thousands of slope lengths.
+_new = tuple.__new__
+
+
 def slope_limit(rows: Grid, grade_percent: float, policy: str, beyond: str,
                 tolerance: float) -> tuple[float | None, Phrase]:
     """The slope-length limit [m] for a grade [%] (its magnitude is used) at one speed.
@@ -61,25 +66,25 @@ def slope_limit(rows: Grid, grade_percent: float, policy: str, beyond: str,
     j = bisect_right(grades, g)  # grades[j - 1] <= g < grades[j]
     for i in (j - 1, j):
         if 0 <= i < len(grades) and abs(g - grades[i]) <= tolerance * grades[i]:
-            return limits[i], Phrase("row", (grades[i],))
+            return limits[i], _new(Phrase, ("row", (grades[i],)))
     if g <= free * (1 + tolerance):
-        return None, Phrase("free", (free,))
+        return None, _new(Phrase, ("free", (free,)))
     if j == 0:
-        return limits[0], Phrase("first_row", (free, grades[0]))
+        return limits[0], _new(Phrase, ("first_row", (free, grades[0])))
     if j == len(grades):
         return _beyond(rows, g, beyond)
     g0, g1, v0, v1 = grades[j - 1], grades[j], limits[j - 1], limits[j]
     if policy == "linear":
-        return v0 + (v1 - v0) * (g - g0) / (g1 - g0), Phrase("linear", (g0, g1))
-    return v1, Phrase("next_steeper", (g1,))
+        return v0 + (v1 - v0) * (g - g0) / (g1 - g0), _new(Phrase, ("linear", (g0, g1)))
+    return v1, _new(Phrase, ("next_steeper", (g1,)))
 
 
 def _beyond(rows: Grid, g: float, beyond: str) -> tuple[float, Phrase]:
     grades, limits, _ = rows
     if beyond == "last-row" or len(grades) < 2:
-        return limits[-1], Phrase("last_row", (grades[-1],))
+        return limits[-1], _new(Phrase, ("last_row", (grades[-1],)))
     g0, g1, v0, v1 = grades[-2], grades[-1], limits[-2], limits[-1]
     # Rounded to the millimetre: a grade computed from feet or from elevations a hair off the
     # row gets the same length (the rows themselves are whole metres).
     extrapolated = round(v1 + (v1 - v0) * (g - g1) / (g1 - g0), 3)
-    return max(0.0, min(v1, extrapolated)), Phrase("extrapolated", (g0, g1))
+    return max(0.0, min(v1, extrapolated)), _new(Phrase, ("extrapolated", (g0, g1)))
