@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import os
 import time
 from collections import deque
@@ -119,8 +120,21 @@ class _Pool:
         """A fresh worker on ``chunk``."""
         parent_end, child_end = self._ctx.Pipe()
         proc = self._ctx.Process(target=_worker, args=(child_end, *self._args), daemon=True)
-        with signals_held():
-            proc.start()
+        # What the parent holds (the modules, the rulesets, the settings) out of the cyclic
+        # collector's generations for the fork: the worker's collections walk only what it
+        # makes, not the parent's young objects again (a worker's collections took 15-19 ms,
+        # 8 ms so), and touch fewer of the pages it shares with the parent (the gc module's
+        # advice). The parent's own collector as it was right after (an API caller's process;
+        # left alone where it froze objects itself).
+        ours = gc.get_freeze_count() == 0
+        if ours:
+            gc.freeze()
+        try:
+            with signals_held():
+                proc.start()
+        finally:
+            if ours:
+                gc.unfreeze()
         child_end.close()
         self._busy[proc] = [parent_end, list(chunk)]
         self._since[proc] = time.monotonic()

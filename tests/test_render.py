@@ -59,3 +59,22 @@ def test_api_run_json_the_same_in_parallel_as_serial():
     assert parallel.file_json is not None and parallel.file_sheets is not None
     assert "detail" in parallel.file_sheets[0] and "detail" not in parallel.file_sheets[1]
     assert json_writer.render(parallel) == json_writer.render(serial)
+
+
+def test_the_parents_collector_is_left_as_it_was():
+    """The batch freezes the parent's objects only for each worker's fork (the worker's
+    collections then pass over them): a caller's process has no frozen objects after it, and
+    one that froze its own keeps them frozen (its count unchanged)."""
+    import gc
+
+    rs = ruleset.load("scenic")
+    before = gc.get_freeze_count()  # 0 unless a test before this one froze objects
+    run_batch(FILES, rs, Options(), jobs=2, renderers=[Recorder()])
+    assert gc.get_freeze_count() == before
+    gc.freeze()
+    try:
+        frozen = gc.get_freeze_count()
+        run_batch(FILES, rs, Options(), jobs=2, renderers=[Recorder()])
+        assert gc.get_freeze_count() == frozen
+    finally:
+        gc.unfreeze()
