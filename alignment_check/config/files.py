@@ -162,11 +162,25 @@ def _parsed(path: Traversable | str) -> dict[str, Any]:
         raise config_error("config.toml-deep", path) from None
 
 
+#: The digests of the bytes hashed so far (a few configuration files a run): a ruleset's bytes
+#: are hashed to find its cached data and again for its ``sha256`` (jtg.toml: 1 M instructions).
+_DIGESTS: dict[bytes, str] = {}
+
+
 def sha256_hex(raw: bytes) -> str:
     """The SHA-256 of ``raw`` in hex: CPython's own SHA-256 module where it has one (what
     ``hashlib`` falls back to without OpenSSL; the same digest), as ``hashlib``'s import loads
     and initialises OpenSSL's library (about 3 ms, a small file's whole check is 80) for a
-    ruleset of 30 kB."""
+    ruleset of 30 kB. Each distinct ``raw`` is hashed once (:data:`_DIGESTS`)."""
+    digest = _DIGESTS.get(raw)
+    if digest is None:
+        if len(_DIGESTS) >= 64:  # bounded: a long-lived caller's files come and go
+            _DIGESTS.clear()
+        digest = _DIGESTS[raw] = _sha256(raw)
+    return digest
+
+
+def _sha256(raw: bytes) -> str:
     try:
         from _sha256 import sha256  # type: ignore[import-not-found]  # CPython 3.11
     except ImportError:
