@@ -1,4 +1,6 @@
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from alignment_check.errors import InputError
 from alignment_check.readers import read
@@ -60,3 +62,23 @@ def test_zdm_lines_may_end_in_cr_alone(write, end):
     assert [(v.station_m, v.elevation_m, v.radius_m) for v in p.pvis] == [
         (0.0, 100.0, None), (300.0, 112.0, 2000.0), (700.0, 104.0, None)]
     assert [v.location for v in p.pvis] == ["line 3", "line 4", "line 5"]
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.one_of(st.floats(allow_nan=True, allow_infinity=True).map(repr),
+                 st.text(alphabet="0123456789.eE+-_ainfINF", max_size=12), st.text(max_size=8)))
+def test_a_rows_number_reads_as_parse_number_reads_it(text):
+    """``zdm._number`` (the place worded only for an error) gives what ``units.parse_number``
+    gives for a cell split off a row: the same float, or the same error at the same place."""
+    from alignment_check.readers.units import parse_number
+    from alignment_check.readers.zdm import _number
+
+    cell = text.split()[0] if text.split() else "x"  # cells have no whitespace (split)
+
+    def outcome(f, *args):
+        try:
+            return ("value", f(cell, "f.zdm", *args))
+        except InputError as exc:
+            return ("error", str(exc), exc.words)
+
+    assert outcome(_number, 7, 2) == outcome(parse_number, "line 7, column 2")
