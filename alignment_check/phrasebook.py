@@ -394,6 +394,50 @@ BOOK: dict[str, tuple[str, str]] = {
     "issue.column-unknown": (
         "column {0} {1} is not read: the checker reads no such column",
         "第 {0} 列 {1} 未读取：本程序不读取此列"),
+    "issue.issues-more": (
+        "{0} more {1} issue(s) like the above (the last: {2})",
+        "另有 {0} 条类似的 {1}（最后一条：{2}）"),
+    "issue.ifc-link-assumed": (
+        "{0} is not linked to an IfcAlignment: taken as the vertical of the file's only "
+        "alignment {1}",
+        "{0} 未关联到任何 IfcAlignment：按文件中唯一的路线 {1} 的纵断面读取"),
+    "issue.ifc-link-missing": (
+        "{0} belongs to no IfcAlignment: named after itself",
+        "{0} 不属于任何 IfcAlignment：以其自身命名"),
+    "issue.ifc-name-shared": (
+        "{0} IfcAlignments are named {1}: reported as {2} (--alignment picks one by that name)",
+        "{0} 条 IfcAlignment 同名 {1}：分别报告为 {2}（--alignment 按此名称选取"
+        "其一）"),
+    "issue.column-tangent": (
+        "column {0} {1} is not read: tangent lengths are not read (give the curve length or "
+        "radius)",
+        "第 {0} 列 {1} 未读取：不读取切线长（请给出竖曲线长度或半径）"),
+    "issue.column-grade": (
+        "column {0} {1} is not read: grades are computed from the stations and elevations",
+        "第 {0} 列 {1} 未读取：纵坡由桩号与高程计算"),
+    "issue.column-slope-length": (
+        "column {0} {1} is not read: slope lengths are computed from the stations",
+        "第 {0} 列 {1} 未读取：坡长由桩号计算"),
+    "issue.column-twin": (
+        "column {0} {1} is not read: column {2} {3} is read as the {4}",
+        "第 {0} 列 {1} 未读取：{4}取自第 {2} 列 {3}"),
+    "issue.column-twin-bare": (
+        "column {0} {1} is not read: column {2} {3} is read as the {4} (a bare {5} may be a "
+        "segment's length)",
+        "第 {0} 列 {1} 未读取：{4}取自第 {2} 列 {3}（单写的 {5} 可能是坡段长度）"),
+    "issue.column-bare-segment": (
+        "column {0} {1} is not read as the vertical curve length: its values are the distances "
+        "between PVIs (a segment's length); the PVIs are read without curves",
+        "第 {0} 列 {1} 未按竖曲线长度读取：其数值为相邻变坡点间距（坡长）；变坡点按无竖曲线读取"),
+    "issue.column-bare-length": (
+        "column {0} {1} read as the vertical curve length (a bare length; its values are not the "
+        "distances between PVIs)",
+        "第 {0} 列 {1} 按竖曲线长度读取（列名仅为长度；其数值不是相邻变坡点间距）"),
+    "issue.column-k-value": (
+        "column {0} {1} read as K = L/A (length per % of grade change): {2} curve length(s) "
+        "L = K·|A| where the row gives no length or radius",
+        "第 {0} 列 {1} 按 K = L/A（每 1 % 坡差的竖曲线长度）读取：{2} 处未给出长度或半径的"
+        "行取竖曲线长度 L = K·|A|"),
     "issue.speed-not-in-ruleset": (
         "design speed {0} km/h from the file is not in ruleset {1} (it has {2} km/h): give "
         "--design-speed",
@@ -1414,6 +1458,8 @@ BOOK: dict[str, tuple[str, str]] = {
     "arg.curve-length": ("curve length", "竖曲线长度"),
     "arg.radius": ("radius", "半径"),
     "arg.K-value": ("K value", "K 值"),
+    "arg.vertical-curve-length": ("vertical curve length", "竖曲线长度"),
+    "arg.vertical-curve-radius": ("vertical curve radius", "竖曲线半径"),
     "arg.folder": ("a folder", "文件夹"),
     "arg.fifo": ("a FIFO (named pipe)", "FIFO（命名管道）"),
     "arg.char-device": ("a character device", "字符设备"),

@@ -136,8 +136,10 @@ def test_the_common_reader_issues_of_a_chinese_table_read_in_chinese():
 
 def test_the_capped_issues_summary_keeps_its_count_in_chinese(write):
     """30 unknown columns: twenty are listed, the rest summed up in one issue whose count a
-    Chinese report must show too (it is worded in English: no twin hides it)."""
+    Chinese report must show too (its Chinese twin has the count and the last one's words)."""
     header = "station,elevation," + ",".join(f"Foo{k}" for k in range(30))
     r = read(write("many.csv", header + "\n0,100\n300,106\n600,100\n"))
     (more,) = [i for i in r.issues if i.code == "COLUMN-UNUSED" and "more COLUMN-UNUSED" in i.message]
-    assert words.issue_text(more, "zh") == more.message and more.message.startswith("10 more")
+    assert more.message.startswith("10 more")
+    assert words.issue_text(more, "zh") == ("另有 10 条类似的 COLUMN-UNUSED（最后一条：第 32 列 'Foo29' 未读取："
+                                            "本程序不读取此列）")

@@ -9,7 +9,7 @@ import math
 from itertools import pairwise
 
 from ..model import PVI, Ground, Issue, Stationing
-from ..words import failure, issue, place
+from ..words import Both, failure, issue, issue_text, place
 
 # Beyond these an elevation is not on this planet's roads (Dead Sea shore to above Everest);
 # flagged, not refused: datum-shifted drawings exist.
@@ -186,9 +186,11 @@ class CappedIssues:
             self.last[issue.code] = issue
 
     def result(self) -> list[Issue]:
-        # words=(): the count is in the English message alone (the last one's Chinese twin would hide it)
-        more = [i._replace(message=f"{self.counts[code] - self.per_code} more {code} issue(s) like the above "
-                           f"(the last: {i.message})", words=()) for code, i in self.last.items()]
+        more = []
+        for code, i in self.last.items():
+            said = issue(code, "issues-more", self.counts[code] - self.per_code, code,
+                         Both(i.message, issue_text(i, "zh")))
+            more.append(i._replace(message=said.message, words=said.words))
         return self.items + more
 
 

@@ -7,7 +7,7 @@ import math
 import re
 
 from ..model import Ground, Issue
-from ..words import issue
+from ..words import both, issue
 from .cleanup import CappedIssues, ground_line
 
 # Header names as designers and their tools write them (compared by ``norm``: lower-case, a unit
@@ -44,14 +44,15 @@ BARE_LENGTH = ("length", "l", "len", "len.")
 # tangent length defines a curve the checker then misses: a warning; what it computes: a note).
 _CURVE_NOT_READ = "warning"
 _COMPUTED = "info"
+# ... each as its phrasebook key (``issue.``) and its severity.
 _UNUSED_WHY = {
-    "t": ("tangent lengths are not read (give the curve length or radius)", _CURVE_NOT_READ),
-    "tangent length": ("tangent lengths are not read (give the curve length or radius)", _CURVE_NOT_READ),
-    "切线长": ("tangent lengths are not read (give the curve length or radius)", _CURVE_NOT_READ),
-    "grade": ("grades are computed from the stations and elevations", _COMPUTED),
-    "坡度": ("grades are computed from the stations and elevations", _COMPUTED),
-    "坡长": ("slope lengths are computed from the stations", _COMPUTED),
-    "segment length": ("slope lengths are computed from the stations", _COMPUTED),
+    "t": ("column-tangent", _CURVE_NOT_READ),
+    "tangent length": ("column-tangent", _CURVE_NOT_READ),
+    "切线长": ("column-tangent", _CURVE_NOT_READ),
+    "grade": ("column-grade", _COMPUTED),
+    "坡度": ("column-grade", _COMPUTED),
+    "坡长": ("column-slope-length", _COMPUTED),
+    "segment length": ("column-slope-length", _COMPUTED),
 }
 
 # The columns above the checker computes, by what they hold: a slope's grade, a slope's length
@@ -124,36 +125,32 @@ def unused_columns(line: int, cells: list[str], cols: dict[str, int]) -> CappedI
                                 location=f"line {line}, column {i + 1}"))
             continue
         twin = next((f for f in cols if names_field(key, f)), None)
-        words = ""
-        if twin is not None:
-            why = f"column {cols[twin] + 1} {cells[cols[twin]]!r} is read as the {FIELD_NAMES[twin]}"
-            if twin == "length" and key in BARE_LENGTH:
-                why += f" (a bare {cell[:20]!r} may be a segment's length)"
-            severity = "warning"  # two columns for one field: the reader chose
-        else:
-            why, severity, words = _why_unused(key)
         where = f"line {line}, column {i + 1}"
-        if words:
-            issues.append(issue("COLUMN-UNUSED", words, i + 1, repr(cell[:40]), location=where, severity=severity))
-        else:
-            issues.append(Issue("COLUMN-UNUSED", f"column {i + 1} {cell[:40]!r} is not read: {why}", where, severity))
+        if twin is not None:  # two columns for one field: the reader chose (a warning)
+            bare = twin == "length" and key in BARE_LENGTH
+            issues.append(issue("COLUMN-UNUSED", "column-twin-bare" if bare else "column-twin", i + 1,
+                                repr(cell[:40]), cols[twin] + 1, repr(cells[cols[twin]]), both(FIELD_NAMES[twin]),
+                                repr(cell[:20]), location=where, severity="warning"))
+            continue
+        severity, words = _why_unused(key)
+        issues.append(issue("COLUMN-UNUSED", words, i + 1, repr(cell[:40]), location=where, severity=severity))
     return issues
 
 
-def _why_unused(key: str) -> tuple[str, str, str]:
-    """Why a header cell no field takes is not read, how much it matters (``info`` for a column
-    known to hold no design value or one the checker computes, ``warning`` for one it does not
-    know), and the message's key in the phrasebook (``issue.``) where it has one ("" otherwise)."""
+def _why_unused(key: str) -> tuple[str, str]:
+    """How much a header cell no field takes matters (``info`` for a column known to hold no
+    design value or one the checker computes, ``warning`` for one it does not know), and its
+    message's key in the phrasebook (``issue.``), which says why it is not read."""
     known = _UNUSED_WHY.get(key) or next((w for k, w in _UNUSED_WHY.items() if len(k) > 1 and k in key), None)
     if known is not None:
-        return known[0], known[1], ""
+        return known[1], known[0]
     if _is_ground(key):
-        return "", "info", "column-ground"
+        return "info", "column-ground"
     if any(w in key for w in _HORIZONTAL):
-        return "", "info", "column-horizontal"
+        return "info", "column-horizontal"
     if key in _NO_DESIGN_VALUE_EXACT or any(w in key for w in _NO_DESIGN_VALUE):
-        return "", "info", "column-no-value"
-    return "", "warning", "column-unknown"
+        return "info", "column-no-value"
+    return "warning", "column-unknown"
 
 
 def names_field(key: str, field: str) -> bool:
@@ -164,8 +161,9 @@ def names_field(key: str, field: str) -> bool:
     return any(part in key for part in _CONTAINS[field]) and not is_other(key)
 
 
-FIELD_NAMES = {"station": "station", "elevation": "elevation", "length": "vertical curve length",
-                "radius": "vertical curve radius", "k": "K value"}
+#: Each field's name in both languages (the phrasebook's ``arg.`` id).
+FIELD_NAMES = {"station": "arg.station", "elevation": "arg.elevation", "length": "arg.vertical-curve-length",
+               "radius": "arg.vertical-curve-radius", "k": "arg.K-value"}
 
 
 
@@ -262,12 +260,10 @@ def bare_length(pvis_raw, bare: tuple[int, int, str], issues: list[Issue]):
         return any(abs(length - g) <= 1e-3 * max(1.0, g) for g in gaps)
 
     if len(given) >= 2 and all(is_gap(k, length) for k, length in given):
-        issues.append(Issue("COLUMN-UNUSED", f"column {col + 1} {cell[:40]!r} is not read as the vertical curve "
-                            "length: its values are the distances between PVIs (a segment's length); the PVIs "
-                            "are read without curves", where, "warning"))
+        issues.append(issue("COLUMN-UNUSED", "column-bare-segment", col + 1, repr(cell[:40]), location=where,
+                            severity="warning"))
         return [(sta, z, 0.0, radius, n) for sta, z, _, radius, n in pvis_raw]
-    issues.append(Issue("COLUMN-ASSUMED", f"column {col + 1} {cell[:40]!r} read as the vertical curve length "
-                        "(a bare length; its values are not the distances between PVIs)", where, "info"))
+    issues.append(issue("COLUMN-ASSUMED", "column-bare-length", col + 1, repr(cell[:40]), location=where))
     return pvis_raw
 
 
@@ -309,9 +305,8 @@ def k_lengths(pvis_raw, data_rows, k_col: tuple[int, int, str], number, issues: 
         out[k] = (s1, z1, abs(number(text, n, col, "K value")) * a_percent, radius, n)
         used += 1
     if used:
-        issues.append(Issue("K-VALUE", f"column {col + 1} {cell[:40]!r} read as K = L/A (length per % of grade "
-                            f"change): {used} curve length(s) L = K·|A| where the row gives no length or radius",
-                            f"line {line}, column {col + 1}", "info"))
+        issues.append(issue("K-VALUE", "column-k-value", col + 1, repr(cell[:40]), used,
+                            location=f"line {line}, column {col + 1}"))
     return out
 
 

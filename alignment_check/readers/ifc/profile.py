@@ -6,7 +6,7 @@ from ...errors import InputError
 from ...frozen import replace
 
 from ...model import FailedProfile, Issue, Profile, Stationing
-from ...words import failure, issue, reason_both
+from ...words import failure, issue, joined, reason_both
 from ..cleanup import clean_pvis
 from ..ifcsegments import Segment
 from .entities import children, entity_name, location_of
@@ -58,9 +58,8 @@ def _told_apart(read: list, issues: list[Issue]) -> list:
         for k, tag in zip(ks, tags):
             out[k] = (read[k][0], read[k][1]._replace(alignment=f"{name} ({tag})")
                       if isinstance(read[k][1], FailedProfile) else replace(read[k][1], alignment=f"{name} ({tag})"))
-        issues.append(Issue("IFC-NAME-SHARED", f"{len(ks)} IfcAlignments are named {name!r}: reported as "
-                            + ", ".join(repr(out[k][1].alignment) for k in ks) + " (--alignment picks one by that name)",
-                            "", "info"))
+        issues.append(issue("IFC-NAME-SHARED", "ifc-name-shared", len(ks), repr(name),
+                            joined([repr(out[k][1].alignment) for k in ks], ", ", "、")))
     return out
 
 

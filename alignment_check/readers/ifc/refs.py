@@ -64,11 +64,11 @@ def alignment_owners(model, verticals, raw: RawStep, issues: list[Issue]) -> dic
             owner = _referencing_alignment(v, alignments, raw)
         if owner is None and len(alignments) == 1 and len(verticals) == 1:
             owner = alignments[0]
-            issues.append(Issue("IFC-LINK-ASSUMED", f"{location_of(v)} is not linked to an IfcAlignment: taken as "
-                                f"the vertical of the file's only alignment {entity_name(owner)!r}", location_of(v), "warning"))
+            issues.append(issue("IFC-LINK-ASSUMED", "ifc-link-assumed", location_of(v), repr(entity_name(owner)),
+                                location=location_of(v), severity="warning"))
         if owner is None:
-            issues.append(Issue("IFC-LINK-MISSING", f"{location_of(v)} belongs to no IfcAlignment: named after "
-                                "itself", location_of(v), "warning"))
+            issues.append(issue("IFC-LINK-MISSING", "ifc-link-missing", location_of(v), location=location_of(v),
+                                severity="warning"))
         out[v.id()] = owner
     return out
 
