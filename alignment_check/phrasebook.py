@@ -404,6 +404,11 @@ BOOK: dict[str, tuple[str, str]] = {
     "issue.ifc-link-missing": (
         "{0} belongs to no IfcAlignment: named after itself",
         "{0} 不属于任何 IfcAlignment：以其自身命名"),
+    "issue.profile-name-shared": (
+        "{0} design profiles of the alignment are named {1}: reported as {2} (--alignment "
+        "ALIGNMENT/PROFILE picks one by that name)",
+        "该路线有 {0} 条设计纵断面同名 {1}：分别报告为 {2}（--alignment 路线/纵断面 按此名称选取"
+        "其一）"),
     "issue.ifc-name-shared": (
         "{0} IfcAlignments are named {1}: reported as {2} (--alignment picks one by that name)",
         "{0} 条 IfcAlignment 同名 {1}：分别报告为 {2}（--alignment 按此名称选取"

@@ -262,3 +262,37 @@ def test_station_order_error_in_an_imperial_file_names_100ft_stations(write):
     xml = lx("<PVI>0 100</PVI><PVI>1200 102</PVI><PVI>1150 103</PVI>", '<Units><Imperial linearUnit="foot"/></Units>')
     with pytest.raises(InputError, match=r"station 11\+50\.00 \(350\.520 m\) comes after 12\+00\.00 \(365\.760 m\)"):
         read(write("f.xml", xml))
+
+
+def _two_fg(first: str, second: str) -> str:
+    """An alignment 'A' of two <Profile>s (their attributes given), each with a ProfAlign "FG"."""
+    fg = '<ProfAlign name="FG"><PVI>0 100</PVI><PVI>1000 {0}</PVI></ProfAlign>'
+    return ('<?xml version="1.0"?><LandXML xmlns="http://www.landxml.org/schema/LandXML-1.2" version="1.2">'
+            '<Units><Metric linearUnit="meter"/></Units><Alignments><Alignment name="A" staStart="0" length="1000">'
+            f'<Profile {first}>{fg.format(110)}</Profile><Profile {second}>{fg.format(190)}</Profile>'
+            '</Alignment></Alignments></LandXML>')
+
+
+@pytest.mark.parametrize("first, second, names", [
+    ('name="P1"', 'name="P2"', ["FG (P1)", "FG (P2)"]),   # by their <Profile>'s names
+    ("", 'name="P2"', ["FG (1)", "FG (2)"]),             # one unnamed: in the file's order
+    ('name="P"', 'name="P"', ["FG (1)", "FG (2)"]),       # the same name: in the file's order
+])
+def test_two_profiles_each_with_a_profalign_fg_are_told_apart(write, first, second, names):
+    """#23 (second look, B): both were reported as "A/FG", the lines not told apart."""
+    r = read(write("two.xml", _two_fg(first, second)))
+    assert [p.name for p in r.profiles] == names
+    assert [p.pvis[-1].elevation_m for p in r.profiles] == [110, 190]
+    (note,) = [i for i in r.issues if i.code == "PROFILE-NAME-SHARED"]
+    assert note.message == (f"2 design profiles of the alignment are named 'FG': reported as '{names[0]}', "
+                            f"'{names[1]}' (--alignment ALIGNMENT/PROFILE picks one by that name)")
+    assert note.location == "Alignment[A]" and note.severity == "info"
+
+
+def test_alignment_picks_one_of_two_profiles_of_the_same_name(run_json, write):
+    path = write("two.xml", _two_fg('name="P1"', 'name="P2"'))
+    _, doc, _ = run_json(path, "--alignment", "A/FG (P2)")
+    (prof,) = doc["files"][0]["profiles"]
+    assert prof["profile"] == "FG (P2)"
+    _, doc, _ = run_json(path)
+    assert [p["profile"] for p in doc["files"][0]["profiles"]] == ["FG (P1)", "FG (P2)"]

@@ -20,7 +20,7 @@ from defusedxml import DefusedXmlException  # type: ignore[import-untyped]
 
 from ..errors import InputError
 from ..model import PVI, FailedProfile, Issue, Precision, Profile, ReadResult, StationEquation, Stationing, written_step
-from ..words import Both, both, detail_both, failure, issue, issue_text, listed, reason_both
+from ..words import Both, both, detail_both, failure, issue, issue_text, joined, listed, reason_both
 from ..phrasebook import BOOK, say
 from ..files import open_regular, os_reason
 from .cleanup import CappedIssues, clean_pvis
@@ -229,6 +229,7 @@ def _alignment(al: Element, index: int, path: str, f: float, fz: float, imperial
                    stationing=Stationing.for_unit(f, equations))
     base = _with_plan(base, al, path, where, f, fz, start_m, issues)
     out: list[Profile | FailedProfile] = []
+    holders: list[str | None] = []  # the name of each design profile's <Profile>
     grounds: list[str] = []
     for p_index, prof in enumerate(_children(al, "Profile"), start=1):
         prof_where = f"{where}/Profile[{prof.get('name') or p_index}]"
@@ -236,8 +237,34 @@ def _alignment(al: Element, index: int, path: str, f: float, fz: float, imperial
         designs = _design_profiles(prof, prof_where, base, f, fz, issues)
         if designs:
             out += with_ground(designs, prof, prof_where, f, fz, issues)
+            holders += [prof.get("name")] * len(designs)
     if not out:
         _nothing_checked(al_name, where, grounds, issues, first_issue)
+    return _told_apart(out, holders, where, issues)
+
+
+def _told_apart(designs: list[Profile | FailedProfile], holders: list[str | None], where: str,
+                issues: list[Issue]) -> list[Profile | FailedProfile]:
+    """An alignment's design profiles that share a name (two <Profile>s each with a ProfAlign
+    "FG"), renamed so that the report and ``--alignment ALIGNMENT/PROFILE`` tell them apart:
+    ``FG (P1)`` by their <Profile>'s names where those differ, else ``FG (1)``, ``FG (2)`` in
+    the file's order; said in a note (as IFC alignments of one name are)."""
+    by_name: dict[str, list[int]] = {}
+    for k, design in enumerate(designs):
+        by_name.setdefault(design.name, []).append(k)
+    out = list(designs)
+    for name, ks in by_name.items():
+        if len(ks) < 2:
+            continue
+        tags = [holders[k] for k in ks]
+        if None in tags or len(set(tags)) < len(tags):
+            tags = [str(n) for n in range(1, len(ks) + 1)]
+        for k, tag in zip(ks, tags):
+            design = designs[k]
+            new = f"{name} ({tag})"
+            out[k] = design._replace(name=new) if isinstance(design, FailedProfile) else replace(design, name=new)
+        issues.append(issue("PROFILE-NAME-SHARED", "profile-name-shared", len(ks), repr(name),
+                            joined([repr(out[k].name) for k in ks], ", ", "、"), location=where))
     return out
 
 
