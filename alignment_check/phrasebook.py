@@ -96,15 +96,21 @@ BOOK: dict[str, tuple[str, str]] = {
         "no straight stretch found in the points: kept as a polyline",
         "点列中未找到直线段：按折线保留"),
     "issue.fitted": (
-        "{0} points fitted as {1} tangents and {2} vertical curves (line tolerance {3} mm; the "
-        "fitted grade line is within {4} mm of the points)",
-        "{0} 个点拟合为 {1} 条直坡段与 {2} 个竖曲线（直线容差 {3} 毫米；拟合设计线与各点相差不超"
-        "过 {4} 毫米）"),
+        "{0} points fitted as {1} and {2} (line tolerance {3} mm; the fitted grade line is within "
+        "{4} mm of the points)",
+        "{0} 个点拟合为 {1}与 {2}（直线容差 {3} 毫米；拟合设计线与各点相差不超过 {4} 毫米）"),
     "issue.fitted-refined": (
-        "{0} points fitted as {1} tangents and {2} vertical curves (line tolerance {3} mm; the "
-        "fitted grade line is within {4} mm of the points after {5} refinement(s))",
-        "{0} 个点拟合为 {1} 条直坡段与 {2} 个竖曲线（直线容差 {3} 毫米；经 {5} 次细化后拟合设计线"
-        "与各点相差不超过 {4} 毫米）"),
+        "{0} points fitted as {1} and {2} (line tolerance {3} mm; the fitted grade line is within "
+        "{4} mm of the points after {5} refinement(s))",
+        "{0} 个点拟合为 {1}与 {2}（直线容差 {3} 毫米；经 {5} 次细化后拟合设计线与各点相差不超过 "
+        "{4} 毫米）"),
+    # The counts of a fit (issue.fitted's {1} and {2}): singular and plural.
+    "arg.fit-tangent": ("{0} tangent", "{0} 条直坡段"),
+    "arg.fit-tangents": ("{0} tangents", "{0} 条直坡段"),
+    "arg.fit-curve": ("{0} vertical curve", "{0} 个竖曲线"),
+    "arg.fit-curves": ("{0} vertical curves", "{0} 个竖曲线"),
+    "arg.fit-kink": ("{0} grade break fitted with no curve", "{0} 处变坡点拟合为无竖曲线"),
+    "arg.fit-kinks": ("{0} grade breaks fitted with no curve", "{0} 处变坡点拟合为无竖曲线"),
     "issue.fit-deviation": (
         "the fitted grade line misses the points by up to {0} mm (more than twice the line "
         "tolerance) near station {1} m: values fitted there are uncertain",

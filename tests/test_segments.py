@@ -232,3 +232,33 @@ def test_two_level_tangents_at_different_heights_stay_two():
     assert [round(p.station_m, 1) for p in g.pvis] == [0, 150, 300, 450]
     assert [round(c.length_m, 1) for c in g.curves] == [82.0, 50.0]
     assert g.fit_deviation_m < 0.001
+
+
+def _points(*design):
+    """A dense profile (every 5 m) on the grade line of ``design``'s PVIs."""
+    truth = build_geometry(prof(*design))
+    x = np.arange(0.0, design[-1].station_m + 0.1, 5.0)
+    return prof(*(PVI(float(a), _z(truth.pieces, a)[0]) for a in x), kind="points")
+
+
+@pytest.mark.parametrize("design, said, curves", [
+    # a grade break with no curve (the trial's 3D centreline): it was "2 tangents and 1 vertical
+    # curves", while VC-L said the grade break has no vertical curve
+    ((PVI(0, 100), PVI(500, 125), PVI(1000, 115)),
+     "201 points fitted as 2 tangents and 0 vertical curves, 1 grade break fitted with no curve (", 0),
+    ((PVI(0, 100), PVI(500, 125, 50, 50), PVI(1000, 115)),
+     "201 points fitted as 2 tangents and 1 vertical curve (", 1),            # singular
+    ((PVI(0, 100), PVI(300, 103)), "61 points fitted as 1 tangent and 0 vertical curves (", 0),
+])
+def test_the_fitted_note_counts_the_curves_the_rules_judge(design, said, curves):
+    """#23 (second look, C): the FITTED note counts the grade line's curves (those VC-R and VC-L
+    judge) and the grade breaks fitted with none apart, each count singular or plural."""
+    from alignment_check import words
+
+    g = build_geometry(_points(*design))
+    (note,) = [i for i in g.issues if i.code == "FITTED"]
+    assert note.message.startswith(said) and len(g.curves) == curves
+    zh = words.issue_text(note, "zh")
+    assert zh.startswith(f"{len(_points(*design).pvis)} 个点拟合为 ") and "curve" not in zh
+    if curves == 0 and len(design) == 3:
+        assert "0 个竖曲线，1 处变坡点拟合为无竖曲线（" in zh

@@ -18,7 +18,7 @@ from .curves import (value_at, fit_lengths, gap_residuals, grade_line_at, fit_li
 from .polish import polish
 from ..gradeline import MERGE_TOLERANCE, MIN_TANGENT_M, curve_sides, merge_collinear, grade_pieces
 from ..model import PVI, GradeSegment, Issue
-from ..words import issue
+from ..words import Both, both, issue
 
 
 def fit_points(x, z, tol: float = MERGE_TOLERANCE,
@@ -75,7 +75,7 @@ def _fit(x, z, tol, min_tangent_m, issues):
     long_m = max(6 * min_tangent_m, 60.0)
     chosen = [c for c in candidates if x[c[1]] - x[c[0]] >= long_m] or [max(candidates, key=lambda c: x[c[1]] - x[c[0]])]
     pvis, merged, miss, refined = _refine(fit, chosen, x0, z0, runs)
-    _report_fit(issues, n, len(merged), pvis, eps, miss, refined, x0)
+    _report_fit(issues, n, len(merged), merge_collinear(list(pvis), tol, []), eps, miss, refined, x0)
     return pvis, issues
 
 
@@ -87,16 +87,34 @@ def _line_tolerance(z) -> float:
     return max(4.0 * sigma, 0.002)
 
 
-def _report_fit(issues, n, tangents, pvis, eps, miss, refined, x0):
+def _report_fit(issues, n, tangents, kept, eps, miss, refined, x0):
     """The FITTED issue (and FIT-DEVIATION where the grade line misses a point by more than
-    2·eps): what was fitted, and its true deviation from the points given."""
+    2·eps): what was fitted, and its true deviation from the points given. ``kept``: the PVIs
+    as the grade line keeps them (collinear ones merged), so that the curves counted are those
+    the rules judge; a grade break fitted with no curve (a kink) is counted apart."""
     worst = int(np.argmax(miss))
     deviation = float(miss[worst])
-    args = (n, tangents, len(pvis) - 2, f"{1000 * eps:.1f}", f"{1000 * deviation:.1f}")
+    curves = sum(1 for p in kept[1:-1] if p.curve_length_m > 0)
+    args = (n, _counted("tangent", tangents), _curves(curves, len(kept) - 2 - curves), f"{1000 * eps:.1f}",
+            f"{1000 * deviation:.1f}")
     issues.append(issue("FITTED", "fitted-refined", *args, refined) if refined else issue("FITTED", "fitted", *args))
     if deviation > 2 * eps:
         issues.append(issue("FIT-DEVIATION", "fit-deviation", f"{1000 * deviation:.1f}", f"{float(x0[worst]):.1f}",
                             severity="warning"))
+
+
+def _counted(word: str, count: int) -> Both:
+    """``count`` of ``word`` in both languages, singular or plural (``arg.fit-WORD``, ``-WORDs``)."""
+    return both(f"arg.fit-{word}" if count == 1 else f"arg.fit-{word}s", count)
+
+
+def _curves(curves: int, kinks: int) -> Both:
+    """The fitted vertical curves, and the grade breaks fitted with none, in both languages."""
+    said = _counted("curve", curves)
+    if not kinks:
+        return said
+    more = _counted("kink", kinks)
+    return Both(f"{said.en}, {more.en}", f"{said.zh}，{more.zh}")
 
 
 #: Rounds of refitting the tangents on the points between the curves found (a tangent refitted
