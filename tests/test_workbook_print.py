@@ -288,3 +288,81 @@ def test_the_charts_page_fits_the_page_height_at_its_width(run, tmp_path, lang):
     for (r0, o0), (r1, o1) in spans:
         tall = (int(r1) - int(r0)) * px + (int(o1) - int(o0)) / 9525
         assert tall == pytest.approx(15 * px, abs=1)
+
+
+def _detail_columns(path):
+    """The detail sheet's column widths [characters] by column (0-based) and its cells' texts."""
+    from openpyxl import load_workbook
+
+    ws = load_workbook(path).worksheets[-1]
+    sheet = next(x for x in _parts(path, "xl/worksheets/sheet") if "<drawing " in x)
+    widths = {c - 1: float(w) - 5 / 7 for a, b, w in
+              re.findall(r'<col min="(\d+)" max="(\d+)" width="([\d.]+)"', sheet)
+              for c in range(int(a), int(b) + 1)}
+    return ws, widths
+
+
+@pytest.mark.parametrize("lang", ["en", "zh"])
+def test_the_sight_lines_names_read_whole_in_their_column(run, tmp_path, lang):
+    """#23 (second look, D): the detail table's column of sight lines was as wide as its longest
+    name in characters, so "前灯照射视距 正向" (a CJK character 2.6 Latin ones wide) printed as
+    "前灯照射视距 正". Each text of a text column fits its column: a column ``w`` wide holds
+    1.35·w Latin characters (``book.text_units``)."""
+    from alignment_check.writers.xlsx.book import text_units
+
+    out = tmp_path / "y3.xlsx"
+    run(CORPUS / "TOI-Y3-0000A.XML", "--lang", lang, "--out", out, "-q")
+    ws, widths = _detail_columns(out)
+    head = max(c.row for row in ws.iter_rows() for c in row if c.value in ("桩号 m", "Station m"))
+    texts: dict[int, list[str]] = {}
+    for row in ws.iter_rows(min_row=head + 1):  # the table's cells below its header row
+        for c in row:
+            if isinstance(c.value, str):
+                texts.setdefault(c.column - 1, []).append(c.value)
+    (sight,) = [c.column - 1 for c in ws[head] if c.value in ("视距线", "Sight line of")]
+    assert len(texts[sight]) == 12  # stopping and headlight, forward, reverse and required
+    for c, values in texts.items():
+        for v in values:
+            assert text_units(v) <= 1.35 * (widths[c] - 1), (v, widths[c])
+
+
+def test_a_tick_label_fits_on_one_line_of_its_chart():
+    """LibreOffice wraps a data label wider than a third of its chart's height and draws 12.5 pt
+    as 13: il2_vc's equation label at 13 pt fits a chart 495 px tall (the English sheet), not one
+    of 480 px (the Chinese sheet, its note a line longer: "K148+292.43 =" over "K0+000")."""
+    from alignment_check.writers.xlsx.detail import label_em, tick_font_pt
+
+    labels = ["K120+000", "K148+292.43 = K0+000", "K10+000"]
+    assert tick_font_pt(labels, 1.625, 495) == 13.0
+    assert tick_font_pt(labels, 1.625, 480) == 12.0
+    assert tick_font_pt(labels, 1.5625, 480) == 12.0  # 12.5 pt is drawn as 13
+    assert tick_font_pt(["K120+000"], 1.625, 480) == 13.0
+    for px in (300, 480, 700):
+        size = tick_font_pt(labels, 1.625, px)
+        assert label_em(labels[1]) * round(size) <= px * 0.75 / 3
+
+
+@pytest.mark.parametrize("lang", ["en", "zh"])
+def test_the_station_equations_tick_label_fits_its_chart_in_both_languages(run, tmp_path, lang):
+    """il2_vc.csv (a station equation at K148+292.43 = K0+000): the labelled ticks' font lets the
+    equation's label read on one line of every chart (a third of the chart's height)."""
+    from alignment_check.writers.xlsx.detail import label_em
+
+    out = tmp_path / "il2.xlsx"
+    run(CORPUS / "il2_vc.csv", "--lang", lang, "--out", out, "-q")
+    sheet = next(x for x in _parts(out, "xl/worksheets/sheet") if "<drawing " in x)
+    heights = {int(r) - 1: float(h) * 4 / 3
+               for r, h in re.findall(r'<row r="(\d+)"[^>]* ht="([\d.]+)"', sheet)}
+    drawing = _parts(out, "xl/drawings/drawing")[0]
+    place = r"<xdr:row>(\d+)</xdr:row><xdr:rowOff>(\d+)</xdr:rowOff>"
+    tall_px = [sum(heights.get(r, 20) for r in range(int(r0), int(r1))) + (int(o1) - int(o0)) / 9525
+               for (r0, o0), (r1, o1) in zip(re.findall(r"<xdr:from>.*?" + place, drawing),
+                                             re.findall(r"<xdr:to>.*?" + place, drawing))]
+    charts = _parts(out, "xl/charts/chart")
+    assert len(charts) == len(tall_px) == 3
+    for xml, px in zip(charts, tall_px):
+        labels = re.search(r"<c:dLbls>.*?</c:dLbls>", xml).group(0)
+        widest = max(label_em(t) for t in re.findall(r"<a:t>([^<]*)</a:t>", labels))
+        assert "K148+292.43 = K0+000" in labels
+        (size,) = {int(s) / 100 for s in re.findall(r'<a:defRPr sz="(\d+)"', labels)}
+        assert widest * round(size) <= px * 0.75 / 3 + 1e-9

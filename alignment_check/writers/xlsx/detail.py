@@ -9,7 +9,7 @@ import math
 
 from ...report import RunReport
 from ...rules import catalogue
-from .book import LINE_PT, Book, cell_writers, lines, row_height
+from .book import LINE_PT, Book, cell_writers, lines, row_height, text_units
 from .rows import DetailData, detail_data
 from .stationaxis import nice_step
 from .words import text as _t, word as _w
@@ -70,6 +70,15 @@ def table_row(d: DetailData) -> int:
 MIN_COLUMNS, COLUMN_W = 14, 10
 
 
+def text_column_width(texts) -> int:
+    """The width [characters] of a column of ``texts`` that reads each whole on one line: a
+    character each and one to spare (an ASCII text: a column ``w`` wide holds about 1.35·w
+    Latin characters, so stations have room), a CJK text as wide as :func:`.book.text_units`
+    says it is (a CJK character 2.6 Latin ones: "前灯照射视距 正向" needs 18, not 10); at
+    least 12."""
+    return max(12, 1 + max(max(len(t), math.ceil(text_units(t) / 1.3)) for t in texts))
+
+
 def column_px(width: float) -> int:
     """A column ``width`` characters wide in pixels, as XlsxWriter anchors a chart by them
     (its default font's digit 7 px wide, 5 px padding; a width of at least 1)."""
@@ -104,9 +113,9 @@ def _detail_sheet(book: Book, name: str, d: DetailData) -> None:
     ws = book.sheet(name, title_rows=(top, top))
     ws.set_column(0, max(len(d.columns), MIN_COLUMNS) - 1, COLUMN_W)
     widths = [COLUMN_W] * max(len(d.columns), MIN_COLUMNS)
-    for c, (_, values) in enumerate(d.columns):  # a column of stations as the drawings write them
+    for c, (_, values) in enumerate(d.columns):  # stations as the drawings write them, the sight lines' names
         if any(isinstance(v, str) for v in values):
-            widths[c] = max(12, 1 + max(len(v) for v in values if isinstance(v, str)))
+            widths[c] = text_column_width(v for v in values if isinstance(v, str))
             ws.set_column(c, c, widths[c])
     # Where the ground line comes from, or that the file has none (and what the sight chart is).
     note = _w("ground_from", lang, source=d.ground) if d.ground else _w("ground", lang)
@@ -199,6 +208,32 @@ def _font(size: float, f: float, **kw) -> dict:
     return {"size": _pt(size, f), **kw}
 
 
+#: The widths [em] of the characters a station label holds in the charts' font (Calibri, and
+#: Carlito with its metrics): digits, K, the signs, the point and the space; another Latin
+#: character is taken as wide as the widest of these, a CJK one a whole em.
+_EM = {**dict.fromkeys("0123456789", 0.507), "K": 0.52, "+": 0.498, "=": 0.498, "-": 0.306, ".": 0.252,
+       " ": 0.226}
+
+
+def label_em(text: str) -> float:
+    """The width of ``text`` [em] in the charts' font (:data:`_EM`), 2 % to spare."""
+    return 1.02 * sum(_EM.get(c, 0.52 if c.isascii() else 1.0) for c in text)
+
+
+def tick_font_pt(labels, f: float, chart_px: int) -> float:
+    """The tick labels' font size [pt]: 8 pt at the chart's scale ``f``, smaller where the
+    longest label would not fit on one line. LibreOffice wraps a data label wider than a third
+    of its chart's smaller side (the height here), and draws a chart's text in whole points
+    (12.5 pt as 13): a station equation's ``K148+292.43 = K0+000`` broke after its "=" on a
+    Chinese sheet whose charts stand a pixel lower (its note takes more lines) than the English
+    sheet's. Where it would not fit, the largest whole point size that does."""
+    size = _pt(8, f)
+    widest = max((label_em(t) for t in labels), default=0.0)
+    room_pt = chart_px * 0.75 / 3  # a third of the chart's height [px → pt]
+    drawn_pt = math.floor(size + 0.5)  # as LibreOffice draws it
+    return size if widest * drawn_pt <= room_pt else max(1.0, float(math.floor(room_pt / widest)))
+
+
 def axis_format(span: float) -> str:
     """The number format of an axis spanning ``span``: whole numbers, or the decimals its ticks
     need (a profile of a few metres, an elevation range of a metre)."""
@@ -282,19 +317,22 @@ def _axes(chart, book: Book, name: str, d: DetailData, y_title: str, y_range,
     if ticks is not None and ticks.at_m:
         role = "ticks_zero" if y_range[0] == 0 and "ticks_zero" in d.series else "ticks_profile"
         legend["delete_series"] = [len(chart.series)]
-        chart.add_series(_tick_series(book, name, d, role, ticks.labels, y_range[1] - y_range[0], f))
+        chart.add_series(_tick_series(book, name, d, role, ticks.labels, y_range[1] - y_range[0], f,
+                                      round(height * f)))
     chart.set_legend(legend)
     chart.set_plotarea({"layout": plot_layout(height, bottom)})
     chart.show_blanks_as("gap")
     chart.set_size({"width": round(CHART_W * f), "height": round(height * f)})
 
 
-def _tick_series(book: Book, name: str, d: DetailData, role: str, labels, span: float, f: float = 1.0) -> dict:
+def _tick_series(book: Book, name: str, d: DetailData, role: str, labels, span: float, f: float = 1.0,
+                 chart_px: int = CHART_H) -> dict:
     """The station axis's labelled ticks as a series without line or marker at the foot of the
-    plot: each labelled below with its drawn station, its vertical gridline an error bar."""
+    plot: each labelled below with its drawn station, its vertical gridline an error bar; the
+    labels' font as :func:`tick_font_pt` lets them read on one line on a chart ``chart_px`` tall."""
     s = _line(book, name, d, role, _t("tick_label", book.lang), colour="#E0E0E0", f=f)
     s["line"] = {"none": True}
-    s["data_labels"] = {"value": True, "position": "below", "font": _font(8, f),
+    s["data_labels"] = {"value": True, "position": "below", "font": {"size": tick_font_pt(labels, f, chart_px)},
                         "custom": [{"value": t} for t in labels]}
     s["y_error_bars"] = {"type": "fixed", "value": span, "direction": "plus", "end_style": 0,
                          "line": {"color": "#E0E0E0", "width": _pt(0.75, f)}}
