@@ -113,10 +113,9 @@ def _inconsistent(p: PVI, dg: float, standard_m: float, k) -> Issue:
     """The issue for a curve whose length disagrees with its radius and grade change ``dg``
     (R·|Δg| = ``standard_m``): the length is used."""
     given = p.length_in_m + p.length_out_m
-    return Issue("CURVE-INCONSISTENT", f"vertical curve at {k(p.station_m)}: length {given:.3f} m, radius "
-                 f"{p.radius_m:g} m and grade change {100 * dg:.3f} % disagree (R·|Δg| = {standard_m:.3f} m): "
-                 f"the length is used, so the curve checked and simulated has R = "
-                 f"{given / dg if dg else float('inf'):.1f} m", p.location or k(p.station_m), "warning")
+    return issue("CURVE-INCONSISTENT", "curve-inconsistent", k(p.station_m), f"{given:.3f}", f"{p.radius_m:g}",
+                 f"{100 * dg:.3f}", f"{standard_m:.3f}", f"{given / dg if dg else float('inf'):.1f}",
+                 location=p.location or k(p.station_m), severity="warning")
 
 
 def built_curves(pvis, segs, sides) -> tuple[VerticalCurve, ...]:

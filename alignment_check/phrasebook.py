@@ -403,6 +403,61 @@ BOOK: dict[str, tuple[str, str]] = {
     "issue.issues-more": (
         "{0} more {1} issue(s) like the above (the last: {2})",
         "另有 {0} 条类似的 {1}（最后一条：{2}）"),
+    "issue.ifc-table": (
+        "read as an IFC segment table: {0} vertical segments; gradients as ratios; radius signs "
+        "not used (crest or sag from the gradients)",
+        "按 IFC 线段表读取：{0} 个竖向线段；坡度按比值读取；不使用半径符号（凸凹由坡度判定）"),
+    "issue.ifc-table-metres": (
+        "IFC segment table read in metres (IFC's length unit is the project's; use --units "
+        "ft|usft otherwise)",
+        "IFC 线段表按米读取（IFC 的长度单位为项目单位；否则请用 --units ft|usft）"),
+    "issue.ifc-other-rows": (
+        "{0} row(s) of other entities (horizontal segments, cant) skipped",
+        "已跳过 {0} 行其他实体（平面线段、超高）"),
+    "issue.ifc-discontinuity": (
+        "segment starts {0} m along and {1} m up from the end of the one before",
+        "线段起点距前一线段终点：沿线 {0} m，高差 {1} m"),
+    "issue.ifc-table-radius": (
+        "radius {0} m disagrees with L/|Δg| = {1} m; the length is used",
+        "半径 {0} m 与 L/|Δg| = {1} m 不符：采用长度"),
+    "issue.plan-unread": (
+        "<{0}> in the plan is not read: the plan after it is not used",
+        "平面中的 <{0}> 未读取：其后的平面线形不予采用"),
+    "issue.plan-gap": (
+        "plan element starts at {0} m, the one before ends at {1} m",
+        "平面线元起点为 {0} m，前一线元终点为 {1} m"),
+    "issue.plan-spiral": (
+        "spiral type {0} read as the clothoid between the same radii (curvature linear along it)",
+        "缓和曲线类型 {0} 按相同半径间的回旋线读取（曲率沿线线性变化）"),
+    "issue.superelevation-incomplete": (
+        "a Superelevation without FullSuperSta and FullSuperelev is not used",
+        "缺少 FullSuperSta 与 FullSuperelev 的 <Superelevation> 不予采用"),
+    "issue.superelevation-order": (
+        "the Superelevation's stations are not in order along the curve: not used",
+        "<Superelevation> 的各桩号未沿曲线依次排列：不予采用"),
+    "issue.superelevation-runs": (
+        "{0} superelevated stretch(es) from <Superelevation>: the cross-fall is known over each "
+        "from the runoff's start to the runout's start (the normal crown is not in the file)",
+        "<Superelevation> 给出 {0} 段超高：每段自超高渐变段起点至路拱渐变段起点的横坡已知（文件"
+        "中无正常路拱）"),
+    "issue.ifc-zero-length": (
+        "{0} segment of length {1} m at {2} m dropped",
+        "{2} m 处长度为 {1} m 的 {0} 线段已删除"),
+    "issue.ifc-zero-length-noise": (
+        "{0} segment of length {1} m (negative: float noise) at {2} m dropped",
+        "{2} m 处长度为 {1} m（负值：浮点误差）的 {0} 线段已删除"),
+    "issue.ifc-plan-spiral": (
+        "{0} segment read as the clothoid between its radii (curvature linear along it)",
+        "{0} 线段按其半径间的回旋线读取（曲率沿线线性变化）"),
+    "issue.ifc-superelevation-one-side": (
+        "superelevation events for one side only: not used",
+        "仅一侧有超高事件：不予采用"),
+    "issue.curve-inconsistent": (
+        "vertical curve at {0}: length {1} m, radius {2} m and grade change {3} % disagree "
+        "(R·|Δg| = {4} m): the length is used, so the curve checked and simulated has R = {5} m",
+        "{0} 处竖曲线的长度 {1} m、半径 {2} m 与坡差 {3} % 不符（R·|Δg| = {4} m）：采用长度，检查"
+        "与仿真所用竖曲线的半径为 R = {5} m"),
+    "issue.dxf-audit": ("{0}: {1} × {2} (first: {3})", "{0}：{1} × {2}（首例：{3}）"),
     "issue.ifc-link-assumed": (
         "{0} is not linked to an IfcAlignment: taken as the vertical of the file's only "
         "alignment {1}",
@@ -1469,6 +1524,8 @@ BOOK: dict[str, tuple[str, str]] = {
     "arg.curve-length": ("curve length", "竖曲线长度"),
     "arg.radius": ("radius", "半径"),
     "arg.K-value": ("K value", "K 值"),
+    "arg.dxf-unrepaired": ("unrepaired", "未修复"),
+    "arg.dxf-repaired": ("repaired", "已修复"),
     "arg.vertical-curve-length": ("vertical curve length", "竖曲线长度"),
     "arg.vertical-curve-radius": ("vertical curve radius", "竖曲线半径"),
     "arg.folder": ("a folder", "文件夹"),

@@ -71,6 +71,18 @@ HEADER_PATHS = [
      "COLUMN-UNUSED", "distances between PVIs"),
     ("k-value", "Station (ft);Elevation (ft);K Value\n0;1000;\n1000;1050;50\n2000;1030;\n",
      "K-VALUE", "K = L/A"),
+    # an IFC segment table (its note, metres assumed, a horizontal row, a gap, a radius off L/|Δg|)
+    ("ifc-table", "Entity,PredefinedType,Start Dist Along,Horizontal Length,Start Height,"
+     "Start Gradient,End Gradient,RadiusOfCurvature\n"
+     "IfcAlignmentHorizontalSegment,LINE,0,500,0,0,0,\n"
+     "IfcAlignmentVerticalSegment,CONSTANTGRADIENT,0,100,100,0.02,0.02,\n"
+     "IfcAlignmentVerticalSegment,PARABOLICARC,100,80,102.5,0.02,-0.02,5000\n"
+     "IfcAlignmentVerticalSegment,CONSTANTGRADIENT,180,100,102.8,-0.02,-0.02,\n",
+     "IFC-DISCONTINUITY", "from the end of the one before"),
+    # a curve whose length disagrees with its radius (the grade line's issue)
+    ("curve-inconsistent",
+     "station,elevation,curve length,radius\n0,100,,\n300,106,100,4000\n600,100,,\n",
+     "CURVE-INCONSISTENT", "disagree"),
     ("capped", "station,elevation," + ",".join(f"Foo{k}" for k in range(30))
      + "\n0,100\n300,106\n600,100\n",
      "COLUMN-UNUSED", "more COLUMN-UNUSED"),
@@ -169,3 +181,20 @@ def test_an_ifc_alignments_links_and_names_read_in_chinese(tmp_path, name, links
     path.write_text(IFC.replace("{links}", links).replace("{more}", more))
     said = [z for c, _, z in _lines(path) if c == code]
     assert said and zh in said[0]
+
+
+def test_no_reader_makes_an_issue_without_its_words():
+    """The rule the four CSV messages broke, for every reader (and the grade line they feed): an
+    issue is made by ``words.issue`` (its phrasebook key and arguments, so a Chinese report words
+    it), never as a bare ``Issue(code, message)``, which stays English under --lang zh."""
+    import ast
+    from pathlib import Path
+
+    import alignment_check
+
+    root = Path(alignment_check.__file__).parent
+    files = [*sorted((root / "readers").rglob("*.py")), root / "gradeline.py"]
+    bare = [f"{path.relative_to(root)}:{node.lineno}" for path in files
+            for node in ast.walk(ast.parse(path.read_text(encoding="utf-8")))
+            if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "Issue"]
+    assert len(files) > 20 and not bare

@@ -26,7 +26,7 @@ import os
 import re
 
 from ..model import PVI, Issue, Profile, ReadResult, Stationing
-from ..words import both, failure, joined, term
+from ..words import both, failure, issue, joined, term
 from .cleanup import clean_pvis
 from .units import UNIT_TO_M, parse_number
 from .ifcsegments import GRADE_TOL, TANGENT, Segment, end_height, pvis
@@ -63,8 +63,7 @@ def read_text(path: str, text: str, issues: list[Issue], units: str | None) -> R
     segments = _vertical_rows(path, body, _columns(path, header_line, header), factor, issues)
     if not segments:
         raise failure(path, "file.ifc-table-no-rows")
-    issues.append(Issue("IFC-TABLE", f"read as an IFC segment table: {len(segments)} vertical segments; gradients "
-                        "as ratios; radius signs not used (crest or sag from the gradients)", "", "info"))
+    issues.append(issue("IFC-TABLE", "ifc-table", len(segments)))
     stationing = Stationing.for_unit(factor)
     cleaned, more = clean_pvis(_pvis(segments, issues), path, "table", stationing)
     issues.extend(more)
@@ -79,8 +78,7 @@ def _factor(path: str, units: str | None, issues: list[Issue]) -> float:
     if not factor:
         raise failure(path, "file.units-option", repr(units))
     if units is None:
-        issues.append(Issue("UNITS-ASSUMED", "IFC segment table read in metres (IFC's length unit is the "
-                            "project's; use --units ft|usft otherwise)", "", "info"))
+        issues.append(issue("UNITS-ASSUMED", "ifc-table-metres"))
     return factor
 
 
@@ -111,8 +109,7 @@ def _vertical_rows(path, body, cols, factor, issues) -> list[Segment]:
             continue
         segments.append(_segment(path, n, r, cols, factor))
     if skipped:
-        issues.append(Issue("IFC-OTHER-ROWS", f"{skipped} row(s) of other entities (horizontal segments, cant) "
-                            "skipped", "", "info"))
+        issues.append(issue("IFC-OTHER-ROWS", "ifc-other-rows", skipped))
     return segments
 
 
@@ -176,8 +173,8 @@ def _joint(before: Segment | None, segment: Segment, issues: list[Issue]) -> lis
 def _joint_pvi(before: Segment, segment: Segment, issues: list[Issue]) -> list[PVI]:
     ds, dz = segment.start_m - before.end_m, segment.height_m - end_height(before)
     if abs(ds) > JOIN_M or abs(dz) > JOIN_M:
-        issues.append(Issue("IFC-DISCONTINUITY", f"segment starts {ds:+.3f} m along and {dz:+.3f} m up "
-                            "from the end of the one before", segment.where, "warning"))
+        issues.append(issue("IFC-DISCONTINUITY", "ifc-discontinuity", f"{ds:+.3f}", f"{dz:+.3f}",
+                            location=segment.where, severity="warning"))
     if abs(segment.g1 - before.g2) > 1e-6:
         return [PVI(segment.start_m, segment.height_m, location=segment.where)]
     return []
@@ -189,5 +186,5 @@ def _check_radius(s: Segment, issues: list[Issue]) -> None:
     if s.kind != "PARABOLICARC" or dg <= GRADE_TOL or not s.radius_m:
         return
     if abs(s.radius_m * dg - s.length_m) > 0.01 * s.length_m:
-        issues.append(Issue("IFC-RADIUS", f"radius {s.radius_m:.3f} m disagrees with L/|Δg| = "
-                            f"{s.length_m / dg:.3f} m; the length is used", s.where, "warning"))
+        issues.append(issue("IFC-RADIUS", "ifc-table-radius", f"{s.radius_m:.3f}", f"{s.length_m / dg:.3f}",
+                            location=s.where, severity="warning"))

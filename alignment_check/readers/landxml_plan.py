@@ -49,8 +49,8 @@ def read_plan(al: Element, path: str, where: str, f: float, start_m: float | Non
         for child in cg:
             name = local_name(child.tag)
             if name in ("IrregularLine", "Chain"):
-                issues.append(Issue("PLAN-UNREAD", f"<{name}> in the plan is not read: the plan after it is "
-                                    "not used", f"{where}/CoordGeom/{name}", "warning"))
+                issues.append(issue("PLAN-UNREAD", "plan-unread", name, location=f"{where}/CoordGeom/{name}",
+                                    severity="warning"))
                 return tuple(elements), (), issues
             if name not in _KINDS:
                 continue
@@ -58,8 +58,8 @@ def read_plan(al: Element, path: str, where: str, f: float, start_m: float | Non
             loc = f"{where}/CoordGeom/{name}[{counts[name]}]"
             element = _element(child, name, path, loc, f, running, issues)
             if elements and abs(element.start_m - elements[-1].end_m) > _GAP_M:
-                issues.append(Issue("PLAN-GAP", f"plan element starts at {element.start_m:.3f} m, the one before "
-                                    f"ends at {elements[-1].end_m:.3f} m", loc, "warning"))
+                issues.append(issue("PLAN-GAP", "plan-gap", f"{element.start_m:.3f}", f"{elements[-1].end_m:.3f}",
+                                    location=loc, severity="warning"))
             elements.append(element)
             running = element.end_m
     runs = tuple(_superelevation(al, path, where, f, tuple(elements), issues))
@@ -86,8 +86,7 @@ def _element(child: Element, name: str, path: str, loc: str, f: float, running: 
     length = _length(child, path, loc, f, None)
     kind = child.get("spiType") or "clothoid"
     if kind != "clothoid":
-        issues.append(Issue("PLAN-APPROXIMATED", f"spiral type {kind!r} read as the clothoid between the same "
-                            "radii (curvature linear along it)", loc, "warning"))
+        issues.append(issue("PLAN-APPROXIMATED", "plan-spiral", repr(kind), location=loc, severity="warning"))
     r0 = _spiral_radius(child, "radiusStart", path, loc, f)
     r1 = _spiral_radius(child, "radiusEnd", path, loc, f)
     return PlanElement("spiral", start, start + length, None if r0 is None else sense * r0,
@@ -171,23 +170,21 @@ def _superelevation(al: Element, path: str, where: str, f: float, plan: tuple[Pl
             if text and name in ("FullSuperelev", *(n for n, _ in _SE_POINTS)):
                 values.setdefault(name, parse_number(text, path, f"{loc}/{name}"))
         if "FullSuperelev" not in values or "FullSuperSta" not in values:
-            issues.append(Issue("SUPERELEVATION-IGNORED", "a Superelevation without FullSuperSta and "
-                                "FullSuperelev is not used", loc, "warning"))
+            issues.append(issue("SUPERELEVATION-IGNORED", "superelevation-incomplete", location=loc,
+                                severity="warning"))
             continue
         rate = abs(values["FullSuperelev"]) / 100.0
         full_m = values["FullSuperSta"] * f
         sense = _sense_at(plan, full_m)
         points = [(values[n] * f, share) for n, share in _SE_POINTS if n in values]
         if any(b[0] < a[0] for a, b in itertools.pairwise(points)):
-            issues.append(Issue("SUPERELEVATION-IGNORED", "the Superelevation's stations are not in order along "
-                                "the curve: not used", loc, "warning"))
+            issues.append(issue("SUPERELEVATION-IGNORED", "superelevation-order", location=loc,
+                                severity="warning"))
             continue
         # the inside of the curve is where the surface falls: + on that side, − on the other
         runs.append(tuple(CrossFall(s, sense * share * rate, -sense * share * rate) for s, share in points))
     if runs:
-        issues.append(Issue("SUPERELEVATION", f"{len(runs)} superelevated stretch(es) from <Superelevation>: the "
-                            "cross-fall is known over each from the runoff's start to the runout's start (the "
-                            "normal crown is not in the file)", f"{where}/Superelevation", "info"))
+        issues.append(issue("SUPERELEVATION", "superelevation-runs", len(runs), location=f"{where}/Superelevation"))
     return runs
 
 

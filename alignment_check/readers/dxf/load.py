@@ -93,16 +93,17 @@ def audit_issues(auditor) -> list[Issue]:
     """The auditor's errors and repairs as counts by kind (a damaged file has hundreds of the
     same repair), each with its first message and place as the example."""
     out = []
-    for entries, code, severity, verb in ((auditor.errors, "DXF-AUDIT-ERROR", "warning", "unrepaired"),
-                                          (auditor.fixes, "DXF-AUDIT-FIX", "info", "repaired")):
+    for entries, code, severity, verb in ((auditor.errors, "DXF-AUDIT-ERROR", "warning", "arg.dxf-unrepaired"),
+                                          (auditor.fixes, "DXF-AUDIT-FIX", "info", "arg.dxf-repaired")):
         kinds: dict = {}
         for e in entries:
             kinds.setdefault(getattr(e, "code", None), []).append(e)
         for kind, group in kinds.items():
             name = getattr(kind, "name", str(kind)).replace("_", " ").lower()
             first = group[0]
-            out.append(Issue(code, f"{verb}: {len(group)} × {name} (first: {first.message})", _where(first),
-                             severity))
+            # the kind's name and the first's message are ezdxf's (English)
+            out.append(issue(code, "dxf-audit", both(verb), len(group), name, first.message, location=_where(first),
+                             severity=severity))
     return out
 
 

@@ -90,8 +90,8 @@ def _segment(s, path: str, f: float, angle: float, issues: list[Issue]):
     direction = number(s.StartDirection, path, where, "StartDirection", required=False)
     kind = _KINDS.get(str(s.PredefinedType))
     if kind is None:
-        issues.append(Issue("IFC-PLAN-APPROXIMATED", f"{s.PredefinedType} segment read as the clothoid between "
-                            "its radii (curvature linear along it)", where, "warning"))
+        issues.append(issue("IFC-PLAN-APPROXIMATED", "ifc-plan-spiral", str(s.PredefinedType), location=where,
+                            severity="warning"))
         kind = "spiral"
     if kind == "line":
         r0 = r1 = None
@@ -156,8 +156,8 @@ def read_superelevation(model, raw: RawStep, f: float, offset_m: float, path: st
                 events[name].append((d, value, transition, where))
     if not events["LEFT"] or not events["RIGHT"]:
         if events["LEFT"] or events["RIGHT"]:
-            issues.append(Issue("SUPERELEVATION-IGNORED", "superelevation events for one side only: not used",
-                                "Pset_Superelevation", "warning"))
+            issues.append(issue("SUPERELEVATION-IGNORED", "ifc-superelevation-one-side", location="Pset_Superelevation",
+                                severity="warning"))
         return ()
     left, right = _side(events["LEFT"]), _side(events["RIGHT"])
     stations = sorted({s for s, _ in left} | {s for s, _ in right})

@@ -88,9 +88,9 @@ def drop_zero(segs: list[Segment], issues: list[Issue]) -> list[Segment]:
     out = []
     for s in segs:
         if s.length_m <= GAP_TOL_M:
-            noise = " (negative: float noise)" if s.length_m < 0 else ""
-            issues.append(Issue("IFC-ZERO-LENGTH", f"{s.kind} segment of length {s.length_m:.6f} m{noise} at "
-                                f"{s.start_m:.3f} m dropped", s.where, "info"))
+            key = "ifc-zero-length-noise" if s.length_m < 0 else "ifc-zero-length"
+            issues.append(issue("IFC-ZERO-LENGTH", key, s.kind, f"{s.length_m:.6f}", f"{s.start_m:.3f}",
+                                location=s.where))
             continue
         out.append(s)
     return out
