@@ -96,15 +96,21 @@ BOOK: dict[str, tuple[str, str]] = {
         "no straight stretch found in the points: kept as a polyline",
         "点列中未找到直线段：按折线保留"),
     "issue.fitted": (
-        "{0} points fitted as {1} tangents and {2} vertical curves (line tolerance {3} mm; the "
-        "fitted grade line is within {4} mm of the points)",
-        "{0} 个点拟合为 {1} 条直坡段与 {2} 个竖曲线（直线容差 {3} 毫米；拟合设计线与各点相差不超"
-        "过 {4} 毫米）"),
+        "{0} points fitted as {1} and {2} (line tolerance {3} mm; the fitted grade line is within "
+        "{4} mm of the points)",
+        "{0} 个点拟合为 {1}与 {2}（直线容差 {3} 毫米；拟合设计线与各点相差不超过 {4} 毫米）"),
     "issue.fitted-refined": (
-        "{0} points fitted as {1} tangents and {2} vertical curves (line tolerance {3} mm; the "
-        "fitted grade line is within {4} mm of the points after {5} refinement(s))",
-        "{0} 个点拟合为 {1} 条直坡段与 {2} 个竖曲线（直线容差 {3} 毫米；经 {5} 次细化后拟合设计线"
-        "与各点相差不超过 {4} 毫米）"),
+        "{0} points fitted as {1} and {2} (line tolerance {3} mm; the fitted grade line is within "
+        "{4} mm of the points after {5} refinement(s))",
+        "{0} 个点拟合为 {1}与 {2}（直线容差 {3} 毫米；经 {5} 次细化后拟合设计线与各点相差不超过 "
+        "{4} 毫米）"),
+    # The counts of a fit (issue.fitted's {1} and {2}): singular and plural.
+    "arg.fit-tangent": ("{0} tangent", "{0} 条直坡段"),
+    "arg.fit-tangents": ("{0} tangents", "{0} 条直坡段"),
+    "arg.fit-curve": ("{0} vertical curve", "{0} 个竖曲线"),
+    "arg.fit-curves": ("{0} vertical curves", "{0} 个竖曲线"),
+    "arg.fit-kink": ("{0} grade break fitted with no curve", "{0} 处变坡点拟合为无竖曲线"),
+    "arg.fit-kinks": ("{0} grade breaks fitted with no curve", "{0} 处变坡点拟合为无竖曲线"),
     "issue.fit-deviation": (
         "the fitted grade line misses the points by up to {0} mm (more than twice the line "
         "tolerance) near station {1} m: values fitted there are uncertain",
@@ -394,6 +400,110 @@ BOOK: dict[str, tuple[str, str]] = {
     "issue.column-unknown": (
         "column {0} {1} is not read: the checker reads no such column",
         "第 {0} 列 {1} 未读取：本程序不读取此列"),
+    "issue.issues-more": (
+        "{0} more {1} issue(s) like the above (the last: {2})",
+        "另有 {0} 条类似的 {1}（最后一条：{2}）"),
+    "issue.ifc-table": (
+        "read as an IFC segment table: {0} vertical segments; gradients as ratios; radius signs "
+        "not used (crest or sag from the gradients)",
+        "按 IFC 线段表读取：{0} 个竖向线段；坡度按比值读取；不使用半径符号（凸凹由坡度判定）"),
+    "issue.ifc-table-metres": (
+        "IFC segment table read in metres (IFC's length unit is the project's; use --units "
+        "ft|usft otherwise)",
+        "IFC 线段表按米读取（IFC 的长度单位为项目单位；否则请用 --units ft|usft）"),
+    "issue.ifc-other-rows": (
+        "{0} row(s) of other entities (horizontal segments, cant) skipped",
+        "已跳过 {0} 行其他实体（平面线段、超高）"),
+    "issue.ifc-discontinuity": (
+        "segment starts {0} m along and {1} m up from the end of the one before",
+        "线段起点距前一线段终点：沿线 {0} m，高差 {1} m"),
+    "issue.ifc-table-radius": (
+        "radius {0} m disagrees with L/|Δg| = {1} m; the length is used",
+        "半径 {0} m 与 L/|Δg| = {1} m 不符：采用长度"),
+    "issue.plan-unread": (
+        "<{0}> in the plan is not read: the plan after it is not used",
+        "平面中的 <{0}> 未读取：其后的平面线形不予采用"),
+    "issue.plan-gap": (
+        "plan element starts at {0} m, the one before ends at {1} m",
+        "平面线元起点为 {0} m，前一线元终点为 {1} m"),
+    "issue.plan-spiral": (
+        "spiral type {0} read as the clothoid between the same radii (curvature linear along it)",
+        "缓和曲线类型 {0} 按相同半径间的回旋线读取（曲率沿线线性变化）"),
+    "issue.superelevation-incomplete": (
+        "a Superelevation without FullSuperSta and FullSuperelev is not used",
+        "缺少 FullSuperSta 与 FullSuperelev 的 <Superelevation> 不予采用"),
+    "issue.superelevation-order": (
+        "the Superelevation's stations are not in order along the curve: not used",
+        "<Superelevation> 的各桩号未沿曲线依次排列：不予采用"),
+    "issue.superelevation-runs": (
+        "{0} superelevated stretch(es) from <Superelevation>: the cross-fall is known over each "
+        "from the runoff's start to the runout's start (the normal crown is not in the file)",
+        "<Superelevation> 给出 {0} 段超高：每段自超高渐变段起点至路拱渐变段起点的横坡已知（文件"
+        "中无正常路拱）"),
+    "issue.ifc-zero-length": (
+        "{0} segment of length {1} m at {2} m dropped",
+        "{2} m 处长度为 {1} m 的 {0} 线段已删除"),
+    "issue.ifc-zero-length-noise": (
+        "{0} segment of length {1} m (negative: float noise) at {2} m dropped",
+        "{2} m 处长度为 {1} m（负值：浮点误差）的 {0} 线段已删除"),
+    "issue.ifc-plan-spiral": (
+        "{0} segment read as the clothoid between its radii (curvature linear along it)",
+        "{0} 线段按其半径间的回旋线读取（曲率沿线线性变化）"),
+    "issue.ifc-superelevation-one-side": (
+        "superelevation events for one side only: not used",
+        "仅一侧有超高事件：不予采用"),
+    "issue.curve-inconsistent": (
+        "vertical curve at {0}: length {1} m, radius {2} m and grade change {3} % disagree "
+        "(R·|Δg| = {4} m): the length is used, so the curve checked and simulated has R = {5} m",
+        "{0} 处竖曲线的长度 {1} m、半径 {2} m 与坡差 {3} % 不符（R·|Δg| = {4} m）：采用长度，检查"
+        "与仿真所用竖曲线的半径为 R = {5} m"),
+    "issue.dxf-audit": ("{0}: {1} × {2} (first: {3})", "{0}：{1} × {2}（首例：{3}）"),
+    "issue.ifc-link-assumed": (
+        "{0} is not linked to an IfcAlignment: taken as the vertical of the file's only "
+        "alignment {1}",
+        "{0} 未关联到任何 IfcAlignment：按文件中唯一的路线 {1} 的纵断面读取"),
+    "issue.ifc-link-missing": (
+        "{0} belongs to no IfcAlignment: named after itself",
+        "{0} 不属于任何 IfcAlignment：以其自身命名"),
+    "issue.profile-name-shared": (
+        "{0} design profiles of the alignment are named {1}: reported as {2} (--alignment "
+        "ALIGNMENT/PROFILE picks one by that name)",
+        "该路线有 {0} 条设计纵断面同名 {1}：分别报告为 {2}（--alignment 路线/纵断面 按此名称选取"
+        "其一）"),
+    "issue.ifc-name-shared": (
+        "{0} IfcAlignments are named {1}: reported as {2} (--alignment picks one by that name)",
+        "{0} 条 IfcAlignment 同名 {1}：分别报告为 {2}（--alignment 按此名称选取"
+        "其一）"),
+    "issue.column-tangent": (
+        "column {0} {1} is not read: tangent lengths are not read (give the curve length or "
+        "radius)",
+        "第 {0} 列 {1} 未读取：不读取切线长（请给出竖曲线长度或半径）"),
+    "issue.column-grade": (
+        "column {0} {1} is not read: grades are computed from the stations and elevations",
+        "第 {0} 列 {1} 未读取：纵坡由桩号与高程计算"),
+    "issue.column-slope-length": (
+        "column {0} {1} is not read: slope lengths are computed from the stations",
+        "第 {0} 列 {1} 未读取：坡长由桩号计算"),
+    "issue.column-twin": (
+        "column {0} {1} is not read: column {2} {3} is read as the {4}",
+        "第 {0} 列 {1} 未读取：{4}取自第 {2} 列 {3}"),
+    "issue.column-twin-bare": (
+        "column {0} {1} is not read: column {2} {3} is read as the {4} (a bare {5} may be a "
+        "segment's length)",
+        "第 {0} 列 {1} 未读取：{4}取自第 {2} 列 {3}（单写的 {5} 可能是坡段长度）"),
+    "issue.column-bare-segment": (
+        "column {0} {1} is not read as the vertical curve length: its values are the distances "
+        "between PVIs (a segment's length); the PVIs are read without curves",
+        "第 {0} 列 {1} 未按竖曲线长度读取：其数值为相邻变坡点间距（坡长）；变坡点按无竖曲线读取"),
+    "issue.column-bare-length": (
+        "column {0} {1} read as the vertical curve length (a bare length; its values are not the "
+        "distances between PVIs)",
+        "第 {0} 列 {1} 按竖曲线长度读取（列名仅为长度；其数值不是相邻变坡点间距）"),
+    "issue.column-k-value": (
+        "column {0} {1} read as K = L/A (length per % of grade change): {2} curve length(s) "
+        "L = K·|A| where the row gives no length or radius",
+        "第 {0} 列 {1} 按 K = L/A（每 1 % 坡差的竖曲线长度）读取：{2} 处未给出长度或半径的"
+        "行取竖曲线长度 L = K·|A|"),
     "issue.speed-not-in-ruleset": (
         "design speed {0} km/h from the file is not in ruleset {1} (it has {2} km/h): give "
         "--design-speed",
@@ -1421,6 +1531,10 @@ BOOK: dict[str, tuple[str, str]] = {
     "arg.curve-length": ("curve length", "竖曲线长度"),
     "arg.radius": ("radius", "半径"),
     "arg.K-value": ("K value", "K 值"),
+    "arg.dxf-unrepaired": ("unrepaired", "未修复"),
+    "arg.dxf-repaired": ("repaired", "已修复"),
+    "arg.vertical-curve-length": ("vertical curve length", "竖曲线长度"),
+    "arg.vertical-curve-radius": ("vertical curve radius", "竖曲线半径"),
     "arg.folder": ("a folder", "文件夹"),
     "arg.fifo": ("a FIFO (named pipe)", "FIFO（命名管道）"),
     "arg.char-device": ("a character device", "字符设备"),
