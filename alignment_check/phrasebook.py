@@ -39,6 +39,9 @@ BOOK: dict[str, tuple[str, str]] = {
 
     # Issues (words.issue, words.issue_text): what a reader, the geometry, the fit or the pipeline
     # repaired, assumed or noted; positional placeholders.
+    "issue.speed-not-tabulated": (
+        "{0} km/h is not in ruleset {1}: only the simulation rules ({2}) are applied",
+        "规则集 {1} 中没有 {0} km/h：仅应用仿真规则（{2}）"),
     "issue.speed-default": (
         "no design speed given or found: the ruleset default {0} km/h is used ({1})",
         "未给出也未在文件中找到设计速度：采用规则集默认值 {0} km/h（{1}）"),

@@ -332,8 +332,8 @@ def _rule_scope(ruleset: Ruleset, ctx: Context, speed: float, tabulated: bool) -
                            for (en, zh), asked in rules.noted_in(ruleset, ctx, ("en", "zh")))
     # Only `simulate` lets an untabulated speed through: the table rules cannot apply.
     codes = rules.simulation_codes()
-    return codes, (Issue("SPEED-NOT-TABULATED", f"{speed:g} km/h is not in ruleset {ruleset.name!r}: only the "
-                         f"simulation rules ({', '.join(codes)}) are applied", "", "info"),)
+    return codes, (issue("SPEED-NOT-TABULATED", "speed-not-tabulated", f"{speed:g}", repr(ruleset.name),
+                         ", ".join(codes)),)
 
 
 def with_fitted_plan(prof: Profile) -> Profile:

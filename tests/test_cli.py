@@ -180,6 +180,13 @@ def test_simulate_at_an_untabulated_speed_and_jtg_with_vehicle(run_json):
     p = rep["files"][0]["profiles"][0]
     assert p["error"] is None and any(i["code"] == "SPEED-NOT-TABULATED" for i in p["issues"])
     assert all(f["code"] in ("IVL", "MVL") for f in p["findings"])
+    # in Chinese too (t2's review: the note was English in a Chinese report)
+    from alignment_check import ruleset as rs_mod
+    from alignment_check.pipeline import _rule_scope
+    from alignment_check.words import issue_text
+
+    _, (note,) = _rule_scope(rs_mod.load("scenic"), None, 45.0, False)  # type: ignore[arg-type]
+    assert issue_text(note, "zh") == "规则集 'scenic' 中没有 45 km/h：仅应用仿真规则（IVL, MVL）"
     # JTG names no vehicle: no simulation unless --vehicle, which also turns the speed rules on.
     _, rep, _ = run_json(SAMPLES / "huashan-scenic.xml", "--ruleset", "jtg")
     assert rep["files"][0]["profiles"][0]["simulations"] == []
