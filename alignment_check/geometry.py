@@ -29,6 +29,11 @@ def build(profile: Profile, merge_tolerance: float | None = None) -> Geometry:
     if merge_tolerance is None:
         merge_tolerance = MERGE_TOLERANCE if points else PVI_MERGE_TOLERANCE
     pvis = merge_collinear(pvis, merge_tolerance, issues, profile.stationing.show)
+    carried: dict = {}
+    if points and profile.drawn_arcs:
+        from .fit.arcs import with_arcs
+
+        pvis, carried = with_arcs(pvis, profile.drawn_arcs, issues, profile.stationing.show)
     segments = grade_segments(pvis)
     drawn = curve_sides(pvis, segments, issues, profile.stationing.show)
     sides = clip_sides(pvis, drawn)  # overlapping curves: as the grade line has them (VC-OVERLAP: as drawn)
@@ -46,6 +51,10 @@ def build(profile: Profile, merge_tolerance: float | None = None) -> Geometry:
 
         deviation = grade_line_deviation_m(pieces, xz[:, 0], xz[:, 1])
         errors = standard_errors(pvis, xz[:, 0], xz[:, 1])
+        if carried:
+            from .fit.arcs import with_arc_bands
+
+            errors = with_arc_bands(errors, carried)
     return Geometry(tuple(pvis), segments, curves, pieces, tuple(issues), deviation, tuple(drawn), drawn_curves,
                     errors, None if points else profile.precision)
 

@@ -18,13 +18,14 @@ is this module's too (``from alignment_check.model import Profile``).
 from __future__ import annotations
 
 from .modelstations import StationEquation, StationError, Stationing
-from .modelprofile import (GROUND_TOLERANCE_M, PVI, CrossFall, FailedProfile, Ground, Issue,
-                           PlanElement, Precision, Profile, ReadResult, written_step)
+from .modelprofile import (GROUND_TOLERANCE_M, PVI, CrossFall, DrawnArc, FailedProfile, Ground,
+                           Issue, PlanElement, Precision, Profile, ReadResult, written_step)
 from .modelstages import (VEHICLE_NUMERIC, VEHICLE_OPTIONAL, VEHICLE_PARAMS, Finding, FitErrors,
                           Geometry, GradeSegment, Piece, SpeedTrace, Vehicle, VerticalCurve)
 
 __all__ = ["GROUND_TOLERANCE_M", "PVI", "VEHICLE_NUMERIC", "VEHICLE_OPTIONAL", "VEHICLE_PARAMS",
-           "CrossFall", "FailedProfile", "Finding", "FitErrors", "Geometry", "GradeSegment",
+           "CrossFall", "DrawnArc", "FailedProfile", "Finding", "FitErrors", "Geometry",
+           "GradeSegment",
            "Ground", "Issue", "Piece", "PlanElement", "Precision", "Profile", "ReadResult",
            "SpeedTrace", "StationEquation", "StationError", "Stationing", "Vehicle",
            "VerticalCurve", "written_step"]

@@ -57,6 +57,22 @@ class PVI(NamedTuple):
         return self.length_in_m + self.length_out_m
 
 
+class DrawnArc(NamedTuple):
+    """A vertical curve a profile drawing draws as a circular arc, in the profile's stations
+    and elevations [m]: where it runs, where its tangents meet (``pvi_m``), its end grades, its
+    radius as drawn and the 95 % band [m] of that radius from what the drawing leaves
+    uncertain (its scales: 0 where the options give them), and the entity drawing it."""
+
+    start_m: float
+    end_m: float
+    pvi_m: float
+    grade_in: float
+    grade_out: float
+    radius_m: float
+    radius_band_m: float
+    location: str = ""
+
+
 #: The ground line as the reports give it (JSON, charts): its points that move the line by this
 #: much [m] or more (a display choice, 1 cm: below what any drawing of a ground line shows).
 GROUND_TOLERANCE_M = 0.01
@@ -237,6 +253,9 @@ class Profile:
     #: a 3D centreline's vertices in plan, (station [m], x [m], y [m]) in station order, where
     #: the file has no plan elements: the pipeline fits them into ``horizontal`` (``fit.plan``)
     plan_points: tuple[tuple[float, float, float], ...] = ()
+    #: a profile drawing's vertical curves drawn as circular arcs (sampled into ``pvis`` for
+    #: the fit, which then takes each such curve's radius as drawn: ``fit.arcs``)
+    drawn_arcs: tuple[DrawnArc, ...] = ()
 
     #: How finely the file writes stations, elevations, curve lengths and radii (None: not
     #: recorded by its reader; the limits' flat tolerance then applies).

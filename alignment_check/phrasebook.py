@@ -166,6 +166,17 @@ BOOK: dict[str, tuple[str, str]] = {
     "issue.dxf-option-profile": ("{0} applies to profile drawings only", "{0} 仅适用于纵断面图"),
     "issue.dxf-mode": (
         "read as a {0} (layer {1}, {2} entities)", "按{0}读取（图层 {1}，{2} 个图元）"),
+    "issue.dxf-arc": (
+        "vertical curve at {0} drawn as a circular arc: checked with the arc's radius R {1} m "
+        "(a circular curve's R; the parabola fitted through its points has R {2} m), ±{3} m "
+        "from the drawing's scales",
+        "{0} 处竖曲线按圆弧绘制：按圆弧半径 R {1} m 检查（圆曲线的半径；按其各点拟合的抛物线 R 为 "
+        "{2} m），由图纸比例得 ±{3} m"),
+    "issue.dxf-arcs-scaled": (
+        "{0} circular arc(s) drawn at different horizontal and vertical scales ({1} and {2}): "
+        "not circles in metres, their curves fitted as parabolas through their points",
+        "{0} 段圆弧按不同的水平与竖向比例（{1} 与 {2}）绘制：换算为米后不是圆，其竖曲线按各点"
+        "拟合为抛物线"),
     "issue.dxf-pieces": (
         "the centreline on layer {0} is in {1} pieces that do not meet: each is its own profile",
         "图层 {0} 上的中线分为 {1} 段且互不相接：每段各作为一个纵断面"),

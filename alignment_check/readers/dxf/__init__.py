@@ -23,7 +23,10 @@ refused naming the cycle, and so is a drawing whose nested inserts multiply beyo
 joins the pieces of several layers), or the only candidate, or the one whose name marks a
 design line, or the one whose content stands out (``_rank``); otherwise an error lists the
 candidates with what they hold — never a guess among several. Arcs and bulges (vertical
-curves) and dense vertices are sampled into points and fitted by ``fit.fit_points``.
+curves) and dense vertices are sampled into points and fitted by ``fit.fit_points``; a profile
+drawing's circular arcs also ride on ``Profile.drawn_arcs`` exactly (centre and radius from the
+ARC or the bulge), where both axes have one scale (an arc drawn exaggerated is an ellipse in
+metres), and the fitted curve that is one of them is checked with its radius (``fit.arcs``).
 """
 
 from __future__ import annotations
@@ -66,7 +69,8 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
     layer, pieces, n_entities = _layer_pieces(path, by_layer, layers)
     if _mode(path, o.mode, layer, pieces, n_entities, issues) == "profile":
         axes = read_axes(path, texts, unit, o.origin, o.station0, o.datum, o.hscale, o.vscale, issues)
-        profiles = [profile_drawing(path, layer, pieces, axes, issues)]
+        arcs = [(a, d.where) for name in layers for d in by_layer[name] for a in d.arcs]
+        profiles = [profile_drawing(path, layer, pieces, axes, issues, arcs)]
     else:  # 3d
         profiles = _centreline_profiles(path, layer, pieces, o, issues)
     stationing = Stationing.for_unit(unit)  # a drawing in feet writes 100-ft stations, a metric one K

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import math
 
-from ...model import PVI, Profile
+from ...frozen import replace
+from ...model import PVI, DrawnArc, Profile
 from ...words import both, failure, issue
 from ..cleanup import ELEVATION_RANGE_M, MAX_PROFILE_LENGTH_M, looks_dense
 
@@ -20,7 +21,15 @@ JOIN_M = 0.5
 MAX_ELEVATION_M = 1e5
 
 
-def profile_drawing(path, layer, pieces, axes, issues) -> Profile:
+#: Scales of the two axes closer than this fraction (or than their labels fix them) draw a
+#: circle in metres as a circle (1:1 in shape); beyond it a drawn arc is an ellipse in metres,
+#: its radius no curve's.
+SAME_SCALE = 1e-6
+
+
+def profile_drawing(path, layer, pieces, axes, issues, arcs=()) -> Profile:
+    """The profile a drawing's pieces draw on its axes; ``arcs``: (``Arc``, where) of the
+    circular arcs among them, the vertical curves of those carried as drawn (``DrawnArc``)."""
     xa, ya = axes
 
     def st(x):
@@ -31,7 +40,49 @@ def profile_drawing(path, layer, pieces, axes, issues) -> Profile:
 
     chains = [_advancing(path, layer, [(st(x), el(y)) for x, y, _ in p]) for p in pieces]
     chains.sort(key=lambda c: c[0][0])
-    return as_profile(path, layer, "design", _chain(path, layer, chains, issues), issues)
+    profile = as_profile(path, layer, "design", _chain(path, layer, chains, issues), issues)
+    drawn = _vertical_arcs(layer, arcs, xa, ya, issues)
+    return replace(profile, drawn_arcs=drawn) if drawn else profile
+
+
+def _vertical_arcs(layer, arcs, xa, ya, issues) -> tuple[DrawnArc, ...]:
+    """The arcs that are vertical curves (no vertical tangent on them: all above or all below
+    their centre) in stations and elevations, where the axes' scales are the same; where they
+    differ, none (the arcs are fitted as the other points are), said in a note."""
+    if not arcs:
+        return ()
+    if abs(ya.scale / xa.scale - 1) > SAME_SCALE + xa.scale_band + ya.scale_band:
+        issues.append(issue("DXF-ARCS-SCALED", "dxf-arcs-scaled", len(arcs), f"{xa.scale:g}", f"{ya.scale:g}",
+                            location=f"layer {layer}"))
+        return ()
+    out = [c for a, where in arcs if (c := _vertical_arc(a, where, xa, ya)) is not None]
+    return tuple(sorted(out))
+
+
+def _vertical_arc(a, where, xa, ya) -> DrawnArc | None:
+    """A circular arc (axes of one scale) as a vertical curve: its ends, where its end tangents
+    meet, its end grades (each perpendicular to the radius there), its radius in metres and
+    that radius's band from the axes' scale bands (an arc of radius r drawn at h along and v
+    up has the radius r·v/h² at its top, r/h at one scale: δR/R = 2·δh + δv). None for an arc
+    with a vertical tangent."""
+    a0 = a.a0 % (2 * math.pi)
+    sweep = (a.a1 - a.a0) % (2 * math.pi)
+    upper = 0 < a0 and a0 + sweep < math.pi
+    lower = math.pi < a0 and a0 + sweep < 2 * math.pi
+    if sweep <= 0 or not (upper or lower):
+        return None
+    ends = []
+    for t in (a0, a0 + sweep):
+        x, y = a.end(t)
+        s = xa.offset + (x - xa.origin_m) / xa.scale
+        z = ya.offset + (y - ya.origin_m) / ya.scale
+        ends.append((s, z, -(x - a.cx) / (y - a.cy) * xa.scale / ya.scale))  # drawn slope·h/v
+    (s1, z1, g1), (s2, z2, g2) = sorted(ends)
+    if g1 == g2 or s2 <= s1:
+        return None
+    pvi = (z2 - z1 + g1 * s1 - g2 * s2) / (g1 - g2)
+    radius = a.r * ya.scale / xa.scale ** 2
+    return DrawnArc(s1, s2, pvi, g1, g2, radius, radius * (2 * xa.scale_band + ya.scale_band), where)
 
 
 def _advancing(path, layer, q):

@@ -20,6 +20,23 @@ class Drawn(NamedTuple):
     closed: bool
     in_block: bool
     where: str
+    #: the circular arcs it draws (ARC, bulges) exactly, as :data:`Arc` values [m]
+    arcs: tuple = ()
+
+
+class Arc(NamedTuple):
+    """A drawn circular arc in the drawing's plane: centre and radius [m], counter-clockwise
+    from angle ``a0`` to ``a1`` [rad]."""
+
+    cx: float
+    cy: float
+    r: float
+    a0: float
+    a1: float
+
+    def end(self, a: float) -> tuple[float, float]:
+        """The point [m] at angle ``a``."""
+        return self.cx + self.r * math.cos(a), self.cy + self.r * math.sin(a)
 
 
 def collect(path: str, doc, unit: float):
@@ -34,7 +51,7 @@ def collect(path: str, doc, unit: float):
             where = _entity_where(e, k)
             pts = _points(e, unit)
             _check_points(path, pts, where)
-            by_layer.setdefault(e.dxf.layer, []).append(Drawn(pts, _is_closed(e), in_block, where))
+            by_layer.setdefault(e.dxf.layer, []).append(Drawn(pts, _is_closed(e), in_block, where, drawn_arcs(e, unit)))
         elif kind in ("TEXT", "MTEXT", "ATTRIB"):
             label = _text(e, unit)
             if label is not None:
@@ -141,6 +158,51 @@ def _defining_points(e) -> list[tuple[float, float]]:
         return [(v.dxf.location.x, v.dxf.location.y) for v in e.vertices]
     except Exception:
         return []
+
+
+def drawn_arcs(e, unit: float) -> tuple[Arc, ...]:
+    """The circular arcs an ARC or a bulged polyline draws [m], exactly (the flattened points
+    only approximate them); none for an entity off the drawing's plane (an extrusion other
+    than +z: its arcs are ellipses in the WCS) or one whose numbers fail."""
+    kind = e.dxftype()
+    if kind not in ("ARC", "LWPOLYLINE", "POLYLINE"):
+        return ()
+    try:
+        ex = e.dxf.get("extrusion", (0.0, 0.0, 1.0))
+        if abs(ex[0]) > 1e-12 or abs(ex[1]) > 1e-12 or ex[2] <= 0:
+            return ()
+        if kind == "ARC":
+            c, r = e.dxf.center, e.dxf.radius
+            arcs = [Arc(c.x, c.y, r, math.radians(e.dxf.start_angle), math.radians(e.dxf.end_angle))]
+        else:
+            arcs = _bulge_arcs(e)
+    except Exception:
+        return ()
+    return tuple(Arc(a.cx * unit, a.cy * unit, a.r * unit, a.a0, a.a1) for a in arcs
+                 if all(math.isfinite(v) and abs(v) * unit <= MAX_COORD_M for v in a) and a.r > 0)
+
+
+def _bulge_arcs(e) -> list[Arc]:
+    """The arcs of a polyline's bulged vertices (each from its vertex to the next): ezdxf's
+    ``bulge_to_arc`` gives the centre, the radius (R = c / (2·sin(2·atan|b|)) for a chord c: the
+    bulge b = tan(φ/4) of the included angle φ) and the angles, counter-clockwise."""
+    from ezdxf.math import bulge_to_arc
+
+    if e.dxftype() == "LWPOLYLINE":
+        verts = [(x, y, b) for x, y, b in e.get_points("xyb")]
+        closed = bool(e.closed)
+    elif e.is_2d_polyline:
+        verts = [(v.dxf.location.x, v.dxf.location.y, v.dxf.get("bulge", 0.0)) for v in e.vertices]
+        closed = bool(e.is_closed)
+    else:
+        return []
+    pairs = list(zip(verts, verts[1:])) + ([(verts[-1], verts[0])] if closed and verts else [])
+    out = []
+    for (x1, y1, b), (x2, y2, _) in pairs:
+        if b and (x1, y1) != (x2, y2):
+            c, a0, a1, r = bulge_to_arc((x1, y1), (x2, y2), b)
+            out.append(Arc(c.x, c.y, r, a0, a1))
+    return out
 
 
 def _polyline_vertices(e, unit: float) -> list[tuple[float, float, float]]:

@@ -13,11 +13,13 @@ from ..cleanup import ELEVATION_RANGE_M
 
 
 class Axis(NamedTuple):
-    """value = offset + (coordinate [m] − origin [m]) / scale."""
+    """value = offset + (coordinate [m] − origin [m]) / scale; ``scale_band``: the scale's 95 %
+    band as a fraction of it (0 for a scale the options give)."""
 
     offset: float
     origin_m: float
     scale: float
+    scale_band: float = 0.0
 
 
 def read_axes(path, texts, unit, origin, station0, datum, hscale, vscale, issues) -> tuple[Axis, Axis]:
@@ -151,9 +153,27 @@ def _label_axis(texts, what, label_m=1.0):
     slope, intercept = np.polyfit(c, v, 1)
     if not slope > 0:
         return None
-    misfit = float(np.max(np.abs(v - (intercept + slope * c))))
+    resid = v - (intercept + slope * c)
+    misfit = float(np.max(np.abs(resid)))
     ordered = sorted(inliers)
-    return (Axis(float(intercept), 0.0, float(1.0 / slope)), len(inliers), ordered[0][2], ordered[-1][2], misfit)
+    axis = Axis(float(intercept), 0.0, float(1.0 / slope), _slope_band(c, resid, float(slope)))
+    return (axis, len(inliers), ordered[0][2], ordered[-1][2], misfit)
+
+
+def _slope_band(c, resid, slope: float) -> float:
+    """The 95 % band of a least-squares slope as a fraction of it: 1.96·SE, SE² = Σr²/(n − 2) /
+    Σ(c − c̄)² (the straight-line regression's standard error); the same fraction for its
+    reciprocal, the scale."""
+    import numpy as np
+
+    n = len(c)
+    spread = float(np.sum((c - c.mean()) ** 2))
+    if n <= 2 or spread <= 0:
+        return 0.0
+    from statistics import NormalDist
+
+    se = math.sqrt(float(resid @ resid) / (n - 2) / spread)
+    return NormalDist().inv_cdf(0.975) * se / abs(slope)
 
 
 def _consensus(labels, tol):
