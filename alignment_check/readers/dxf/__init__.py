@@ -65,7 +65,7 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
     by_layer, texts = collect(path, doc, unit)
     if not by_layer:
         raise failure(path, "file.dxf-no-lines", both("file.dxf-no-eof") if not has_eof(path) else "")
-    layers = choose_layers(path, by_layer, o.layer, issues)
+    layers = choose_layers(path, by_layer, o.layer, issues, unit)
     layer, pieces, n_entities = _layer_pieces(path, by_layer, layers)
     if _mode(path, o.mode, layer, pieces, n_entities, issues) == "profile":
         axes = read_axes(path, texts, unit, o.origin, o.station0, o.datum, o.hscale, o.vscale, issues)

@@ -31,18 +31,20 @@ _NOT_DESIGN = re.compile(r"ground|(^|[^a-z])(eg|og|exist\w*|terrain|survey)([^a-
                          r"title|label|anno|defpoints|gelände|terreno|地面|网格|标注|文字|原地|图框|坐标|表格", re.IGNORECASE)
 
 
-def choose_layers(path: str, by_layer: dict, wanted: str | None, issues: list[Issue]) -> list[str]:
+def choose_layers(path: str, by_layer: dict, wanted: str | None, issues: list[Issue],
+                  unit: float = 1.0) -> list[str]:
+    """The layers read (``unit``: the drawing unit [m]; the lines' lengths are said in it)."""
     if wanted is not None:
-        return _named_layers(path, by_layer, wanted, issues)
+        return _named_layers(path, by_layer, wanted, issues, unit)
     candidates = _candidates(by_layer)
     _say_set_aside(by_layer, candidates, issues)
     if len(candidates) == 1:
         return candidates
-    ranked = _rank(candidates, by_layer)
+    ranked = _rank(candidates, by_layer, unit)
     if ranked is not None:
         issues.append(issue("DXF-LAYER-RANKED", "dxf-layer-ranked", repr(ranked[0]), ranked[1], location=f"layer {ranked[0]}"))
         return [ranked[0]]
-    raise failure(path, "file.dxf-several-layers", _listing(by_layer))
+    raise failure(path, "file.dxf-several-layers", _listing(by_layer, unit))
 
 
 def _candidates(by_layer: dict) -> list[str]:
@@ -87,13 +89,13 @@ def _beyond_any_road(drawn: list[Drawn]) -> bool:
     return _open_line(drawn)[0] > MAX_PROFILE_LENGTH_M
 
 
-def _named_layers(path: str, by_layer: dict, wanted: str, issues: list[Issue]) -> list[str]:
+def _named_layers(path: str, by_layer: dict, wanted: str, issues: list[Issue], unit: float) -> list[str]:
     """The layers ``--dxf-layer A,B`` names (case-insensitive), their pieces read as one line."""
     out: list[str] = []
     for part in _wanted_names(by_layer, wanted):
         hit = _layers_named(by_layer, part)
         if not hit:
-            raise failure(path, "file.dxf-layer-empty", repr(part), _listing(by_layer))
+            raise failure(path, "file.dxf-layer-empty", repr(part), _listing(by_layer, unit))
         out += [h for h in hit if h not in out]
     if not out:
         raise failure(path, "file.dxf-no-layer", repr(wanted))
@@ -139,9 +141,10 @@ def _is_marker(d: Drawn) -> bool:
     return d.closed or (d.in_block and len(d.points) <= 5)
 
 
-def _rank(names: list[str], by_layer: dict):
+def _rank(names: list[str], by_layer: dict, unit: float):
     """(layer, why) where one layer's open lines are at least RANK_MARGIN times as long as any
-    other's (in a 3D drawing only layers varying in z compete); None when none stands out."""
+    other's (in a 3D drawing only layers varying in z compete); None when none stands out.
+    ``why`` says the lengths in drawing units (``unit`` [m])."""
     varies = {n: _varies_in_z(by_layer[n]) for n in names}
     pool = [n for n in names if varies[n]] or names
     score = {n: _open_line(by_layer[n]) for n in pool}
@@ -150,7 +153,7 @@ def _rank(names: list[str], by_layer: dict):
     second = score[order[1]][0] if len(order) > 1 else 0.0
     if score[best][0] <= 0 or score[best][0] < RANK_MARGIN * second:
         return None
-    return best, _why(score[best], varies[best], second, len(order) > 1)
+    return best, _why((score[best][0] / unit, score[best][1]), varies[best], second / unit, len(order) > 1)
 
 
 def _why(score: tuple[float, int], varies_in_z: bool, second_m: float, others: bool) -> Both:
@@ -162,11 +165,12 @@ def _why(score: tuple[float, int], varies_in_z: bool, second_m: float, others: b
     return Both("".join(p.en for p in parts), "".join(p.zh for p in parts))
 
 
-def _listing(by_layer: dict) -> Both:
-    """The layers with what they hold; those whose lines are longer than any road are set apart
-    (in both languages)."""
+def _listing(by_layer: dict, unit: float) -> Both:
+    """The layers with what they hold, their lengths in drawing units (``unit`` [m]: the points
+    are in metres); those whose lines are longer than any road are set apart (in both
+    languages)."""
     fit = [(n, v) for n, v in sorted(by_layer.items()) if not _beyond_any_road(v)]
-    out = joined([both("arg.dxf-layer-held", repr(n), len(v), f"{sum(_line_length(d) for d in v):.0f}")
+    out = joined([both("arg.dxf-layer-held", repr(n), len(v), f"{sum(_line_length(d) for d in v) / unit:.0f}")
                   for n, v in fit])
     beyond = [(n, v) for n, v in sorted(by_layer.items()) if _beyond_any_road(v)]
     if beyond:
