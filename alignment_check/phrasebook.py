@@ -177,6 +177,11 @@ BOOK: dict[str, tuple[str, str]] = {
         "not circles in metres, their curves fitted as parabolas through their points",
         "{0} 段圆弧按不同的水平与竖向比例（{1} 与 {2}）绘制：换算为米后不是圆，其竖曲线按各点"
         "拟合为抛物线"),
+    "issue.dxf-labels-left-out": (
+        "{0} axis: {1} label(s) in the row of its labels left out, their values off the line "
+        "the others make: {2} (a label written wrong, or not this axis's)",
+        "{0}轴：标注行中 {1} 个标注未采用，其数值偏离其余标注所成直线：{2}（标注写错，或不属于"
+        "该轴）"),
     "issue.dxf-pieces": (
         "the centreline on layer {0} is in {1} pieces that do not meet: each is its own profile",
         "图层 {0} 上的中线分为 {1} 段且互不相接：每段各作为一个纵断面"),
@@ -1897,6 +1902,8 @@ BOOK: dict[str, tuple[str, str]] = {
     "arg.dxf-layer-held": ("{0} ({1} entities, {2} drawing units long)",
                            "{0}（{1} 个实体，长 {2} 图形单位）"),
     "arg.dxf-layer-km": ("{0} ({1} km)", "{0}（{1} 公里）"),
+    "arg.dxf-label-left-out": (
+        "{0} at {1} {2} (misses the axis by {3} m)", "{0}（{1} {2} 处，偏离该轴 {3} m）"),
     "arg.dxf-beyond": (
         "; not an alignment (longer than any road: map coordinates?): {0}",
         "；不是路线（长于任何道路：是否为地图坐标？）：{0}"),

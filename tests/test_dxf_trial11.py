@@ -42,3 +42,45 @@ def test_the_ranked_layer_says_drawing_units(tmp_path):
     (ranked,) = [i for i in r.issues if i.code == "DXF-LAYER-RANKED"]
     assert "1650 drawing units of open line" in ranked.message
     assert "at most 100 drawing units on any other" in ranked.message
+
+
+SAMPLE = "samples/huashan-profile.dxf"
+
+
+def _relabelled(tmp_path, old, new, extra=None):
+    doc = ezdxf.readfile(SAMPLE)
+    msp = doc.modelspace()
+    for e in msp.query("TEXT"):
+        if e.dxf.text == old:
+            e.dxf.text = new
+    if extra is not None:
+        msp.add_text(extra[0], dxfattribs={"insert": extra[1]})
+    path = tmp_path / "relabelled.dxf"
+    doc.saveas(path)
+    return path
+
+
+def test_a_wrong_station_label_is_named():
+    """K1+500 written K1+550: left out of the axis (which is right without it) and named with its
+    position and how far it misses, in both languages; a station written far from the labels'
+    row (a note in the title block) is no label of the axis and is not named."""
+    import tempfile
+    from pathlib import Path
+
+    from alignment_check.words import issue_text
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = _relabelled(Path(tmp), "K1+500", "K1+550", extra=("K9+999", (100.0, 5000.0)))
+        r = readers.read(path)
+    (left,) = [i for i in r.issues if i.code == "DXF-LABEL-LEFT-OUT"]
+    assert left.severity == "warning"
+    assert "1 label(s)" in left.message and "'K1+550' at x 850.000" in left.message
+    assert "+50.000 m" in left.message and "K9+999" not in left.message
+    assert "'K1+550'（x 850.000 处，偏离该轴 +50.000 m）" in issue_text(left, "zh")
+    (station,) = [i for i in r.issues if i.code == "DXF-SCALE-DERIVED" and "station" in i.message]
+    assert "from 28 labels" in station.message
+
+
+def test_the_sample_leaves_no_label_out():
+    r = readers.read(SAMPLE)
+    assert not [i for i in r.issues if i.code == "DXF-LABEL-LEFT-OUT"]

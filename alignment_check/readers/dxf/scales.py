@@ -8,7 +8,7 @@ from ...frozen import NamedTuple
 
 from ...model import Stationing
 from ...phrasebook import say
-from ...words import Both, both, failure, issue, term
+from ...words import Both, both, failure, issue, listed, term
 from ..cleanup import ELEVATION_RANGE_M
 
 
@@ -51,7 +51,7 @@ def _axis(path, what, texts, k, scale, origin, offset, unit, issues, label_m=1.0
 def _fitted_axis(what, k, fitted, options_given, unit, issues, label_m) -> Axis:
     """The axis fitted to its labels, said (with the origin options it ignores, where given)."""
     scale_opt, offset_opt, _ = _OPTIONS[what]
-    axis, n, lo, hi, misfit = fitted
+    axis, n, lo, hi, misfit, left_out = fitted
     if options_given:
         issues.append(issue("DXF-OPTION-IGNORED", "dxf-option-labels", _axis_name(what), "--dxf-origin", offset_opt,
                             scale_opt, asked=True))
@@ -59,7 +59,22 @@ def _fitted_axis(what, k, fitted, options_given, unit, issues, label_m) -> Axis:
         if label_m != 1.0 else ""
     issues.append(issue("DXF-SCALE-DERIVED", "dxf-scale-derived", _axis_name(what), n, lo, hi, f"{unit / axis.scale:.6g}",
                         scale_opt, f"{axis.scale:.6g}", "xy"[k], f"{axis.offset:.3f}", f"{misfit:.3f}", feet))
+    if left_out:
+        issues.append(_left_out_issue(what, k, left_out, unit))
     return axis
+
+
+#: Labels left out of an axis named one by one at most (the rest counted).
+MAX_NAMED_LABELS = 10
+
+
+def _left_out_issue(what, k, left_out, unit):
+    """The warning naming the labels of an axis's row (or column) that the axis leaves out:
+    each label's text, its position [drawing units] and how far its value misses the axis."""
+    named = listed([both("arg.dxf-label-left-out", repr(text), "xy"[k], f"{coord / unit:.3f}", f"{miss:+.3f}")
+                    for text, coord, miss in left_out], MAX_NAMED_LABELS)
+    return issue("DXF-LABEL-LEFT-OUT", "dxf-labels-left-out", _axis_name(what), len(left_out), named,
+                 severity="warning")
 
 
 def _option_axis(what, k, fitted, scale, origin, offset, unit, issues) -> Axis:
@@ -99,30 +114,30 @@ def _label_values(texts, what, label_m=1.0):
 
 
 def _station_labels(texts, label_m):
-    """(station [m], x [m], text) of the texts that are stations (written with a '+')."""
+    """(station [m], x [m], text, y [m]) of the texts that are stations (written with a '+')."""
     stationing = Stationing.for_unit(label_m)
     out = []
-    for text, x, _ in texts:
+    for text, x, y in texts:
         t = text.replace(" ", "")
         if "+" not in t and "＋" not in t:
             continue
         try:
-            out.append((stationing.parse(t) * label_m, x, text))
+            out.append((stationing.parse(t) * label_m, x, text, y))
         except ValueError:
             continue
     return out
 
 
 def _elevation_labels(texts, label_m):
-    """(elevation [m], y [m], text) of the texts that are numbers in the elevation range."""
+    """(elevation [m], y [m], text, x [m]) of the texts that are numbers in the elevation range."""
     out = []
-    for text, _, y in texts:
+    for text, x, y in texts:
         try:
             value = float(text.replace(" ", "")) * label_m
         except ValueError:
             continue
         if math.isfinite(value) and ELEVATION_RANGE_M[0] <= value <= ELEVATION_RANGE_M[1]:
-            out.append((value, y, text))
+            out.append((value, y, text, x))
     return out
 
 
@@ -131,7 +146,8 @@ MAX_LABELS = 400
 
 
 def _label_axis(texts, what, label_m=1.0):
-    """(Axis, labels used, first, last, largest misfit [m]) from the labels of one axis, or None.
+    """(Axis, labels used, first, last, largest misfit [m], labels left out) from the labels of
+    one axis, or None.
 
     Robust before least squares: the line through a pair of labels that most other labels
     agree with (within 5 % of the labels' usual step) picks the inliers (annotation that
@@ -139,7 +155,7 @@ def _label_axis(texts, what, label_m=1.0):
     against position gives the scale and the origin. At least three labels must agree, on
     distinct positions, with values rising along the axis."""
     labels = _label_values(texts, what, label_m)[:MAX_LABELS]
-    values = sorted({v for v, _, _ in labels})
+    values = sorted({p[0] for p in labels})
     if len(values) < 3:
         return None
     steps = sorted(b - a for a, b in zip(values, values[1:]))
@@ -157,7 +173,23 @@ def _label_axis(texts, what, label_m=1.0):
     misfit = float(np.max(np.abs(resid)))
     ordered = sorted(inliers)
     axis = Axis(float(intercept), 0.0, float(1.0 / slope), _slope_band(c, resid, float(slope)))
-    return (axis, len(inliers), ordered[0][2], ordered[-1][2], misfit)
+    left_out = _left_out(labels, inliers, float(intercept), float(slope))
+    return (axis, len(inliers), ordered[0][2], ordered[-1][2], misfit, left_out)
+
+
+def _left_out(labels, inliers, intercept: float, slope: float):
+    """(text, position [m], miss [m]) of the labels in the inliers' row (their other coordinate
+    within the inliers' spread, widened by 2 % of their extent along the axis) that the axis
+    leaves out, in the order of their position: a label written wrong (K1+550 for K1+500) is
+    named, not dropped silently; numbers elsewhere in the drawing are not the axis's labels."""
+    kept = {id(p) for p in inliers}
+    others = [p[3] for p in inliers]
+    coords = [p[1] for p in inliers]
+    widen = 0.02 * (max(coords) - min(coords))
+    lo, hi = min(others) - widen, max(others) + widen
+    out = [(p[2], p[1], p[0] - (intercept + slope * p[1])) for p in labels
+           if id(p) not in kept and lo <= p[3] <= hi]
+    return sorted(out, key=lambda t: t[1])
 
 
 def _slope_band(c, resid, slope: float) -> float:
