@@ -182,6 +182,11 @@ BOOK: dict[str, tuple[str, str]] = {
         "the others make: {2} (a label written wrong, or not this axis's)",
         "{0}轴：标注行中 {1} 个标注未采用，其数值偏离其余标注所成直线：{2}（标注写错，或不属于"
         "该轴）"),
+    "issue.dxf-gbk": (
+        "{0} text(s) that do not decode as {1} (what the file's version {2} declares) read as "
+        "GBK, as the CSV and .zdm readers read such text: {3}",
+        "{0} 处文字不能按 {1}（文件版本 {2} 所规定的编码）解码，已按 GBK 读取（与 CSV、.zdm "
+        "读取方式相同）：{3}"),
     "issue.dxf-pieces": (
         "the centreline on layer {0} is in {1} pieces that do not meet: each is its own profile",
         "图层 {0} 上的中线分为 {1} 段且互不相接：每段各作为一个纵断面"),

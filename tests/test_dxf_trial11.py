@@ -84,3 +84,25 @@ def test_a_wrong_station_label_is_named():
 def test_the_sample_leaves_no_label_out():
     r = readers.read(SAMPLE)
     assert not [i for i in r.issues if i.code == "DXF-LABEL-LEFT-OUT"]
+
+
+def test_gbk_layer_names_in_an_r2010_drawing_are_read_as_gbk(tmp_path):
+    """An R2010 DXF is UTF-8 by the format; one written in GBK had its layer garbled
+    ('\\udcc9\\udce8…'), a decoding warning, and --dxf-layer 设计线 could not select it."""
+    doc = ezdxf.new("R2010")
+    doc.header["$INSUNITS"] = 6
+    msp = doc.modelspace()
+    msp.add_lwpolyline([(0, 100), (500, 120), (1000, 110)], dxfattribs={"layer": "设计线"})
+    msp.add_lwpolyline([(0, 0), (30, 0)], dxfattribs={"layer": "地面线"})
+    utf8 = tmp_path / "utf8.dxf"
+    doc.saveas(utf8)
+    path = tmp_path / "gbk.dxf"
+    path.write_bytes(utf8.read_text(encoding="utf-8").encode("gbk"))
+    r = readers.read(path, dxf_layer="设计线", dxf_hscale=1.0, dxf_vscale=1.0)
+    assert r.profiles[0].alignment == "设计线"
+    (enc,) = [i for i in r.issues if i.code == "DXF-ENCODING"]
+    assert enc.severity == "warning" and "'地面线'" in enc.message and "'设计线'" in enc.message
+    assert "read as GBK" in enc.message and "utf-8" in enc.message
+    assert not [i for i in r.issues if i.code == "DXF-AUDIT-ERROR"]
+    plain = readers.read(utf8, dxf_layer="设计线", dxf_hscale=1.0, dxf_vscale=1.0)
+    assert not [i for i in plain.issues if i.code == "DXF-ENCODING"]

@@ -43,7 +43,7 @@ from ..options import DxfOptions
 # the one module this package replaced.
 from .centreline import centrelines
 from .drawing import EXACT_M, JOIN_M, MAX_ELEVATION_M, profile_drawing
-from .entities import Drawn, collect
+from .entities import Decoding, Drawn, collect
 from .layers import RANK_MARGIN, choose_layers
 from .load import (
     INSUNITS_M, MAX_COORD_M, MAX_DEPTH, MAX_DXF_BYTES, MAX_EXPLODED, audit_issues, check_options,
@@ -60,9 +60,13 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
     o = options or DxfOptions()
     check_options(path, o.origin, o.station0, o.datum, o.hscale, o.vscale)
     doc, auditor = load(path)
-    issues = audit_issues(auditor)
-    unit = drawing_unit(doc, issues)
-    by_layer, texts = collect(path, doc, unit)
+    unit_issues: list = []
+    unit = drawing_unit(doc, unit_issues)
+    decoding = Decoding(doc)
+    by_layer, texts = collect(path, doc, unit, decoding)
+    # The auditor's decoding errors are left out where every such text was read as GBK.
+    issues = audit_issues(auditor, decoded=bool(decoding.fixed) and not decoding.left) + unit_issues
+    issues += _gbk_issue(doc, decoding) if decoding.fixed else []
     if not by_layer:
         raise failure(path, "file.dxf-no-lines", both("file.dxf-no-eof") if not has_eof(path) else "")
     layers = choose_layers(path, by_layer, o.layer, issues, unit)
@@ -76,6 +80,14 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
     stationing = Stationing.for_unit(unit)  # a drawing in feet writes 100-ft stations, a metric one K
     profiles = [replace(p, stationing=stationing) for p in profiles]
     return ReadResult(tuple(profiles), tuple(issues))
+
+
+def _gbk_issue(doc, decoding: Decoding) -> list:
+    """The warning that text not in the file's declared encoding was read as GBK, naming it."""
+    names = sorted(decoding.fixed.values())
+    shown = ", ".join(map(repr, names[:5])) + (", …" if len(names) > 5 else "")
+    return [issue("DXF-ENCODING", "dxf-gbk", len(names), decoding.encoding, doc.dxfversion, shown,
+                  location="HEADER/$ACADVER", severity="warning")]
 
 
 def _layer_pieces(path, by_layer, layers) -> tuple[str, list, int]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from ...frozen import NamedTuple
 
 from ...errors import InputError
@@ -39,10 +40,13 @@ class Arc(NamedTuple):
         return self.cx + self.r * math.cos(a), self.cy + self.r * math.sin(a)
 
 
-def collect(path: str, doc, unit: float):
-    """The line entities by layer (as points) and the texts (value, x, y [m]) of model space."""
+def collect(path: str, doc, unit: float, decoding: Decoding | None = None):
+    """The line entities by layer (as points) and the texts (value, x, y [m]) of model space;
+    text that did not decode as the file says read as GBK where it decodes so (``decoding``
+    records which)."""
     msp = doc.modelspace()
     _check_size(path, doc, msp)
+    decoding = decoding if decoding is not None else Decoding(doc)
     by_layer: dict[str, list[Drawn]] = {}
     texts: list[tuple[str, float, float]] = []
     for k, (e, in_block) in enumerate(explode(msp)):
@@ -51,12 +55,44 @@ def collect(path: str, doc, unit: float):
             where = _entity_where(e, k)
             pts = _points(e, unit)
             _check_points(path, pts, where)
-            by_layer.setdefault(e.dxf.layer, []).append(Drawn(pts, _is_closed(e), in_block, where, drawn_arcs(e, unit)))
+            layer = decoding.text(e.dxf.layer)
+            by_layer.setdefault(layer, []).append(Drawn(pts, _is_closed(e), in_block, where, drawn_arcs(e, unit)))
         elif kind in ("TEXT", "MTEXT", "ATTRIB"):
             label = _text(e, unit)
             if label is not None:
-                texts.append(label)
+                texts.append((decoding.text(label[0]), label[1], label[2]))
     return by_layer, texts
+
+
+#: The characters ezdxf's loader leaves for bytes that did not decode ("surrogateescape").
+_UNDECODED = re.compile("[\udc80-\udcff]")
+
+
+class Decoding:
+    """Text the loader could not decode as the file says (UTF-8 from DXF R2007 on, the header's
+    $DWGCODEPAGE before): its bytes, kept by ezdxf as surrogates, decoded as GBK (a Chinese
+    drawing written by a program that ignores the rule), as the CSV and .zdm readers fall back
+    to it. ``fixed``: the strings so read; ``left``: those that do not decode as GBK either."""
+
+    def __init__(self, doc):
+        version = getattr(doc, "dxfversion", "AC1009")
+        self.encoding = "utf-8" if version >= "AC1021" else (getattr(doc, "encoding", None) or "cp1252")
+        self.fixed: dict[str, str] = {}
+        self.left: set[str] = set()
+
+    def text(self, s: str) -> str:
+        """``s`` as GBK where it holds undecoded bytes that decode so, else as it is."""
+        if not isinstance(s, str) or not _UNDECODED.search(s):
+            return s
+        if s in self.fixed:
+            return self.fixed[s]
+        try:
+            out = s.encode(self.encoding, "surrogateescape").decode("gbk")
+        except (UnicodeError, LookupError):
+            self.left.add(s)
+            return s
+        self.fixed[s] = out
+        return out
 
 
 def _check_size(path: str, doc, msp) -> None:

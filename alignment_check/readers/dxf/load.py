@@ -89,14 +89,17 @@ def _check_file(path: str) -> None:
         raise failure(path, "file.too-large-dxf", f"{size / 2**20:.0f}", MAX_DXF_BYTES // 2**20)
 
 
-def audit_issues(auditor) -> list[Issue]:
+def audit_issues(auditor, decoded: bool = False) -> list[Issue]:
     """The auditor's errors and repairs as counts by kind (a damaged file has hundreds of the
-    same repair), each with its first message and place as the example."""
+    same repair), each with its first message and place as the example; its decoding errors
+    left out where ``decoded`` (the reader read that text as GBK, and says so)."""
     out = []
     for entries, code, severity, verb in ((auditor.errors, "DXF-AUDIT-ERROR", "warning", "unrepaired"),
                                           (auditor.fixes, "DXF-AUDIT-FIX", "info", "repaired")):
         kinds: dict = {}
         for e in entries:
+            if decoded and getattr(getattr(e, "code", None), "name", "") == "DECODING_ERROR":
+                continue
             kinds.setdefault(getattr(e, "code", None), []).append(e)
         for kind, group in kinds.items():
             name = getattr(kind, "name", str(kind)).replace("_", " ").lower()
