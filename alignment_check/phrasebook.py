@@ -188,8 +188,11 @@ BOOK: dict[str, tuple[str, str]] = {
         "{0} 处文字不能按 {1}（文件版本 {2} 所规定的编码）解码，已按 GBK 读取（与 CSV、.zdm "
         "读取方式相同）：{3}"),
     "issue.dxf-pieces": (
-        "the centreline on layer {0} is in {1} pieces that do not meet: each is its own profile",
-        "图层 {0} 上的中线分为 {1} 段且互不相接：每段各作为一个纵断面"),
+        "the centreline on layer {0} is in {1} pieces that do not meet: each is its own profile, "
+        "its stations starting again at {2} m and running along its plan length (the road's "
+        "length across a gap is not drawn, so the pieces' stations are not chained): {3}",
+        "图层 {0} 上的中线分为 {1} 段且互不相接：每段各作为一个纵断面，桩号均从 {2} m 起按该段"
+        "平面长度重新起算（图中没有断开处的道路长度，故各段桩号不连续推算）：{3}"),
     "issue.dxf-joined": (
         "{0} of {1} m (elevation {2} m) between pieces closed at station {3} m",
         "图元之间 {1} m 的{0}（高差 {2} m）已在桩号 {3} m 处闭合"),
@@ -1907,6 +1910,9 @@ BOOK: dict[str, tuple[str, str]] = {
     "arg.dxf-layer-held": ("{0} ({1} entities, {2} drawing units long)",
                            "{0}（{1} 个实体，长 {2} 图形单位）"),
     "arg.dxf-layer-km": ("{0} ({1} km)", "{0}（{1} 公里）"),
+    "arg.dxf-piece": (
+        "piece {0} from ({1}, {2}) m to ({3}, {4}) m, {5} m long in plan",
+        "第 {0} 段自 ({1}, {2}) m 至 ({3}, {4}) m，平面长 {5} m"),
     "arg.dxf-label-left-out": (
         "{0} at {1} {2} (misses the axis by {3} m)", "{0}（{1} {2} 处，偏离该轴 {3} m）"),
     "arg.dxf-beyond": (

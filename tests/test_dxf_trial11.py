@@ -106,3 +106,24 @@ def test_gbk_layer_names_in_an_r2010_drawing_are_read_as_gbk(tmp_path):
     assert not [i for i in r.issues if i.code == "DXF-AUDIT-ERROR"]
     plain = readers.read(utf8, dxf_layer="设计线", dxf_hscale=1.0, dxf_vscale=1.0)
     assert not [i for i in plain.issues if i.code == "DXF-ENCODING"]
+
+
+def test_the_pieces_of_a_3d_centreline_say_their_stations_start_again(tmp_path):
+    """Two pieces 20 m apart: each its own profile from station 0 (the PVI at 700 m along the
+    road is K0+280 on piece 2), which the warning says, naming each piece's ends and length."""
+    doc = ezdxf.new("R2010")
+    doc.header["$INSUNITS"] = 6
+    msp = doc.modelspace()
+    cl = {"layer": "CL"}
+    msp.add_polyline3d([(x, 0, 100 + 0.04 * x) for x in range(0, 401, 20)], dxfattribs=cl)
+    msp.add_polyline3d([(x, 0, 116 + 0.01 * (x - 420)) for x in range(420, 1001, 20)],
+                       dxfattribs=cl)
+    path = tmp_path / "gap.dxf"
+    doc.saveas(path)
+    r = readers.read(path, dxf_station0=1000.0)
+    assert [p.pvis[0].station_m for p in r.profiles] == [1000.0, 1000.0]
+    (pieces,) = [i for i in r.issues if i.code == "DXF-PIECES"]
+    assert "its stations starting again at 1000 m" in pieces.message
+    said = pieces.message
+    assert "piece 1 from (0.000, 0.000) m to (400.000, 0.000) m, 400.000 m long in plan" in said
+    assert "piece 2 from (420.000, 0.000) m to (1000.000, 0.000) m, 580.000 m long in plan" in said

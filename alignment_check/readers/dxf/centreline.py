@@ -6,7 +6,7 @@ import math
 from ...frozen import replace
 
 from ...model import Profile
-from ...words import issue
+from ...words import both, issue, listed
 from .drawing import as_profile, join_pieces
 from .entities import dedupe
 
@@ -14,13 +14,22 @@ from .entities import dedupe
 def centrelines(path, layer, pieces, station0, issues) -> list[Profile]:
     chains = join_pieces([list(dedupe(p)) for p in pieces], layer, issues)
     if len(chains) > 1:
-        issues.append(issue("DXF-PIECES", "dxf-pieces", repr(layer), len(chains), location=f"layer {layer}",
-                            severity="warning"))
+        issues.append(_pieces_issue(layer, chains, station0))
     # A centreline's vertices sample the road (plan curves too), never its PVIs: always fitted,
     # and so is its plan (the pipeline fits ``plan_points``, ``fit.plan``).
     return [replace(as_profile(path, layer, "centreline" if len(chains) == 1 else f"piece {k}",
                                _plan_stations(c, station0), issues, sampled=True),
                     plan_points=_plan_points(c, station0)) for k, c in enumerate(chains, start=1)]
+
+
+def _pieces_issue(layer, chains, station0: float):
+    """The warning that the centreline is in pieces: each its own profile, its stations from
+    ``station0`` again (the road's length across a gap is not in the drawing: the pieces are not
+    chained on a guess), each piece named by its ends in plan and its plan length."""
+    named = [both("arg.dxf-piece", k, f"{c[0][0]:.3f}", f"{c[0][1]:.3f}", f"{c[-1][0]:.3f}", f"{c[-1][1]:.3f}",
+                  f"{_plan_stations(c, 0.0)[-1][0]:.3f}") for k, c in enumerate(chains, start=1)]
+    return issue("DXF-PIECES", "dxf-pieces", repr(layer), len(chains), f"{station0:g}", listed(named),
+                 location=f"layer {layer}", severity="warning")
 
 
 def _plan_stations(chain, station0: float) -> list[tuple[float, float]]:
