@@ -109,6 +109,8 @@ def test_the_trial_crest_holds_the_limit_it_meets(tmp_path):
     assert not [f for f in findings if f.severity == "error"], [f.message for f in findings]
     (vcr,) = [f for f in findings if f.code == "VC-R"]
     assert vcr.value == pytest.approx(1400.0, rel=1e-9)
+    # the drawn radius is exact (scales given): no fitted-value band, as the .zdm's has none
+    assert vcr.uncertainty is None and "fitted value" not in vcr.message
 
 
 def test_arcs_at_an_exaggerated_vertical_scale_are_fitted_and_said(tmp_path):

@@ -56,15 +56,23 @@ def pvi_index(geometry: Geometry, c: VerticalCurve) -> int:
 
 
 def curve_length(geometry: Geometry, c: VerticalCurve) -> float | None:
-    """Band [m] of a fitted curve's length."""
+    """Band [m] of a fitted curve's length (None for a drawn arc the drawing gives exactly)."""
     e = geometry.fit_errors
-    return None if e is None else band(e.curve_length_m[pvi_index(geometry, c)])
+    return None if e is None else _curve_band(geometry, e.curve_length_m, pvi_index(geometry, c))
 
 
 def curve_radius(geometry: Geometry, c: VerticalCurve) -> float | None:
-    """Band [m] of a fitted curve's radius."""
+    """Band [m] of a fitted curve's radius (None for a drawn arc the drawing gives exactly)."""
     e = geometry.fit_errors
-    return None if e is None else band(e.curve_radius_m[pvi_index(geometry, c)])
+    return None if e is None else _curve_band(geometry, e.curve_radius_m, pvi_index(geometry, c))
+
+
+def _curve_band(geometry: Geometry, pairs, k: int) -> float | None:
+    """The band of PVI ``k``'s curve value; None where it is a circular curve (only a drawn arc
+    is one in a fit: ``fit.arcs``) whose band is nil (its scales given as options): the value is
+    the drawing's, exact, as a PVI file's is."""
+    b = band(pairs[k])
+    return None if b == 0 and geometry.pvis[k].curve_type == "circular" else b
 
 
 def average(geometry: Geometry, length_m: float) -> float | None:
