@@ -175,9 +175,33 @@ BOOK: dict[str, tuple[str, str]] = {
     "issue.dxf-option-profile": ("{0} applies to profile drawings only", "{0} 仅适用于纵断面图"),
     "issue.dxf-mode": (
         "read as a {0} (layer {1}, {2} entities)", "按{0}读取（图层 {1}，{2} 个图元）"),
+    "issue.dxf-arc": (
+        "vertical curve at {0} drawn as a circular arc: checked with the arc's radius R {1} m "
+        "(a circular curve's R; the parabola fitted through its points has R {2} m), ±{3} m "
+        "from the drawing's scales",
+        "{0} 处竖曲线按圆弧绘制：按圆弧半径 R {1} m 检查（圆曲线的半径；按其各点拟合的抛物线 R 为 "
+        "{2} m），由图纸比例得 ±{3} m"),
+    "issue.dxf-arcs-scaled": (
+        "{0} circular arc(s) drawn at different horizontal and vertical scales ({1} and {2}): "
+        "not circles in metres, their curves fitted as parabolas through their points",
+        "{0} 段圆弧按不同的水平与竖向比例（{1} 与 {2}）绘制：换算为米后不是圆，其竖曲线按各点"
+        "拟合为抛物线"),
+    "issue.dxf-labels-left-out": (
+        "{0} axis: {1} label(s) in the row of its labels left out, their values off the line "
+        "the others make: {2} (a label written wrong, or not this axis's)",
+        "{0}轴：标注行中 {1} 个标注未采用，其数值偏离其余标注所成直线：{2}（标注写错，或不属于"
+        "该轴）"),
+    "issue.dxf-gbk": (
+        "{0} text(s) that do not decode as {1} (what the file's version {2} declares) read as "
+        "GBK, as the CSV and .zdm readers read such text: {3}",
+        "{0} 处文字不能按 {1}（文件版本 {2} 所规定的编码）解码，已按 GBK 读取（与 CSV、.zdm "
+        "读取方式相同）：{3}"),
     "issue.dxf-pieces": (
-        "the centreline on layer {0} is in {1} pieces that do not meet: each is its own profile",
-        "图层 {0} 上的中线分为 {1} 段且互不相接：每段各作为一个纵断面"),
+        "the centreline on layer {0} is in {1} pieces that do not meet: each is its own profile, "
+        "its stations starting again at {2} m and running along its plan length (the road's "
+        "length across a gap is not drawn, so the pieces' stations are not chained): {3}",
+        "图层 {0} 上的中线分为 {1} 段且互不相接：每段各作为一个纵断面，桩号均从 {2} m 起按该段"
+        "平面长度重新起算（图中没有断开处的道路长度，故各段桩号不连续推算）：{3}"),
     "issue.dxf-joined": (
         "{0} of {1} m (elevation {2} m) between pieces closed at station {3} m",
         "图元之间 {1} m 的{0}（高差 {2} m）已在桩号 {3} m 处闭合"),
@@ -2010,6 +2034,11 @@ BOOK: dict[str, tuple[str, str]] = {
     "arg.dxf-layer-held": ("{0} ({1} entities, {2} drawing units long)",
                            "{0}（{1} 个实体，长 {2} 图形单位）"),
     "arg.dxf-layer-km": ("{0} ({1} km)", "{0}（{1} 公里）"),
+    "arg.dxf-piece": (
+        "piece {0} from ({1}, {2}) m to ({3}, {4}) m, {5} m long in plan",
+        "第 {0} 段自 ({1}, {2}) m 至 ({3}, {4}) m，平面长 {5} m"),
+    "arg.dxf-label-left-out": (
+        "{0} at {1} {2} (misses the axis by {3} m)", "{0}（{1} {2} 处，偏离该轴 {3} m）"),
     "arg.dxf-beyond": (
         "; not an alignment (longer than any road: map coordinates?): {0}",
         "；不是路线（长于任何道路：是否为地图坐标？）：{0}"),

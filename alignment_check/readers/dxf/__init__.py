@@ -23,7 +23,10 @@ refused naming the cycle, and so is a drawing whose nested inserts multiply beyo
 joins the pieces of several layers), or the only candidate, or the one whose name marks a
 design line, or the one whose content stands out (``_rank``); otherwise an error lists the
 candidates with what they hold — never a guess among several. Arcs and bulges (vertical
-curves) and dense vertices are sampled into points and fitted by ``fit.fit_points``.
+curves) and dense vertices are sampled into points and fitted by ``fit.fit_points``; a profile
+drawing's circular arcs also ride on ``Profile.drawn_arcs`` exactly (centre and radius from the
+ARC or the bulge), where both axes have one scale (an arc drawn exaggerated is an ellipse in
+metres), and the fitted curve that is one of them is checked with its radius (``fit.arcs``).
 """
 
 from __future__ import annotations
@@ -40,7 +43,7 @@ from ..options import DxfOptions
 # the one module this package replaced.
 from .centreline import centrelines
 from .drawing import EXACT_M, JOIN_M, MAX_ELEVATION_M, profile_drawing
-from .entities import Drawn, collect
+from .entities import Decoding, Drawn, collect
 from .layers import RANK_MARGIN, choose_layers
 from .load import (
     INSUNITS_M, MAX_COORD_M, MAX_DEPTH, MAX_DXF_BYTES, MAX_EXPLODED, audit_issues, check_options,
@@ -57,21 +60,34 @@ def read(path: str, options: DxfOptions | None = None) -> ReadResult:
     o = options or DxfOptions()
     check_options(path, o.origin, o.station0, o.datum, o.hscale, o.vscale)
     doc, auditor = load(path)
-    issues = audit_issues(auditor)
-    unit = drawing_unit(doc, issues)
-    by_layer, texts = collect(path, doc, unit)
+    unit_issues: list = []
+    unit = drawing_unit(doc, unit_issues)
+    decoding = Decoding(doc)
+    by_layer, texts = collect(path, doc, unit, decoding)
+    # The auditor's decoding errors are left out where every such text was read as GBK.
+    issues = audit_issues(auditor, decoded=bool(decoding.fixed) and not decoding.left) + unit_issues
+    issues += _gbk_issue(doc, decoding) if decoding.fixed else []
     if not by_layer:
         raise failure(path, "file.dxf-no-lines", both("file.dxf-no-eof") if not has_eof(path) else "")
-    layers = choose_layers(path, by_layer, o.layer, issues)
+    layers = choose_layers(path, by_layer, o.layer, issues, unit)
     layer, pieces, n_entities = _layer_pieces(path, by_layer, layers)
     if _mode(path, o.mode, layer, pieces, n_entities, issues) == "profile":
         axes = read_axes(path, texts, unit, o.origin, o.station0, o.datum, o.hscale, o.vscale, issues)
-        profiles = [profile_drawing(path, layer, pieces, axes, issues)]
+        arcs = [(a, d.where) for name in layers for d in by_layer[name] for a in d.arcs]
+        profiles = [profile_drawing(path, layer, pieces, axes, issues, arcs)]
     else:  # 3d
         profiles = _centreline_profiles(path, layer, pieces, o, issues)
     stationing = Stationing.for_unit(unit)  # a drawing in feet writes 100-ft stations, a metric one K
     profiles = [replace(p, stationing=stationing) for p in profiles]
     return ReadResult(tuple(profiles), tuple(issues))
+
+
+def _gbk_issue(doc, decoding: Decoding) -> list:
+    """The warning that text not in the file's declared encoding was read as GBK, naming it."""
+    names = sorted(decoding.fixed.values())
+    shown = ", ".join(map(repr, names[:5])) + (", …" if len(names) > 5 else "")
+    return [issue("DXF-ENCODING", "dxf-gbk", len(names), decoding.encoding, doc.dxfversion, shown,
+                  location="HEADER/$ACADVER", severity="warning")]
 
 
 def _layer_pieces(path, by_layer, layers) -> tuple[str, list, int]:
