@@ -18,9 +18,10 @@ from __future__ import annotations
 import os
 from collections.abc import Iterable
 
-from .apiargs import PathLike, fspath_or_none, path_list, reader_options, typed
+from .apiargs import LANGS, PathLike, fspath_or_none, path_list, reader_options, typed
 from .apiplan import Plan, collect, prepare, renderers, run, simulation_plan, walk
 from .apireport import FLOAT_COLUMNS, FRAME_COLUMNS, Report
+from .files import refuse_input_out
 from .readers.options import ReaderOptions
 from .words import usage
 
@@ -61,16 +62,18 @@ def check(paths=(), ruleset: str = "scenic", design_speed_kmh: float | None = No
                    superelevation=typed("superelevation", superelevation, (str, os.PathLike)),
                    snow_ice=bool(typed("snow_ice", snow_ice, (bool,))),
                    truck=fspath_or_none(typed("truck", truck, (str, os.PathLike))))
-    return _whole(plan, jobs)
+    return _whole(plan, jobs, inputs=(plan.files + ((os.fspath(manifest),) if manifest else ())))
 
 
-def _whole(plan: Plan, jobs: int) -> Report:
+def _whole(plan: Plan, jobs: int, inputs: tuple[str, ...] = ()) -> Report:
     """Run keeping every report whole (geometry and traces, for the workbook and the frames),
-    the JSON entries encoded by the workers as the CLI's are."""
+    the JSON entries encoded by the workers as the CLI's are; ``inputs``: what the workbook
+    must not replace."""
     jobs = typed("jobs", jobs, (int,))
     if jobs is not None and jobs < 0:
         raise usage("usage.jobs", jobs)
-    return Report(run(plan, jobs=jobs or 0, encode_json=True, detail_sheets=len(plan.files)))
+    return Report(run(plan, jobs=jobs or 0, encode_json=True, detail_sheets=len(plan.files)),
+                  inputs=inputs)
 
 
 def simulate(path: PathLike, vehicle: str, speed_kmh: float, direction: str = "both", *, ruleset: str = "scenic",
@@ -88,7 +91,8 @@ def simulate(path: PathLike, vehicle: str, speed_kmh: float, direction: str = "b
                                                          dxf_datum=dxf_datum, dxf_hscale=dxf_hscale,
                                                          dxf_vscale=dxf_vscale),
                            verbose=bool(typed("verbose", verbose, (bool,))))
-    return Report(_whole(plan, 1).records, simulation=True)  # its workbook: the simulation's
+    # its workbook: the simulation's, never over the file simulated
+    return Report(_whole(plan, 1).records, simulation=True, inputs=plan.files)
 
 
 def derive(vehicle: str, speeds_kmh: Iterable[int] = (60, 50, 40, 30), ivl_kmh: float | None = None,
@@ -109,6 +113,8 @@ def derive(vehicle: str, speeds_kmh: Iterable[int] = (60, 50, 40, 30), ivl_kmh: 
     if not 0 < mvl < 1:
         raise usage("usage.mvl-fraction")
     vehicle = os.fspath(typed("vehicle", vehicle, (str, os.PathLike)))
+    if out is not None:  # refused before the work, as --out is: the vehicle file is an input
+        refuse_input_out(os.fspath(out), [vehicle_file(vehicle)], "usage.out-names-input")
     loss = typed("critical_loss_kmh", critical_loss_kmh, (float,))
     if loss is not None and loss <= 0:
         raise usage("usage.critical-loss")
@@ -118,6 +124,20 @@ def derive(vehicle: str, speeds_kmh: Iterable[int] = (60, 50, 40, 30), ivl_kmh: 
     if out is not None:
         write_ruleset(table, vehicle, os.fspath(out))
     return table
+
+
+def vehicle_file(name_or_path: str) -> str:
+    """The file a vehicle name or path reads (a bundled vehicle's too), for the never-overwrite
+    check; the name as given where it names none (loading it reports that)."""
+    from .config.files import resolve
+    from .errors import ConfigError
+
+    if not name_or_path:
+        return ""
+    try:
+        return str(resolve(name_or_path, "vehicles"))
+    except ConfigError:
+        return name_or_path
 
 
 def suggest(path: PathLike, ruleset: str = "scenic", design_speed_kmh: float | None = None,
@@ -145,13 +165,15 @@ def suggest(path: PathLike, ruleset: str = "scenic", design_speed_kmh: float | N
                    road_class=typed("road_class", road_class, (int,), (1, 2, 3, 4)),
                    reader_options=reader_options(units=units), verbose=bool(verbose))
     book = fspath_or_none(typed("workbook", workbook, (str, os.PathLike)))
-    if book is not None and not book.lower().endswith(".xlsx"):
-        raise ValueError(f"workbook {book!r}: must end in .xlsx")
-    if lang not in ("en", "zh"):
-        raise ValueError(f"lang must be 'en' or 'zh', not {lang!r}")
+    fixed_path = fspath_or_none(typed("fixed", fixed, (str, os.PathLike)))
+    if book is not None:  # refused before the work, as suggest --out x.xlsx is
+        if not book.lower().endswith(".xlsx"):
+            raise usage("usage.out-xlsx", book)
+        refuse_input_out(book, [os.fspath(path), fixed_path])
+    typed("lang", lang, (str,), LANGS)
     result = run_suggest(os.fspath(path), plan.ruleset, plan.options,
                          max_shift_m=None if shift is None else float(shift),
-                         fixed_path=fspath_or_none(typed("fixed", fixed, (str, os.PathLike))),
+                         fixed_path=fixed_path,
                          out=fspath_or_none(typed("out", out, (str, os.PathLike))))
     if book is not None:
         from .writers.xlsx.changes import write_changes

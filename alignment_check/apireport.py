@@ -12,11 +12,14 @@ class Report:
     """What a check found: the JSON document, its tables as DataFrames, the workbook.
 
     ``records`` is the report the writers render (``report.RunReport``); ``simulation``: the
-    report of :func:`simulate`, whose workbook is the simulation's (``simulate --out``)."""
+    report of :func:`simulate`, whose workbook is the simulation's (``simulate --out``);
+    ``inputs``: the files besides the checked ones (a manifest) that :meth:`to_excel` must not
+    replace (the checked files it never replaces either)."""
 
-    def __init__(self, records, simulation: bool = False):
+    def __init__(self, records, simulation: bool = False, inputs: tuple[str, ...] = ()):
         self.records = records
         self.simulation = simulation
+        self.inputs = tuple(inputs)
         self._doc = None
 
     def to_json(self) -> str:
@@ -35,12 +38,16 @@ class Report:
 
     def to_excel(self, path: PathLike, lang: str = "en", detail_sheets: int = 50) -> None:
         """The workbook ``--out`` writes (replaced whole, never half-written): a check's, or
-        for :func:`simulate`'s report the simulation's."""
+        for :func:`simulate`'s report the simulation's. A ``path`` naming an input (a checked
+        file, the manifest; a symlink or hard link to one) is a UsageError, as ``--out`` is."""
+        from .files import refuse_input_out
         from .writers import xlsx as excel
 
         typed("lang", lang, (str,), LANGS)
+        out = os.fspath(path)
+        refuse_input_out(out, [f.path for f in self.records.files] + list(self.inputs))
         write = excel.write_simulation if self.simulation else excel.write
-        write(self.records, os.fspath(path), lang=lang,
+        write(self.records, out, lang=lang,
               detail_sheets=typed("detail_sheets", detail_sheets, (int,)))
 
     def summary(self) -> dict:

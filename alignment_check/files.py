@@ -2,7 +2,8 @@
 
 The readers open their inputs through :func:`open_regular`, and the workbook's cover hashes the
 inputs it lists through it: a FIFO, a device or a folder is refused, named for what it is, before
-anything reads it (``docs/security.md``).
+anything reads it (``docs/security.md``). Outputs never replace an input (:func:`refuse_input_out`,
+the CLI's ``--out`` and the API's ``to_excel``/``out=`` alike).
 """
 
 from __future__ import annotations
@@ -10,8 +11,9 @@ from __future__ import annotations
 import errno
 import os
 import stat
+from collections.abc import Iterable
 
-from .errors import InputError
+from .errors import InputError, UsageError
 from .phrasebook import BOOK, Both, say
 
 
@@ -81,3 +83,30 @@ def open_regular(path: str):
         os.close(fd)
         raise _not_regular(path, mode)
     return os.fdopen(fd, "rb")
+
+
+def names_an_input(out: str, inputs: Iterable[str | None]) -> bool:
+    """Whether writing ``out`` would replace one of ``inputs``: the same path, or the same file
+    under another name (a symlink or a hard link to it: ``os.path.samefile``)."""
+    try:
+        target = os.path.abspath(out)
+    except ValueError:  # a NUL byte: names no file
+        return False
+    for p in inputs:
+        if not p:
+            continue
+        try:
+            if os.path.abspath(p) == target or (
+                    os.path.exists(p) and os.path.exists(target) and os.path.samefile(p, target)):
+                return True
+        except (OSError, ValueError):
+            pass
+    return False
+
+
+def refuse_input_out(out: str, inputs: Iterable[str | None],
+                     key: str = "usage.out-is-input") -> None:
+    """A :class:`UsageError` (the phrasebook's ``key``, naming ``out``) where ``out`` names an
+    input (:func:`names_an_input`): inputs are never overwritten, from the CLI or the API."""
+    if names_an_input(out, inputs):
+        raise UsageError(say(key, "en", out), (key, out))

@@ -167,3 +167,56 @@ def test_docs_api_examples_run(monkeypatch):
     result = doctest.testfile(str(ROOT / "docs" / "api.md"), module_relative=False,
                               optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     assert result.attempted >= 20 and result.failed == 0
+
+
+def _copies(tmp_path, src):
+    """``src`` copied into tmp_path, with a symlink and a hard link to the copy."""
+    import shutil
+
+    data = tmp_path / ("in" + Path(src).suffix)
+    shutil.copy(src, data)
+    (tmp_path / ("sym" + data.suffix)).symlink_to(data)
+    os.link(data, tmp_path / ("hard" + data.suffix))
+    return data, [data, tmp_path / ("sym" + data.suffix), tmp_path / ("hard" + data.suffix)]
+
+
+def test_api_outputs_never_replace_their_inputs(tmp_path):
+    """to_excel, simulate().to_excel, derive(out=) and suggest(workbook=) refuse an input (by
+    name, symlink or hard link) as the CLI's --out does: the same check, the same message (#23)."""
+    import shutil
+
+    data, names = _copies(tmp_path, SAMPLES / "huashan-scenic.xml")
+    before = data.read_bytes()
+    report = alignment_check.check(str(data))
+    sim = alignment_check.simulate(str(data), "jinlong-xmq6801g", 40)
+    for target in names:
+        for rep in (report, sim):
+            with pytest.raises(UsageError, match="names an input file; inputs are never overwritten"):
+                rep.to_excel(target)
+    assert data.read_bytes() == before
+    bus = tmp_path / "bus.toml"
+    shutil.copy(ROOT / "vehicles" / "jinlong-xmq6801g.toml", bus)
+    (tmp_path / "bus-sym.toml").symlink_to(bus)
+    vehicle = bus.read_bytes()
+    for target in (bus, tmp_path / "bus-sym.toml"):
+        with pytest.raises(UsageError, match="names an input file"):
+            alignment_check.derive(str(bus), [40], out=target)
+    with pytest.raises(UsageError, match="names an input file"):  # a bundled vehicle by name
+        alignment_check.derive("jinlong-xmq6801g", [40],
+                               out=ROOT / "vehicles" / "jinlong-xmq6801g.toml")
+    assert bus.read_bytes() == vehicle
+    manifest = tmp_path / "m.csv"
+    manifest.write_text("path,design_speed\nin.xml,40\n", encoding="utf-8")
+    (tmp_path / "m.xlsx").symlink_to(manifest)
+    with pytest.raises(UsageError, match="names an input file"):
+        alignment_check.check(manifest=manifest).to_excel(tmp_path / "m.xlsx")
+    assert manifest.read_text(encoding="utf-8").startswith("path,")
+
+
+def test_suggest_workbook_is_checked_as_the_clis(tmp_path):
+    kink = tmp_path / "k.csv"
+    kink.write_text("station,elevation\n0,100\n500,110\n1000,100\n")
+    with pytest.raises(UsageError, match="must end in .xlsx"):
+        alignment_check.suggest(str(kink), "jtg", 60, workbook=tmp_path / "x.zdm")
+    with pytest.raises(UsageError):
+        alignment_check.suggest(str(kink), "jtg", 60, lang="fr")

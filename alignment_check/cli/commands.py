@@ -129,27 +129,13 @@ def cmd_derive(args: argparse.Namespace, command_line: list[str]) -> int:
     if args.mvl_fraction is not None and not 0 < args.mvl_fraction < 1:
         raise usage("usage.mvl-fraction")
     # Refused before the work: a name that is no .toml, or the vehicle file itself (never overwritten).
-    check_toml_out(args.out, [_vehicle_file(args.vehicle)], "ruleset")
+    check_toml_out(args.out, [api.vehicle_file(args.vehicle)], "ruleset")
     table = api.derive(args.vehicle, speeds, args.ivl, args.mvl_fraction, altitude_m=args.altitude,
                        critical_loss_kmh=args.critical_loss)
     if args.out:
         _write_derived(table, args.vehicle, args.out, args.lang)
     _print_table(args.format, table, functools.partial(render_text, lang=args.lang), table)
     return 0
-
-
-def _vehicle_file(name_or_path: str) -> str:
-    """The file a vehicle name or path reads (a bundled vehicle's too), for the never-overwrite
-    check; the name as given where it names none (loading it reports that)."""
-    from ..config.files import resolve
-    from ..errors import ConfigError
-
-    if not name_or_path:
-        return ""
-    try:
-        return str(resolve(name_or_path, "vehicles"))
-    except ConfigError:
-        return name_or_path
 
 
 def _write_derived(table: dict, vehicle: str, out: str, lang: str = "en") -> None:
@@ -193,12 +179,12 @@ def _picked(profiles: tuple, alignment: str | None) -> tuple:
 
 
 def cmd_calibrate(args: argparse.Namespace, command_line: list[str]) -> int:
-    from .. import calibrate
+    from .. import api, calibrate
     from ..config import vehicle as vehicles
 
     base = vehicles.load(args.vehicle)
     names = [n.strip() for n in args.fit.split(",") if n.strip()]
-    check_toml_out(args.out, [args.profile, *args.trace, _vehicle_file(args.vehicle)])
+    check_toml_out(args.out, [args.profile, *args.trace, api.vehicle_file(args.vehicle)])
     # A bad road or trace is an InputError naming the file and the row: main() prints it, exit 2.
     prof, geometry = _road_profile(args)
     traces = [calibrate.read_trace(t) for t in args.trace]

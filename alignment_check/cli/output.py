@@ -13,7 +13,7 @@ from collections.abc import Iterable
 
 
 from ..phrasebook import say
-from ..files import os_reason
+from ..files import os_reason, refuse_input_out
 from ..words import term, usage
 
 
@@ -138,16 +138,6 @@ def write_workbook(report, out: str, simulation: bool = False, **kwargs) -> None
         raise usage("usage.workbook-left", out, os_reason(exc)) from None
 
 
-def _names_an_input(target: str, inputs: list[str]) -> bool:
-    for p in inputs:
-        try:
-            if os.path.exists(p) and os.path.samefile(p, target):
-                return True
-        except (OSError, ValueError):
-            pass
-    return False
-
-
 def check_out(out: str | None, inputs: list[str]) -> None:
     """Refuse an ``--out`` that cannot be written, or that names an input (a manifest too),
     before any file is checked: a batch is never run for a report that cannot be saved."""
@@ -168,8 +158,7 @@ def check_out(out: str | None, inputs: list[str]) -> None:
 
 def _check_replaceable(out: str, target: str, inputs: list[str]) -> None:
     """An existing ``--out`` is replaced only where it is a regular file and no input."""
-    if _names_an_input(target, inputs):
-        raise usage("usage.out-is-input", out)
+    refuse_input_out(out, inputs)
     if not os.path.isfile(target):
         raise usage("usage.out-not-regular", out)
 
@@ -192,9 +181,7 @@ def check_toml_out(out: str | None, inputs: list[str], what: str = "vehicle") ->
         return
     if not out.lower().endswith(".toml"):
         raise usage("usage.out-toml", out, term(what))
-    for src in inputs:
-        if os.path.exists(src) and os.path.exists(out) and os.path.samefile(src, out):
-            raise usage("usage.out-names-input", out)
+    refuse_input_out(out, inputs, "usage.out-names-input")
 
 
 def progress(done: int, total: int, failed: int, started: float, lang: str = "en") -> None:
