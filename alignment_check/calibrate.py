@@ -39,7 +39,6 @@ from .files import os_reason
 from .lsq import gauss_newton, positive
 from .model import Piece, Stationing
 from .model import VEHICLE_NUMERIC as _NUMERIC
-from .model import VEHICLE_OPTIONAL
 from .model import Vehicle
 from .phrasebook import say
 from .words import Both, both, failure, joined, text as worded_as, usage
@@ -339,26 +338,29 @@ def _calibration(prob: Problem, p: np.ndarray, J: np.ndarray, iterations: int) -
 
 def write_vehicle(cal: Calibration, base_sources: dict[str, str], name: str, path: str, road: str) -> None:
     """The fitted vehicle as a vehicle file (``config.write_toml``): the fitted parameters'
-    sources say how they were fitted, with their intervals; the others keep the base
-    vehicle's sources."""
+    sources say how they were fitted, with their intervals; every other parameter of the
+    vehicle's own fields (the driver's eye height too) is kept as the base vehicle had it,
+    with its source: the required ones always, an optional one where the base file gave it."""
+    from dataclasses import fields
+
     from .config import write_toml
 
     v = cal.vehicle
     traces = ", ".join(t["path"] for t in cal.traces)
-    vehicle = {"name": name, "title": f"{v.title or v.name}, calibrated on {road}"}
-    vehicle.update({k: getattr(v, k) for k in _NUMERIC})
+    vehicle: dict[str, Any] = {"name": name, "title": f"{v.title or v.name}, calibrated on {road}"}
     sources = {}
-    for k in _NUMERIC:
+    for k in (f.name for f in fields(Vehicle) if f.name not in ("name", "title", "path")):
         if k in cal.fitted:
             lo, hi = cal.intervals[k]
             sources[k] = (f"aligncheck calibrate: least squares of the simulated against the measured speeds on {road} "
                           f"(traces {traces}); {100 * LEVEL:g} % interval {lo:.6g}-{hi:.6g}; rms {cal.rms_kmh:.3f} km/h")
-        else:
+        elif k in _NUMERIC:
             sources[k] = base_sources.get(k, f"from {v.name}")
-    for k in VEHICLE_OPTIONAL:  # not fitted: kept with the base vehicle's source, where it has one
-        if k in base_sources:
-            vehicle[k] = getattr(v, k)
+        elif k in base_sources and getattr(v, k) is not None:  # optional: where the base had it
             sources[k] = base_sources[k]
+        else:
+            continue
+        vehicle[k] = getattr(v, k)
     write_toml(path, {"vehicle": vehicle, "sources": sources})
 
 

@@ -7,6 +7,7 @@ of a known size from a seeded generator. The fit must find the true values insid
 intervals, intervals of a sensible width, and an rms near the noise.
 """
 
+import dataclasses
 from dataclasses import replace
 
 import numpy as np
@@ -157,6 +158,15 @@ def test_command_writes_a_vehicle_file_usable_with_vehicle(run, tmp_path, truth_
     data = tomllib.loads(out.read_text(encoding="utf-8"))
     assert "least squares" in data["sources"]["power_kw"] and data["sources"]["eta"] == vehicles.sources(
         "jinlong-xmq6801g")["eta"]
+    # Every parameter the fit did not touch is the base vehicle's, with its source: the driver's
+    # eye height was dropped (#23, trial 11), and the sight rules then fell back to 1.2 m.
+    base, base_sources = vehicles.load("jinlong-xmq6801g"), vehicles.sources("jinlong-xmq6801g")
+    for f in dataclasses.fields(base):
+        if f.name not in ("name", "title", "path", "power_kw"):
+            assert getattr(fitted, f.name) == getattr(base, f.name), f.name
+    assert fitted.driver_eye_height_m == 1.8
+    assert {k: v for k, v in data["sources"].items() if k != "power_kw"} == {
+        k: v for k, v in base_sources.items() if k != "power_kw"}
     code, text, _ = run("simulate", road, "--vehicle", out, "--speed", "40")
     # simulate exits 1 exactly when the vehicle falls below the MVL (an MVL error)
     assert code == (1 if " MVL error" in text else 0) and "jinlong-xmq6801g-calibrated" in text
