@@ -3,9 +3,11 @@
 The table holds the values the ruleset file gets, rounded as the file states them: the MLS
 floored to 0.01 % and every LSL floored to whole metres (conservative: a limit never above what
 the vehicle does), so the printed table (text or JSON) and the file agree to the digit. Per
-speed, ``free_grade_percent`` is the steepest grade with no length limit: the grade one percent
-below the first limited row (a grade up to it never costs the vehicle the IVL; the look-up
-principle of ``rules.lookup``).
+speed, ``free_grade_percent`` is the steepest whole-percent grade with no length limit, computed:
+the vehicle never loses the IVL on it (nor, then, on any gentler grade; the look-up principle of
+``rules.lookup``). Where the first grade examined (3 %) is already limited, the gentler grades
+are computed down to the first that never costs the IVL, and each that does is a limited row:
+a grade is never declared free without the simulation saying so.
 """
 
 from __future__ import annotations
@@ -98,11 +100,31 @@ def row(speed_kmh: int, vehicle: Vehicle, ivl_kmh: float, mvl_fraction: float, e
         raise usage("usage.cannot-hold", vehicle.name, speed_kmh * (1 - mvl_fraction), speed_kmh)
     lsl: dict[str, float | None] = {g: _whole_m(d) for g, d in raw["lsl_m"].items()}
     _rows_past_mls(lsl, raw["mls_percent"], speed_kmh, vehicle, ivl_kmh, elevation_m)
-    limited = [int(g) for g, d in lsl.items() if d is not None]
-    if not limited:
+    if all(d is None for d in lsl.values()):
         raise usage("usage.never-loses", vehicle.name, ivl_kmh, speed_kmh, _STEEPEST_PERCENT)
+    free = _free_grade(lsl, speed_kmh, vehicle, ivl_kmh, elevation_m)
     return {"speed_kmh": speed_kmh, "mls_percent": round(floor_to(raw["mls_percent"], 0.01), 2),
-            "free_grade_percent": min(limited) - 1, "lsl_m": lsl}
+            "free_grade_percent": free, "lsl_m": dict(sorted(lsl.items(), key=lambda kv: int(kv[0])))}
+
+
+def _free_grade(lsl: dict[str, float | None], speed_kmh: int, vehicle: Vehicle, ivl_kmh: float,
+                elevation_m: float) -> int:
+    """The steepest whole-percent grade below the first limited row on which the vehicle never
+    loses the IVL, computed: gentler grades not in ``lsl`` are simulated (rows added in place)
+    down to the first that never costs it; a vehicle that loses it even on the level is refused
+    (no grade is free of a length limit)."""
+    from . import climb
+
+    grade = min(int(g) for g, d in lsl.items() if d is not None) - 1
+    while grade >= 0:
+        key = str(grade)
+        if key not in lsl:
+            lsl[key] = _whole_m(climb.distance_to_lose_m(float(speed_kmh), ivl_kmh, grade / 100.0,
+                                                         vehicle, elevation_m))
+        if lsl[key] is None:
+            return grade
+        grade -= 1
+    raise usage("usage.loses-on-level", vehicle.name, ivl_kmh, speed_kmh)
 
 
 def _whole_m(distance_m: float | None) -> float | None:
@@ -147,7 +169,8 @@ def render_text(table: dict, lang: str = "en") -> list[str]:
     lines = [say("derive.head", lang, table["vehicle"]["name"], table["ivl_kmh"], 100 * table["mvl_fraction"],
                  table["elevation_m"]), head]
     for r in table["rows"]:
-        cells = [_lsl_cell(r["lsl_m"].get(str(g), "")) for g in grades]
+        lowest = min(int(g) for g in r["lsl_m"])  # gentler than a row's first grade: free
+        cells = [_lsl_cell(r["lsl_m"].get(str(g), None if g < lowest else "")) for g in grades]
         lines.append(f"{r['speed_kmh']:>10} {r['mls_percent']:>7.2f} {r['free_grade_percent']:>7} " + " ".join(cells))
     return lines + _critical_lines(table, lang)
 
@@ -185,9 +208,9 @@ def ruleset_data(table: dict, vehicle_ref: str, jtg_speeds_kmh: tuple[int, ...])
                 "max_grade_percent": {s: r["mls_percent"] for s, r in by_speed.items()},
                 "reconstruction_speeds_kmh": []},
         code("max_length_m"): _lsl_rule(by_speed),
-        code("ivl_kmh"): {"severity": "warning", "clause": "derived (IVL)", "source": "aligncheck derive --ivl",
+        code("ivl_kmh"): {"enabled": True, "severity": "warning", "clause": "derived (IVL)", "source": "aligncheck derive --ivl",
                 "ivl_kmh": table["ivl_kmh"]},
-        code("mvl_fraction"): {"severity": "error", "clause": "derived (MVL)", "source": "aligncheck derive --mvl-fraction",
+        code("mvl_fraction"): {"enabled": True, "severity": "error", "clause": "derived (MVL)", "source": "aligncheck derive --mvl-fraction",
                 "mvl_fraction": table["mvl_fraction"]}}}
 
 
@@ -221,7 +244,7 @@ def _lsl_rule(by_speed: dict[str, dict]) -> dict:
     return {
         "clause": "derived (paper Table 3 method, LSL)",
         "source": "aligncheck derive: distance to lose the IVL on a constant grade; floored to whole metres; "
-                  "free grade one percent below the first limited row",
+                  "free grade the steepest whole-percent grade that never costs the IVL (simulated)",
         "max_length_m": {s: {g: int(d) for g, d in r["lsl_m"].items() if d is not None} for s, r in by_speed.items()},
         "free_grade_percent": {s: r["free_grade_percent"] for s, r in by_speed.items()}}
 
@@ -237,6 +260,8 @@ def write_ruleset(table: dict, vehicle_ref: str, path: str) -> None:
         f"Derived by `aligncheck derive` for the vehicle below (IVL {table['ivl_kmh']:g} km/h, MVL "
         f"{100 * table['mvl_fraction']:g} %, elevation {table['elevation_m']:g} m).",
         "MLS: grade whose equilibrium speed (eq. 5) is V·(1 − MVL); LSL: distance at which the vehicle",
-        "entering at V on a constant grade has lost the IVL (eqs. 6-7). Vehicle parameters:",
+        "entering at V on a constant grade has lost the IVL (eqs. 6-7). IVL and MVL are enabled",
+        "(jtg, which this extends, has them off): the ruleset names the vehicle, whose simulated",
+        "speed loss they judge. Vehicle parameters:",
         *[f"  {k} = {val!r}" for k, val in table["vehicle"].items()]])
     write_toml(path, ruleset_data(table, vehicle_ref, jtg.speeds_kmh), comment)

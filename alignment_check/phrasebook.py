@@ -2556,6 +2556,11 @@ BOOK: dict[str, tuple[str, str]] = {
         "the speed",
         "{0} 从 {2} km/h 驶入，在 {3} % 及以下的任何纵坡上都不会损失 {1:g} km/h："
         "请给出低于该速度的 --ivl"),
+    "usage.loses-on-level": (
+        "{0} loses {1:g} km/h from {2} km/h even on a level road: no grade is free of a length "
+        "limit; give a larger --ivl or a lower speed",
+        "{0} 从 {2} km/h 驶入，即使在平坡上也会损失 {1:g} km/h：没有不限坡长的纵坡；"
+        "请给出更大的 --ivl 或更低的速度"),
     "usage.profile-none": (
         "--profile {0}: no matching profiles; pick one with --alignment (the file has: {1})",
         "--profile {0}：没有相符的纵断面；请用 --alignment 选择一个（文件中有：{1}）"),

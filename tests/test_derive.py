@@ -70,18 +70,48 @@ def test_derive_out_loads_and_prints_the_files_values(run, run_json, tmp_path):
     assert rs.rules["LSL"].params["free_grade_percent"] == free
 
 
-@pytest.mark.parametrize("speed", [60, 50, 40, 30])
-def test_free_grade_is_where_the_equilibrium_speed_is_the_ivl_bound(speed):
+TRUCK = vehicles.load("cn-six-axle-49t")
+
+
+@pytest.mark.parametrize("vehicle, speed", [(BUS, 60), (BUS, 50), (BUS, 40), (BUS, 30),
+                                            (TRUCK, 80), (TRUCK, 60), (TRUCK, 100)])
+def test_free_grade_is_where_the_equilibrium_speed_is_the_ivl_bound(vehicle, speed):
     """Independent of the LSL integration: a grade never costs the IVL exactly when its
     equilibrium speed (eq. 5) stays at or above V − IVL; the free grade is the steepest whole
-    percent below that grade, and the rows above it are limited."""
-    r = row(speed, BUS, 10.0, 0.5)
-    bound_percent = 100 * climb.grade_for_equilibrium(speed - 10.0, BUS)
-    assert r["free_grade_percent"] == max(math.floor(bound_percent - 1e-9), 2)
+    percent below that grade, and every row above it, down to it, is limited. The truck at
+    80 km/h loses the IVL on 3 % and on 2 %: 2 % was declared free, one percent below the
+    first row examined, without being computed (#23, trial 11)."""
+    r = row(speed, vehicle, 10.0, 0.5)
+    bound_percent = 100 * climb.grade_for_equilibrium(speed - 10.0, vehicle)
+    assert r["free_grade_percent"] == math.floor(bound_percent - 1e-9) >= 0
     assert all((d is None) == (int(g) <= r["free_grade_percent"]) for g, d in r["lsl_m"].items())
-    raw = climb.derive_row(speed, BUS, 10.0, 0.5)
+    grades = sorted(int(g) for g in r["lsl_m"])
+    assert grades == list(range(grades[0], grades[-1] + 1)) and grades[0] <= r["free_grade_percent"] + 1
+    raw = climb.derive_row(speed, vehicle, 10.0, 0.5)
+    assert all(d == math.floor(raw["lsl_m"][g] if g in raw["lsl_m"] else climb.distance_to_lose_m(
+        speed, 10.0, int(g) / 100, vehicle)) for g, d in r["lsl_m"].items() if d is not None)
     assert r["mls_percent"] == pytest.approx(math.floor(100 * raw["mls_percent"]) / 100, abs=1e-12)
-    assert all(d == math.floor(raw["lsl_m"][g]) for g, d in r["lsl_m"].items() if d is not None)
+
+
+def test_a_derived_ruleset_judges_its_vehicle_as_simulate_does(run_json, tmp_path):
+    """The derived ruleset names its vehicle and enables IVL and MVL (jtg, which it extends,
+    has them off): a check under it gives the IVL warning ``simulate`` gives (#23, trial 11)."""
+    out = tmp_path / "truck.toml"
+    write_ruleset(derive(TRUCK, [80, 60], 10.0, 0.5), "cn-six-axle-49t", str(out))
+    rules = tomllib.loads(out.read_text(encoding="utf-8"))["rules"]
+    assert rules["IVL"]["enabled"] is True and rules["MVL"]["enabled"] is True
+    assert "IVL and MVL are enabled" in out.read_text(encoding="utf-8")
+    road = tmp_path / "g2.csv"
+    road.write_text("station,elevation\n0,100\n3000,160\n", encoding="utf-8")  # 2 %, 3 km
+
+    def ivl(doc):
+        return [(f["start_m"], f["end_m"], f["value"]) for f in doc["files"][0]["profiles"][0]["findings"]
+                if f["code"] == "IVL" and f.get("direction", "forward") == "forward"]
+
+    _, checked, _ = run_json(road, "--ruleset", out, "--design-speed", "80")
+    _, simulated, _ = run_json("simulate", road, "--vehicle", "cn-six-axle-49t", "--speed", "80",
+                               "--direction", "forward")
+    assert ivl(checked) and ivl(checked) == ivl(simulated)
 
 
 def test_a_row_with_no_limited_grade_up_to_the_mls_gets_the_first_limited_grade_past_it(tmp_path):

@@ -307,8 +307,11 @@ def test_critical_lengths_are_the_lsl_for_a_15_kmh_loss(run_json):
     )
     assert table["critical_loss_kmh"] == 15
     for row in table["rows"]:
-        for g, d in row["lsl_m"].items():
-            assert row["critical_length_m"][g] == d
+        # lsl_m may reach below the critical grades listed (2 % up): down to its free grade
+        common = set(row["lsl_m"]) & set(row["critical_length_m"])
+        assert common == {g for g in row["lsl_m"] if int(g) >= 2}
+        for g in common:
+            assert row["critical_length_m"][g] == row["lsl_m"][g]
 
 
 def test_critical_lengths_shorten_with_the_grade(run):
