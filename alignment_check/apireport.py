@@ -70,7 +70,8 @@ class Report:
     def findings_frame(self):
         """Every finding (``code``, ``severity``, ``start_m``, ``end_m``, ``value``, ``limit``,
         ``unit``, ``clause``, ``message``, ``direction``, ``start_display``, ``end_display``,
-        ``uncertainty``, ``simulated``; missing where a finding has no such value)."""
+        ``uncertainty``, ``simulated``, ``sight_line`` (sight findings: eye and object
+        stations), ``plan_m``; missing where a finding has no such value)."""
         return self._frame("findings", extra=self._finding_extras())
 
     def segments_frame(self):
@@ -89,9 +90,20 @@ class Report:
         rows = []
         for where, prof in self._profiles():
             rows += [{**where, **e} for e in prof.get("horizontal", ())]
-        return _data_frame(rows, ["path", "alignment", "profile", "kind", "start_m", "end_m",
-                                  "start_display", "end_display", "radius_m", "start_radius_m",
-                                  "end_radius_m"])
+        return _data_frame(rows, list(FRAME_COLUMNS["horizontal"]))
+
+    def failed_frame(self):
+        """Every file and profile that could not be checked, with its ``error`` (what went wrong
+        and where; a failed file has no alignment and profile): the workbook's Failed sheet.
+        The other frames have rows only for what was checked."""
+        rows = []
+        for f in self.to_dict()["files"]:
+            if f["status"] == "failed":
+                rows.append({"path": f["path"], "alignment": None, "profile": None,
+                             "error": f["error"]})
+            rows += [{"path": f["path"], "alignment": p["alignment"], "profile": p["profile"],
+                      "error": p["error"]} for p in f["profiles"] if p.get("status") == "failed"]
+        return _data_frame(rows, list(FRAME_COLUMNS["failed"]))
 
     def issues_frame(self):
         """Every issue a reader or stage reported (``code``, ``severity``, ``message``,
@@ -160,18 +172,22 @@ _WHERE = ("path", "alignment", "profile")
 FRAME_COLUMNS: dict[str, tuple[str, ...]] = {
     "findings": _WHERE + ("code", "severity", "start_m", "end_m", "value", "limit", "unit",
                           "clause", "message", "direction", "start_display", "end_display",
-                          "uncertainty", "simulated"),
+                          "uncertainty", "simulated", "sight_line", "plan_m"),
     "segments": _WHERE + ("start_m", "end_m", "start_display", "end_display", "grade_percent",
                           "length_m", "start_elevation_m", "end_elevation_m"),
     "curves": _WHERE + ("pvi_m", "start_m", "end_m", "length_m", "radius_m", "kind", "type"),
+    "horizontal": _WHERE + ("kind", "start_m", "end_m", "start_display", "end_display", "radius_m",
+                            "start_radius_m", "end_radius_m"),
     "issues": _WHERE + ("code", "severity", "message", "location"),
     "speed": _WHERE + ("vehicle", "direction", "entry_speed_kmh", "min_speed_kmh", "max_drop_kmh",
                        "stalled_at_m", "energy_kwh", "station_m", "speed_kmh"),
+    "failed": _WHERE + ("error",),
 }
 FLOAT_COLUMNS = frozenset({"start_m", "end_m", "value", "limit", "uncertainty", "grade_percent",
                            "length_m", "start_elevation_m", "end_elevation_m", "pvi_m", "radius_m",
                            "entry_speed_kmh", "min_speed_kmh", "max_drop_kmh", "stalled_at_m",
-                           "station_m", "speed_kmh", "energy_kwh"})
+                           "station_m", "speed_kmh", "energy_kwh", "start_radius_m",
+                           "end_radius_m"})
 
 
 def _data_frame(rows: list[dict], columns: list[str]):

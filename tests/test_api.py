@@ -220,3 +220,46 @@ def test_suggest_workbook_is_checked_as_the_clis(tmp_path):
         alignment_check.suggest(str(kink), "jtg", 60, workbook=tmp_path / "x.zdm")
     with pytest.raises(UsageError):
         alignment_check.suggest(str(kink), "jtg", 60, lang="fr")
+
+
+_FRAMES = {"findings": "findings_frame", "segments": "segments_frame", "curves": "curves_frame",
+           "horizontal": "horizontal_frame", "issues": "issues_frame", "speed": "speed_frame",
+           "failed": "failed_frame"}
+
+
+def _assert_documented(frame, key):
+    from alignment_check.api import FLOAT_COLUMNS, FRAME_COLUMNS
+
+    assert list(frame.columns) == list(FRAME_COLUMNS[key]), key
+    assert {c: str(t) for c, t in frame.dtypes.items()} == {
+        c: "float64" if c in FLOAT_COLUMNS else "object" for c in FRAME_COLUMNS[key]}, key
+
+
+def test_every_frame_keeps_its_documented_columns_and_dtypes(tmp_path):
+    """Whether a frame has rows or none, and whatever the findings hold: findings_frame gained
+    sight_line only where a sight finding existed, FRAME_COLUMNS lacked horizontal and failed,
+    an empty horizontal_frame had object radii (#23, trial 11)."""
+    from alignment_check.api import FRAME_COLUMNS
+
+    assert set(_FRAMES) == set(FRAME_COLUMNS)
+    kink = tmp_path / "kink.csv"  # a 2 %/-2 % kink: sight findings (sight_line)
+    kink.write_text("station,elevation\n0,100\n500,110\n1000,100\n")
+    sight = alignment_check.check(str(kink), ruleset="jtg", design_speed_kmh=60)
+    assert sight.findings_frame()["sight_line"].notna().any()
+    plain = alignment_check.check(str(SAMPLES / "huashan-scenic.xml"))
+    assert sight.horizontal_frame().empty and plain.failed_frame().empty  # empty frames too
+    for report in (sight, plain):
+        for key, method in _FRAMES.items():
+            _assert_documented(getattr(report, method)(), key)
+
+
+def test_failed_files_and_profiles_are_rows_of_failed_frame(tmp_path):
+    """A file that could not be checked was in no frame: check(["nope.csv", good]) said
+    failed: 1 and every frame showed only the good file (#23, trial 11)."""
+    good = str(SAMPLES / "huashan-scenic.xml")
+    report = alignment_check.check([str(tmp_path / "nope.csv"), good])
+    assert report.summary()["failed"] == 1
+    failed = report.failed_frame()
+    assert failed[["path", "alignment", "profile"]].values.tolist() == [[str(tmp_path / "nope.csv"), None, None]]
+    assert "No such file" in failed.loc[0, "error"]
+    assert alignment_check.check(good).failed_frame().empty
