@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import csv
 import math
-from .frozen import dataclass, replace
+from .frozen import dataclass, fields, replace
 from statistics import NormalDist
 from typing import Any
 
@@ -341,8 +341,6 @@ def write_vehicle(cal: Calibration, base_sources: dict[str, str], name: str, pat
     sources say how they were fitted, with their intervals; every other parameter of the
     vehicle's own fields (the driver's eye height too) is kept as the base vehicle had it,
     with its source: the required ones always, an optional one where the base file gave it."""
-    from dataclasses import fields
-
     from .config import write_toml
 
     v = cal.vehicle
