@@ -109,6 +109,8 @@ def derive(vehicle: str, speeds_kmh: Iterable[int] = (60, 50, 40, 30), ivl_kmh: 
     speeds = [typed("speeds_kmh", s, (int,)) for s in speeds_kmh]
     if not speeds or any(s <= 0 for s in speeds):
         raise usage("usage.speeds-positive")
+    if len(set(speeds)) < len(speeds):  # a ruleset's speeds_kmh lists each speed once
+        raise usage("usage.speeds-distinct", ",".join(map(str, speeds)))
     ivl, mvl = default_losses(typed("ivl_kmh", ivl_kmh, (float,)), typed("mvl_fraction", mvl_fraction, (float,)))
     if not 0 < mvl < 1:
         raise usage("usage.mvl-fraction")

@@ -5,11 +5,13 @@ argparse does for its text."""
 
 from __future__ import annotations
 
+import math
 import os
+from collections.abc import Mapping
 from typing import Union
 
 from .words import usage
-from .readers.options import ReaderOptions
+from .readers.options import MAX_STATION_M, SCALE_RANGE, ReaderOptions
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -50,6 +52,9 @@ def path_list(paths) -> list[str]:
         return []
     if isinstance(paths, (str, bytes, os.PathLike)):
         return [os.fsdecode(paths)]
+    if isinstance(paths, Mapping):  # its keys would be iterated silently, its values dropped
+        raise TypeError(f"paths must be a path or a list of paths (str, bytes or os.PathLike), "
+                        f"not {type(paths).__name__}")
     try:
         out = list(paths)
     except TypeError:
@@ -72,17 +77,32 @@ def reader_options(*, units: str | None = None, dxf_layer: str | None = None,
     opts = {"units": typed("units", units, (str,), UNITS),
             "dxf_layer": typed("dxf_layer", dxf_layer, (str,)),
             "dxf_mode": typed("dxf_mode", dxf_mode, (str,), DXF_MODES)}
-    for key, value in (("dxf_station0", dxf_station0), ("dxf_datum", dxf_datum),
-                       ("dxf_hscale", dxf_hscale), ("dxf_vscale", dxf_vscale)):
-        opts[key] = None if value is None else float(typed(key, value, (float,)))
+    stations, scales = (-MAX_STATION_M, MAX_STATION_M), SCALE_RANGE
+    for key, value, bounds in (("dxf_station0", dxf_station0, stations),
+                               ("dxf_datum", dxf_datum, stations),
+                               ("dxf_hscale", dxf_hscale, scales),
+                               ("dxf_vscale", dxf_vscale, scales)):
+        if value is not None:
+            opts[key] = bounded(key, float(typed(key, value, (float,))), bounds)
     if dxf_origin is not None:
         try:
             x, y = (float(typed("dxf_origin", v, (float,))) for v in dxf_origin)
         except (TypeError, ValueError):
             raise TypeError(f"dxf_origin must be a pair of numbers (x, y), "
                             f"not {dxf_origin!r}") from None
+        if not all(math.isfinite(c) and abs(c) <= MAX_STATION_M for c in (x, y)):
+            raise usage("usage.dxf-origin", f"{MAX_STATION_M:g}", repr(dxf_origin))
         opts["dxf_origin"] = (x, y)
     return ReaderOptions.of(opts)
+
+
+def bounded(name: str, value: float, bounds: tuple[float, float]) -> float:
+    """``value`` where it is finite and within ``bounds`` (the CLI's for the same option), else
+    the UsageError the CLI's refusal is (``--dxf-hscale 0``: a usage error, not a failed file)."""
+    low, high = bounds
+    if not (math.isfinite(value) and low <= value <= high):
+        raise usage("usage.option-bounds", name, f"{low:g}", f"{high:g}", repr(value))
+    return value
 
 def fspath_or_none(value):
     return None if value is None else os.fspath(value)

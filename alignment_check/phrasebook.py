@@ -2520,6 +2520,9 @@ BOOK: dict[str, tuple[str, str]] = {
     "usage.jobs": (
         "jobs must be 0 (the CPU count) or more, not {0}",
         "jobs 须为 0（即 CPU 个数）或更大，而不是 {0}"),
+    "usage.option-bounds": (
+        "{0} must be a finite number >= {1} and <= {2}, not {3}",
+        "{0} 须为不小于 {1} 且不大于 {2} 的有限数，而不是 {3}"),
     "usage.dxf-origin": (
         "--dxf-origin must be X,Y (finite, within ±{0}), not {1}",
         "--dxf-origin 须为 X,Y（有限数，在 ±{0} 以内），而不是 {1}"),
@@ -2541,6 +2544,8 @@ BOOK: dict[str, tuple[str, str]] = {
     "usage.speeds-range": (
         "--speeds needs speeds above 0 and at most {0} km/h",
         "--speeds 的速度须大于 0 且不超过 {0} km/h"),
+    "usage.speeds-distinct": (
+        "--speeds {0}: give each speed once", "--speeds {0}：每个速度只能给出一次"),
     "usage.speeds-positive": ("--speeds needs positive speeds", "--speeds 的速度须为正数"),
     "usage.mvl-fraction": (
         "--mvl-fraction must be between 0 and 1", "--mvl-fraction 须在 0 与 1 之间"),

@@ -263,3 +263,24 @@ def test_failed_files_and_profiles_are_rows_of_failed_frame(tmp_path):
     assert failed[["path", "alignment", "profile"]].values.tolist() == [[str(tmp_path / "nope.csv"), None, None]]
     assert "No such file" in failed.loc[0, "error"]
     assert alignment_check.check(good).failed_frame().empty
+
+
+def test_api_refuses_what_the_cli_refuses(run, tmp_path):
+    """derive --speeds 40,40 wrote speeds_kmh = [40, 40]; check({path: 1}) iterated the dict's
+    keys; check(dxf_hscale=0) was a failed file where --dxf-hscale 0 is a usage error (#23)."""
+    dxf = str(SAMPLES / "huashan-profile.dxf")
+    with pytest.raises(UsageError, match="give each speed once"):
+        alignment_check.derive("jinlong-xmq6801g", [40, 40], out=tmp_path / "d.toml")
+    assert not (tmp_path / "d.toml").exists()
+    code, _, err = run("derive", "--vehicle", "jinlong-xmq6801g", "--speeds", "40,40")
+    assert code == 2 and "give each speed once" in err
+    with pytest.raises(TypeError, match="not dict"):
+        alignment_check.check({dxf: 1})
+    for kw in (dict(dxf_hscale=0), dict(dxf_vscale=1e10), dict(dxf_station0=float("nan")),
+               dict(dxf_datum=3e6), dict(dxf_origin=(0, float("inf")))):
+        with pytest.raises(UsageError):
+            alignment_check.check(dxf, **kw)
+        option, value = next(iter(kw.items()))
+        text = ",".join(map(str, value)) if isinstance(value, tuple) else str(value)
+        code, _, _ = run(dxf, "--" + option.replace("_", "-"), text)
+        assert code == 2, kw

@@ -12,6 +12,7 @@ from functools import cached_property
 from typing import NoReturn, TYPE_CHECKING, Any
 from collections.abc import Callable
 
+from ..readers.options import MAX_STATION_M, SCALE_RANGE
 from ..words import usage
 from ..version import __version__
 
@@ -27,8 +28,6 @@ SUBCOMMANDS = COMMANDS[1:]
 # standard: no road's design speed is near 200 km/h (JTG D20's highest is 120), no profile is
 # longer than 2000 km (the readers' bound), no drawing scale beyond 10⁹ either way.
 MAX_SPEED_KMH = 200.0
-MAX_STATION_M = 2_000_000.0
-SCALE_RANGE = (1e-9, 1e9)
 MAX_JOBS = 1024
 
 

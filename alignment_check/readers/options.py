@@ -16,6 +16,12 @@ from typing import Any, ClassVar, Protocol, TypeVar
 
 from ..model import ReadResult
 
+# The bounds of the readers' numeric options, the CLI's (cli.parsers) and the API's
+# (apiargs.reader_options) alike: sanity bounds, not limits of a standard: no profile is longer
+# than 2000 km, no drawing scale beyond 10⁹ either way.
+MAX_STATION_M = 2_000_000.0
+SCALE_RANGE = (1e-9, 1e9)
+
 
 @dataclass(frozen=True)
 class CsvOptions:
