@@ -335,7 +335,9 @@ def test_the_api_writes_the_workbook_too(tmp_path):
     res = alignment_check.suggest(SAMPLES / "huashan-scenic.xml", ruleset="jtg", workbook=book,
                                   lang="zh")
     assert res.exit_code == 0 and _cells(book)[0] == "修改建议"
-    with pytest.raises(ValueError, match="xlsx"):
+    from alignment_check.errors import UsageError
+
+    with pytest.raises(UsageError, match="xlsx"):  # a ValueError before #23 (trial 11)
         alignment_check.suggest(SAMPLES / "huashan-scenic.xml", workbook=tmp_path / "x.csv")
 
 
