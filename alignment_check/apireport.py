@@ -12,11 +12,14 @@ class Report:
     """What a check found: the JSON document, its tables as DataFrames, the workbook.
 
     ``records`` is the report the writers render (``report.RunReport``); ``simulation``: the
-    report of :func:`simulate`, whose workbook is the simulation's (``simulate --out``)."""
+    report of :func:`simulate`, whose workbook is the simulation's (``simulate --out``);
+    ``inputs``: the files besides the checked ones (a manifest) that :meth:`to_excel` must not
+    replace (the checked files it never replaces either)."""
 
-    def __init__(self, records, simulation: bool = False):
+    def __init__(self, records, simulation: bool = False, inputs: tuple[str, ...] = ()):
         self.records = records
         self.simulation = simulation
+        self.inputs = tuple(inputs)
         self._doc = None
 
     def to_json(self) -> str:
@@ -35,12 +38,16 @@ class Report:
 
     def to_excel(self, path: PathLike, lang: str = "en", detail_sheets: int = 50) -> None:
         """The workbook ``--out`` writes (replaced whole, never half-written): a check's, or
-        for :func:`simulate`'s report the simulation's."""
+        for :func:`simulate`'s report the simulation's. A ``path`` naming an input (a checked
+        file, the manifest; a symlink or hard link to one) is a UsageError, as ``--out`` is."""
+        from .files import refuse_input_out
         from .writers import xlsx as excel
 
         typed("lang", lang, (str,), LANGS)
+        out = os.fspath(path)
+        refuse_input_out(out, [f.path for f in self.records.files] + list(self.inputs))
         write = excel.write_simulation if self.simulation else excel.write
-        write(self.records, os.fspath(path), lang=lang,
+        write(self.records, out, lang=lang,
               detail_sheets=typed("detail_sheets", detail_sheets, (int,)))
 
     def summary(self) -> dict:
@@ -63,7 +70,8 @@ class Report:
     def findings_frame(self):
         """Every finding (``code``, ``severity``, ``start_m``, ``end_m``, ``value``, ``limit``,
         ``unit``, ``clause``, ``message``, ``direction``, ``start_display``, ``end_display``,
-        ``uncertainty``, ``simulated``; missing where a finding has no such value)."""
+        ``uncertainty``, ``simulated``, ``sight_line`` (sight findings: eye and object
+        stations), ``plan_m``; missing where a finding has no such value)."""
         return self._frame("findings", extra=self._finding_extras())
 
     def segments_frame(self):
@@ -82,9 +90,20 @@ class Report:
         rows = []
         for where, prof in self._profiles():
             rows += [{**where, **e} for e in prof.get("horizontal", ())]
-        return _data_frame(rows, ["path", "alignment", "profile", "kind", "start_m", "end_m",
-                                  "start_display", "end_display", "radius_m", "start_radius_m",
-                                  "end_radius_m"])
+        return _data_frame(rows, list(FRAME_COLUMNS["horizontal"]))
+
+    def failed_frame(self):
+        """Every file and profile that could not be checked, with its ``error`` (what went wrong
+        and where; a failed file has no alignment and profile): the workbook's Failed sheet.
+        The other frames have rows only for what was checked."""
+        rows = []
+        for f in self.to_dict()["files"]:
+            if f["status"] == "failed":
+                rows.append({"path": f["path"], "alignment": None, "profile": None,
+                             "error": f["error"]})
+            rows += [{"path": f["path"], "alignment": p["alignment"], "profile": p["profile"],
+                      "error": p["error"]} for p in f["profiles"] if p.get("status") == "failed"]
+        return _data_frame(rows, list(FRAME_COLUMNS["failed"]))
 
     def issues_frame(self):
         """Every issue a reader or stage reported (``code``, ``severity``, ``message``,
@@ -153,18 +172,22 @@ _WHERE = ("path", "alignment", "profile")
 FRAME_COLUMNS: dict[str, tuple[str, ...]] = {
     "findings": _WHERE + ("code", "severity", "start_m", "end_m", "value", "limit", "unit",
                           "clause", "message", "direction", "start_display", "end_display",
-                          "uncertainty", "simulated"),
+                          "uncertainty", "simulated", "sight_line", "plan_m"),
     "segments": _WHERE + ("start_m", "end_m", "start_display", "end_display", "grade_percent",
                           "length_m", "start_elevation_m", "end_elevation_m"),
     "curves": _WHERE + ("pvi_m", "start_m", "end_m", "length_m", "radius_m", "kind", "type"),
+    "horizontal": _WHERE + ("kind", "start_m", "end_m", "start_display", "end_display", "radius_m",
+                            "start_radius_m", "end_radius_m"),
     "issues": _WHERE + ("code", "severity", "message", "location"),
     "speed": _WHERE + ("vehicle", "direction", "entry_speed_kmh", "min_speed_kmh", "max_drop_kmh",
                        "stalled_at_m", "energy_kwh", "station_m", "speed_kmh"),
+    "failed": _WHERE + ("error",),
 }
 FLOAT_COLUMNS = frozenset({"start_m", "end_m", "value", "limit", "uncertainty", "grade_percent",
                            "length_m", "start_elevation_m", "end_elevation_m", "pvi_m", "radius_m",
                            "entry_speed_kmh", "min_speed_kmh", "max_drop_kmh", "stalled_at_m",
-                           "station_m", "speed_kmh", "energy_kwh"})
+                           "station_m", "speed_kmh", "energy_kwh", "start_radius_m",
+                           "end_radius_m"})
 
 
 def _data_frame(rows: list[dict], columns: list[str]):

@@ -167,3 +167,120 @@ def test_docs_api_examples_run(monkeypatch):
     result = doctest.testfile(str(ROOT / "docs" / "api.md"), module_relative=False,
                               optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     assert result.attempted >= 20 and result.failed == 0
+
+
+def _copies(tmp_path, src):
+    """``src`` copied into tmp_path, with a symlink and a hard link to the copy."""
+    import shutil
+
+    data = tmp_path / ("in" + Path(src).suffix)
+    shutil.copy(src, data)
+    (tmp_path / ("sym" + data.suffix)).symlink_to(data)
+    os.link(data, tmp_path / ("hard" + data.suffix))
+    return data, [data, tmp_path / ("sym" + data.suffix), tmp_path / ("hard" + data.suffix)]
+
+
+def test_api_outputs_never_replace_their_inputs(tmp_path):
+    """to_excel, simulate().to_excel, derive(out=) and suggest(workbook=) refuse an input (by
+    name, symlink or hard link) as the CLI's --out does: the same check, the same message (#23)."""
+    import shutil
+
+    data, names = _copies(tmp_path, SAMPLES / "huashan-scenic.xml")
+    before = data.read_bytes()
+    report = alignment_check.check(str(data))
+    sim = alignment_check.simulate(str(data), "jinlong-xmq6801g", 40)
+    for target in names:
+        for rep in (report, sim):
+            with pytest.raises(UsageError, match="names an input file; inputs are never overwritten"):
+                rep.to_excel(target)
+    assert data.read_bytes() == before
+    bus = tmp_path / "bus.toml"
+    shutil.copy(ROOT / "vehicles" / "jinlong-xmq6801g.toml", bus)
+    (tmp_path / "bus-sym.toml").symlink_to(bus)
+    vehicle = bus.read_bytes()
+    for target in (bus, tmp_path / "bus-sym.toml"):
+        with pytest.raises(UsageError, match="names an input file"):
+            alignment_check.derive(str(bus), [40], out=target)
+    with pytest.raises(UsageError, match="names an input file"):  # a bundled vehicle by name
+        alignment_check.derive("jinlong-xmq6801g", [40],
+                               out=ROOT / "vehicles" / "jinlong-xmq6801g.toml")
+    assert bus.read_bytes() == vehicle
+    manifest = tmp_path / "m.csv"
+    manifest.write_text("path,design_speed\nin.xml,40\n", encoding="utf-8")
+    (tmp_path / "m.xlsx").symlink_to(manifest)
+    with pytest.raises(UsageError, match="names an input file"):
+        alignment_check.check(manifest=manifest).to_excel(tmp_path / "m.xlsx")
+    assert manifest.read_text(encoding="utf-8").startswith("path,")
+
+
+def test_suggest_workbook_is_checked_as_the_clis(tmp_path):
+    kink = tmp_path / "k.csv"
+    kink.write_text("station,elevation\n0,100\n500,110\n1000,100\n")
+    with pytest.raises(UsageError, match="must end in .xlsx"):
+        alignment_check.suggest(str(kink), "jtg", 60, workbook=tmp_path / "x.zdm")
+    with pytest.raises(UsageError):
+        alignment_check.suggest(str(kink), "jtg", 60, lang="fr")
+
+
+_FRAMES = {"findings": "findings_frame", "segments": "segments_frame", "curves": "curves_frame",
+           "horizontal": "horizontal_frame", "issues": "issues_frame", "speed": "speed_frame",
+           "failed": "failed_frame"}
+
+
+def _assert_documented(frame, key):
+    from alignment_check.api import FLOAT_COLUMNS, FRAME_COLUMNS
+
+    assert list(frame.columns) == list(FRAME_COLUMNS[key]), key
+    assert {c: str(t) for c, t in frame.dtypes.items()} == {
+        c: "float64" if c in FLOAT_COLUMNS else "object" for c in FRAME_COLUMNS[key]}, key
+
+
+def test_every_frame_keeps_its_documented_columns_and_dtypes(tmp_path):
+    """Whether a frame has rows or none, and whatever the findings hold: findings_frame gained
+    sight_line only where a sight finding existed, FRAME_COLUMNS lacked horizontal and failed,
+    an empty horizontal_frame had object radii (#23, trial 11)."""
+    from alignment_check.api import FRAME_COLUMNS
+
+    assert set(_FRAMES) == set(FRAME_COLUMNS)
+    kink = tmp_path / "kink.csv"  # a 2 %/-2 % kink: sight findings (sight_line)
+    kink.write_text("station,elevation\n0,100\n500,110\n1000,100\n")
+    sight = alignment_check.check(str(kink), ruleset="jtg", design_speed_kmh=60)
+    assert sight.findings_frame()["sight_line"].notna().any()
+    plain = alignment_check.check(str(SAMPLES / "huashan-scenic.xml"))
+    assert sight.horizontal_frame().empty and plain.failed_frame().empty  # empty frames too
+    for report in (sight, plain):
+        for key, method in _FRAMES.items():
+            _assert_documented(getattr(report, method)(), key)
+
+
+def test_failed_files_and_profiles_are_rows_of_failed_frame(tmp_path):
+    """A file that could not be checked was in no frame: check(["nope.csv", good]) said
+    failed: 1 and every frame showed only the good file (#23, trial 11)."""
+    good = str(SAMPLES / "huashan-scenic.xml")
+    report = alignment_check.check([str(tmp_path / "nope.csv"), good])
+    assert report.summary()["failed"] == 1
+    failed = report.failed_frame()
+    assert failed[["path", "alignment", "profile"]].values.tolist() == [[str(tmp_path / "nope.csv"), None, None]]
+    assert "No such file" in failed.loc[0, "error"]
+    assert alignment_check.check(good).failed_frame().empty
+
+
+def test_api_refuses_what_the_cli_refuses(run, tmp_path):
+    """derive --speeds 40,40 wrote speeds_kmh = [40, 40]; check({path: 1}) iterated the dict's
+    keys; check(dxf_hscale=0) was a failed file where --dxf-hscale 0 is a usage error (#23)."""
+    dxf = str(SAMPLES / "huashan-profile.dxf")
+    with pytest.raises(UsageError, match="give each speed once"):
+        alignment_check.derive("jinlong-xmq6801g", [40, 40], out=tmp_path / "d.toml")
+    assert not (tmp_path / "d.toml").exists()
+    code, _, err = run("derive", "--vehicle", "jinlong-xmq6801g", "--speeds", "40,40")
+    assert code == 2 and "give each speed once" in err
+    with pytest.raises(TypeError, match="not dict"):
+        alignment_check.check({dxf: 1})
+    for kw in (dict(dxf_hscale=0), dict(dxf_vscale=1e10), dict(dxf_station0=float("nan")),
+               dict(dxf_datum=3e6), dict(dxf_origin=(0, float("inf")))):
+        with pytest.raises(UsageError):
+            alignment_check.check(dxf, **kw)
+        option, value = next(iter(kw.items()))
+        text = ",".join(map(str, value)) if isinstance(value, tuple) else str(value)
+        code, _, _ = run(dxf, "--" + option.replace("_", "-"), text)
+        assert code == 2, kw
