@@ -122,10 +122,6 @@ def test_cover_and_ruleset_sheet_in_chinese(run, tmp_path):
     assert not any("paper Table 3" in c for c in cells)
 
 
-# Issues whose Chinese waits on issue 23 item 1 (the fitted band rewrites the fit's messages).
-NOT_YET = {"FITTED", "RESAMPLED"}
-
-
 def test_no_issue_of_the_samples_and_corpus_is_left_in_english():
     """Every issue the samples and the corpus raise (LandXML, CSV, .zdm, DXF, IFC) has its Chinese
     twin: no half-English issue line under --lang zh."""
@@ -145,8 +141,7 @@ def test_no_issue_of_the_samples_and_corpus_is_left_in_english():
         fr = check_file(str(path), rs, Options())
         for i in [*fr.issues, *(i for p in fr.profiles for i in p.issues)]:
             seen.add(i.code)
-            if i.code not in NOT_YET:
-                assert i.words and issue_text(i, "zh") != i.message, (Path(path).name, i.code, i.message)
+            assert i.words and issue_text(i, "zh") != i.message, (Path(path).name, i.code, i.message)
     assert {"DXF-MODE", "IFC-SCHEMA", "SPEED-DEFAULT", "COLUMN-UNUSED", "CHAIN"} <= seen
 
 
