@@ -336,30 +336,38 @@ def _calibration(prob: Problem, p: np.ndarray, J: np.ndarray, iterations: int) -
     return Calibration(vehicle, fitted, intervals, float(np.sqrt(np.mean(r ** 2))), per, iterations)
 
 
-def write_vehicle(cal: Calibration, base_sources: dict[str, str], name: str, path: str, road: str) -> None:
+def write_vehicle(cal: Calibration, base_sources: dict[str, str], name: str, path: str, road: str,
+                  base_zh: dict[str, str] | None = None) -> None:
     """The fitted vehicle as a vehicle file (``config.write_toml``): the fitted parameters'
     sources say how they were fitted, with their intervals; every other parameter of the
     vehicle's own fields (the driver's eye height too) is kept as the base vehicle had it,
-    with its source: the required ones always, an optional one where the base file gave it."""
+    with its source: the required ones always, an optional one where the base file gave it.
+    ``base_zh``, the base file's ``[zh]`` table: the kept sources' Chinese kept with them, the
+    title's and the fitted ones' written (``aligncheck vehicles --lang zh`` reads them)."""
     from .config import write_toml
 
     v = cal.vehicle
     traces = ", ".join(t["path"] for t in cal.traces)
     vehicle: dict[str, Any] = {"name": name, "title": f"{v.title or v.name}, calibrated on {road}"}
+    base_zh = base_zh or {}
+    zh = {"vehicle.title": say("calibrate.title", "zh", base_zh.get("vehicle.title", v.title or v.name), road)}
     sources = {}
     for k in (f.name for f in fields(Vehicle) if f.name not in ("name", "title", "path")):
         if k in cal.fitted:
             lo, hi = cal.intervals[k]
-            sources[k] = (f"aligncheck calibrate: least squares of the simulated against the measured speeds on {road} "
-                          f"(traces {traces}); {100 * LEVEL:g} % interval {lo:.6g}-{hi:.6g}; rms {cal.rms_kmh:.3f} km/h")
+            words = (road, traces, f"{100 * LEVEL:g}", f"{lo:.6g}", f"{hi:.6g}", f"{cal.rms_kmh:.3f}")
+            sources[k] = say("calibrate.source", "en", *words)
+            zh[f"sources.{k}"] = say("calibrate.source", "zh", *words)
         elif k in _NUMERIC:
             sources[k] = base_sources.get(k, f"from {v.name}")
         elif k in base_sources and getattr(v, k) is not None:  # optional: where the base had it
             sources[k] = base_sources[k]
         else:
             continue
+        if k not in cal.fitted and f"sources.{k}" in base_zh:
+            zh[f"sources.{k}"] = base_zh[f"sources.{k}"]
         vehicle[k] = getattr(v, k)
-    write_toml(path, {"vehicle": vehicle, "sources": sources})
+    write_toml(path, {"vehicle": vehicle, "sources": sources, "zh": zh})
 
 
 def shown_decimals(half_width: float) -> int:

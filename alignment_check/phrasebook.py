@@ -2558,6 +2558,12 @@ BOOK: dict[str, tuple[str, str]] = {
         "纵坡临界长度：使车速降低 {0:g} km/h 的等坡长度（AASHTO 的定义），单位米"
         "（'-' 表示不会降到）"),
     "derive.critical-row": ("  entering at {0} km/h: {1}", "  以 {0} km/h 驶入：{1}"),
+    "calibrate.title": ("{0}, calibrated on {1}", "{0}，于 {1} 标定"),
+    "calibrate.source": (
+        "aligncheck calibrate: least squares of the simulated against the measured speeds on {0} "
+        "(traces {1}); {2} % interval {3}-{4}; rms {5} km/h",
+        "aligncheck calibrate：在 {0} 上按仿真速度与实测速度的最小二乘拟合（轨迹 {1}）；{2}% 区间 "
+        "{3}～{4}；均方根误差 {5} km/h"),
     "calibrate.head": (
         "{0}: fitted in {1} iteration(s), rms {2:.3f} km/h ({3:g} % intervals)",
         "{0}：迭代 {1} 次完成拟合，均方根误差 {2:.3f} km/h（{3:g} % 置信区间）"),

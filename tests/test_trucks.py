@@ -597,6 +597,16 @@ def test_calibrate_recovers_a_planted_truck(run, tmp_path):
         data["vehicle"]["regen_fraction"] == 0.0 and "diesel" in data["sources"]["regen_fraction"]
     )
     assert vehicles.load(str(out)).power_kw == pytest.approx(cal.fitted["power_kw"])
+    # with the base's [zh] table: the kept sources' Chinese kept, the fitted one's and the
+    # title's written (t5's review: a calibrated vehicle's sources had no Chinese)
+    base_zh = vehicles.chinese("cn-six-axle-49t")
+    calibrate.write_vehicle(cal, vehicles.sources("cn-six-axle-49t"), "truck-cal", str(out), "road",
+                            base_zh)
+    zh = vehicles.chinese(str(out))
+    assert zh["sources.mass_kg"] == base_zh["sources.mass_kg"]
+    fitted = "aligncheck calibrate：在 road 上按仿真速度与实测速度的最小二乘拟合"
+    assert zh["sources.power_kw"].startswith(fitted)
+    assert zh["vehicle.title"] == base_zh["vehicle.title"] + "，于 road 标定"
 
 
 def test_workbook_speed_chart_draws_the_truck_and_its_minimum(run, tmp_path):

@@ -213,7 +213,7 @@ def cmd_calibrate(args: argparse.Namespace, command_line: list[str]) -> int:
     cal = cal.named(name)
     if args.out:
         calibrate.write_vehicle(cal, vehicles.sources(args.vehicle), name, args.out,
-                                f"{args.profile} ({prof.alignment}/{prof.name})")
+                                f"{args.profile} ({prof.alignment}/{prof.name})", vehicles.chinese(args.vehicle))
         err(say("cli.vehicle-written", args.lang, args.out))
     _print_table(args.format, cal.as_dict(), functools.partial(calibrate.render_text, lang=args.lang), cal)
     return 0
