@@ -2562,7 +2562,7 @@ BOOK: dict[str, tuple[str, str]] = {
     "calibrate.source": (
         "aligncheck calibrate: least squares of the simulated against the measured speeds on {0} "
         "(traces {1}); {2} % interval {3}-{4}; rms {5} km/h",
-        "aligncheck calibrate：在 {0} 上按仿真速度与实测速度的最小二乘拟合（轨迹 {1}）；{2}% 区间 "
+        "aligncheck 标定：在 {0} 上按仿真速度与实测速度的最小二乘拟合（轨迹 {1}）；{2}% 区间 "
         "{3}～{4}；均方根误差 {5} km/h"),
     "calibrate.head": (
         "{0}: fitted in {1} iteration(s), rms {2:.3f} km/h ({3:g} % intervals)",

@@ -604,7 +604,7 @@ def test_calibrate_recovers_a_planted_truck(run, tmp_path):
                             base_zh)
     zh = vehicles.chinese(str(out))
     assert zh["sources.mass_kg"] == base_zh["sources.mass_kg"]
-    fitted = "aligncheck calibrate：在 road 上按仿真速度与实测速度的最小二乘拟合"
+    fitted = "aligncheck 标定：在 road 上按仿真速度与实测速度的最小二乘拟合"
     assert zh["sources.power_kw"].startswith(fitted)
     assert zh["vehicle.title"] == base_zh["vehicle.title"] + "，于 road 标定"
 
