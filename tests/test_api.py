@@ -201,9 +201,20 @@ def test_api_outputs_never_replace_their_inputs(tmp_path):
     for target in (bus, tmp_path / "bus-sym.toml"):
         with pytest.raises(UsageError, match="names an input file"):
             alignment_check.derive(str(bus), [40], out=target)
-    with pytest.raises(UsageError, match="names an input file"):  # a bundled vehicle by name
-        alignment_check.derive("jinlong-xmq6801g", [40],
-                               out=ROOT / "vehicles" / "jinlong-xmq6801g.toml")
+    # a bundled vehicle by name: the file the package reads it from (in an installed package,
+    # site-packages', not the checkout's); put back whatever happens, so that a refusal that
+    # fails cannot leave the package's own vehicle overwritten for the tests after this one
+    from alignment_check.config.files import resolve
+
+    bundled = resolve("jinlong-xmq6801g", "vehicles")
+    original = bundled.read_bytes()
+    try:
+        with pytest.raises(UsageError, match="names an input file"):
+            alignment_check.derive("jinlong-xmq6801g", [40], out=str(bundled))
+    finally:
+        if bundled.read_bytes() != original:
+            Path(str(bundled)).write_bytes(original)
+    assert bundled.read_bytes() == original
     assert bus.read_bytes() == vehicle
     manifest = tmp_path / "m.csv"
     manifest.write_text("path,design_speed\nin.xml,40\n", encoding="utf-8")
