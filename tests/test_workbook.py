@@ -730,3 +730,21 @@ def test_summary_ruleset_cell_wraps_a_ruleset_named_with_its_path(run, tmp_path)
     cell = ws.cell(row=2, column=col)
     assert cell.value == f"scenic ({own})" and cell.alignment.wrap_text
     assert ws.row_dimensions[2].height and ws.row_dimensions[2].height > 15
+
+
+def test_cover_row_of_a_long_input_path_is_as_tall_as_its_wrapped_lines(run, tmp_path):
+    """The third trial: a 78-character path wrapped in the cover's 64-wide File column and
+    printed over the next row's (its row kept one line's height)."""
+    from openpyxl import load_workbook
+
+    # 78 characters in all, as the trial's: more than the column's 64, less than its estimate's
+    # 83 for average text
+    stem = 78 - len(str(tmp_path)) - len("/.xml")
+    assert stem >= 4
+    data = tmp_path / (("UT_Georeferencing_Alignment_Tin_12d_1_Map_Coords_1" * 2)[:stem] + ".xml")
+    data.write_bytes((SAMPLES / "huashan-scenic.xml").read_bytes())
+    out = tmp_path / "r.xlsx"
+    run(data, "--out", out, "-q")
+    ws = load_workbook(out).worksheets[0]
+    (row,) = [r for r in range(1, ws.max_row + 1) if ws.cell(row=r, column=2).value == str(data)]
+    assert len(str(data)) == 78 and ws.row_dimensions[row].height and ws.row_dimensions[row].height >= 28

@@ -134,7 +134,10 @@ def _input_row(book: Book, ws, r: int, n: int, path: str, read: bool, shown: str
     shown = shown or path
     ws.write_number(r, 0, n, book.left)
     ws.write_string(r, 1, shown, book.fmt["wrap"])
-    _fit_height(ws, r, shown, 64)
+    # a path is wider than the average text its column's width is measured in (capitals,
+    # underscores, no spaces to break at): 78 characters wrapped in a 64-wide column over the
+    # next row (the third trial), so it is given the height of a narrower column's lines
+    _fit_height(ws, r, shown, 52)
     why = _w("unreadable" if read else "not_read", book.lang)
     ws.write(r, 2, size if size is not None else why, book.fmt["int"])
     ws.write_string(r, 3, digest, book.mono)
