@@ -171,9 +171,13 @@ class RunReport:
     def assumed_units(self) -> int:
         """Files whose lengths were read in a unit the file does not state and the reader could
         not tell (a ``UNITS-ASSUMED`` warning: a table in feet read as metres changes every
-        verdict): the summaries say their verdicts stand on that assumption."""
-        return sum(any(i.code == "UNITS-ASSUMED" and i.severity == "warning"
-                       for i in (*f.issues, *(i for p in f.profiles for i in p.issues))) for f in self.files)
+        verdict): the summaries say their verdicts stand on that assumption. A file with no
+        verdict (failed, none of its profiles checked, or without the alignment asked for) is
+        not counted: no verdict stands on it (the third trial)."""
+        return sum(any(p.error is None for p in f.profiles)
+                   and any(i.code == "UNITS-ASSUMED" and i.severity == "warning"
+                           for i in (*f.issues, *(i for p in f.profiles for i in p.issues)))
+                   for f in self.files if f.status == "ok")
 
     def disagreements(self) -> int:
         """Findings of every profile whose two lines of evidence disagree (the text and workbook

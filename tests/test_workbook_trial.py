@@ -232,6 +232,11 @@ def test_assumed_units_said_in_the_summaries(run, tmp_path):
     assert "假定" not in stdout.splitlines()[-1]
     code, stdout, err = run(path, "--lang", "zh")
     assert "1 个文件的长度单位系假定" in stdout.splitlines()[-1]
+    # a file with no verdict is not counted (the third trial: --alignment naming another
+    # file's alignment counted il2_vc.csv, not checked, as read in an assumed unit)
+    code, stdout, err = run(path, CORPUS / "subdivision.xml", "--alignment", "loop")
+    assert "1 without the alignment asked for" in stdout.splitlines()[-1]
+    assert "assumed unit" not in stdout.splitlines()[-1]
 
 
 def _width(ws, col: int) -> float:
