@@ -748,3 +748,14 @@ def test_cover_row_of_a_long_input_path_is_as_tall_as_its_wrapped_lines(run, tmp
     ws = load_workbook(out).worksheets[0]
     (row,) = [r for r in range(1, ws.max_row + 1) if ws.cell(row=r, column=2).value == str(data)]
     assert len(str(data)) == 78 and ws.row_dimensions[row].height and ws.row_dimensions[row].height >= 28
+
+
+def test_capitals_are_wider_than_the_average_letter_in_a_rows_height():
+    """The third trial: a Grades findings cell of codes (COMBO-TOP-RADIUS …) printed on three
+    lines in a row given two, its last code cut; capitals are measured 1.3 average letters wide."""
+    from alignment_check.writers.xlsx.book import lines
+
+    codes = "VC-L 警告；COMBO-BROKEN-BACK 警告；COMBO-CONTAIN 警告；COMBO-RATIO-HIGH 提示；COMBO-TOP-RADIUS 警告"
+    assert lines(codes, 44) == 3
+    assert lines("x" * 57, 44) == 1 and lines("X" * 57, 44) == 2  # 57 ≤ 1.3·44 < 1.3·57
+    assert lines("COMBO-TOP-RADIUS warning; VC-L error", 44) == 1

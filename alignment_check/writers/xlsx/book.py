@@ -125,12 +125,29 @@ _BREAKS = re.compile(r"[^\s/-]*[\s/-]*")  # a word and the spaces, slashes or hy
 _BREAK = re.compile(r"[\s/-]")  # where a line may break
 
 
+#: capital Latin letters deleted (:func:`capitals`)
+_NO_CAPITALS = str.maketrans("", "", "ABCDEFGHIJKLMNOPQRSTUVWXYZ")
+#: a capital's width beyond an average Latin character's (the codes of the findings cells,
+#: COMBO-TOP-RADIUS, printed a line more than the average measure gave them: the third trial)
+CAPITAL_EXTRA = 0.3
+
+
+def capitals(text: str) -> int:
+    """How many capital Latin letters ``text`` has."""
+    return len(text) - len(text.translate(_NO_CAPITALS))
+
+
 def text_units(text: str) -> float:
     """The width of ``text`` in Latin characters of the cells' 10-point font: a CJK character is
-    2.6 of them (one plus 0.8 for each UTF-8 byte beyond the first). Measured on LibreOffice's
-    pages: a column ``w`` characters wide (11-point digits) holds about 1.35·w Latin characters
-    of a 10-point message and 0.52·w CJK characters."""
-    return len(text) + 0.8 * (len(text.encode()) - len(text))
+    2.6 of them (one plus 0.8 for each UTF-8 byte beyond the first), a capital letter 1.3.
+    Measured on LibreOffice's pages: a column ``w`` characters wide (11-point digits) holds about
+    1.35·w Latin characters of a 10-point message and 0.52·w CJK characters."""
+    return len(text) + 0.8 * (len(text.encode()) - len(text)) + CAPITAL_EXTRA * capitals(text)
+
+
+def _ascii_units(text: str) -> float:
+    """:func:`text_units` of an ASCII text (no byte beyond the first)."""
+    return len(text) + CAPITAL_EXTRA * capitals(text)
 
 
 def lines(text: str, width: float) -> int:
@@ -142,8 +159,8 @@ def lines(text: str, width: float) -> int:
     total = 0
     for part in text.split("\n"):
         ascii_ = part.isascii()
-        if ascii_ and len(part) <= per_line:  # its words fit on one line whatever they are
-            total += 1
+        if ascii_ and (len(part) <= per_line / (1 + CAPITAL_EXTRA) or _ascii_units(part) <= per_line):
+            total += 1  # its words fit on one line whatever they are
             continue
         if not ascii_:
             units = text_units(part)
@@ -157,10 +174,10 @@ def lines(text: str, width: float) -> int:
                 continue
         count, used = 1, 0.0
         for word in _BREAKS.findall(part):
-            # an ASCII word's width is its length (text_units' value, without the call)
+            # an ASCII word's width without the bytes' count (text_units' value)
             stripped = word.rstrip()
-            fit = len(stripped) if stripped.isascii() else text_units(stripped)
-            whole = len(word) if word.isascii() else text_units(word)
+            fit = _ascii_units(stripped) if stripped.isascii() else text_units(stripped)
+            whole = fit + (len(word) - len(stripped)) if word.isascii() else text_units(word)
             if used and used + fit > per_line:
                 count, used = count + 1, 0.0
             if fit > per_line:
