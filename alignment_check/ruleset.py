@@ -342,20 +342,27 @@ def _check_ranges(where: str, spec: RuleSpec, params: dict) -> None:
             continue
         for place, number in _numbers(value):
             if not allowed.holds(number):
-                raise config_error("config.out-of-range", where, f"[rules.{spec.code}]", repr(key), place,
-                                   repr(number), _range_words(allowed, number))
+                raise config_error("config.out-of-range", where, f"[rules.{spec.code}]", repr(key),
+                                   _place_words(place), repr(number), _range_words(allowed, number))
 
 
-def _numbers(value) -> list[tuple[Both | str, float]]:
+def _numbers(value) -> list[tuple[tuple, float]]:
     """The numbers of a parameter's value, each with its place in it (a list's item, a speed
-    table's speed and grade) in both languages: a number alone has none."""
+    table's speed and grade) as the phrasebook's key and arguments, worded only for an error
+    (:func:`_place_words`; every number of both bundled rulesets is checked on loading): a
+    number alone has none."""
     if isinstance(value, list):
-        return [(both("range.item", i), v) for i, v in enumerate(value, start=1)]
+        return [(("range.item", i), v) for i, v in enumerate(value, start=1)]
     if isinstance(value, dict):
-        return [(both("range.at-grade", s, g), v) if isinstance(row, dict) else (both("range.at-speed", s), row)
+        return [(("range.at-grade", s, g), v) if isinstance(row, dict) else (("range.at-speed", s), row)
                 for s, row in value.items()
                 for g, v in (row.items() if isinstance(row, dict) else [("", row)])]
-    return [("", value)]
+    return [((), value)]
+
+
+def _place_words(place: tuple) -> Both | str:
+    """A number's place (:func:`_numbers`) in both languages, "" for a number alone."""
+    return both(*place) if place else ""
 
 
 def _range_words(allowed: Range, number: float) -> Both:
