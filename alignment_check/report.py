@@ -48,6 +48,9 @@ class ProfileReport:
     #: the design truck's runs (the truck rules', ``--truck``) and its parameters
     truck_traces: tuple[SpeedTrace, ...] = ()
     truck: dict | None = None
+    #: the loaded vehicle's driver's eye height [m] (the scenic sight verdicts take it from the
+    #: vehicle; None: no vehicle loaded, or one without it), for the workbook cover's vehicle row
+    driver_eye_height_m: float | None = None
 
     @property
     def errors(self) -> int:

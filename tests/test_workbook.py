@@ -100,6 +100,8 @@ def test_cover_names_every_input_with_its_size_and_sha256(zh_batch, submissions)
     assert info["命令行"].startswith("aligncheck ") and "--lang zh" in info["命令行"]
     assert info["规则集"].startswith("scenic (aligncheck ") and info["表列之间的坡度"].startswith("取较陡行：")
     assert info["模拟车辆"].startswith("jinlong-xmq6801g: ") and "power_kw 132" in info["模拟车辆"]
+    # the driver's eye height behind the scenic sight verdicts too (the third trial)
+    assert info["模拟车辆"].endswith(", driver_eye_height_m 1.8")
     s = rep["summary"]
     disagree = sum(x.get("simulated", {}).get("agrees") is False for f in rep["files"] for p in f["profiles"]
                    for x in p["findings"])

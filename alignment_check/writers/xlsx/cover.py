@@ -209,6 +209,11 @@ def _vehicles(report: RunReport, lang: str) -> str:
         for v in (pr.vehicle, pr.truck):  # the design truck (--truck) too
             if v:
                 seen.setdefault(v.get("name"), v)
+        # the driver's eye height behind the scenic sight verdicts, with the vehicle's numbers
+        # (the third trial: the cover listed every parameter but it)
+        if pr.vehicle and pr.driver_eye_height_m is not None:
+            seen[pr.vehicle.get("name")] = {**seen[pr.vehicle.get("name")],
+                                            "driver_eye_height_m": pr.driver_eye_height_m}
     if not seen:
         return _w("none", lang)
     return "\n".join(_vehicle(name, v) for name, v in seen.items())
