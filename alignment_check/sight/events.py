@@ -78,15 +78,7 @@ def sight_events(line: Line, h1: float, h2: float, required_m: float, cap_m: flo
                 spans = _tangent_within(dd, c2, b - a, r, i_lo - x0, i_hi - x0)
                 if not spans:
                     continue
-            for jo in line.over(i_lo + r, i_hi + r):
-                # a root on the join of two object pieces is kept by both: each a little wider
-                o_lo = max(i_lo, line.p[jo][0] - r - SLACK_M)
-                o_hi = min(i_hi, line.p[jo][1] - r + SLACK_M)
-                if o_hi < o_lo:
-                    continue
-                o0, o1, o2 = local(line.p[jo], x0)
-                # the object at x + R, h2 above the road, less the eye
-                ao = [o0 + o1 * r + o2 * r * r + h2 - e0 - h1, o1 + 2.0 * o2 * r - e1, o2 - e2]
+            for o_lo, o_hi, ao in _objects(line, x0, r, i_lo, i_hi, (e0, e1, e2), h1, h2):
                 if kind == "arc":
                     pp = [ao[0] - r * c1, ao[1] - 2.0 * r * c2, ao[2]]
                     out += _grazing(spans, o_lo - x0, o_hi - x0, pp, dd, c2, b - a, r, x0)
@@ -100,6 +92,21 @@ def sight_events(line: Line, h1: float, h2: float, required_m: float, cap_m: flo
                                 out.append(x0 + x)
         out += _bitangent_eyes(line, kind, j, x0, h1, h2, cap_m, s_lo, s_hi, eyes)
     return out
+
+
+def _objects(line: Line, x0: float, r: float, i_lo: float, i_hi: float, eye, h1: float, h2: float):
+    """For an eye piece's stretch [i_lo, i_hi], each object piece the object at s + R lies on:
+    (o_lo, o_hi, ao), its stretch of eye stations and the quadratic (local to ``x0``) of the
+    object, h2 above the road, less the eye (``eye``'s coefficients, h1 above its road)."""
+    e0, e1, e2 = eye
+    for jo in line.over(i_lo + r, i_hi + r):
+        # a root on the join of two object pieces is kept by both: each a little wider
+        o_lo = max(i_lo, line.p[jo][0] - r - SLACK_M)
+        o_hi = min(i_hi, line.p[jo][1] - r + SLACK_M)
+        if o_hi < o_lo:
+            continue
+        o0, o1, o2 = local(line.p[jo], x0)
+        yield o_lo, o_hi, [o0 + o1 * r + o2 * r * r + h2 - e0 - h1, o1 + 2.0 * o2 * r - e1, o2 - e2]
 
 
 def _eyes(line: Line, x0: float, s_lo: float, s_hi: float) -> list:
@@ -208,14 +215,7 @@ class ArcWork:
             if not spans:
                 continue
             line, (i_lo, i_hi, e0, e1, e2, h1, h2, c1) = self.lines[int(p[11])], p[12:]
-            for jo in line.over(i_lo + r, i_hi + r):
-                # a root on the join of two object pieces is kept by both: each a little wider
-                o_lo = max(i_lo, line.p[jo][0] - r - SLACK_M)
-                o_hi = min(i_hi, line.p[jo][1] - r + SLACK_M)
-                if o_hi < o_lo:
-                    continue
-                o0, o1, o2 = local(line.p[jo], x0)
-                ao = [o0 + o1 * r + o2 * r * r + h2 - e0 - h1, o1 + 2.0 * o2 * r - e1, o2 - e2]
+            for o_lo, o_hi, ao in _objects(line, x0, r, i_lo, i_hi, (e0, e1, e2), h1, h2):
                 pp = [ao[0] - r * c1, ao[1] - 2.0 * r * c2, ao[2]]
                 found[self.zones[int(k)]] += _grazing(spans, o_lo - x0, o_hi - x0, pp, dd, c2,
                                                       length_m, r, x0)
