@@ -422,6 +422,17 @@ def test_energy_at_full_power_is_power_times_time():
     )
 
 
+def _gentle_road(parts, curve_m: float):
+    """The geometry of a road of (length, grade) parts from an elevation of 300 m, a vertical
+    curve of ``curve_m`` at each inner PVI."""
+    x, z, pvis = 0.0, 300.0, [PVI(0.0, 300.0)]
+    for length, grade in parts:
+        x, z = x + length, z + grade * length
+        pvis.append(PVI(x, z, curve_m / 2, curve_m / 2))
+    pvis[-1] = PVI(x, z)
+    return build_geometry(Profile("t", "A", "FG", tuple(pvis)))
+
+
 @settings(max_examples=15, deadline=None)
 @given(
     st.lists(st.tuples(st.floats(150, 600), st.floats(-0.04, 0.04)), min_size=2, max_size=6),
@@ -434,12 +445,7 @@ def test_held_runs_match_the_integrated_resistance(parts, curve_m, regen, direct
     is the resistance's work by scipy, whatever the curves, the direction and the regeneration."""
     from dataclasses import replace
 
-    x, z, pvis = 0.0, 300.0, [PVI(0.0, 300.0)]
-    for length, grade in parts:
-        x, z = x + length, z + grade * length
-        pvis.append(PVI(x, z, curve_m / 2, curve_m / 2))
-    pvis[-1] = PVI(x, z)
-    geo = build_geometry(Profile("t", "A", "FG", tuple(pvis)))
+    geo = _gentle_road(parts, curve_m)
     v = replace(vehicles.load("jinlong-xmq6801g"), regen_fraction=regen)
     t = climb.simulate(geo.pieces, v, 30.0, direction)
     assert t.min_speed_kmh == 30.0
@@ -508,12 +514,7 @@ def test_wheel_work_is_the_min_max_form_bit_for_bit(parts, curve_m, speed, direc
     floats as those calls, on random profiles at every speed, held and at full power."""
     from alignment_check.climb.energy import wheel_work_j
 
-    x, z, pvis = 0.0, 300.0, [PVI(0.0, 300.0)]
-    for length, grade in parts:
-        x, z = x + length, z + grade * length
-        pvis.append(PVI(x, z, curve_m / 2, curve_m / 2))
-    pvis[-1] = PVI(x, z)
-    geo = build_geometry(Profile("t", "A", "FG", tuple(pvis)))
+    geo = _gentle_road(parts, curve_m)
     v = vehicles.load("jinlong-xmq6801g")
     t = climb.simulate(geo.pieces, v, speed, direction)
     assert wheel_work_j(t, geo.pieces, v) == _wheel_work_with_min_max(t, geo.pieces, v)
