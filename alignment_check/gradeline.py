@@ -195,6 +195,10 @@ def _curve_pieces(x: float, p: PVI, g1: float, g2: float, l1: float, l2: float) 
     """The arcs of the curve at PVI ``p`` (sides l1, l2 [m]; starting at station x), grades g1 → g2."""
     dg = g2 - g1
     if l1 > 0 and l2 > 0:
+        if l1 * (l1 + l2) == 0.0 or l2 * (l1 + l2) == 0.0:
+            # sides so short (1e-218 m) that their curvature has no float: the grade line
+            # kinks at the PVI, as such a curve does (it was a ZeroDivisionError)
+            return []
         k1 = dg * l2 / (l1 * (l1 + l2))
         k2 = dg * l1 / (l2 * (l1 + l2))
         if k1 == k2:

@@ -262,3 +262,18 @@ def test_the_fitted_note_counts_the_curves_the_rules_judge(design, said, curves)
     assert zh.startswith(f"{len(_points(*design).pvis)} 个点拟合为 ") and "curve" not in zh
     if curves == 0 and len(design) == 3:
         assert "0 个竖曲线，1 处变坡点拟合为无竖曲线（" in zh
+
+
+def test_a_curve_too_short_for_its_curvature_to_be_a_float_is_a_kink():
+    """A vertical curve of 2.2e-218 m (hypothesis found it: l1·(l1 + l2) underflows to 0) was a
+    ZeroDivisionError, an internal error of the file; the grade line kinks at its PVI instead,
+    and the curve is still judged (VC-L, VC-R: errors)."""
+    from alignment_check import ruleset as rs_mod
+    from alignment_check.pipeline import Options, check_profile
+
+    c = 2.2007641857854645e-218
+    prof = Profile("t", "A", "FG", (PVI(0, 300), PVI(30, 300, c / 2, c / 2), PVI(60, 301.875)))
+    pieces = build_geometry(prof).pieces
+    assert [(p.start_m, p.end_m, p.k_per_m) for p in pieces] == [(0, 30, 0.0), (30, 60, 0.0)]
+    rep = check_profile(prof, rs_mod.load("jtg"), Options(design_speed_kmh=40))
+    assert rep.error is None and {"VC-L", "VC-R"} <= {f.code for f in rep.findings}
